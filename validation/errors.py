@@ -1,0 +1,33 @@
+"""Errors a user can act on.
+
+Every mistake in the user's input becomes one `InputError` naming the field and the fix; the CLI
+prints it on one line and exits with status 2.
+"""
+
+from __future__ import annotations
+
+
+class InputError(Exception):
+    """Bad input: names the offending field and how to fix it."""
+
+    exit_code = 2
+
+    def __init__(self, field: str, problem: str, fix: str | None = None):
+        self.field = field
+        self.problem = problem
+        self.fix = fix
+        super().__init__(self.one_line())
+
+    def one_line(self) -> str:
+        text = f"{self.field}: {self.problem}"
+        if self.fix:
+            text += f" (fix: {self.fix})"
+        return text
+
+
+class OrekitDataError(InputError):
+    """The Orekit data source is missing or unreadable."""
+
+
+class InfeasiblePlan(InputError):
+    """A planner proved that the requested target cannot be met."""

@@ -1,0 +1,95 @@
+"""The truth model's forces, built from a scenario's `truth` block."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .scenario import Density, Spacecraft, Truth
+from .schedule import AreaProfile
+
+
+@dataclass(frozen=True)
+class Environment:
+    """Orekit objects shared by every satellite of a run (all are thread-safe to read)."""
+
+    inertial: object  # GCRF: the propagation and output frame
+    earth: object  # WGS84 ellipsoid rotating with ITRF
+    sun: object
+    moon: object
+    utc: object
+    mu_m3_s2: float
+
+
+def environment() -> Environment:
+    """Frames and bodies. ITRF uses IERS 2010 with simple EOP interpolation: the tidal EOP
+    corrections it skips are below a milliarcsecond, far under anything drag can resolve."""
+    from org.orekit.bodies import CelestialBodyFactory, OneAxisEllipsoid
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+    from org.orekit.frames import FramesFactory
+    from org.orekit.time import TimeScalesFactory
+    from org.orekit.utils import Constants, IERSConventions
+
+    itrf = FramesFactory.getITRF(IERSConventions.IERS_2010, True)
+    earth = OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS, Constants.WGS84_EARTH_FLATTENING, itrf)
+    return Environment(
+        inertial=FramesFactory.getGCRF(),
+        earth=earth,
+        sun=CelestialBodyFactory.getSun(),
+        moon=CelestialBodyFactory.getMoon(),
+        utc=TimeScalesFactory.getUTC(),
+        mu_m3_s2=float(GravityFieldFactory.getNormalizedProvider(2, 0).getMu()),
+    )
+
+
+def gravity_force(truth: Truth, env: Environment):
+    """Holmes-Featherstone field beyond the central term, or None for point-mass gravity."""
+    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+
+    if truth.gravity.degree < 2:
+        return None
+    provider = GravityFieldFactory.getNormalizedProvider(truth.gravity.degree, truth.gravity.order)
+    return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), provider)
+
+
+def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date):
+    """Drag whose area follows the schedule. TimeSpanDragForce registers a date detector on every
+    switch, so integrator steps end exactly there instead of smearing the change over a step."""
+    from org.orekit.forces.drag import IsotropicDrag, TimeSpanDragForce
+
+    cd = spacecraft.drag_coefficient
+    force = TimeSpanDragForce(atmosphere, IsotropicDrag(profile.nominal_m2, cd))
+    for t_s, area in zip(profile.switch_s, profile.areas_m2):
+        # A fresh IsotropicDrag per span: TimeSpanDragForce renames the drivers it is given.
+        force.addDragSensitiveValidAfter(IsotropicDrag(area, cd), to_date(t_s))
+    return force
+
+
+def srp_force(spacecraft: Spacecraft, env: Environment):
+    from org.orekit.forces.radiation import IsotropicRadiationSingleCoefficient, SolarRadiationPressure
+
+    sensitive = IsotropicRadiationSingleCoefficient(spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient)
+    return SolarRadiationPressure(env.sun, env.earth, sensitive)
+
+
+def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atmosphere,
+                 env: Environment, to_date) -> list:
+    """All forces for one satellite, in a fixed order (the order changes summation, so bits)."""
+    from org.orekit.forces.gravity import ThirdBodyAttraction
+
+    forces = []
+    gravity = gravity_force(truth, env)
+    if gravity is not None:
+        forces.append(gravity)
+    if truth.third_bodies.sun:
+        forces.append(ThirdBodyAttraction(env.sun))
+    if truth.third_bodies.moon:
+        forces.append(ThirdBodyAttraction(env.moon))
+    if truth.srp.enabled and spacecraft.srp_area_m2 > 0:
+        forces.append(srp_force(spacecraft, env))
+    if atmosphere is not None:
+        forces.append(drag_force(atmosphere, spacecraft, profile, to_date))
+    return forces
+
+
+__all__ = ["Environment", "environment", "force_models", "Density"]

@@ -1,0 +1,70 @@
+"""Constellation metrics from a trajectory table: pure functions of pandas frames.
+
+Angles come from the Eckstein-Hechler mean argument of latitude: the osculating one swings by
+~0.1° with J2 short-period terms, which would swamp the separations we compare.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+
+def _wide(traj: pd.DataFrame, column: str) -> pd.DataFrame:
+    """time × satellite table of one column, satellites in fleet order."""
+    order = traj.drop_duplicates("satellite").sort_values("sat_index")["satellite"].tolist()
+    wide = traj.pivot(index="elapsed_s", columns="satellite", values=column)
+    return wide[order]
+
+
+def unwrapped_deg(angles_deg: np.ndarray) -> np.ndarray:
+    return np.degrees(np.unwrap(np.radians(angles_deg), axis=0))
+
+
+def successive_separations_deg(traj: pd.DataFrame) -> pd.DataFrame:
+    """θ_i = u_i − u_{i+1} (mean argument of latitude, unwrapped), one column per pair
+    'A-B'; positive when A leads B. Index: elapsed_s."""
+    wide = _wide(traj, "arglat_mean_deg")
+    u = pd.DataFrame(unwrapped_deg(wide.to_numpy()), index=wide.index, columns=wide.columns)
+    names = list(u.columns)
+    return pd.DataFrame({f"{a}-{b}": u[a] - u[b] for a, b in zip(names, names[1:])}, index=u.index)
+
+
+def separations_from_first_deg(traj: pd.DataFrame) -> pd.DataFrame:
+    """u_1 − u_k for every satellite k (the papers' 'angle to the first satellite')."""
+    wide = _wide(traj, "arglat_mean_deg")
+    u = unwrapped_deg(wide.to_numpy())
+    return pd.DataFrame(u[:, :1] - u, index=wide.index, columns=wide.columns)
+
+
+def altitude_drop_km(traj: pd.DataFrame) -> pd.Series:
+    """Initial minus final mean semi-major axis per satellite: the altitude spent, free of the
+    ±10 km geodetic oscillation with latitude."""
+    wide = _wide(traj, "sma_mean_km")
+    return wide.iloc[0] - wide.iloc[-1]
+
+
+def raan_spread_deg(traj: pd.DataFrame) -> pd.Series:
+    """max − min RAAN across the fleet at each instant (unwrapped), index elapsed_s."""
+    raan = unwrapped_deg(_wide(traj, "raan_deg").to_numpy())
+    return pd.Series(raan.max(axis=1) - raan.min(axis=1), index=_wide(traj, "raan_deg").index)
+
+
+def at_elapsed(series: pd.Series | pd.DataFrame, elapsed_s: float):
+    """The sample nearest to `elapsed_s`."""
+    idx = np.abs(series.index.to_numpy() - elapsed_s).argmin()
+    return series.iloc[idx]
+
+
+def summary(traj: pd.DataFrame) -> dict:
+    """Final values for one density case: what tables and baselines compare."""
+    seps = successive_separations_deg(traj)
+    drop = altitude_drop_km(traj)
+    spread = raan_spread_deg(traj)
+    return {
+        "duration_days": float(seps.index[-1] / 86400.0),
+        "final_successive_separation_deg": {k: float(v) for k, v in seps.iloc[-1].items()},
+        "altitude_drop_km": {k: float(v) for k, v in drop.items()},
+        "max_altitude_drop_km": float(drop.max()),
+        "final_raan_spread_deg": float(spread.iloc[-1]),
+    }

@@ -1,0 +1,256 @@
+"""Discrete drag model of Sin, Arcak & Packard 2017 (as recreated by Andenmatten et al. 2018).
+
+One explicit step per day with the area u as the input:
+
+    r(k+1)     = r(k) + dt S^R(r, w) u(k)
+    w(k+1)     = w(k) + dt S^W(r, w) u(k)
+    theta(k+1) = theta(k) + dt w(k) + 1/2 dt^2 S^W(r, w) u(k)
+
+The 2018 report prints ``1/2 dt`` in the theta update; that is dimensionally wrong (rad/s, not
+rad) and the recreation's code uses ``dt^2``, so we use the kinematically exact 1/2 dt^2 (a rate
+that changes linearly over the step).
+
+Precision: the fleet starts from one orbit and every constraint is on *differences* between
+satellites (w ~ 1.1e-3 rad/s has a spacing of ~2e-19 rad/s between doubles, while the rate
+tolerance is 1e-18 rad/s). The state is therefore kept as deviations (dr, dw, dtheta) from a common
+base circular orbit; deviations are O(1e-6) rad/s so they resolve 1e-18 rad/s with ~4 digits to
+spare, and the common part ``w_base * t`` never enters a difference.
+
+All functions are pure; `drag_sensitivities` and `step_deviations` use arithmetic only so the NLP
+can call them with CasADi symbols.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Callable
+
+import numpy as np
+import scipy.sparse as sp
+
+from .density import density_kg_m3
+
+
+@dataclass(frozen=True)
+class Sin2017Params:
+    """The recreation's constants (SI). Degrees and days appear only in `with_edges`."""
+
+    n_sat: int = 105
+    n_steps: int = 71  # horizon T, in steps of dt_s
+    dt_s: float = 86400.0
+    altitude0_m: float = 475e3
+    inclination_rad: float = math.pi / 2
+    eps_theta_rad: float = math.radians(0.1)
+    eps_omega_rad_s: float = 1e-18
+    cd: float = 2.2
+    mass_kg: float = 4.9
+    area_min_m2: float = 0.0371
+    area_max_m2: float = 0.225
+    mu_m3_s2: float = 3.986004418e14
+    r_earth_m: float = 6371e3
+    omega_earth_rad_s: float = 7.2921150e-5
+
+    def __post_init__(self):
+        if self.n_sat < 2:
+            raise ValueError(f"n_sat={self.n_sat}: a fleet needs at least 2 satellites")
+        if self.n_steps < 1:
+            raise ValueError(f"n_steps={self.n_steps}: the horizon needs at least one step")
+        if not 0 < self.area_min_m2 < self.area_max_m2:
+            raise ValueError("need 0 < area_min_m2 < area_max_m2")
+        if self.eps_theta_rad < 0 or self.eps_omega_rad_s < 0:
+            raise ValueError("tolerances must be >= 0")
+
+    def with_edges(self, *, n_sat: int | None = None, duration_days: float | None = None,
+                   eps_theta_deg: float | None = None, **si_fields) -> "Sin2017Params":
+        """A copy with edge-unit overrides (days, degrees) converted to SI."""
+        changes = dict(si_fields)
+        if n_sat is not None:
+            changes["n_sat"] = int(n_sat)
+        if duration_days is not None:
+            steps = duration_days * 86400.0 / self.dt_s
+            if abs(steps - round(steps)) > 1e-9:
+                raise ValueError(f"duration_days={duration_days} is not a whole number of steps")
+            changes["n_steps"] = int(round(steps))
+        if eps_theta_deg is not None:
+            changes["eps_theta_rad"] = math.radians(eps_theta_deg)
+        return replace(self, **changes)
+
+    @property
+    def r0_m(self) -> float:
+        return self.r_earth_m + self.altitude0_m
+
+    @property
+    def omega0_rad_s(self) -> float:
+        return math.sqrt(self.mu_m3_s2 / self.r0_m**3)
+
+
+def drag_sensitivities(r_m, omega_rad_s, rho_kg_m3, p: Sin2017Params):
+    """(S^R, S^W): rates of r [m/s] and w [rad/s^2] per m^2 of area (Sin 2017, from Vallado).
+
+    Works on floats, numpy arrays and CasADi expressions alike.
+    """
+    v_rel = r_m * (omega_rad_s - p.omega_earth_rad_s * math.cos(p.inclination_rad))
+    k = (p.cd / p.mass_kg) * rho_kg_m3 * v_rel**2
+    s_r = -k * (r_m**3 / p.mu_m3_s2) ** 0.5
+    s_w = 1.5 * k / r_m
+    return s_r, s_w
+
+
+def step_deviations(dr, domega, dtheta, u, r_base_m, omega_base_rad_s,
+                    rho_of_altitude: Callable, p: Sin2017Params):
+    """One day of the discrete nonlinear model, on deviations from the base orbit.
+
+    Returns (dr, dw, dtheta, S^R, S^W) with S evaluated at the start of the step.
+    """
+    r = r_base_m + dr
+    s_r, s_w = drag_sensitivities(r, omega_base_rad_s + domega, rho_of_altitude(r - p.r_earth_m), p)
+    return (dr + p.dt_s * s_r * u,
+            domega + p.dt_s * s_w * u,
+            dtheta + p.dt_s * domega + 0.5 * p.dt_s**2 * s_w * u,
+            s_r, s_w)
+
+
+@dataclass(frozen=True)
+class FleetState:
+    """Fleet state as deviations from a common circular base orbit (see module docstring)."""
+
+    r_base_m: float
+    omega_base_rad_s: float
+    dr_m: np.ndarray
+    domega_rad_s: np.ndarray
+    dtheta_rad: np.ndarray
+    elapsed_s: float = 0.0
+
+    @property
+    def n_sat(self) -> int:
+        return len(self.dr_m)
+
+    @property
+    def r_m(self) -> np.ndarray:
+        return self.r_base_m + self.dr_m
+
+    @property
+    def omega_rad_s(self) -> np.ndarray:
+        return self.omega_base_rad_s + self.domega_rad_s
+
+    @property
+    def theta_rad(self) -> np.ndarray:
+        """Absolute along-track angle (loses ~1e-12 rad to the large common part)."""
+        return self.omega_base_rad_s * self.elapsed_s + self.dtheta_rad
+
+    @classmethod
+    def from_absolute(cls, r_m, omega_rad_s, theta_rad, elapsed_s: float = 0.0) -> "FleetState":
+        """From absolute radii, rates and angles, e.g. mean elements of an Orekit replay.
+
+        Pass theta unwrapped (continuous in time), not reduced modulo 2 pi.
+        """
+        r = np.asarray(r_m, float)
+        w = np.asarray(omega_rad_s, float)
+        th = np.asarray(theta_rad, float)
+        r_base, w_base = float(r[0]), float(w[0])
+        return cls(r_base, w_base, r - r_base, w - w_base, th - w_base * elapsed_s, elapsed_s)
+
+
+def initial_state(p: Sin2017Params) -> FleetState:
+    """All satellites together on one circular orbit at altitude0 (theta = 0)."""
+    zero = np.zeros(p.n_sat)
+    return FleetState(p.r0_m, p.omega0_rad_s, zero, zero.copy(), zero.copy())
+
+
+def plant_step(state: FleetState, u_m2, p: Sin2017Params) -> FleetState:
+    """The discrete nonlinear model as a plant: apply one day of areas u (one per satellite)."""
+    dr, dw, dth, _, _ = step_deviations(state.dr_m, state.domega_rad_s, state.dtheta_rad,
+                                        np.asarray(u_m2, float), state.r_base_m,
+                                        state.omega_base_rad_s, density_kg_m3, p)
+    return replace(state, dr_m=dr, domega_rad_s=dw, dtheta_rad=dth,
+                   elapsed_s=state.elapsed_s + p.dt_s)
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """States at steps 0..H (N x (H+1)) and sensitivities used on steps 0..H-1 (N x H)."""
+
+    dr_m: np.ndarray
+    domega_rad_s: np.ndarray
+    dtheta_rad: np.ndarray
+    s_r: np.ndarray
+    s_w: np.ndarray
+
+
+def propagate(state: FleetState, u_m2: np.ndarray, p: Sin2017Params) -> Trajectory:
+    """Run the discrete nonlinear model over u (N x H, m^2)."""
+    u = np.asarray(u_m2, float)
+    n, h = u.shape
+    out = {name: np.empty((n, h + 1)) for name in ("dr", "dw", "dth")}
+    s_r, s_w = np.empty((n, h)), np.empty((n, h))
+    out["dr"][:, 0], out["dw"][:, 0], out["dth"][:, 0] = (state.dr_m, state.domega_rad_s,
+                                                         state.dtheta_rad)
+    for k in range(h):
+        (out["dr"][:, k + 1], out["dw"][:, k + 1], out["dth"][:, k + 1],
+         s_r[:, k], s_w[:, k]) = step_deviations(out["dr"][:, k], out["dw"][:, k],
+                                                 out["dth"][:, k], u[:, k], state.r_base_m,
+                                                 state.omega_base_rad_s, density_kg_m3, p)
+    return Trajectory(out["dr"], out["dw"], out["dth"], s_r, s_w)
+
+
+def min_area_reference(state: FleetState, horizon: int, p: Sin2017Params) -> Trajectory:
+    """Reference on which S^R, S^W are frozen: every satellite at minimum area to the horizon."""
+    return propagate(state, np.full((state.n_sat, horizon), p.area_min_m2), p)
+
+
+@dataclass(frozen=True)
+class TerminalCoefficients:
+    """Terminal deviation = offset + sum_k coeff[i, k] u[i, k], for each satellite i."""
+
+    a_r: np.ndarray      # m per m^2
+    a_w: np.ndarray      # rad/s per m^2
+    a_theta: np.ndarray  # rad per m^2
+    horizon: int = field(init=False)
+
+    def __post_init__(self):
+        object.__setattr__(self, "horizon", self.a_r.shape[1])
+
+
+def terminal_coefficients(s_r: np.ndarray, s_w: np.ndarray, p: Sin2017Params) -> TerminalCoefficients:
+    """Linear-time-varying terminal map with S frozen on a reference.
+
+    Area on day k changes w for the remaining H-k-1 full days and, through the 1/2 dt^2 term,
+    theta within day k itself: hence the weight dt^2 S^W_k (H - k - 1/2).
+    """
+    h = s_r.shape[1]
+    remaining = h - np.arange(h) - 0.5
+    return TerminalCoefficients(p.dt_s * s_r, p.dt_s * s_w, p.dt_s**2 * s_w * remaining)
+
+
+def predict_terminal(state: FleetState, u_m2: np.ndarray, c: TerminalCoefficients, p: Sin2017Params):
+    """(dr, dw, dtheta) at the horizon predicted by the frozen-sensitivity model."""
+    u = np.asarray(u_m2, float)
+    return (state.dr_m + np.sum(c.a_r * u, axis=1),
+            state.domega_rad_s + np.sum(c.a_w * u, axis=1),
+            state.dtheta_rad + c.horizon * p.dt_s * state.domega_rad_s + np.sum(c.a_theta * u, axis=1))
+
+
+def separation_matrix(n: int) -> sp.csr_matrix:
+    """Sequential separations: row i is x_i - x_{i+1}, the last row x_N - x_1."""
+    rows = np.repeat(np.arange(n), 2)
+    cols = np.column_stack([np.arange(n), np.roll(np.arange(n), -1)]).ravel()
+    vals = np.tile([1.0, -1.0], n)
+    return sp.csr_matrix((vals, (rows, cols)), shape=(n, n))
+
+
+def desired_separation_rad(n: int) -> np.ndarray:
+    """Delta_des for sequential separations; sums to zero like every row-sum of D theta."""
+    out = np.full(n, 2 * math.pi / n)
+    out[-1] = -2 * math.pi * (n - 1) / n
+    return out
+
+
+def spacing_error_rad(dtheta_rad: np.ndarray) -> np.ndarray:
+    """D theta - Delta_des (the common part of theta cancels in D)."""
+    return separation_matrix(len(dtheta_rad)) @ dtheta_rad - desired_separation_rad(len(dtheta_rad))
+
+
+def relative_rate_rad_s(domega_rad_s: np.ndarray) -> np.ndarray:
+    """D w: sequential rate differences."""
+    return separation_matrix(len(domega_rad_s)) @ domega_rad_s

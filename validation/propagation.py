@@ -1,0 +1,70 @@
+"""One satellite through an Orekit NumericalPropagator with the truth model."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .forces import Environment, force_models
+from .scenario import InitialOrbit, Integrator, OrbitOffsets, Spacecraft, Truth
+from .schedule import AreaProfile
+
+WGS84_EQUATORIAL_RADIUS_M = 6378137.0
+
+
+def semi_major_axis_m(orbit: InitialOrbit, offsets: OrbitOffsets) -> float:
+    if orbit.semi_major_axis_km is not None:
+        return (orbit.semi_major_axis_km + offsets.altitude_km) * 1e3
+    return WGS84_EQUATORIAL_RADIUS_M + (orbit.altitude_km + offsets.altitude_km) * 1e3
+
+
+def initial_orbit(orbit: InitialOrbit, offsets: OrbitOffsets, date, env: Environment):
+    """Osculating Keplerian elements in GCRF at the epoch."""
+    from org.orekit.orbits import KeplerianOrbit, PositionAngleType
+
+    u = math.radians(orbit.arg_latitude_deg + offsets.arg_latitude_deg)
+    w = math.radians(orbit.arg_perigee_deg)
+    return KeplerianOrbit(
+        semi_major_axis_m(orbit, offsets), orbit.eccentricity,
+        math.radians(orbit.inclination_deg + offsets.inclination_deg), w,
+        math.radians(orbit.raan_deg + offsets.raan_deg), u - w,
+        PositionAngleType.TRUE, env.inertial, date, env.mu_m3_s2)
+
+
+def integrator(settings: Integrator, orbit):
+    from org.orekit.orbits import OrbitType
+    from org.orekit.propagation import ToleranceProvider
+    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+
+    tol = ToleranceProvider.getDefaultToleranceProvider(settings.position_tolerance_m).getTolerances(
+        orbit, OrbitType.CARTESIAN)
+    return DormandPrince853Integrator(settings.min_step_s, settings.max_step_s, tol[0], tol[1])
+
+
+@dataclass
+class SatelliteJob:
+    """Everything needed to propagate one satellite; built in the calling thread."""
+
+    name: str
+    propagator: object
+    sampler: object
+    end_date: object
+    expected_rows: int
+
+    def run(self):
+        self.propagator.propagate(self.end_date)
+        return self.sampler
+
+
+def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaProfile,
+                     atmosphere, env: Environment, to_date):
+    from org.orekit.orbits import OrbitType
+    from org.orekit.propagation import SpacecraftState
+    from org.orekit.propagation.numerical import NumericalPropagator
+
+    prop = NumericalPropagator(integrator(truth.integrator, orbit))
+    prop.setOrbitType(OrbitType.CARTESIAN)
+    prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
+    for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date):
+        prop.addForceModel(force)
+    return prop

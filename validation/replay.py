@@ -1,0 +1,240 @@
+"""Replay a scenario's drag schedule for the whole fleet in Orekit.
+
+Library API (a notebook calls these directly; the CLI is a thin layer over them):
+
+    scenario, base = load_scenario("scenarios/demo.yaml")
+    run_dir = replay(scenario, base, out=Path("runs/demo"))
+    run = load_run(run_dir)          # trajectories, manifest, metrics
+"""
+
+from __future__ import annotations
+
+import platform
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from importlib import metadata
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from . import metrics, runtime
+from .atmosphere import build_atmosphere, check_coverage
+from .errors import InputError
+from .forces import environment
+from .propagation import build_propagator, initial_orbit
+from .sampling import COLUMNS, make_sampler, sampler_values
+from .scenario import Scenario
+from .schedule import AreaProfile, resolve_profiles
+from .storage import (MANIFEST, PartialRun, write_json_atomic, write_parquet_atomic,
+                      write_yaml_atomic)
+from .timeutil import iso_utc, to_absolute_date, utc_timestamps
+
+TRAJECTORIES = "trajectories.parquet"
+METRICS = "metrics.json"
+RESOLVED = "scenario.resolved.yaml"
+
+
+def check_scenario(scenario: Scenario, base: Path) -> list[AreaProfile]:
+    """Every check a run makes before propagating, including those that need Orekit data."""
+    profiles = resolve_profiles(scenario, base)
+    runtime.start()
+    for k, density in enumerate(scenario.truth.density):
+        check_coverage(density, scenario.epoch_utc, scenario.end_utc, f"truth.density[{k}]")
+    return profiles
+
+
+def run_key(scenario: Scenario) -> str:
+    """What a result depends on: the resolved scenario, the code and the Orekit data."""
+    rt = runtime.start()
+    return "|".join([scenario.digest(), metadata.version("dragval"), rt.orekit_version,
+                     rt.data_fingerprint])
+
+
+def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, name: str,
+           profile: AreaProfile) -> pd.DataFrame:
+    col = {c: values[:, k] for k, c in enumerate(COLUMNS)}
+    deg = np.degrees
+    return pd.DataFrame({
+        "time_utc": pd.to_datetime(utc_timestamps(scenario.epoch_utc, col["elapsed_s"],
+                                                  col["utc_minus_tai_s"])).tz_localize("UTC"),
+        "elapsed_s": col["elapsed_s"],
+        "case": case,
+        "satellite": name,
+        "sat_index": np.int32(sat_index),
+        "x_m": col["x_m"], "y_m": col["y_m"], "z_m": col["z_m"],
+        "vx_m_s": col["vx_m_s"], "vy_m_s": col["vy_m_s"], "vz_m_s": col["vz_m_s"],
+        "altitude_km": col["altitude_m"] / 1e3,
+        "sma_km": col["sma_m"] / 1e3,
+        "sma_mean_km": col["sma_mean_m"] / 1e3,
+        "ecc": col["ecc"],
+        "inc_deg": deg(col["inc_rad"]),
+        "raan_deg": np.mod(deg(col["raan_rad"]), 360.0),
+        "arglat_osc_deg": np.mod(deg(col["arglat_osc_rad"]), 360.0),
+        "arglat_mean_deg": np.mod(deg(col["arglat_mean_rad"]), 360.0),
+        "area_m2": profile.area_at(col["elapsed_s"]),
+        "density_kg_m3": col["density_kg_m3"],
+    })
+
+
+@dataclass
+class _Task:
+    case: str
+    density: object
+    sat_index: int
+    name: str
+    piece: str
+
+
+class _Progress:
+    """Satellite-days done, read from the samplers' row counters (no Python in the hot loop)."""
+
+    def __init__(self, total_sat_days: float, step_s: float, callback):
+        self.total = total_sat_days
+        self.step_days = step_s / 86400.0
+        self.callback = callback
+        self.done_days = 0.0
+        self.running: dict[str, object] = {}
+        self.lock = threading.Lock()
+
+    def report(self):
+        with self.lock:
+            live = sum(max(s.size() - 1, 0) for s in self.running.values()) * self.step_days
+            value = min(self.done_days + live, self.total)
+        if self.callback:
+            self.callback(value, self.total)
+
+
+def replay(scenario: Scenario, base: Path, out: Path, *,
+           progress: Callable[[float, float], None] | None = None,
+           threads: int | None = None) -> Path:
+    """Propagate every satellite in every density case and write the run folder `out`."""
+    profiles = check_scenario(scenario, base)
+    rt = runtime.start()
+    env = environment()
+    epoch = to_absolute_date(scenario.epoch_utc)
+    members = scenario.fleet.members()
+    duration_s = scenario.duration_days * 86400.0
+    step_s = scenario.sample_step_s
+    n_rows = int(np.floor(duration_s / step_s + 1e-9)) + 1
+    end = epoch.shiftedBy(duration_s)
+
+    staging = PartialRun(Path(out), run_key(scenario))
+    done = staging.finished_pieces()
+    tasks = [
+        _Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
+        for d in scenario.truth.density for k, m in enumerate(members)
+    ]
+    todo = [t for t in tasks if t.piece not in done]
+    tracker = _Progress(len(tasks) * scenario.duration_days, step_s, progress)
+    tracker.done_days = (len(tasks) - len(todo)) * scenario.duration_days
+
+    # One atmosphere per case, shared by its satellites: the space-weather caches are
+    # thread-safe and sharing them saves reloading the files per satellite.
+    atmospheres = {d.label: build_atmosphere(d, env.earth) for d in scenario.truth.density}
+    timings: list[float] = []
+
+    def work(task: _Task) -> None:
+        t0 = time.perf_counter()
+        atm = atmospheres[task.case]
+        member = members[task.sat_index]
+        orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
+        prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profiles[task.sat_index],
+                                atm, env, lambda t_s: epoch.shiftedBy(float(t_s)))
+        sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atm, env.utc, n_rows)
+        prop.getMultiplexer().add(float(step_s), sampler)
+        with tracker.lock:
+            tracker.running[task.piece] = sampler
+        prop.propagate(end)
+        frame = _table(sampler_values(sampler), scenario, task.case, task.sat_index, task.name,
+                       profiles[task.sat_index])
+        write_parquet_atomic(staging.piece(task.piece), frame)
+        with tracker.lock:
+            tracker.running.pop(task.piece, None)
+            tracker.done_days += scenario.duration_days
+            timings.append(time.perf_counter() - t0)
+
+    started = datetime.now(timezone.utc)
+    wall0 = time.perf_counter()
+    workers = threads or scenario.execution.threads
+    stop = threading.Event()
+
+    def poll():
+        while not stop.wait(0.5):
+            tracker.report()
+
+    poller = threading.Thread(target=poll, daemon=True)
+    poller.start()
+    try:
+        with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop") as pool:
+            for future in [pool.submit(work, t) for t in todo]:
+                future.result()
+    finally:
+        stop.set()
+        poller.join()
+    tracker.report()
+    wall_s = time.perf_counter() - wall0
+
+    traj = pd.concat([pd.read_parquet(staging.piece(t.piece)) for t in tasks], ignore_index=True)
+    write_parquet_atomic(staging.dir / TRAJECTORIES, traj)
+    case_metrics = {case: metrics.summary(group) for case, group in traj.groupby("case", sort=False)}
+    write_json_atomic(staging.dir / METRICS, case_metrics)
+    write_yaml_atomic(staging.dir / RESOLVED, scenario.resolved_dict())
+    computed_sat_days = len(todo) * scenario.duration_days
+    write_json_atomic(staging.dir / MANIFEST, {
+        "dragval_version": metadata.version("dragval"),
+        "scenario": scenario.name,
+        "scenario_digest": scenario.digest(),
+        "cache_key": staging.key,
+        "runtime": rt.as_dict(),
+        "python": platform.python_version(),
+        "host": {"machine": platform.machine(), "cpus": __import__("os").cpu_count()},
+        "started_utc": iso_utc(started),
+        "finished_utc": iso_utc(datetime.now(timezone.utc)),
+        "threads": workers,
+        "cases": [d.label for d in scenario.truth.density],
+        "satellites": [m.name for m in members],
+        "sample_step_s": step_s,
+        "rows": int(len(traj)),
+        "sat_days_total": len(tasks) * scenario.duration_days,
+        "sat_days_computed": computed_sat_days,
+        "sat_days_resumed": (len(tasks) - len(todo)) * scenario.duration_days,
+        "wall_s": wall_s,
+        "ms_per_sat_day_wall": 1e3 * wall_s / computed_sat_days if computed_sat_days else None,
+        "sampler": "java" if rt.compiled_helpers else "python",
+    })
+    return staging.commit()
+
+
+@dataclass
+class Run:
+    path: Path
+    trajectories: pd.DataFrame
+    manifest: dict
+    metrics: dict
+    scenario: dict
+
+    def case(self, label: str) -> pd.DataFrame:
+        return self.trajectories[self.trajectories["case"] == label]
+
+
+def load_run(path: str | Path) -> Run:
+    """A finished run folder; an incomplete or missing one is an InputError."""
+    import json
+
+    import yaml
+
+    path = Path(path)
+    needed = [TRAJECTORIES, METRICS, RESOLVED, MANIFEST]
+    if not path.is_dir():
+        raise InputError("RUN_DIR", f"'{path}' is not a folder", "give a folder written by `dragval run`")
+    missing = [n for n in needed if not (path / n).is_file()]
+    if missing:
+        raise InputError("RUN_DIR", f"'{path}' is incomplete (missing {', '.join(missing)})",
+                         "rerun `dragval run` on the scenario; it resumes unfinished work")
+    return Run(path, pd.read_parquet(path / TRAJECTORIES), json.loads((path / MANIFEST).read_text()),
+               json.loads((path / METRICS).read_text()), yaml.safe_load((path / RESOLVED).read_text()))
