@@ -21,20 +21,28 @@ def unwrapped_deg(angles_deg: np.ndarray) -> np.ndarray:
     return np.degrees(np.unwrap(np.radians(angles_deg), axis=0))
 
 
+def angle_difference_deg(a_deg: np.ndarray, b_deg: np.ndarray) -> np.ndarray:
+    """a − b for angle time series (time along axis 0), continuous in time and starting in
+    (−180°, 180°]: satellites on either side of 0°/360° at the epoch are close, not 358° apart."""
+    diff = unwrapped_deg(a_deg) - unwrapped_deg(b_deg)
+    start = diff[:1]
+    return diff - 360.0 * np.ceil((start - 180.0) / 360.0)
+
+
 def successive_separations_deg(traj: pd.DataFrame) -> pd.DataFrame:
     """θ_i = u_i − u_{i+1} (mean argument of latitude, unwrapped), one column per pair
     'A-B'; positive when A leads B. Index: elapsed_s."""
-    wide = _wide(traj, "arglat_mean_deg")
-    u = pd.DataFrame(unwrapped_deg(wide.to_numpy()), index=wide.index, columns=wide.columns)
+    u = _wide(traj, "arglat_mean_deg")
     names = list(u.columns)
-    return pd.DataFrame({f"{a}-{b}": u[a] - u[b] for a, b in zip(names, names[1:])}, index=u.index)
+    return pd.DataFrame({f"{a}-{b}": angle_difference_deg(u[a].to_numpy(), u[b].to_numpy())
+                         for a, b in zip(names, names[1:])}, index=u.index)
 
 
 def separations_from_first_deg(traj: pd.DataFrame) -> pd.DataFrame:
     """u_1 − u_k for every satellite k (the papers' 'angle to the first satellite')."""
     wide = _wide(traj, "arglat_mean_deg")
-    u = unwrapped_deg(wide.to_numpy())
-    return pd.DataFrame(u[:, :1] - u, index=wide.index, columns=wide.columns)
+    u = wide.to_numpy()
+    return pd.DataFrame(angle_difference_deg(u[:, :1], u), index=wide.index, columns=wide.columns)
 
 
 def altitude_drop_km(traj: pd.DataFrame) -> pd.Series:
@@ -46,8 +54,10 @@ def altitude_drop_km(traj: pd.DataFrame) -> pd.Series:
 
 def raan_spread_deg(traj: pd.DataFrame) -> pd.Series:
     """max − min RAAN across the fleet at each instant (unwrapped), index elapsed_s."""
-    raan = unwrapped_deg(_wide(traj, "raan_deg").to_numpy())
-    return pd.Series(raan.max(axis=1) - raan.min(axis=1), index=_wide(traj, "raan_deg").index)
+    wide = _wide(traj, "raan_deg")
+    raan = wide.to_numpy()
+    rel = angle_difference_deg(raan, raan[:, :1])  # relative to the first satellite
+    return pd.Series(rel.max(axis=1) - rel.min(axis=1), index=wide.index)
 
 
 def at_elapsed(series: pd.Series | pd.DataFrame, elapsed_s: float):

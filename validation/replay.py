@@ -25,7 +25,7 @@ import pandas as pd
 from . import metrics, runtime
 from .atmosphere import build_atmosphere, check_coverage
 from .errors import InputError
-from .forces import environment
+from .forces import Environment, environment
 from .propagation import build_propagator, initial_orbit
 from .sampling import COLUMNS, make_sampler, sampler_values
 from .scenario import Scenario
@@ -81,6 +81,32 @@ def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, na
     })
 
 
+def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
+                        env: Environment, *, step_handlers=(), on_sampler=None) -> np.ndarray:
+    """Propagate one fleet member over the run span; rows of `sampling.COLUMNS`.
+
+    `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
+    them to see where integrator steps end); `on_sampler` receives the sampler before the
+    propagation starts, so progress can be read while it runs.
+    """
+    rt = runtime.start()
+    epoch = to_absolute_date(scenario.epoch_utc)
+    duration_s = scenario.duration_days * 86400.0
+    n_rows = int(np.floor(duration_s / scenario.sample_step_s + 1e-9)) + 1
+    member = scenario.fleet.members()[sat_index]
+    orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
+    prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profile, atmosphere, env,
+                            lambda t_s: epoch.shiftedBy(float(t_s)))
+    sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atmosphere, env.utc, n_rows)
+    prop.getMultiplexer().add(float(scenario.sample_step_s), sampler)
+    for handler in step_handlers:
+        prop.getMultiplexer().add(handler)
+    if on_sampler is not None:
+        on_sampler(sampler)
+    prop.propagate(epoch.shiftedBy(duration_s))
+    return sampler_values(sampler)
+
+
 @dataclass
 class _Task:
     case: str
@@ -116,12 +142,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     profiles = check_scenario(scenario, base)
     rt = runtime.start()
     env = environment()
-    epoch = to_absolute_date(scenario.epoch_utc)
     members = scenario.fleet.members()
-    duration_s = scenario.duration_days * 86400.0
     step_s = scenario.sample_step_s
-    n_rows = int(np.floor(duration_s / step_s + 1e-9)) + 1
-    end = epoch.shiftedBy(duration_s)
 
     staging = PartialRun(Path(out), run_key(scenario))
     done = staging.finished_pieces()
@@ -136,27 +158,19 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     # One atmosphere per case, shared by its satellites: the space-weather caches are
     # thread-safe and sharing them saves reloading the files per satellite.
     atmospheres = {d.label: build_atmosphere(d, env.earth) for d in scenario.truth.density}
-    timings: list[float] = []
 
     def work(task: _Task) -> None:
-        t0 = time.perf_counter()
-        atm = atmospheres[task.case]
-        member = members[task.sat_index]
-        orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
-        prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profiles[task.sat_index],
-                                atm, env, lambda t_s: epoch.shiftedBy(float(t_s)))
-        sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atm, env.utc, n_rows)
-        prop.getMultiplexer().add(float(step_s), sampler)
-        with tracker.lock:
-            tracker.running[task.piece] = sampler
-        prop.propagate(end)
-        frame = _table(sampler_values(sampler), scenario, task.case, task.sat_index, task.name,
-                       profiles[task.sat_index])
+        def track(sampler):
+            with tracker.lock:
+                tracker.running[task.piece] = sampler
+
+        values = propagate_satellite(scenario, task.sat_index, profiles[task.sat_index],
+                                     atmospheres[task.case], env, on_sampler=track)
+        frame = _table(values, scenario, task.case, task.sat_index, task.name, profiles[task.sat_index])
         write_parquet_atomic(staging.piece(task.piece), frame)
         with tracker.lock:
             tracker.running.pop(task.piece, None)
             tracker.done_days += scenario.duration_days
-            timings.append(time.perf_counter() - t0)
 
     started = datetime.now(timezone.utc)
     wall0 = time.perf_counter()
