@@ -137,8 +137,14 @@ class _Progress:
 
 def replay(scenario: Scenario, base: Path, out: Path, *,
            progress: Callable[[float, float], None] | None = None,
+           on_piece: Callable[[pd.DataFrame], None] | None = None,
            threads: int | None = None) -> Path:
-    """Propagate every satellite in every density case and write the run folder `out`."""
+    """Propagate every satellite in every density case and write the run folder `out`.
+
+    `progress(done_sat_days, total_sat_days)` is called about twice a second; `on_piece(frame)`
+    with each satellite's finished trajectory table (same columns as trajectories.parquet), from
+    a worker thread, so a viewer can stream the fleet while it is being replayed.
+    """
     profiles = check_scenario(scenario, base)
     rt = runtime.start()
     env = environment()
@@ -168,6 +174,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
                                      atmospheres[task.case], env, on_sampler=track)
         frame = _table(values, scenario, task.case, task.sat_index, task.name, profiles[task.sat_index])
         write_parquet_atomic(staging.piece(task.piece), frame)
+        if on_piece is not None:
+            on_piece(frame)
         with tracker.lock:
             tracker.running.pop(task.piece, None)
             tracker.done_days += scenario.duration_days

@@ -1,0 +1,124 @@
+"""Replay benchmarks: throughput (ms per satellite-day, 1 and 2 threads) and 71-day accuracy.
+
+    .venv/bin/python benchmarks/bench_replay.py [--quick] [--part throughput|accuracy|all]
+
+Writes reports/benchmarks/replay.json and the replay section of reports/benchmarks.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from validation import load_run, metrics, replay, runtime  # noqa: E402
+from validation.scenario import parse_scenario  # noqa: E402
+
+OUT_JSON = ROOT / "reports" / "benchmarks" / "replay.json"
+
+
+def fleet_doc(name, count, days, density, integrator=None, threads=2, step_s=600.0, intervals=None):
+    doc = {
+        "name": name, "epoch": "2014-02-11T00:00:00Z", "duration_days": days, "sample_step_s": step_s,
+        "fleet": {"count": count, "orbit": {"altitude_km": 400, "inclination_deg": 51.6}},
+        "truth": {"density": density}, "execution": {"threads": threads},
+    }
+    if integrator:
+        doc["truth"]["integrator"] = integrator
+    if intervals:
+        doc["schedule"] = {"kind": "intervals", "intervals": intervals}
+    return doc
+
+
+def timed_run(doc, tmp):
+    t0 = time.perf_counter()
+    out = replay(parse_scenario(doc), ROOT, Path(tmp) / doc["name"])
+    wall = time.perf_counter() - t0
+    return wall, load_run(out)
+
+
+def throughput(quick: bool) -> dict:
+    days = 5 if quick else 10
+    results = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        # JIT warm-up: the first propagations in a JVM run ~2x slower
+        timed_run(fleet_doc("warm", 2, 3, {"mode": "constant"}), tmp)
+        for label, density in [("constant", {"mode": "constant"}),
+                               ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+            row = {}
+            for threads in (1, 2):
+                walls = []
+                for rep in range(2):
+                    wall, _ = timed_run(fleet_doc(f"tp-{label}-{threads}-{rep}", 4, days, density,
+                                                  threads=threads), tmp)
+                    walls.append(wall)
+                row[f"ms_per_sat_day_{threads}t"] = [1e3 * w / (4 * days) for w in walls]
+            row["speedup_2t"] = min(row["ms_per_sat_day_1t"]) / min(row["ms_per_sat_day_2t"])
+            results[label] = row
+    return {"sat_days_per_run": 4 * days, **results}
+
+
+def accuracy(quick: bool) -> dict:
+    """Along-track separation after 71 days: default integrator vs a tight reference."""
+    days = 20 if quick else 71
+    intervals = [{"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-14T00:00:00Z"}]
+    tight = {"position_tolerance_m": 1e-4, "max_step_s": 60.0}
+    out = {"days": days, "reference": tight, "cases": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        for label, density in [("constant", {"mode": "constant"}),
+                               ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+            seps = {}
+            for name, integ in [("default", None), ("reference", tight)]:
+                _, run = timed_run(fleet_doc(f"acc-{label}-{name}", 2, days, density, integ,
+                                             step_s=3600.0, intervals=intervals), tmp)
+                s = metrics.successive_separations_deg(run.trajectories)["sat0-sat1"]
+                seps[name] = float(s.iloc[-1])
+            out["cases"][label] = {
+                "separation_default_deg": seps["default"],
+                "separation_reference_deg": seps["reference"],
+                "error_deg": abs(seps["default"] - seps["reference"]),
+            }
+    return out
+
+
+def machine() -> dict:
+    cpu = "unknown"
+    try:
+        cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if "model name" in line)
+    except (OSError, StopIteration):
+        pass
+    rt = runtime.start()
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "java": rt.java_version, "orekit": rt.orekit_version, "sampler": "java" if rt.compiled_helpers else "python"}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="shorter runs (smoke test of the benchmark)")
+    ap.add_argument("--part", choices=["throughput", "accuracy", "all"], default="all")
+    args = ap.parse_args()
+    OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
+    data = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else {}
+    data["machine"] = machine()
+    data["command"] = "python benchmarks/bench_replay.py " + " ".join(sys.argv[1:])
+    if args.part in ("throughput", "all"):
+        data["throughput"] = throughput(args.quick)
+    if args.part in ("accuracy", "all"):
+        data["accuracy"] = accuracy(args.quick)
+    OUT_JSON.write_text(json.dumps(data, indent=2) + "\n")
+    print(json.dumps(data, indent=2))
+
+
+if __name__ == "__main__":
+    main()
