@@ -49,14 +49,15 @@ def _progress_bar(description: str):
 
 
 def _cmd_run(args) -> int:
-    from .replay import load_run, replay
+    from .pipeline import run_scenario
+    from .replay import load_run
     from .scenario import load_scenario
 
     scenario, base = load_scenario(args.scenario)
     out = Path(args.out) if args.out else Path("runs") / scenario.name
     bar, update = _progress_bar(scenario.name)
     try:
-        run_dir = replay(scenario, base, out, progress=update, threads=args.threads)
+        run_dir = run_scenario(scenario, base, out, progress=update, threads=args.threads)
     finally:
         bar.close()
     run = load_run(run_dir)

@@ -66,10 +66,21 @@ def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date
 
 
 def srp_force(spacecraft: Spacecraft, env: Environment):
-    from org.orekit.forces.radiation import IsotropicRadiationSingleCoefficient, SolarRadiationPressure
+    """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth.
+
+    Not `SolarRadiationPressure(sun, ellipsoid, ...)`: with the oblate Earth it set an accuracy
+    floor of ~0.4-1 km over 10 days at any tolerance (measured against a tight reference), where
+    this light-flux model, whose eclipse detectors end steps on the same shadow its flux uses,
+    is back at the no-eclipse error level. See reports/benchmarks.md, "SRP accuracy floor".
+    """
+    from org.orekit.forces.radiation import (ConicallyShadowedLightFluxModel,
+                                             IsotropicRadiationSingleCoefficient, RadiationPressureModel)
+    from org.orekit.utils import Constants
 
     sensitive = IsotropicRadiationSingleCoefficient(spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient)
-    return SolarRadiationPressure(env.sun, env.earth, sensitive)
+    flux = ConicallyShadowedLightFluxModel(Constants.SUN_RADIUS, env.sun,
+                                           Constants.WGS84_EARTH_EQUATORIAL_RADIUS)
+    return RadiationPressureModel(flux, sensitive)
 
 
 def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atmosphere,

@@ -107,6 +107,35 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     return sampler_values(sampler)
 
 
+_env_lock = threading.Lock()
+_process_env: dict = {}
+
+
+def _shared(key, make):
+    """One Environment / Atmosphere per process, shared by its threads (all thread-safe)."""
+    with _env_lock:
+        if key not in _process_env:
+            _process_env[key] = make()
+        return _process_env[key]
+
+
+def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int) -> pd.DataFrame:
+    """One satellite of one density case as a trajectory table, from plain arguments.
+
+    This is what a remote worker (Dask) runs: it starts its own JVM and rebuilds everything
+    from the resolved scenario, so it gives the same bits as the local threads.
+    """
+    scenario = Scenario.model_validate(scenario_doc)
+    profiles = resolve_profiles(scenario, Path(base))
+    runtime.start()
+    env = _shared("env", environment)
+    density = next(d for d in scenario.truth.density if d.label == case)
+    atm = _shared(("atm", density.model_dump_json()), lambda: build_atmosphere(density, env.earth))
+    values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env)
+    name = scenario.fleet.members()[sat_index].name
+    return _table(values, scenario, case, sat_index, name, profiles[sat_index])
+
+
 @dataclass
 class _Task:
     case: str
@@ -138,16 +167,20 @@ class _Progress:
 def replay(scenario: Scenario, base: Path, out: Path, *,
            progress: Callable[[float, float], None] | None = None,
            on_piece: Callable[[pd.DataFrame], None] | None = None,
-           threads: int | None = None) -> Path:
+           threads: int | None = None, executor=None) -> Path:
     """Propagate every satellite in every density case and write the run folder `out`.
 
     `progress(done_sat_days, total_sat_days)` is called about twice a second; `on_piece(frame)`
     with each satellite's finished trajectory table (same columns as trajectories.parquet), from
     a worker thread, so a viewer can stream the fleet while it is being replayed.
+
+    `executor`: anything with `submit(fn, *args)` returning futures (a Dask `Client`, a
+    `ProcessPoolExecutor`); satellites then run there via `compute_piece` instead of in local
+    threads, and progress advances per finished satellite.
     """
     profiles = check_scenario(scenario, base)
     rt = runtime.start()
-    env = environment()
+    env = _shared("env", environment)
     members = scenario.fleet.members()
     step_s = scenario.sample_step_s
 
@@ -163,7 +196,16 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
 
     # One atmosphere per case, shared by its satellites: the space-weather caches are
     # thread-safe and sharing them saves reloading the files per satellite.
-    atmospheres = {d.label: build_atmosphere(d, env.earth) for d in scenario.truth.density}
+    atmospheres = {d.label: _shared(("atm", d.model_dump_json()), lambda d=d: build_atmosphere(d, env.earth))
+                   for d in scenario.truth.density}
+
+    def finish(task: _Task, frame: pd.DataFrame) -> None:
+        write_parquet_atomic(staging.piece(task.piece), frame)
+        if on_piece is not None:
+            on_piece(frame)
+        with tracker.lock:
+            tracker.running.pop(task.piece, None)
+            tracker.done_days += scenario.duration_days
 
     def work(task: _Task) -> None:
         def track(sampler):
@@ -172,13 +214,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
 
         values = propagate_satellite(scenario, task.sat_index, profiles[task.sat_index],
                                      atmospheres[task.case], env, on_sampler=track)
-        frame = _table(values, scenario, task.case, task.sat_index, task.name, profiles[task.sat_index])
-        write_parquet_atomic(staging.piece(task.piece), frame)
-        if on_piece is not None:
-            on_piece(frame)
-        with tracker.lock:
-            tracker.running.pop(task.piece, None)
-            tracker.done_days += scenario.duration_days
+        finish(task, _table(values, scenario, task.case, task.sat_index, task.name,
+                            profiles[task.sat_index]))
 
     started = datetime.now(timezone.utc)
     wall0 = time.perf_counter()
@@ -192,9 +229,16 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     poller = threading.Thread(target=poll, daemon=True)
     poller.start()
     try:
-        with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop") as pool:
-            for future in [pool.submit(work, t) for t in todo]:
-                future.result()
+        if executor is None:
+            with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop") as pool:
+                for future in [pool.submit(work, t) for t in todo]:
+                    future.result()
+        else:
+            doc = scenario.resolved_dict()
+            futures = [(t, executor.submit(compute_piece, doc, str(base), t.case, t.sat_index))
+                       for t in todo]
+            for task, future in futures:
+                finish(task, future.result())
     finally:
         stop.set()
         poller.join()
