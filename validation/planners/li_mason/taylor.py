@@ -24,6 +24,7 @@ import numpy as np
 
 MU_EARTH_M3_S2 = 3.986004418e14
 EARTH_RADIUS_M = 6378137.0
+J2_EARTH = 1.08262668e-3  # unnormalised, EGM96
 
 
 # --- circular-orbit relations (Eq 2) --------------------------------------------------------
@@ -50,6 +51,16 @@ def speed_from_altitude(altitude_m):
 def mean_motion(speed_m_s):
     """Eq 2: n = v^3 / mu (rad/s)."""
     return np.power(speed_m_s, 3) / MU_EARTH_M3_S2
+
+
+def j2_nodal_rate(radius_m, inclination_rad):
+    """Secular RAAN rate of a circular orbit under J2: -3/2 n J2 (R_E / r)^2 cos i (rad/s).
+
+    Not part of Li & Mason's model; it gives the Taylor plan a RAAN-spread prediction to set
+    beside the replay's (the paper reports ~1 deg over 2 months).
+    """
+    n = np.sqrt(MU_EARTH_M3_S2 / np.power(radius_m, 3))
+    return -1.5 * n * J2_EARTH * np.square(EARTH_RADIUS_M / radius_m) * np.cos(inclination_rad)
 
 
 # --- drag dynamics (Eqs 4, 5, 7, 8) ----------------------------------------------------------
@@ -177,6 +188,7 @@ class PhasingProblem:
     n_sat: int = 5
     theta_target_deg: float = 20.0
     initial_altitude_m: float = 400e3
+    inclination_deg: float = 51.6  # ISS deployment; enters only the RAAN-spread estimate
     horizon_days: float = 60.0
     density: Callable = field(default_factory=ConstantDensity)
     step_s: float = 5550.0

@@ -1,0 +1,67 @@
+"""Plan -> schedule DataFrame, planned series, and Table 1 with and without a replay."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from validation.planners.li_mason.schedule import Plan, planned_timeseries, schedule_dataframe
+from validation.planners.li_mason.sbb import closed_form, plan_from_times
+from validation.planners.li_mason.tables import build_table1, planned_series
+from validation.planners.li_mason.taylor import PhasingProblem
+from validation.planners.li_mason.utility import HyperbolicTangentUtility
+
+DAY = 86400.0
+
+
+def test_schedule_merges_equal_areas_and_writes_iso_z():
+    plan = Plan("test", "hbt", np.array([0.0, 3600.0, 7200.0, 10800.0]),
+                np.array([[0.225, 0.225, 0.0371], [0.0371, 0.1, 0.1]]), 10800.0)
+    df = schedule_dataframe(plan, "2014-02-11T00:00:00Z")
+    assert list(df.columns) == ["satellite", "start_utc", "end_utc", "area_m2"]
+    assert df.to_dict("records") == [
+        {"satellite": 0, "start_utc": "2014-02-11T00:00:00Z", "end_utc": "2014-02-11T02:00:00Z", "area_m2": 0.225},
+        {"satellite": 0, "start_utc": "2014-02-11T02:00:00Z", "end_utc": "2014-02-11T03:00:00Z", "area_m2": 0.0371},
+        {"satellite": 1, "start_utc": "2014-02-11T00:00:00Z", "end_utc": "2014-02-11T01:00:00Z", "area_m2": 0.0371},
+        {"satellite": 1, "start_utc": "2014-02-11T01:00:00Z", "end_utc": "2014-02-11T03:00:00Z", "area_m2": 0.1}]
+    extended = schedule_dataframe(plan, "2014-02-11T00:00:00Z", until_s=DAY, area_nominal_m2=0.0371)
+    assert extended.iloc[-1]["end_utc"] == "2014-02-12T00:00:00Z"
+    assert len(extended[extended.satellite == 0]) == 2  # the nominal tail merges into the last run
+
+
+@pytest.fixture(scope="module")
+def sbb_plan():
+    problem = PhasingProblem()
+    return problem, plan_from_times(closed_form(problem, 2.8 * DAY), problem, "hbt")
+
+
+def test_planned_timeseries_columns(sbb_plan):
+    problem, plan = sbb_plan
+    df = planned_timeseries(plan, problem, HyperbolicTangentUtility(), "2014-02-11T00:00:00Z")
+    assert df["time_s"].iloc[-1] == pytest.approx(problem.horizon_s)
+    assert {"theta_0_deg", "theta_3_deg", "speed_4_m_s", "area_4_m2", "altitude_0_m",
+            "utility_cum_deg_days", "time_utc"} <= set(df.columns)
+    assert df["theta_3_deg"].iloc[-1] == pytest.approx(20.0, abs=0.05)
+    assert np.all(np.diff(df["utility_cum_deg_days"]) >= 0)
+
+
+def test_table1_without_and_with_replay(tmp_path, sbb_plan):
+    problem, plan = sbb_plan
+    plans = {"optimal": plan, "sbb": plan}
+    table = build_table1(tmp_path, None, problem, plans=plans)
+    assert (table.loc[table.evaluation != "Taylor", "total utility [deg*days]"] == "not run").all()
+    assert {p.name for p in tmp_path.iterdir()} >= {"table1.md", "table1.csv", "table1.tex"}
+    calls = []
+
+    def replay(schedule_df, planned_df, meta):
+        calls.append(meta["density"])
+        assert set(schedule_df.columns) == {"satellite", "start_utc", "end_utc", "area_m2"}
+        series = planned_series(plan, problem)  # a perfect replay
+        return {**series, "separation_deg": series["separation_deg"] * 0.9}  # ... that falls 10 % short
+
+    table = build_table1(tmp_path, replay, problem, plans=plans)
+    assert calls == ["constant", "variable", "constant", "variable"]
+    taylor = float(table.loc[table.evaluation == "Taylor", "acquisition part"].iloc[0])
+    achieved = float(table.loc[table.evaluation == "Orekit, constant rho", "acquisition part"].iloc[0])
+    assert achieved < taylor
+    assert table.loc[table.evaluation == "Orekit, constant rho", "time to target [days]"].iloc[0] == "not reached"
+    assert pd.read_csv(tmp_path / "table1.csv").shape[0] == 6

@@ -1,0 +1,104 @@
+"""Plans as data: the piecewise-constant area schedule handed to the Orekit replay, and the
+planned time series (Taylor model, Eqs 5-7) to plot beside the achieved one."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import timedelta
+
+import numpy as np
+import pandas as pd
+
+from ...timeutil import iso_utc, parse_utc
+from .taylor import PhasingProblem, TaylorTrajectory, altitude_from_speed, propagate
+from .utility import RAD_S_TO_DEG_DAYS, accumulated_utility
+
+# Two areas closer than this (relative) are one command: IPOPT returns bounds to ~1e-9.
+_SAME_AREA_REL = 1e-6
+
+
+@dataclass
+class Plan:
+    """Per-satellite areas `areas_m2[i, k]` on [breaks_s[k], breaks_s[k+1]), seconds from epoch.
+
+    Before breaks_s[0] = 0 nothing happens; after breaks_s[-1] every satellite flies the nominal
+    area. `final_time_s` is when the planner puts the fleet on target (t_f of Eq 9).
+    """
+
+    method: str
+    utility_name: str
+    breaks_s: np.ndarray
+    areas_m2: np.ndarray
+    final_time_s: float
+    info: dict = field(default_factory=dict)
+
+    @property
+    def n_sat(self) -> int:
+        return self.areas_m2.shape[0]
+
+    def trajectory(self, problem: PhasingProblem, until_s: float | None = None) -> TaylorTrajectory:
+        """This plan through the Taylor model, to `until_s` (default: the problem's horizon)."""
+        until = problem.horizon_s if until_s is None else until_s
+        return propagate(problem, self.breaks_s, self.areas_m2, max(until, self.breaks_s[-1]))
+
+
+def _merged_intervals(breaks_s, areas_m2):
+    """(start, end, area) runs of one satellite with consecutive equal areas merged."""
+    runs: list[list[float]] = []
+    for k, area in enumerate(areas_m2):
+        if runs and abs(area - runs[-1][2]) <= _SAME_AREA_REL * max(abs(area), 1e-30):
+            runs[-1][1] = breaks_s[k + 1]
+        else:
+            runs.append([breaks_s[k], breaks_s[k + 1], area])
+    return runs
+
+
+def schedule_dataframe(plan: Plan, epoch_utc: str, until_s: float | None = None,
+                       area_nominal_m2: float | None = None) -> pd.DataFrame:
+    """Columns satellite (0-based), start_utc, end_utc (ISO-8601 'Z'), area_m2.
+
+    With `until_s` beyond the plan's end a nominal-area interval is appended to each satellite
+    (`area_nominal_m2` required), so the schedule covers the whole replay span explicitly.
+    """
+    epoch = parse_utc(epoch_utc)
+    breaks = np.asarray(plan.breaks_s, dtype=float)
+    areas = np.asarray(plan.areas_m2, dtype=float)
+    if until_s is not None and until_s > breaks[-1]:
+        if area_nominal_m2 is None:
+            raise ValueError("extending a schedule needs area_nominal_m2")
+        breaks = np.append(breaks, until_s)
+        areas = np.hstack([areas, np.full((areas.shape[0], 1), area_nominal_m2)])
+    rows = []
+    for i in range(areas.shape[0]):
+        for start, end, area in _merged_intervals(breaks, areas[i]):
+            rows.append({"satellite": i,
+                         "start_utc": iso_utc(epoch + timedelta(seconds=float(start))),
+                         "end_utc": iso_utc(epoch + timedelta(seconds=float(end))),
+                         "area_m2": float(area)})
+    return pd.DataFrame(rows, columns=["satellite", "start_utc", "end_utc", "area_m2"])
+
+
+def trajectory_dataframe(traj: TaylorTrajectory, problem: PhasingProblem, utility,
+                         epoch_utc: str | None = None) -> pd.DataFrame:
+    """Wide time series: time_s, [time_utc], theta_{i}_deg (satellite i minus i+1), speed_{j}_m_s,
+    altitude_{j}_m, area_{j}_m2 (area holding from that sample on), utility_cum_deg_days."""
+    data = {"time_s": traj.times_s}
+    if epoch_utc is not None:
+        epoch = parse_utc(epoch_utc)
+        data["time_utc"] = [iso_utc(epoch + timedelta(seconds=float(t))) for t in traj.times_s]
+    for i, sep in enumerate(traj.separations_rad):
+        data[f"theta_{i}_deg"] = np.degrees(sep)
+    for j in range(traj.speed_m_s.shape[0]):
+        data[f"speed_{j}_m_s"] = traj.speed_m_s[j]
+        data[f"altitude_{j}_m"] = altitude_from_speed(traj.speed_m_s[j])
+        data[f"area_{j}_m2"] = np.append(traj.areas_m2[j], traj.areas_m2[j, -1])
+    cum = accumulated_utility(traj.times_s, traj.separations_rad, utility, problem.theta_target_rad)
+    data["utility_cum_deg_days"] = cum * RAD_S_TO_DEG_DAYS
+    return pd.DataFrame(data)
+
+
+def planned_timeseries(plan: Plan, problem: PhasingProblem, utility, epoch_utc: str | None = None,
+                       until_s: float | None = None) -> pd.DataFrame:
+    """`trajectory_dataframe` of the plan propagated through the Taylor model."""
+    return trajectory_dataframe(plan.trajectory(problem, until_s), problem, utility, epoch_utc)
+
