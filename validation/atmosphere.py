@@ -36,6 +36,36 @@ def space_weather(density: Density):
     return None
 
 
+def weather_step_s(density: Density) -> float | None:
+    """Cadence at which a model's space-weather inputs jump (None: they do not).
+
+    CSSI Ap is 3-hourly (F10.7 daily, on the same grid); JB2008's DTC is hourly. A jump inside an
+    integration step costs accuracy the error control cannot see: ending steps on the grid
+    halved the 10-day position error at the default tolerance (measured, reports/benchmarks.md).
+    """
+    if isinstance(density, VariableDensity):
+        return {"nrlmsise00": 10800.0, "dtm2000": 10800.0, "jb2008": 3600.0}.get(density.model)
+    return None
+
+
+def weather_grid_detector(step_s: float, start, end, utc):
+    """A date detector on every multiple of `step_s` after UTC midnight, inside [start, end]."""
+    from org.orekit.propagation.events import DateDetector
+    from org.orekit.propagation.events.handlers import ResetDerivativesOnEvent
+    from org.orekit.time import AbsoluteDate
+
+    c = start.getComponents(utc)
+    midnight = AbsoluteDate(c.getDate(), utc)
+    first = int(start.durationFrom(midnight) // step_s) + 1
+    count = int(end.durationFrom(midnight) // step_s) - first + 1
+    if count <= 0:
+        return None
+    detector = DateDetector(midnight.shiftedBy(first * step_s)).withHandler(ResetDerivativesOnEvent())
+    for k in range(first + 1, first + count):
+        detector.addEventDate(midnight.shiftedBy(k * step_s))
+    return detector
+
+
 def build_atmosphere(density: Density, earth, weather=None):
     """An Orekit Atmosphere for one density case. `earth` is the body whose frame the
     atmosphere rotates with (ITRF for the truth model; an inertial frame gives a still one)."""

@@ -25,11 +25,15 @@ def _cmd_validate(args) -> int:
     from .replay import check_scenario
     from .scenario import load_scenario
 
+    from .planning import check_planner
+
     scenario, base = load_scenario(args.scenario)
+    check_planner(scenario)
     profiles = check_scenario(scenario, base)
-    switches = sum(len(p.switch_s) for p in profiles)
+    what = (f"schedule from planner {scenario.planner.method}" if scenario.planner else
+            f"{sum(len(p.switch_s) for p in profiles)} area switches")
     print(f"{args.scenario}: ok ({len(profiles)} satellites, {len(scenario.truth.density)} density "
-          f"case(s), {switches} area switches, {scenario.duration_days:g} days)")
+          f"case(s), {what}, {scenario.duration_days:g} days)")
     return 0
 
 
@@ -72,6 +76,26 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _cmd_tables(args) -> int:
+    from . import tables
+
+    bar, update = _progress_bar(args.paper)
+    try:
+        if args.paper == "li-mason-2014":
+            out = Path(args.out or "reports/li_mason_2014")
+            table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=update,
+                                         threads=args.threads)
+        else:
+            out = Path(args.out or "reports/sin_2017")
+            table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=update,
+                                    threads=args.threads, quick=args.quick)
+    finally:
+        bar.close()
+    print(table.to_string(index=False))
+    print(f"-> {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dragval",
@@ -87,6 +111,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("validate", help="check a scenario file without running it")
     p.add_argument("scenario")
     p.set_defaults(func=_cmd_validate)
+
+    p = sub.add_parser("tables", help="regenerate a paper's tables and figures (plan, replay, compare)")
+    p.add_argument("paper", choices=["li-mason-2014", "sin-2017"])
+    p.add_argument("--scenarios", default="scenarios", help="folder of the paper's scenario files")
+    p.add_argument("--out", help="report folder (default reports/<paper>)")
+    p.add_argument("--runs", default="runs", help="where the replay run folders go (reused when unchanged)")
+    p.add_argument("--threads", type=int)
+    p.add_argument("--quick", action="store_true", help="sin-2017: skip the N = 105 replays")
+    p.set_defaults(func=_cmd_tables)
 
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")
     p.set_defaults(func=_cmd_schema)

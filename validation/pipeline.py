@@ -1,6 +1,6 @@
 """One scenario, end to end: plan (when the scenario names a planner), then replay.
 
-`run_scenario` is what `dragval run` and the nightly runner call for every scenario.
+`run_scenario` is what `dragval run`, `dragval tables` and the nightly runner call.
 """
 
 from __future__ import annotations
@@ -8,13 +8,27 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
+from .planning import PlanResult, plan_scenario, sat_name_schedule
 from .replay import replay
-from .scenario import Scenario
+from .scenario import PlannerSchedule, Scenario
+from .schedule import intervals_from_frame
+
+PLANNED_SCHEDULE = "planned_schedule"
+PLANNED_TRAJECTORY = "planned_trajectory"
 
 
 def run_scenario(scenario: Scenario, base: Path, out: Path, *,
                  progress: Callable[[float, float], None] | None = None,
-                 on_piece=None, threads: int | None = None, executor=None) -> Path:
-    """Plan (if asked) and replay `scenario` into the run folder `out`; returns `out`."""
+                 on_piece=None, threads: int | None = None, executor=None,
+                 plan: PlanResult | None = None) -> Path:
+    """Plan (if asked, or use `plan`) and replay `scenario` into the run folder `out`.
+
+    A planned run folder also holds planned_schedule.parquet and planned_trajectory.parquet."""
+    intervals = extra = None
+    if isinstance(scenario.schedule, PlannerSchedule):
+        plan = plan or plan_scenario(scenario)
+        intervals = intervals_from_frame(plan.schedule)
+        extra = {PLANNED_SCHEDULE: sat_name_schedule(plan, scenario),
+                 PLANNED_TRAJECTORY: plan.planned.reset_index(drop=True)}
     return replay(scenario, base, out, progress=progress, on_piece=on_piece, threads=threads,
-                  executor=executor)
+                  executor=executor, intervals=intervals, extra_tables=extra)

@@ -9,6 +9,7 @@ Library API (a notebook calls these directly; the CLI is a thin layer over them)
 
 from __future__ import annotations
 
+import json
 import platform
 import threading
 import time
@@ -23,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from . import metrics, runtime
-from .atmosphere import build_atmosphere, check_coverage
+from .atmosphere import build_atmosphere, check_coverage, weather_grid_detector, weather_step_s
 from .errors import InputError
 from .forces import Environment, environment
 from .propagation import build_propagator, initial_orbit
@@ -39,20 +40,40 @@ METRICS = "metrics.json"
 RESOLVED = "scenario.resolved.yaml"
 
 
-def check_scenario(scenario: Scenario, base: Path) -> list[AreaProfile]:
+def check_scenario(scenario: Scenario, base: Path, intervals=None) -> list[AreaProfile]:
     """Every check a run makes before propagating, including those that need Orekit data."""
-    profiles = resolve_profiles(scenario, base)
+    profiles = resolve_profiles(scenario, base, intervals)
     runtime.start()
     for k, density in enumerate(scenario.truth.density):
         check_coverage(density, scenario.epoch_utc, scenario.end_utc, f"truth.density[{k}]")
     return profiles
 
 
-def run_key(scenario: Scenario) -> str:
-    """What a result depends on: the resolved scenario, the code and the Orekit data."""
+def code_digest() -> str:
+    """Digest of the package's own source: a code change invalidates cached results."""
+    import hashlib
+
+    h = hashlib.sha256()
+    root = Path(__file__).parent
+    for p in sorted(root.rglob("*")):
+        if p.suffix in (".py", ".java", ".csv") and "__pycache__" not in p.parts:
+            h.update(str(p.relative_to(root)).encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def run_key(scenario: Scenario, intervals=None) -> str:
+    """What a result depends on: the resolved scenario (and a schedule that replaces its own),
+    the code and the Orekit data."""
+    import hashlib
+
     rt = runtime.start()
-    return "|".join([scenario.digest(), metadata.version("dragval"), rt.orekit_version,
-                     rt.data_fingerprint])
+    parts = [scenario.digest(), metadata.version("dragval"), code_digest(), rt.orekit_version,
+             rt.data_fingerprint]
+    if intervals is not None:
+        text = json.dumps([iv.model_dump(mode="json") for iv in intervals], sort_keys=True)
+        parts.append(hashlib.sha256(text.encode()).hexdigest()[:16])
+    return "|".join(parts)
 
 
 def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, name: str,
@@ -82,12 +103,14 @@ def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, na
 
 
 def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
-                        env: Environment, *, step_handlers=(), on_sampler=None) -> np.ndarray:
+                        env: Environment, *, step_handlers=(), on_sampler=None,
+                        weather_step_s: float | None = None) -> np.ndarray:
     """Propagate one fleet member over the run span; rows of `sampling.COLUMNS`.
 
     `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
     them to see where integrator steps end); `on_sampler` receives the sampler before the
-    propagation starts, so progress can be read while it runs.
+    propagation starts, so progress can be read while it runs. `weather_step_s` ends steps on
+    the space-weather grid (atmosphere.weather_step_s).
     """
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
@@ -101,6 +124,10 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     prop.getMultiplexer().add(float(scenario.sample_step_s), sampler)
     for handler in step_handlers:
         prop.getMultiplexer().add(handler)
+    if weather_step_s:
+        detector = weather_grid_detector(weather_step_s, epoch, epoch.shiftedBy(duration_s), env.utc)
+        if detector is not None:
+            prop.addEventDetector(detector)
     if on_sampler is not None:
         on_sampler(sampler)
     prop.propagate(epoch.shiftedBy(duration_s))
@@ -119,19 +146,21 @@ def _shared(key, make):
         return _process_env[key]
 
 
-def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int) -> pd.DataFrame:
+def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
+                  intervals: list | None = None) -> pd.DataFrame:
     """One satellite of one density case as a trajectory table, from plain arguments.
 
     This is what a remote worker (Dask) runs: it starts its own JVM and rebuilds everything
     from the resolved scenario, so it gives the same bits as the local threads.
     """
     scenario = Scenario.model_validate(scenario_doc)
-    profiles = resolve_profiles(scenario, Path(base))
+    profiles = resolve_profiles(scenario, Path(base), intervals)
     runtime.start()
     env = _shared("env", environment)
     density = next(d for d in scenario.truth.density if d.label == case)
     atm = _shared(("atm", density.model_dump_json()), lambda: build_atmosphere(density, env.earth))
-    values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env)
+    values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
+                                 weather_step_s=weather_step_s(density))
     name = scenario.fleet.members()[sat_index].name
     return _table(values, scenario, case, sat_index, name, profiles[sat_index])
 
@@ -167,7 +196,8 @@ class _Progress:
 def replay(scenario: Scenario, base: Path, out: Path, *,
            progress: Callable[[float, float], None] | None = None,
            on_piece: Callable[[pd.DataFrame], None] | None = None,
-           threads: int | None = None, executor=None) -> Path:
+           threads: int | None = None, executor=None, intervals=None,
+           extra_tables: dict[str, pd.DataFrame] | None = None) -> Path:
     """Propagate every satellite in every density case and write the run folder `out`.
 
     `progress(done_sat_days, total_sat_days)` is called about twice a second; `on_piece(frame)`
@@ -184,7 +214,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     members = scenario.fleet.members()
     step_s = scenario.sample_step_s
 
-    staging = PartialRun(Path(out), run_key(scenario))
+    staging = PartialRun(Path(out), run_key(scenario, intervals))
     done = staging.finished_pieces()
     tasks = [
         _Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
@@ -213,7 +243,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
                 tracker.running[task.piece] = sampler
 
         values = propagate_satellite(scenario, task.sat_index, profiles[task.sat_index],
-                                     atmospheres[task.case], env, on_sampler=track)
+                                     atmospheres[task.case], env, on_sampler=track,
+                                     weather_step_s=weather_step_s(task.density))
         finish(task, _table(values, scenario, task.case, task.sat_index, task.name,
                             profiles[task.sat_index]))
 
@@ -235,7 +266,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
                     future.result()
         else:
             doc = scenario.resolved_dict()
-            futures = [(t, executor.submit(compute_piece, doc, str(base), t.case, t.sat_index))
+            futures = [(t, executor.submit(compute_piece, doc, str(base), t.case, t.sat_index,
+                                                   intervals))
                        for t in todo]
             for task, future in futures:
                 finish(task, future.result())
@@ -250,6 +282,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     case_metrics = {case: metrics.summary(group) for case, group in traj.groupby("case", sort=False)}
     write_json_atomic(staging.dir / METRICS, case_metrics)
     write_yaml_atomic(staging.dir / RESOLVED, scenario.resolved_dict())
+    for name, table in (extra_tables or {}).items():
+        write_parquet_atomic(staging.dir / f"{name}.parquet", table)
     computed_sat_days = len(todo) * scenario.duration_days
     write_json_atomic(staging.dir / MANIFEST, {
         "dragval_version": metadata.version("dragval"),

@@ -133,7 +133,43 @@ class CsvSchedule(_Strict):
     file: str
 
 
-Schedule = Annotated[Union[NominalSchedule, IntervalSchedule, CsvSchedule], Field(discriminator="kind")]
+class PlannerSchedule(_Strict):
+    """The schedule comes from the scenario's `planner` block."""
+
+    kind: Literal["planner"]
+
+
+Schedule = Annotated[Union[NominalSchedule, IntervalSchedule, CsvSchedule, PlannerSchedule],
+                     Field(discriminator="kind")]
+
+PLANNER_METHODS = ("li-mason-optimal", "li-mason-sbb", "sin2017-lp", "sin2017-mpc", "sin2017-nlp")
+
+
+class Planner(_Strict):
+    """A planner from the literature; its simplified model plans, Orekit replays.
+
+    `options` holds the method's own constants (e.g. `n_intervals` for optimal control,
+    `epsilon_theta_deg` for the LP); unknown options are errors naming the option."""
+
+    method: Literal[PLANNER_METHODS]  # type: ignore[valid-type]
+    theta_target_deg: float | None = Field(None, gt=0, lt=360, description="default: 360/N (Sin) or 20 (Li & Mason)")
+    horizon_days: float | None = Field(None, gt=0, le=3650, description="default: duration_days")
+    density_kg_m3: float | None = Field(None, gt=0, lt=1e-6, description="planner's constant density (Li & Mason)")
+    options: dict[str, Union[float, int, str, bool]] = {}
+
+
+class Utility(_Strict):
+    """Li & Mason utility f(θ) (Eqs 9, 12, 13); `params` are the shape constants."""
+
+    kind: Literal["hbt", "linear", "inverse-parabolic"] = "hbt"
+    params: dict[str, float] = {}
+
+
+class Lifetime(_Strict):
+    """L(v) = c1 exp(c2 v) (Li & Mason Figure 1), v in m/s, L in s."""
+
+    c1_s: float = Field(..., gt=0)
+    c2_s_per_m: float = Field(..., lt=0)
 
 
 class Gravity(_Strict):
@@ -241,6 +277,17 @@ class Scenario(_Strict):
     schedule: Schedule = NominalSchedule(kind="nominal")
     truth: Truth = Truth()
     execution: Execution = Execution()
+    planner: Planner | None = None
+    utility: Utility | None = None
+    lifetime: Lifetime | None = None
+
+    @model_validator(mode="after")
+    def _planner_schedule(self):
+        if isinstance(self.schedule, PlannerSchedule) and self.planner is None:
+            raise ValueError("schedule.kind is 'planner' but there is no planner block")
+        if self.planner is not None and not isinstance(self.schedule, PlannerSchedule):
+            raise ValueError("a planner block needs schedule: {kind: planner}")
+        return self
 
     @field_validator("epoch")
     @classmethod
@@ -271,7 +318,7 @@ def _field_path(loc: tuple) -> str:
     for item in loc:
         if isinstance(item, int):
             parts.append(f"[{item}]")
-        elif item in ("nominal", "intervals", "csv", "constant", "variable") and parts:
+        elif item in ("nominal", "intervals", "csv", "planner", "constant", "variable") and parts:
             continue  # discriminator tags pydantic puts in the location; not a user field
         else:
             parts.append(("." if parts else "") + str(item))

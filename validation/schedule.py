@@ -39,14 +39,23 @@ def _intervals(scenario: Scenario, base: Path) -> list[Interval]:
     return []
 
 
-def resolve_profiles(scenario: Scenario, base: Path) -> list[AreaProfile]:
-    """One area profile per fleet member, checked against the fleet, the run span and the areas."""
+def intervals_from_frame(frame) -> list[Interval]:
+    """Intervals from a planner's schedule table (columns satellite, start_utc, end_utc, area_m2)."""
+    return [Interval(satellite=int(r.satellite), start_utc=str(r.start_utc), end_utc=str(r.end_utc),
+                     area_m2=float(r.area_m2)) for r in frame.itertuples(index=False)]
+
+
+def resolve_profiles(scenario: Scenario, base: Path,
+                     intervals: list[Interval] | None = None) -> list[AreaProfile]:
+    """One area profile per fleet member, checked against the fleet, the run span and the areas.
+
+    `intervals` replaces the scenario's own schedule (a planner's output)."""
     members = [s.name for s in scenario.fleet.members()]
     sc = scenario.spacecraft
     duration_s = scenario.duration_days * 86400.0
     epoch = scenario.epoch_utc
     per_sat: list[list[tuple[float, float, float]]] = [[] for _ in members]
-    for k, iv in enumerate(_intervals(scenario, base)):
+    for k, iv in enumerate(_intervals(scenario, base) if intervals is None else intervals):
         field = f"schedule.intervals[{k}]"
         if isinstance(iv.satellite, int):
             if not 0 <= iv.satellite < len(members):

@@ -2,19 +2,24 @@
 
 Variables: areas u (satellite-major, N*H) and the altitude drop d = max_i(-dr_i(H)), in metres.
 Minimising d is the recreation's "minimise t with t >= -r_i(T)", written on the drop rather than
-on r(T) ~ 6.8e6 m so that 1 m is not lost below the solver's relative tolerance.
+on r(T) ~ 6.8e6 m so that a metre is not lost below the solver's relative tolerance.
 
 Scaling. Coefficients span ~1e-7 (rate rows, rad/s per m^2) to ~1e2 (spacing rows, rad per m^2),
-so rows and columns are equilibrated (Ruiz, geometric) before HiGHS sees them, and every reported
-number is unscaled and recomputed from u by `model.predict_terminal`, not read back from the LP.
-The solver's primal tolerance applies to scaled rows; `LPPlan.tolerance` gives it back in physical
-units per constraint family, and `check_plan` compares violations with that.
+so rows and columns are equilibrated (Ruiz, max-norm) before HiGHS sees them. Every reported
+number is unscaled and recomputed from u by `model.predict_terminal`, not read back from the LP,
+and `LPPlan.tolerance` gives the solver's primal tolerance back in physical units per family.
 
-eps_omega = 1e-18 rad/s. The rate rows are built on deviations (see `model`), where 1e-18 rad/s is
-~1e-12 of the row's coefficients, i.e. representable. After row scaling the bound is ~1e-11,
-below HiGHS's feasibility tolerance, so HiGHS enforces |D w(T)| <= eps_omega + tol_rate with
-tol_rate ~1e-16..1e-17 rad/s (reported per solve): the constraint is effectively "equal rates".
-A residual rate of 1e-16 rad/s drifts the spacing by 3e-9 rad per year, 1e-6 of eps_theta.
+eps_omega = 1e-18 rad/s. Equilibration alone leaves that bound at ~1e-11 in scaled units, below
+HiGHS's 1e-9 tolerance, so HiGHS would accept rates ~1e-17 rad/s, ten times the bound. Two things
+keep it meaningful: the rows are written on deviations (see `model`), where 1e-18 rad/s is ~1e-12
+of the row's size and well above rounding; and rows whose bound is narrower than the tolerance
+are weighted up until the tolerance, mapped back, is FEASIBILITY_RTOL (1 %) of the bound. The
+achieved |D w(T)| is then <= 1.01e-18 rad/s. (Physically the bound means "equal rates": 1e-18
+rad/s drifts the spacing by 3e-11 rad per year.)
+
+HiGHS status is always read: infeasible -> `InfeasibleLP` naming the binding family (after a
+presolve-free re-solve agrees), any other non-optimal status -> `PlannerError`, and an "optimal"
+answer whose unscaled plan breaks a bound by more than 10x the tolerance -> `PlannerError`.
 """
 
 from __future__ import annotations
@@ -29,14 +34,13 @@ import scipy.sparse as sp
 from scipy.optimize import linprog
 
 from ...errors import InfeasiblePlan
-from .model import (FleetState, Sin2017Params, TerminalCoefficients, desired_separation_rad,
-                    initial_state, min_area_reference, predict_terminal, relative_rate_rad_s,
-                    separation_matrix, spacing_error_rad, terminal_coefficients)
+from .model import (FleetState, Sin2017Params, TerminalCoefficients, initial_state,
+                    min_area_reference, predict_terminal, relative_rate_rad_s, separation_matrix,
+                    spacing_error_rad, terminal_coefficients)
 
 SPACING = "spacing"  # |D theta(T) - Delta_des|_inf <= eps_theta
 RATE = "rate"        # |D w(T)|_inf <= eps_omega
 ALTITUDE = "altitude"
-BOUNDS = "area bounds"
 FAMILY_TEXT = {
     SPACING: "terminal spacing |D theta(T) - Delta_des|_inf <= eps_theta",
     RATE: "terminal relative rate |D omega(T)|_inf <= eps_omega",
@@ -49,6 +53,12 @@ HIGHS_OPTIONS = {"primal_feasibility_tolerance": 1e-9, "dual_feasibility_toleran
 # rad, so 1e5 recovers the hard solution whenever it exists.
 SPACING_PENALTY_KM_PER_RAD = 1e5
 
+# Terminal bounds are resolved by the solver to this fraction of their width, and a plan counts
+# as meeting a bound when it is within (1 + FEASIBILITY_RTOL) of it.
+FEASIBILITY_RTOL = 1e-2
+# Rounding floors of the deviation state (see model): below these a difference is noise.
+THETA_FLOOR_RAD = 1e-12
+OMEGA_FLOOR_RAD_S = 1e-21
 
 # Cap on the tolerance-driven row weighting (a zero-width bound would ask for infinity).
 MAX_ROW_BOOST = 1e6
@@ -152,6 +162,7 @@ class _Assembly:
     cols: dict
     rows: dict
     row_eps: np.ndarray  # half-width the row's bound must be resolved to (inf: no constraint)
+    slack_units: dict    # slack column name -> physical value of one unit, per row
 
 
 def _assemble(prob: LPProblem, *, spacing: str, rate: str, objective: str) -> _Assembly:
@@ -160,18 +171,22 @@ def _assemble(prob: LPProblem, *, spacing: str, rate: str, objective: str) -> _A
     p, n, h = prob.params, prob.n_sat, prob.horizon
     d = separation_matrix(n)
     nu = n * h
-    cols = {"u": slice(0, nu)}
-    extra = []  # (name, width, lo, hi, cost)
+    g = {SPACING: d @ _block_rows(prob.coeffs.a_theta), RATE: d @ _block_rows(prob.coeffs.a_w)}
+    # Slack unit = the row's largest area coefficient, so a slack looks like an area to the
+    # scaler; a unit slack in physical terms would leave the row's real content at ~1e-8.
+    unit = {fam: np.maximum(abs(g[fam]).max(axis=1).toarray().ravel(), 1e-300) for fam in g}
+    extra = []  # (name, width, lo, hi, cost per column)
     if objective == "drop":
         extra.append(("d", 1, -np.inf, np.inf, 1e-3))  # per km
     if spacing == "minimise":
         extra.append(("e", 1, 0.0, np.inf, 1.0))
     if spacing == "soft":
-        extra.append(("s_theta", n, 0.0, np.inf, SPACING_PENALTY_KM_PER_RAD))
+        extra.append(("s_theta", n, 0.0, np.inf, SPACING_PENALTY_KM_PER_RAD * unit[SPACING]))
     if rate == "soft":
         # a rate error drifts the spacing by s * H dt over the rest of the horizon: same price
-        extra.append(("s_omega", n, 0.0, np.inf, SPACING_PENALTY_KM_PER_RAD * h * p.dt_s))
-    start = nu
+        extra.append(("s_omega", n, 0.0, np.inf,
+                      SPACING_PENALTY_KM_PER_RAD * h * p.dt_s * unit[RATE]))
+    cols, start = {"u": slice(0, nu)}, nu
     for name, width, *_ in extra:
         cols[name] = slice(start, start + width)
         start += width
@@ -185,7 +200,6 @@ def _assemble(prob: LPProblem, *, spacing: str, rate: str, objective: str) -> _A
         return sp.hstack(parts, format="csr")
 
     blocks, rhs, widths, rows, at = [], [], [], {}, 0
-    eye = sp.identity(n, format="csr")
     ones = sp.csr_matrix(np.ones((n, 1)))
 
     def add(name, mat, vec, eps=np.inf):
@@ -198,45 +212,49 @@ def _assemble(prob: LPProblem, *, spacing: str, rate: str, objective: str) -> _A
 
     if objective == "drop":
         add(ALTITUDE, widen(-_block_rows(prob.coeffs.a_r), d=-ones), prob.state.dr_m)
-    for fam, mode, g, off, eps, slack in (
-            (SPACING, spacing, d @ _block_rows(prob.coeffs.a_theta), prob.spacing_offset_rad,
-             p.eps_theta_rad, "s_theta"),
-            (RATE, rate, d @ _block_rows(prob.coeffs.a_w), prob.rate_offset_rad_s,
-             p.eps_omega_rad_s, "s_omega")):
+    for fam, mode, off, eps, slack in (
+            (SPACING, spacing, prob.spacing_offset_rad, p.eps_theta_rad, "s_theta"),
+            (RATE, rate, prob.rate_offset_rad_s, p.eps_omega_rad_s, "s_omega")):
         if mode == "off":
             continue
         if mode == "minimise":
-            e = -ones
-            add(fam, sp.vstack([widen(g, e=e), widen(-g, e=e)]), np.concatenate([-off, off]))
+            add(fam, sp.vstack([widen(g[fam], e=-ones), widen(-g[fam], e=-ones)]),
+                np.concatenate([-off, off]))
             continue
-        slack_cols = {slack: -eye} if mode == "soft" else {}
-        add(fam, sp.vstack([widen(g, **slack_cols), widen(-g, **slack_cols)]),
+        slack_cols = {slack: -sp.diags(unit[fam])} if mode == "soft" else {}
+        add(fam, sp.vstack([widen(g[fam], **slack_cols), widen(-g[fam], **slack_cols)]),
             np.concatenate([eps - off, eps + off]), eps)
 
     c = np.zeros(ncol)
     lo, hi = np.full(ncol, p.area_min_m2), np.full(ncol, p.area_max_m2)
     for name, width, lo_x, hi_x, cost in extra:
         c[cols[name]], lo[cols[name]], hi[cols[name]] = cost, lo_x, hi_x
+    units = {"s_theta": unit[SPACING], "s_omega": unit[RATE]}
     return _Assembly(c, sp.vstack(blocks, format="csr"), np.concatenate(rhs), lo, hi, cols, rows,
-                     np.concatenate(widths))
+                     np.concatenate(widths), units)
 
 
-def _run_highs(asm: _Assembly):
+def _run_highs(asm: _Assembly, method: str = "highs"):
     """Scale, solve, unscale. Returns (x, result, row_tol_physical, seconds)."""
     r, cfac = _ruiz(asm.a)
     # A bound narrower than the solver's tolerance (eps_omega) would be invisible to it: weight
-    # such rows up until the tolerance, mapped back to physical units, is a tenth of the bound.
+    # such rows up until the tolerance, mapped back to physical units, is FEASIBILITY_RTOL of it.
     tol = HIGHS_OPTIONS["primal_feasibility_tolerance"]
     with np.errstate(divide="ignore"):
-        boost = np.clip(10 * tol / (r * asm.row_eps), 1.0, MAX_ROW_BOOST)
+        boost = np.clip(tol / (r * FEASIBILITY_RTOL * asm.row_eps), 1.0, MAX_ROW_BOOST)
     r = r * boost
     a_s = (sp.diags(r) @ asm.a @ sp.diags(cfac)).tocsr()
     bounds = np.column_stack([asm.lo / cfac, asm.hi / cfac])
     bounds = [(None if not np.isfinite(lo) else lo, None if not np.isfinite(hi) else hi)
               for lo, hi in bounds]
     t0 = time.perf_counter()
-    res = linprog(asm.c * cfac, A_ub=a_s, b_ub=asm.b * r, bounds=bounds, method="highs",
+    res = linprog(asm.c * cfac, A_ub=a_s, b_ub=asm.b * r, bounds=bounds, method=method,
                   options=HIGHS_OPTIONS)
+    if res.status == 2:
+        # HiGHS presolve has called razor-thin but feasible last-day MPC problems infeasible
+        # (the rate rows are ~1e-18 wide); an infeasibility counts only if the plain solve agrees.
+        res = linprog(asm.c * cfac, A_ub=a_s, b_ub=asm.b * r, bounds=bounds, method=method,
+                      options={**HIGHS_OPTIONS, "presolve": False})
     seconds = time.perf_counter() - t0
     x = None if res.x is None else res.x * cfac
     return x, res, tol / r, seconds
@@ -248,14 +266,29 @@ def _plan_from(prob: LPProblem, asm: _Assembly, x, res, row_tol, seconds) -> LPP
     u = np.clip(x[asm.cols["u"]].reshape(n, h), p.area_min_m2, p.area_max_m2)
     dr, dw, dth = predict_terminal(prob.state, u, prob.coeffs, p)
     zeros = np.zeros(n)
-    s_th = np.maximum(x[asm.cols["s_theta"]], 0) if "s_theta" in asm.cols else zeros
-    s_w = np.maximum(x[asm.cols["s_omega"]], 0) if "s_omega" in asm.cols else zeros
+
+    def slack(name):
+        if name not in asm.cols:
+            return zeros
+        return np.maximum(x[asm.cols[name]], 0) * asm.slack_units[name]
+
+    s_th, s_w = slack("s_theta"), slack("s_omega")
     tol = {fam: float(np.max(row_tol[sl])) for fam, sl in asm.rows.items()}
     err, rate = spacing_error_rad(dth), relative_rate_rad_s(dw)
     violation = {SPACING: float(max(np.max(np.abs(err) - p.eps_theta_rad - s_th), 0.0)),
                  RATE: float(max(np.max(np.abs(rate) - p.eps_omega_rad_s - s_w), 0.0))}
     return LPPlan(u, float(np.max(-dr)), err, rate, s_th, s_w, int(res.status), str(res.message),
                   seconds, asm.a.shape, tol, violation)
+
+
+def meets_terminal_constraints(dtheta_rad: np.ndarray, domega_rad_s: np.ndarray,
+                               p: Sin2017Params) -> bool:
+    """Whether a final state meets the hard spacing and rate bounds (to FEASIBILITY_RTOL)."""
+    slack = 1 + FEASIBILITY_RTOL
+    spacing = np.abs(spacing_error_rad(dtheta_rad))
+    rate = np.abs(relative_rate_rad_s(domega_rad_s))
+    return bool(np.all(spacing <= p.eps_theta_rad * slack + THETA_FLOOR_RAD)
+                and np.all(rate <= p.eps_omega_rad_s * slack + OMEGA_FLOOR_RAD_S))
 
 
 def _check_status(res, what: str):
@@ -300,22 +333,34 @@ def diagnose_infeasibility(prob: LPProblem) -> InfeasibleLP:
     return InfeasibleLP(SPACING, text, "raise eps_theta, lengthen the horizon or reduce N", e_min)
 
 
-def solve_lp(prob: LPProblem) -> LPPlan:
-    """Hard LP. Raises InfeasibleLP (with the binding family) or PlannerError; never a bare point."""
+def try_solve_lp(prob: LPProblem, method: str = "highs") -> LPPlan | None:
+    """Hard LP, or None when HiGHS proves it infeasible (no diagnosis: cheap, for MPC loops).
+
+    method: "highs" (HiGHS picks; dual simplex here), "highs-ds" or "highs-ipm". The LP's optimal
+    set is not a single point, so the method decides which optimal u is returned.
+    """
     asm = _assemble(prob, spacing="hard", rate="hard", objective="drop")
-    x, res, row_tol, seconds = _run_highs(asm)
+    x, res, row_tol, seconds = _run_highs(asm, method)
     _check_status(res, "LP")
     if res.status == 2:
-        raise diagnose_infeasibility(prob)
+        return None
     plan = _plan_from(prob, asm, x, res, row_tol, seconds)
     _assert_within_tolerance(plan)
     return plan
 
 
-def solve_soft_lp(prob: LPProblem) -> LPPlan:
+def solve_lp(prob: LPProblem, method: str = "highs") -> LPPlan:
+    """Hard LP. Raises InfeasibleLP (with the binding family) or PlannerError; never a bare point."""
+    plan = try_solve_lp(prob, method)
+    if plan is None:
+        raise diagnose_infeasibility(prob)
+    return plan
+
+
+def solve_soft_lp(prob: LPProblem, method: str = "highs") -> LPPlan:
     """Elastic LP: terminal spacing and rate rows get penalised slacks, so it is always feasible."""
     asm = _assemble(prob, spacing="soft", rate="soft", objective="drop")
-    x, res, row_tol, seconds = _run_highs(asm)
+    x, res, row_tol, seconds = _run_highs(asm, method)
     _check_status(res, "soft LP")
     if res.status != 0:
         raise PlannerError(f"soft LP reported infeasible, which the slacks rule out: {res.message}")
@@ -338,12 +383,8 @@ def plan_open_loop(p: Sin2017Params) -> LPPlan:
 
 
 def is_feasible(p: Sin2017Params) -> bool:
-    """Whether the open-loop LP for these parameters has a solution."""
-    try:
-        plan_open_loop(p)
-    except InfeasibleLP:
-        return False
-    return True
+    """Whether the open-loop LP for these parameters has a solution (no diagnosis)."""
+    return try_solve_lp(build_problem(initial_state(p), p)) is not None
 
 
 def bisect_boundary(feasible: Callable[[float], bool], good: float, bad: float, *,
@@ -374,14 +415,17 @@ def smallest_feasible_eps_theta_deg(p: Sin2017Params, hi_deg: float = 10.0,
 
 def shortest_feasible_duration_days(p: Sin2017Params, lo_days: int = 1,
                                     hi_days: int | None = None) -> int:
-    """Shortest whole-day horizon with a feasible open-loop LP, by bisection."""
-    hi = hi_days or round(p.n_steps * p.dt_s / 86400)
-    return int(bisect_boundary(lambda t: is_feasible(p.with_edges(duration_days=t)),
-                               hi, lo_days - 1 if lo_days > 1 else 0, integer=True)) \
-        if hi else hi
+    """Shortest whole-day horizon in [lo_days, hi_days] with a feasible open-loop LP (bisection)."""
+    hi = hi_days if hi_days is not None else round(p.n_steps * p.dt_s / 86400)
+    feasible = lambda t: is_feasible(p.with_edges(duration_days=int(t)))  # noqa: E731
+    if feasible(lo_days):
+        return lo_days
+    return int(bisect_boundary(feasible, hi, lo_days, integer=True))
 
 
 def largest_feasible_fleet(p: Sin2017Params, lo: int = 2, hi: int = 1000) -> int:
-    """Largest N with a feasible open-loop LP over p's horizon, by bisection."""
-    return int(bisect_boundary(lambda n: is_feasible(p.with_edges(n_sat=int(n))), lo, hi,
-                               integer=True))
+    """Largest N in [lo, hi] with a feasible open-loop LP over p's horizon (bisection)."""
+    feasible = lambda n: is_feasible(p.with_edges(n_sat=int(n)))  # noqa: E731
+    if feasible(hi):
+        return hi
+    return int(bisect_boundary(feasible, lo, hi, integer=True))

@@ -1,0 +1,455 @@
+"""`dragval nightly`: every scenario of a folder run, compared with its baseline, summarised.
+
+A scenario whose run folder already holds a result with the same cache key is not recomputed,
+and an interrupted scenario resumes its finished satellites (replay's partial folders), so a
+nightly killed at any point finishes only what was left when it is started again. The summary
+(Markdown, JUnit XML and JSON in the output folder) is written at the end, each file atomically,
+so a summary on disk always describes one whole nightly.
+
+    summary = run_nightly(Path("scenarios"), Path("runs/nightly"), tags=["nightly"])
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+import traceback
+import xml.etree.ElementTree as ET
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from importlib import metadata
+from pathlib import Path
+
+from . import baseline, runtime
+from .errors import InputError
+from .pipeline import run_scenario
+from .replay import check_scenario, load_run, run_key
+from .scenario import Scenario, load_scenario
+from .storage import write_bytes_atomic, write_json_atomic, write_text_atomic
+from .timeutil import iso_utc
+
+SUMMARY_MD = "summary.md"
+SUMMARY_XML = "summary.junit.xml"
+SUMMARY_JSON = "summary.json"
+
+
+@dataclass
+class Selected:
+    path: Path
+    scenario: Scenario
+    base: Path
+
+    @property
+    def sat_days(self) -> float:
+        s = self.scenario
+        return len(s.fleet.members()) * len(s.truth.density) * s.duration_days
+
+
+def _in_file(path: Path, exc: InputError) -> InputError:
+    """The same error, naming the scenario file: a nightly reads many."""
+    where = exc.field if exc.field == str(path) else f"{path}: {exc.field}"
+    return InputError(where, exc.problem, exc.fix)
+
+
+def select(directory: Path, tags: list[str] | None = None) -> list[Selected]:
+    """Every scenario YAML in `directory` (not recursive), checked as `dragval validate` would,
+    keeping those with one of `tags` (all when None). Any bad file stops the nightly before
+    anything is computed: a half-run nightly would hide it among the results."""
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise InputError("SCENARIO_DIR", f"'{directory}' is not a folder",
+                         "give the folder holding the scenario YAML files")
+    chosen: list[Selected] = []
+    for path in sorted(p for p in directory.iterdir() if p.suffix in (".yaml", ".yml")):
+        try:
+            scenario, base = load_scenario(path)
+            if tags is None or set(tags) & set(scenario.tags):
+                check_scenario(scenario, base)
+                chosen.append(Selected(path, scenario, base))
+        except InputError as exc:
+            raise _in_file(path, exc) from None
+    names: dict[str, Path] = {}
+    for item in chosen:
+        if item.scenario.name in names:
+            raise InputError(f"{item.path}: name", f"'{item.scenario.name}' is also the name in "
+                             f"{names[item.scenario.name]}", "give every scenario its own name: "
+                             "it names the run folder and the baseline")
+        names[item.scenario.name] = item.path
+    if not chosen:
+        wanted = f" tagged {' or '.join(tags)}" if tags else ""
+        raise InputError("SCENARIO_DIR", f"'{directory}' has no scenario{wanted}",
+                         "check the folder and --tag")
+    return chosen
+
+
+@dataclass
+class Result:
+    name: str
+    file: str
+    run_dir: str
+    run: str  # cached | computed | resumed | error
+    cache_key: str
+    checks: list[baseline.Check] = field(default_factory=list)
+    error: str | None = None
+    sat_days_computed: float = 0.0
+    sat_days_resumed: float = 0.0
+    wall_s: float = 0.0
+
+    @property
+    def verdict(self) -> str:
+        if self.error is not None:
+            return "error"
+        if any(c.failed for c in self.checks):
+            return "fail"
+        return "new" if all(c.status == "new" for c in self.checks) else "pass"
+
+
+class _Progress:
+    """One bar over the whole nightly: scenarios done in the label, satellite-days in the bar."""
+
+    def __init__(self, items: list[Selected]):
+        from tqdm import tqdm
+
+        self.count = len(items)
+        self.done = 0
+        self.before = 0.0  # satellite-days of the scenarios already through
+        self.bar = tqdm(total=sum(i.sat_days for i in items), disable=None, dynamic_ncols=True,
+                        desc=self._label(), unit="sat-day",
+                        bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} "
+                                   "sat-days [{elapsed}<{remaining}]")
+
+    def _label(self) -> str:
+        return f"nightly {self.done}/{self.count} scenarios"
+
+    def within(self, done: float, total: float) -> None:
+        self.bar.n = self.before + done
+        self.bar.refresh()
+
+    def finished(self, item: Selected) -> None:
+        self.done += 1
+        self.before += item.sat_days
+        self.bar.n = self.before
+        self.bar.set_description(self._label())
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def same_run(manifest_key: str | None, scenario_key: str) -> bool:
+    """Whether a run folder's cache key is that of `scenario_key` (`replay.run_key(scenario)`).
+
+    A planned run's key is the scenario's key extended with a digest of the planned schedule.
+    The scenario and the code, both in the scenario's key, determine that schedule, so the
+    prefix is enough: a cache hit need not plan again to prove itself.
+    """
+    return manifest_key == scenario_key or str(manifest_key).startswith(scenario_key + "|")
+
+
+def _finished_run(out: Path):
+    try:
+        return load_run(out)
+    except InputError:
+        return None  # nothing there yet: only a whole result can be a cache hit
+
+
+def _run_one(item: Selected, out: Path, entries: dict[str, baseline.Entry], threads: int | None,
+             executor, progress: _Progress) -> Result:
+    scenario = item.scenario
+    run_dir = out / scenario.name
+    key = run_key(scenario)
+    result = Result(scenario.name, str(item.path), str(run_dir), "cached", key)
+    wall0 = time.perf_counter()
+    try:
+        run = _finished_run(run_dir)
+        if run is None or not same_run(run.manifest.get("cache_key"), key):
+            run_scenario(scenario, item.base, run_dir, progress=progress.within, threads=threads,
+                         executor=executor)
+            run = load_run(run_dir)
+            result.sat_days_computed = run.manifest["sat_days_computed"]
+            result.sat_days_resumed = run.manifest["sat_days_resumed"]
+            result.run = "resumed" if result.sat_days_resumed else "computed"
+        result.checks = baseline.compare(baseline.flat_metrics(run.metrics), entries)
+    except InputError as exc:
+        raise _in_file(item.path, exc) from None
+    except Exception as exc:  # one broken scenario must not hide the others' results
+        traceback.print_exc(file=sys.stderr)
+        result.run = "error"
+        result.error = f"{type(exc).__name__}: {exc}".splitlines()[0]
+    result.wall_s = time.perf_counter() - wall0
+    return result
+
+
+@contextmanager
+def dask_client(address: str | None):
+    """A distributed.Client for `--dask`: a scheduler address, or `local` for a cluster on
+    this machine; None gives None (local threads)."""
+    if address is None:
+        yield None
+        return
+    from distributed import Client, LocalCluster
+
+    if address == "local":
+        # processes, because each worker needs its own JVM; loopback only and no dashboard,
+        # so nothing listens beyond this machine
+        with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                          dashboard_address=None) as cluster, Client(cluster) as client:
+            yield client
+        return
+    try:
+        client = Client(address, timeout="10s")
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise InputError("--dask", f"cannot reach a Dask scheduler at '{address}' ({exc})",
+                         "give the address of a running scheduler, or 'local'") from None
+    with client:
+        yield client
+
+
+def run_nightly(directory: Path, out: Path, *, tags: list[str] | None = None,
+                baselines: Path = baseline.DEFAULT_DIR, dask: str | None = None,
+                threads: int | None = None) -> dict:
+    """Run the selected scenarios into `out/<name>/`, compare them with their baselines and
+    write the summary files into `out`; returns the summary (what summary.json holds)."""
+    started = datetime.now(timezone.utc)
+    items = select(directory, tags)
+    # read before computing anything: a malformed baseline should not cost a night's runs
+    entries = {i.scenario.name: baseline.load(baseline.path_for(baselines, i.scenario.name))
+               for i in items}
+    out = Path(out)
+    results = []
+    with dask_client(dask) as executor:
+        progress = _Progress(items)
+        try:
+            for item in items:
+                results.append(_run_one(item, out, entries[item.scenario.name], threads,
+                                        executor, progress))
+                progress.finished(item)
+        finally:
+            progress.close()
+    failed = [r for r in results if r.verdict in ("fail", "error")]
+    summary = {
+        "verdict": "fail" if failed else "pass",
+        "exit_status": 1 if failed else 0,
+        "started_utc": iso_utc(started),
+        "finished_utc": iso_utc(datetime.now(timezone.utc)),
+        "scenario_dir": str(directory),
+        "tags": tags,
+        "out": str(out),
+        "baselines": str(baselines),
+        "executor": f"dask {dask}" if dask else f"threads ({threads or 'per scenario'})",
+        "dragval_version": metadata.version("dragval"),
+        "runtime": runtime.start().as_dict(),
+        "scenarios": [_result_dict(r) for r in results],
+    }
+    write_summary(out, summary)
+    return summary
+
+
+def _result_dict(r: Result) -> dict:
+    return {
+        "name": r.name, "file": r.file, "run_dir": r.run_dir, "run": r.run, "verdict": r.verdict,
+        "cache_key": r.cache_key, "error": r.error, "wall_s": r.wall_s,
+        "sat_days_computed": r.sat_days_computed, "sat_days_resumed": r.sat_days_resumed,
+        "counts": {s: sum(c.status == s for c in r.checks)
+                   for s in ("ok", "new", "regression", "missing")},
+        "metrics": [{"metric": c.metric, "status": c.status, "value": c.value,
+                     "baseline": c.baseline, "drift": c.drift, "tolerance": c.tolerance,
+                     "why": c.why, "failure": c.describe() if c.failed else None}
+                    for c in r.checks],
+    }
+
+
+# --- summary writers: each renders the summary dict, so the three files cannot disagree ---
+
+def write_summary(out: Path, summary: dict) -> None:
+    write_text_atomic(out / SUMMARY_MD, markdown(summary))
+    write_bytes_atomic(out / SUMMARY_XML, junit_xml(summary))
+    # last: the JSON is what tools read, so it appears only beside the other two
+    write_json_atomic(out / SUMMARY_JSON, summary)
+
+
+def _num(x: float | None, spec: str = ".10g") -> str:
+    if x is None:
+        return "—"
+    return "NaN" if math.isnan(x) else format(x, spec)
+
+
+def _cell(text) -> str:
+    return str(text if text is not None else "").replace("|", "\\|").replace("\n", " ")
+
+
+def markdown(summary: dict) -> str:
+    rt = summary["runtime"]
+    lines = [
+        f"# Nightly validation: {summary['verdict'].upper()}",
+        "",
+        f"{summary['started_utc']} → {summary['finished_utc']}; dragval "
+        f"{summary['dragval_version']}, Orekit {rt['orekit_version']}, Java {rt['java_version']}, "
+        f"data {rt['data_fingerprint']}; scenarios from `{summary['scenario_dir']}`"
+        + (f" tagged {', '.join(summary['tags'])}" if summary["tags"] else "")
+        + f"; baselines from `{summary['baselines']}`; {summary['executor']}.",
+        "",
+        "A metric passes when |run − baseline| ≤ tolerance; *new* metrics have no baseline yet "
+        "(accept one with `dragval baseline accept RUN_DIR`), *missing* ones are in the baseline "
+        "but not in the run.",
+        "",
+        "| scenario | run | verdict | ok | new | regression | missing | sat-days computed | "
+        "sat-days resumed | wall s |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for s in summary["scenarios"]:
+        n = s["counts"]
+        lines.append(f"| {s['name']} | {s['run']} | **{s['verdict']}** | {n['ok']} | {n['new']} | "
+                     f"{n['regression']} | {n['missing']} | {s['sat_days_computed']:g} | "
+                     f"{s['sat_days_resumed']:g} | {s['wall_s']:.1f} |")
+    for s in summary["scenarios"]:
+        lines += ["", f"## {s['name']}: {s['verdict']}", "",
+                  f"`{s['file']}` → `{s['run_dir']}`", ""]
+        if s["error"]:
+            lines += [f"Run failed: {_cell(s['error'])}", ""]
+        lines += ["| metric | value | baseline | drift | tolerance | status | why |",
+                  "|---|---:|---:|---:|---:|---|---|"]
+        for m in s["metrics"]:
+            status = f"**{m['status']}**" if m["failure"] else m["status"]
+            lines.append(f"| `{m['metric']}` | {_num(m['value'])} | {_num(m['baseline'])} | "
+                         f"{_num(m['drift'], '+.3g')} | {_num(m['tolerance'], '.3g')} | {status} | "
+                         f"{_cell(m['why'])} |")
+    return "\n".join(lines) + "\n"
+
+
+def junit_xml(summary: dict) -> bytes:
+    """One testsuite per scenario, one testcase per metric (new ones skipped: nothing to check
+    yet), plus a `run` testcase holding the error when the run itself failed."""
+    root = ET.Element("testsuites", name="dragval nightly")
+    totals = dict.fromkeys(("tests", "failures", "errors", "skipped"), 0)
+    for s in summary["scenarios"]:
+        suite = ET.SubElement(root, "testsuite", name=s["name"], time=f"{s['wall_s']:.3f}",
+                              timestamp=summary["started_utc"])
+        props = ET.SubElement(suite, "properties")
+        for key in ("file", "run_dir", "run", "cache_key"):
+            ET.SubElement(props, "property", name=key, value=str(s[key]))
+        counts = dict.fromkeys(totals, 0)
+        if s["error"]:
+            case = ET.SubElement(suite, "testcase", classname=f"nightly.{s['name']}", name="run")
+            ET.SubElement(case, "error", message=s["error"], type="run")
+            counts["tests"] += 1
+            counts["errors"] += 1
+        for m in s["metrics"]:
+            case = ET.SubElement(suite, "testcase", classname=f"nightly.{s['name']}",
+                                 name=m["metric"])
+            counts["tests"] += 1
+            if m["failure"]:
+                ET.SubElement(case, "failure", message=m["failure"], type=m["status"])
+                counts["failures"] += 1
+            elif m["status"] == "new":
+                ET.SubElement(case, "skipped", message="no baseline yet")
+                counts["skipped"] += 1
+        for key, value in counts.items():
+            suite.set(key, str(value))
+            totals[key] += value
+    for key, value in totals.items():
+        root.set(key, str(value))
+    ET.indent(root)
+    return ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n"
+
+
+# --- command line ---
+
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError("must be at least 1")
+    return value
+
+
+def _tolerance(text: str) -> float:
+    value = float(text)
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError("must be a finite number >= 0")
+    return value
+
+
+def _cmd_nightly(args) -> int:
+    summary = run_nightly(Path(args.scenario_dir), Path(args.out), tags=args.tag,
+                          baselines=Path(args.baselines), dask=args.dask, threads=args.threads)
+    for s in summary["scenarios"]:
+        n = s["counts"]
+        print(f"{s['name']}: {s['run']}, {s['verdict']} ({n['ok']} ok, {n['new']} new, "
+              f"{n['regression'] + n['missing']} failed)")
+        if s["error"]:
+            print(f"dragval: run failed: {s['name']}: {s['error']}", file=sys.stderr)
+        for m in s["metrics"]:
+            if m["failure"]:
+                print(f"dragval: regression: {s['name']}: {m['failure']}", file=sys.stderr)
+    print(f"nightly {summary['verdict']}: {Path(args.out) / SUMMARY_MD}")
+    return summary["exit_status"]
+
+
+def _cmd_accept(args) -> int:
+    path, changes = baseline.accept(Path(args.run_dir), Path(args.baselines),
+                                    tolerance_default=args.tolerance_default, why=args.why)
+    print(f"{path}: {len(changes['added'])} added, {len(changes['changed'])} changed, "
+          f"{len(changes['removed'])} removed")
+    for kind in ("added", "changed", "removed"):
+        for metric in changes[kind]:
+            print(f"  {kind}: {metric}")
+    return 0
+
+
+def register(subparsers) -> None:
+    """Add `nightly` and `baseline accept` to the `dragval` subcommands."""
+    p = subparsers.add_parser("nightly", help="run a folder of scenarios and compare every "
+                              "metric with its baseline")
+    p.add_argument("scenario_dir", nargs="?", default="scenarios",
+                   help="folder of scenario YAML files (default: scenarios)")
+    p.add_argument("--tag", action="append",
+                   help="only scenarios with this tag (repeat for any of several)")
+    p.add_argument("--out", default="runs/nightly",
+                   help="folder for the run folders and the summary (default: runs/nightly)")
+    p.add_argument("--baselines", default=str(baseline.DEFAULT_DIR),
+                   help=f"baseline folder (default: {baseline.DEFAULT_DIR})")
+    p.add_argument("--dask", metavar="ADDRESS|local",
+                   help="run satellites on a Dask scheduler, or on a local 2-worker cluster")
+    p.add_argument("--threads", type=_positive_int,
+                   help="propagation threads (default: each scenario's execution.threads)")
+    p.set_defaults(func=_cmd_nightly)
+
+    p = subparsers.add_parser("baseline", help="manage the baselines nightly runs compare with")
+    sub = p.add_subparsers(dest="baseline_command", required=True)
+    p = sub.add_parser("accept", help="make a finished run the baseline of its scenario")
+    p.add_argument("run_dir", help="a run folder, e.g. runs/nightly/demo")
+    p.add_argument("--tolerance-default", type=_tolerance, default=baseline.DEFAULT_TOLERANCE,
+                   help="tolerance of metrics new to the baseline (default: "
+                        f"{baseline.DEFAULT_TOLERANCE:g}); existing tolerances are kept")
+    p.add_argument("--baselines", default=str(baseline.DEFAULT_DIR),
+                   help=f"baseline folder (default: {baseline.DEFAULT_DIR})")
+    p.add_argument("--why", help="reason recorded on every entry (default: keep existing "
+                   "reasons; new entries name the run)")
+    p.set_defaults(func=_cmd_accept)
+
+
+def main_for_tests(argv: list[str]) -> int:
+    """`dragval ARGV` with these subcommands whether or not cli.py registers them yet: the
+    real `cli.main` (its exit codes and one-line errors) over a parser that has them."""
+    from unittest import mock
+
+    from . import cli
+
+    build = cli.build_parser
+
+    def with_nightly():
+        parser = build()
+        subparsers = next(a for a in parser._actions
+                          if isinstance(a, argparse._SubParsersAction))
+        if "nightly" not in subparsers.choices:
+            register(subparsers)
+        return parser
+
+    with mock.patch.object(cli, "build_parser", with_nightly):
+        return cli.main(argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main_for_tests(sys.argv[1:]))

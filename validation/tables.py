@@ -1,0 +1,104 @@
+"""Paper tables: plan with the paper's model, replay in Orekit, put planned beside achieved.
+
+`dragval tables li-mason-2014` and `dragval tables sin-2017` call these; each step that is
+already done (same scenario, code and data) is reused from its run folder.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+import pandas as pd
+
+from . import metrics
+from .pipeline import run_scenario
+from .planning import li_mason_lifetime, li_mason_problem, li_mason_utility, plan_scenario
+from .replay import Run, load_run
+from .scenario import load_scenario
+
+LI_MASON_ROWS = {"optimal": "li_mason_2014_optimal_hbt.yaml", "sbb": "li_mason_2014_sbb_hbt.yaml"}
+LI_MASON_PLANNED_ONLY = {"linear": "li_mason_2014_optimal_linear.yaml",
+                         "inverse-parabolic": "li_mason_2014_optimal_inverse-parabolic.yaml"}
+
+
+def achieved_series(traj: pd.DataFrame) -> dict:
+    """One density case of a run in the planners' series layout: time_s (K,), successive
+    separations (n−1, K) in degrees, mean altitude (n, K) in m, RAAN (n, K) in degrees."""
+    from .propagation import WGS84_EQUATORIAL_RADIUS_M
+
+    seps = metrics.successive_separations_deg(traj)
+    sma = metrics._wide(traj, "sma_mean_km")
+    raan = metrics._wide(traj, "raan_deg")
+    return {
+        "time_s": seps.index.to_numpy(dtype=float),
+        "separation_deg": seps.to_numpy().T,
+        "altitude_m": sma.to_numpy().T * 1e3 - WGS84_EQUATORIAL_RADIUS_M,
+        "raan_deg": metrics.unwrapped_deg(raan.to_numpy()).T,
+    }
+
+
+def _case_label(run: Run, density: str) -> str:
+    """The run's case for the planners' 'constant' / 'variable' density."""
+    cases = run.manifest["cases"]
+    wanted = [c for c in cases if (c == "constant") == (density == "constant")]
+    if not wanted:
+        raise KeyError(f"run {run.path} has no {density} density case")
+    return wanted[0]
+
+
+def _plan_and_replay(path: Path, runs: Path, progress, threads):
+    scenario, base = load_scenario(path)
+    plan = plan_scenario(scenario)
+    out = run_scenario(scenario, base, runs / scenario.name, plan=plan, progress=progress,
+                       threads=threads)
+    return scenario, plan, load_run(out)
+
+
+def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
+                  progress: Callable[[float, float], None] | None = None,
+                  threads: int | None = None) -> pd.DataFrame:
+    """Table 1 and Figures 1, 2, 4, 5, 8, 9, 10 into `out` (Markdown, CSV, LaTeX, PNG)."""
+    from .planners.li_mason import tables as lm
+
+    done = {m: _plan_and_replay(scenarios / f, runs, progress, threads) for m, f in LI_MASON_ROWS.items()}
+    scenario = done["optimal"][0]
+    problem, _ = li_mason_problem(scenario)
+    utility, lifetime = li_mason_utility(scenario), li_mason_lifetime(scenario)
+    achieved = {}
+
+    def replay(schedule_df, planned_df, meta) -> dict:
+        run = done[meta["method"]][2]
+        series = achieved_series(run.case(_case_label(run, meta["density"])))
+        achieved[(meta["method"], meta["density"])] = series
+        return series
+
+    out.mkdir(parents=True, exist_ok=True)
+    plans = {m: d[1].plan for m, d in done.items()}
+    table = lm.build_table1(out, replay, problem, utility, lifetime, scenario.epoch, plans=plans)
+    for method, figure in (("optimal", "fig9_optimal"), ("sbb", "fig10_sbb")):
+        lm.figure_9_10(out / f"{figure}.png", lm.planned_series(plans[method], problem),
+                       achieved[(method, "constant")],
+                       f"{method} / HBT: Taylor plan vs Orekit (constant density)")
+    optimal_by_utility = {"hbt": plans["optimal"]}
+    for name, f in LI_MASON_PLANNED_ONLY.items():
+        path = scenarios / f
+        if path.exists():
+            optimal_by_utility[name] = plan_scenario(load_scenario(path)[0]).plan
+    lm.figures_4_5(out / "fig4_separations.png", out / "fig5_drag_profiles.png", optimal_by_utility, problem)
+    lm.figure8(out / "fig8_sbb.png", done["sbb"][1].detail, problem, out / "fig8b_sbb_utility_vs_t1.png")
+    lm.figure2(out / "fig2_separation_rate.png", problem)
+    _replay_manifest(out, {m: d[2] for m, d in done.items()})
+    return table
+
+
+def _replay_manifest(out: Path, runs: dict[str, Run]) -> None:
+    """Which run folders (and cache keys) a report was built from."""
+    from .storage import write_json_atomic
+
+    write_json_atomic(out / "runs.json", {
+        m: {"run": str(r.path), "cache_key": r.manifest["cache_key"], "cases": r.manifest["cases"],
+            "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
+
+
+__all__ = ["achieved_series", "li_mason_2014"]

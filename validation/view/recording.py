@@ -1,0 +1,227 @@
+"""Send a run to a Rerun recording stream in bulk (`send_columns`, one call per component).
+
+Logging row by row costs ~100 µs per call; a 105-satellite, 71-day fleet at 60 s is 10⁷ samples,
+so everything here is shaped as whole columns: one Points3D entity per density case with one
+point per satellite in every row, and one Scalars entity per quantity and case with one column
+per satellite. Positions in km (Rerun stores float32: ~1 m at orbit radius), times on a UTC
+timestamp timeline and an `elapsed` duration timeline.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import rerun as rr
+
+from ..errors import InputError
+from . import paths
+from .blueprint import default_blueprint
+from .earth import (WGS84_A_KM, WGS84_B_KM, gmst_rad, graticule_strips_km,
+                    z_rotation_quaternions_xyzw)
+from .facts import ViewFacts
+from .fleet import (Fleet, change_rows, decimation_rows, fleets_from_table, pair_names,
+                    successive_separations_deg)
+from .planned import PlannedPhases, ghost_positions_km, planned_on_grid
+from .style import (EARTH_RGBA, GRATICULE_RGBA, PLANNED_RGBA, drag_colours,
+                    satellite_palette)
+
+# (times_s (K,), successive separations (n_sat - 1, K) rad) -> accumulated utility (K,) rad·s;
+# validation.planners.li_mason.utility.accumulated_utility with utility and target bound fits
+Utility = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+SAT_RADIUS = rr.components.Radius.ui_points(6.0)
+GHOST_RADIUS = rr.components.Radius.ui_points(4.0)
+TRAIL_RADIUS = rr.components.Radius.ui_points(1.0)
+# Trail points every ~2 min, in strips of a few points: the viewer joins the strips of the last
+# orbit (blueprint time range); stamping each strip at its first sample makes the track reach
+# the satellite, running at most a strip's span (~6 min) ahead of it.
+TRAIL_SPACING_S = 120.0
+TRAIL_STRIP_POINTS = 4
+KG_M3_TO_KG_KM3 = 1e9
+# the Arrow type Rerun gives LineStrip3D, read off its own converter
+_LINE_STRIP_TYPE = rr.components.LineStrip3DBatch(np.zeros((1, 2, 3), np.float32)).as_arrow_array().type
+
+
+def time_columns(fleet: Fleet, rows: np.ndarray | None = None) -> list[rr.TimeColumn]:
+    utc = fleet.time_utc if rows is None else fleet.time_utc[rows]
+    elapsed = fleet.elapsed_s if rows is None else fleet.elapsed_s[rows]
+    return [rr.TimeColumn(paths.UTC, timestamp=utc), rr.TimeColumn(paths.ELAPSED, duration=elapsed)]
+
+
+def log_scene_frame(rec: rr.RecordingStream) -> None:
+    rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+
+
+def log_earth(rec: rr.RecordingStream, fleet: Fleet | None = None) -> None:
+    """WGS84 ellipsoid and graticule; turning with GMST on the fleet's grid when given."""
+    rec.log(paths.EARTH, rr.Ellipsoids3D(half_sizes=[[WGS84_A_KM, WGS84_A_KM, WGS84_B_KM]],
+                                         colors=[EARTH_RGBA], fill_mode=rr.components.FillMode.Solid),
+            static=True)
+    rec.log(paths.GRATICULE, rr.LineStrips3D(graticule_strips_km(), colors=[GRATICULE_RGBA],
+                                             radii=[rr.components.Radius.ui_points(0.7)]),
+            static=True)
+    if fleet is not None:
+        quaternions = z_rotation_quaternions_xyzw(gmst_rad(fleet.time_utc)).astype(np.float32)
+        rec.send_columns(paths.EARTH, indexes=time_columns(fleet),
+                         columns=rr.Transform3D.columns(quaternion=quaternions))
+
+
+def log_sats(rec: rr.RecordingStream, fleet: Fleet, colours_from: Fleet, colour_rows: np.ndarray,
+             facts: ViewFacts) -> None:
+    """Positions on `fleet`'s grid; drag-mode colours on `colours_from`'s grid at `colour_rows`
+    only (the area is piecewise constant, and the viewer takes the latest colour)."""
+    path = paths.sats(fleet.case)
+    n, t = fleet.n_sats, fleet.n_times
+    rec.log(path, rr.Points3D.from_fields(labels=fleet.names, radii=[SAT_RADIUS]), static=True)
+    positions = fleet.xyz_km.reshape(-1, 3).astype(np.float32)
+    rec.send_columns(path, indexes=time_columns(fleet),
+                     columns=rr.Points3D.columns(positions=positions).partition(np.full(t, n)))
+    colours = drag_colours(colours_from.area_m2[colour_rows], facts.area_nominal_m2, facts.area_max_m2)
+    rec.send_columns(path, indexes=time_columns(colours_from, colour_rows),
+                     columns=rr.Points3D.columns(colors=colours.reshape(-1, 4))
+                     .partition(np.full(len(colour_rows), n)))
+
+
+def trail_strip_rows(elapsed_s: np.ndarray) -> np.ndarray:
+    """(strips, TRAIL_STRIP_POINTS) sample indices, consecutive strips sharing an end point."""
+    step_s = float(np.median(np.diff(elapsed_s))) if len(elapsed_s) > 1 else TRAIL_SPACING_S
+    stride = max(1, int(round(TRAIL_SPACING_S / step_s)))
+    starts = np.arange(0, max(len(elapsed_s) - 1, 1), stride * (TRAIL_STRIP_POINTS - 1))
+    rows = starts[:, None] + stride * np.arange(TRAIL_STRIP_POINTS)[None, :]
+    return np.minimum(rows, len(elapsed_s) - 1)
+
+
+def log_trails(rec: rr.RecordingStream, fleet: Fleet) -> None:
+    rows = trail_strip_rows(fleet.elapsed_s)
+    strips = fleet.xyz_km[rows]                                   # (strips, points, N, 3)
+    strips = np.ascontiguousarray(strips.transpose(0, 2, 1, 3), dtype=np.float32)
+    path = paths.trails(fleet.case)
+    rec.log(path, rr.LineStrips3D.from_fields(radii=[TRAIL_RADIUS],
+                                              colors=satellite_palette(fleet.n_sats)), static=True)
+    rec.send_columns(path, indexes=time_columns(fleet, rows[:, 0]),
+                     columns=rr.LineStrips3D.columns(strips=strips_array(strips.reshape(-1, 3),
+                                                                         TRAIL_STRIP_POINTS))
+                     .partition(np.full(len(rows), fleet.n_sats)))
+
+
+def strips_array(points: np.ndarray, per_strip: int) -> pa.ListArray:
+    """Equal-length strips as one Arrow array. Rerun's converter walks the strips in Python
+    (~1.5 µs each, seconds for 10⁶ strips); an array of its own type is taken as it is."""
+    points = np.ascontiguousarray(points, dtype=np.float32)
+    offsets = np.arange(0, len(points) + 1, per_strip, dtype=np.int32)
+    xyz = pa.FixedSizeListArray.from_arrays(pa.array(points.reshape(-1)), type=_LINE_STRIP_TYPE.value_type)
+    return pa.ListArray.from_arrays(offsets, xyz, type=_LINE_STRIP_TYPE)
+
+
+def log_series(rec: rr.RecordingStream, path: str, fleet: Fleet, rows: np.ndarray | None,
+               values: np.ndarray, names: list[str], colours: np.ndarray, *,
+               steps: bool = False, width: float = 1.5) -> None:
+    """Scalars with one column per series; `steps` draws a piecewise-constant quantity logged
+    only where it changes."""
+    mode = rr.components.InterpolationMode.StepAfter if steps else None
+    rec.log(path, rr.SeriesLines(names=names, colors=colours, widths=[width] * len(names),
+                                 interpolation_mode=mode), static=True)
+    rec.send_columns(path, indexes=time_columns(fleet, rows),
+                     columns=rr.Scalars.columns(scalars=np.ascontiguousarray(values, dtype=np.float64)))
+
+
+def log_case(rec: rr.RecordingStream, full: Fleet, facts: ViewFacts, *, decimate: int = 1,
+             planned: pd.DataFrame | None = None, utility: Utility | None = None,
+             extra_colour_rows: np.ndarray | None = None) -> None:
+    """Everything about one density case, on every `decimate`-th sample; the drag-area changes
+    keep their exact instants. `extra_colour_rows` (full-grid rows) must carry colours too
+    (see stream.py). `full` needs velocities when a plan is given."""
+    keep = decimation_rows(full.n_times, decimate)
+    fleet = full if len(keep) == full.n_times else full.rows(keep)
+    colour_rows = change_rows(full.area_m2)
+    if extra_colour_rows is not None:
+        colour_rows = np.union1d(colour_rows, extra_colour_rows)
+    log_sats(rec, fleet, full, colour_rows, facts)
+    log_trails(rec, fleet)
+
+    case = full.case
+    palette = satellite_palette(full.n_sats)
+    labels = [f"{name} ({case})" for name in full.names]
+    separations = successive_separations_deg(fleet.arglat_mean_deg)
+    if full.n_sats > 1:
+        log_series(rec, paths.plot(paths.SEPARATION, case, "achieved"), fleet, None, separations,
+                   [f"{p} ({case})" for p in pair_names(full.names)], palette[:-1])
+    log_series(rec, paths.plot(paths.ALTITUDE, case), fleet, None, fleet.altitude_km, labels, palette)
+    log_series(rec, paths.plot(paths.DENSITY, case), fleet, None,
+               fleet.density_kg_m3 * KG_M3_TO_KG_KM3, labels, palette)
+    area_rows = np.union1d(change_rows(full.area_m2), [full.n_times - 1])
+    log_series(rec, paths.plot(paths.AREA, case), full, area_rows, full.area_m2[area_rows], labels,
+               palette, steps=True)
+    if utility is not None and full.n_sats > 1:
+        log_series(rec, paths.plot(paths.UTILITY, case, "achieved"), fleet, None,
+                   _accumulated(utility, fleet.elapsed_s, separations), [f"achieved ({case})"],
+                   palette[:1])
+    plan = planned_on_grid(planned, fleet) if planned is not None else None
+    if plan is not None:
+        log_planned(rec, fleet, plan, palette, utility)
+
+
+def log_planned(rec: rr.RecordingStream, fleet: Fleet, plan: PlannedPhases, palette: np.ndarray,
+                utility: Utility | None) -> None:
+    """Ghost markers at the planned phases, planned separations and their utility."""
+    case = fleet.case
+    ghosts = ghost_positions_km(fleet, plan)
+    path = paths.planned(case)
+    rec.log(path, rr.Points3D.from_fields(colors=[PLANNED_RGBA], radii=[GHOST_RADIUS]), static=True)
+    rec.send_columns(path, indexes=time_columns(fleet, plan.rows),
+                     columns=rr.Points3D.columns(positions=ghosts.reshape(-1, 3).astype(np.float32))
+                     .partition(np.full(len(plan.rows), len(plan.columns))))
+    names = [fleet.names[k] for k in plan.columns]
+    if len(names) < 2:
+        return
+    separations = successive_separations_deg(plan.arglat_deg)
+    log_series(rec, paths.plot(paths.SEPARATION, case, "planned"), fleet, plan.rows, separations,
+               [f"{p} planned ({case})" for p in pair_names(names)],
+               _faded(palette[plan.columns[:-1]]), width=1.0)
+    if utility is not None:
+        log_series(rec, paths.plot(paths.UTILITY, case, "planned"), fleet, plan.rows,
+                   _accumulated(utility, fleet.elapsed_s[plan.rows], separations),
+                   [f"planned ({case})"], _faded(palette[:1]), width=1.0)
+
+
+def _accumulated(utility: Utility, times_s: np.ndarray, separations_deg: np.ndarray) -> np.ndarray:
+    """The hook's (K,) output as one scalar column."""
+    return np.asarray(utility(times_s, np.radians(separations_deg.T)), dtype=float).reshape(-1, 1)
+
+
+def _faded(rgba: np.ndarray) -> np.ndarray:
+    """Planned lines: the satellite's colour, half transparent."""
+    faded = np.array(rgba, dtype=np.uint8, copy=True)
+    faded[..., 3] = 128
+    return faded
+
+
+def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str] | None = None,
+            planned: pd.DataFrame | None = None, utility: Utility | None = None,
+            rotate_earth: bool = True, blueprint: bool = True) -> None:
+    """A finished run (validation.replay.Run): the Earth, then every (chosen) case, then the
+    default blueprint. `planned` and `utility` are the planners' hooks (see planned.py and
+    `Utility`); `rotate_earth` False leaves the Earth fixed in GCRF."""
+    facts = ViewFacts.from_run(run)
+    chosen = _chosen_cases(facts.cases, cases)
+    fleets = fleets_from_table(run.trajectories, chosen, velocities=planned is not None)
+    if blueprint:
+        rec.send_blueprint(default_blueprint(chosen, facts.period_s, utility=utility is not None))
+    log_scene_frame(rec)
+    first = fleets[0]
+    log_earth(rec, first.rows(decimation_rows(first.n_times, decimate)) if rotate_earth else None)
+    for fleet in fleets:
+        log_case(rec, fleet, facts, decimate=decimate, planned=planned, utility=utility)
+
+
+def _chosen_cases(available: list[str], wanted: list[str] | None) -> list[str]:
+    if not wanted:
+        return list(available)
+    unknown = [c for c in wanted if c not in available]
+    if unknown:
+        raise InputError("--case", f"no density case {', '.join(map(repr, unknown))} in this run",
+                         f"choose from {', '.join(available)}")
+    return list(dict.fromkeys(wanted))

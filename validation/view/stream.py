@@ -1,0 +1,114 @@
+"""Stream a replay to Rerun while it runs: `replay(..., on_piece=streamer.on_piece)`.
+
+Satellites arrive one at a time (from worker threads) but a case is one Points3D entity with every
+satellite in each row, so each arrival re-sends the case's positions with the satellites
+finished so far, on a coarse preview grid capped at `preview_budget` samples (a 105-satellite
+71-day case re-sent whole at each arrival would be ~50× the final data). The latest row at a
+time wins in the viewer, so every preview replaces the previous one; when the last satellite of a
+case arrives the case is logged in full, as `dragval view` logs it, on a grid that contains the
+preview grid so no preview row outlives it. The colours, logged only where the drag area changes,
+also get a row at every preview time for the same reason.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import rerun as rr
+
+from .blueprint import default_blueprint
+from .facts import ViewFacts
+from .fleet import case_rows, decimation_rows, fleet_from_table
+from .recording import log_case, log_earth, log_sats, log_scene_frame
+from .session import VIEW_FILE, close_stream
+
+PREVIEW_BUDGET = 400_000      # satellite-samples per preview
+
+
+def preview_stride(n_sats: int, n_times: int, decimate: int, budget: int = PREVIEW_BUDGET) -> int:
+    """A multiple of `decimate`, so the final grid holds every preview row."""
+    coarse = max(1, math.ceil(n_sats * n_times / budget))
+    return decimate * math.ceil(coarse / decimate)
+
+
+class Streamer:
+    def __init__(self, rec: rr.RecordingStream, facts: ViewFacts, *, decimate: int = 1,
+                 rotate_earth: bool = True, move_into_run: Path | None = None,
+                 preview_budget: int = PREVIEW_BUDGET):
+        self.rec = rec
+        self.facts = facts
+        self.decimate = decimate
+        self.rotate_earth = rotate_earth
+        self.move_into_run = move_into_run
+        self.preview_budget = preview_budget
+        self.pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
+        self.previewed: dict[str, np.ndarray] = {}
+        self.logged: set[str] = set()
+        self.started = False
+        self.lock = threading.Lock()
+        rec.send_blueprint(default_blueprint(facts.cases, facts.period_s))
+        log_scene_frame(rec)
+
+    @classmethod
+    def from_scenario(cls, scenario, rec: rr.RecordingStream, **options) -> "Streamer":
+        return cls(rec, ViewFacts.from_scenario(scenario), **options)
+
+    def on_piece(self, frame: pd.DataFrame) -> None:
+        """One satellite's finished trajectory table (any density case)."""
+        case = str(frame["case"].iloc[0])
+        with self.lock:
+            arrived = self.pieces[case]
+            arrived[int(frame["sat_index"].iloc[0])] = frame
+            fleet = fleet_from_table(pd.concat([arrived[k] for k in sorted(arrived)],
+                                               ignore_index=True))
+            self._ensure_earth(fleet)
+            if len(arrived) == len(self.facts.names):
+                self._log_complete(case, fleet)
+            else:
+                stride = preview_stride(len(self.facts.names), fleet.n_times, self.decimate,
+                                        self.preview_budget)
+                rows = decimation_rows(fleet.n_times, stride)
+                preview = fleet.rows(rows)
+                log_sats(self.rec, preview, preview, np.arange(len(rows)), self.facts)
+                self.previewed[case] = rows
+
+    def _ensure_earth(self, fleet) -> None:
+        # the Earth turns on the run's time grid, known once the first satellite is in
+        if not self.started:
+            self.started = True
+            log_earth(self.rec, fleet.rows(decimation_rows(fleet.n_times, self.decimate))
+                      if self.rotate_earth else None)
+
+    def _log_complete(self, case: str, fleet) -> None:
+        log_case(self.rec, fleet, self.facts, decimate=self.decimate,
+                 extra_colour_rows=self.previewed.get(case))
+        self.logged.add(case)
+        self.pieces[case] = {}          # the table is in the run folder now; free the memory
+
+    def close(self, run_dir: Path | None = None) -> None:
+        """Finish the recording. With the finished `run_dir`, cases whose satellites were resumed
+        from an earlier run (and so never passed through on_piece) are logged from it, and a
+        recording saved beside the run (`move_into_run`: the run folder did not exist when
+        streaming began) is moved into it as view.rrd."""
+        from ..replay import load_run
+
+        with self.lock:
+            missing = [c for c in self.facts.cases if c not in self.logged]
+            if run_dir is not None and missing:
+                run = load_run(run_dir)
+                for case in missing:
+                    fleet = fleet_from_table(case_rows(run.trajectories, case))
+                    self._ensure_earth(fleet)
+                    self._log_complete(case, fleet)
+            close_stream(self.rec)
+        if run_dir is not None and self.move_into_run is not None:
+            target = Path(run_dir) / VIEW_FILE
+            shutil.move(str(self.move_into_run), target)
+            print(f"dragval: Rerun recording saved as {target}", file=sys.stderr)
+            self.move_into_run = None
