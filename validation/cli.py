@@ -88,7 +88,7 @@ def _cmd_tables(args) -> int:
         else:
             out = Path(args.out or "reports/sin_2017")
             table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=update,
-                                    threads=args.threads, quick=args.quick)
+                                    threads=args.threads, full=args.full)
     finally:
         bar.close()
     print(table.to_string(index=False))
@@ -118,7 +118,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="report folder (default reports/<paper>)")
     p.add_argument("--runs", default="runs", help="where the replay run folders go (reused when unchanged)")
     p.add_argument("--threads", type=int)
-    p.add_argument("--quick", action="store_true", help="sin-2017: skip the N = 105 replays")
+    p.add_argument("--full", action="store_true",
+                   help="sin-2017: also replay the N = 105 plans (~15,000 satellite-days each)")
     p.set_defaults(func=_cmd_tables)
 
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")

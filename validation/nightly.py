@@ -12,6 +12,7 @@ so a summary on disk always describes one whole nightly.
 from __future__ import annotations
 
 import argparse
+import logging
 import math
 import sys
 import time
@@ -183,6 +184,19 @@ def _run_one(item: Selected, out: Path, entries: dict[str, baseline.Entry], thre
 
 
 @contextmanager
+def _quiet(name: str):
+    # Some library puts a handler on the root logger, so distributed's INFO chatter (each
+    # worker starting and stopping) would otherwise fill the nightly log.
+    logger = logging.getLogger(name)
+    level = logger.level
+    logger.setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
+
+
+@contextmanager
 def dask_client(address: str | None):
     """A distributed.Client for `--dask`: a scheduler address, or `local` for a cluster on
     this machine; None gives None (local threads)."""
@@ -192,10 +206,13 @@ def dask_client(address: str | None):
     from distributed import Client, LocalCluster
 
     if address == "local":
-        # processes, because each worker needs its own JVM; loopback only and no dashboard,
-        # so nothing listens beyond this machine
-        with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                          dashboard_address=None) as cluster, Client(cluster) as client:
+        # Processes, because each worker needs its own JVM. Everything on loopback: the
+        # scheduler's HTTP server (health routes, no dashboard) takes a free port there rather
+        # than 8787, which another engineer's cluster may hold.
+        with _quiet("distributed"), LocalCluster(
+                n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                dashboard_address="127.0.0.1:0", scheduler_kwargs={"dashboard": False}) as cluster, \
+                Client(cluster) as client:
             yield client
         return
     try:

@@ -92,6 +92,60 @@ def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
     return table
 
 
+SIN_TEMPLATE = "sin_2017_n5_lp.yaml"
+
+
+def ring_spacing_error_deg(final_successive_deg) -> float:
+    """Worst deviation from the even ring 360/N, closing pair included (N−1 successive
+    separations given; the closing one is what is left of 360°)."""
+    seps = list(final_successive_deg)
+    n = len(seps) + 1
+    closing = 360.0 - sum(seps)
+    return max(abs(s - 360.0 / n) for s in seps + [closing])
+
+
+def sin_2017(scenarios: Path, out: Path, runs: Path, *,
+             progress: Callable[[float, float], None] | None = None,
+             threads: int | None = None, full: bool = False) -> pd.DataFrame:
+    """The Sin 2017 / Andenmatten 2018 tables with Orekit columns into `out`.
+
+    Every plan is replayed with the template scenario's truth model (sin_2017_n5_lp.yaml) for
+    its fleet size. N = 105 replays (2 × 7455 satellite-days per plan) run only with `full`."""
+    from .planners.sin2017 import tables as st
+    from .planning_sin2017 import sin2017_params
+    from .replay import replay
+    from .scenario import NominalSchedule
+    from .schedule import intervals_from_frame
+
+    template, base = load_scenario(scenarios / SIN_TEMPLATE)
+    params, _ = sin2017_params(template)
+    runs_used: dict[str, Run] = {}
+
+    def replay_cb(schedule_df: pd.DataFrame, meta: dict) -> dict:
+        n = int(meta["params"]["n_sat"])
+        if n > 5 and not full:
+            return {}
+        fleet = template.fleet.model_copy(update={"count": n})
+        scenario = template.model_copy(update={
+            "name": f"sin_2017_{meta['case_id']}", "fleet": fleet, "planner": None,
+            "schedule": NominalSchedule(kind="nominal")})
+        run = load_run(replay(scenario, base, runs / scenario.name, progress=progress, threads=threads,
+                              intervals=intervals_from_frame(schedule_df)))
+        runs_used[meta["case_id"]] = run
+        cells = {}
+        for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
+            m = run.metrics[_case_label(run, density)]
+            cells[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
+            cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(
+                m["final_successive_separation_deg"].values())
+        return cells
+
+    out.mkdir(parents=True, exist_ok=True)
+    table = st.build_tables(out, replay_cb, params=params.with_edges(n_sat=5), epoch_utc=template.epoch)
+    _replay_manifest(out, runs_used)
+    return table
+
+
 def _replay_manifest(out: Path, runs: dict[str, Run]) -> None:
     """Which run folders (and cache keys) a report was built from."""
     from .storage import write_json_atomic
@@ -101,4 +155,4 @@ def _replay_manifest(out: Path, runs: dict[str, Run]) -> None:
             "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
 
 
-__all__ = ["achieved_series", "li_mason_2014"]
+__all__ = ["achieved_series", "li_mason_2014", "ring_spacing_error_deg", "sin_2017"]

@@ -35,11 +35,11 @@ Utility = Callable[[np.ndarray, np.ndarray], np.ndarray]
 SAT_RADIUS = rr.components.Radius.ui_points(6.0)
 GHOST_RADIUS = rr.components.Radius.ui_points(4.0)
 TRAIL_RADIUS = rr.components.Radius.ui_points(1.0)
-# Trail points every ~2 min, in strips of a few points: the viewer joins the strips of the last
+# Trail points every ~2 min, in strips spanning ~6 min: the viewer joins the strips of the last
 # orbit (blueprint time range); stamping each strip at its first sample makes the track reach
-# the satellite, running at most a strip's span (~6 min) ahead of it.
+# the satellite, running at most one strip's span ahead of it.
 TRAIL_SPACING_S = 120.0
-TRAIL_STRIP_POINTS = 4
+TRAIL_STRIP_SPAN_S = 360.0
 KG_M3_TO_KG_KM3 = 1e9
 # the Arrow type Rerun gives LineStrip3D, read off its own converter
 _LINE_STRIP_TYPE = rr.components.LineStrip3DBatch(np.zeros((1, 2, 3), np.float32)).as_arrow_array().type
@@ -86,24 +86,25 @@ def log_sats(rec: rr.RecordingStream, fleet: Fleet, colours_from: Fleet, colour_
 
 
 def trail_strip_rows(elapsed_s: np.ndarray) -> np.ndarray:
-    """(strips, TRAIL_STRIP_POINTS) sample indices, consecutive strips sharing an end point."""
+    """(strips, points per strip) sample indices, consecutive strips sharing an end point."""
     step_s = float(np.median(np.diff(elapsed_s))) if len(elapsed_s) > 1 else TRAIL_SPACING_S
     stride = max(1, int(round(TRAIL_SPACING_S / step_s)))
-    starts = np.arange(0, max(len(elapsed_s) - 1, 1), stride * (TRAIL_STRIP_POINTS - 1))
-    rows = starts[:, None] + stride * np.arange(TRAIL_STRIP_POINTS)[None, :]
+    segments = max(1, int(round(TRAIL_STRIP_SPAN_S / (stride * step_s))))
+    starts = np.arange(0, max(len(elapsed_s) - 1, 1), stride * segments)
+    rows = starts[:, None] + stride * np.arange(segments + 1)[None, :]
     return np.minimum(rows, len(elapsed_s) - 1)
 
 
 def log_trails(rec: rr.RecordingStream, fleet: Fleet) -> None:
     rows = trail_strip_rows(fleet.elapsed_s)
     strips = fleet.xyz_km[rows]                                   # (strips, points, N, 3)
+    per_strip = rows.shape[1]
     strips = np.ascontiguousarray(strips.transpose(0, 2, 1, 3), dtype=np.float32)
     path = paths.trails(fleet.case)
     rec.log(path, rr.LineStrips3D.from_fields(radii=[TRAIL_RADIUS],
                                               colors=satellite_palette(fleet.n_sats)), static=True)
     rec.send_columns(path, indexes=time_columns(fleet, rows[:, 0]),
-                     columns=rr.LineStrips3D.columns(strips=strips_array(strips.reshape(-1, 3),
-                                                                         TRAIL_STRIP_POINTS))
+                     columns=rr.LineStrips3D.columns(strips=strips_array(strips.reshape(-1, 3), per_strip))
                      .partition(np.full(len(rows), fleet.n_sats)))
 
 
