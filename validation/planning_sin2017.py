@@ -58,11 +58,13 @@ def _plan(scenario: Scenario) -> PlanResult:
     p, opts = sin2017_params(scenario)
     method = scenario.planner.method
     if method == "sin2017-lp":
-        u, info = plan_open_loop(p).u_m2, {}
+        plan = plan_open_loop(p)
+        u, info = plan.u_m2, {"predicted_drop_km": plan.predicted_drop_m / 1e3}
     elif method == "sin2017-mpc":
         res = run_mpc(p, lp_method=str(opts["lp_method"]))
         u = res.u_m2
-        info = {"feasible": bool(res.feasible), "relaxed_days": [d.day for d in res.days if d.relaxed]}
+        info = {"feasible": bool(res.feasible), "relaxed_days": [d.day for d in res.days if d.relaxed],
+                "predicted_drop_km": res.final_drop_m / 1e3}
         if not res.feasible:
             from .errors import InfeasiblePlan
 
@@ -75,12 +77,13 @@ def _plan(scenario: Scenario) -> PlanResult:
 
             raise InfeasiblePlan("planner", f"IPOPT found no feasible plan ({res.ipopt_status})",
                                  "relax options.eps_theta_deg or lengthen horizon_days")
-        u, info = res.u_m2, {"ipopt_status": str(res.ipopt_status)}
+        u, info = res.u_m2, {"ipopt_status": str(res.ipopt_status), "predicted_drop_km": res.drop_m / 1e3}
     sim = propagate(initial_state(p), u, p)
     t_s = np.arange(sim.dtheta_rad.shape[1]) * p.dt_s
     planned = pd.DataFrame({"time_s": t_s,
                             **{f"theta_{i}_deg": np.degrees(sim.dtheta_rad[i]) for i in range(p.n_sat)},
                             **{f"dr_{i}_m": sim.dr_m[i] for i in range(p.n_sat)}})
+    # the plan re-simulated in the discrete nonlinear model (the LP predicts with frozen sensitivities)
     info["model_drop_km"] = float(np.max(-sim.dr_m[:, -1]) / 1e3)
     return PlanResult(method, plan_to_schedule(u, scenario.epoch, p.dt_s), planned, u, info)
 
