@@ -96,6 +96,36 @@ def _cmd_tables(args) -> int:
     return 0
 
 
+def _cmd_lifetime_fit(args) -> int:
+    from .lifetime_runs import decay_lifetimes, fit_samples
+    from .planners.li_mason.lifetime import LifetimeModel, plot_lifetime_figure
+    from .storage import write_json_atomic
+
+    density = ({"mode": "constant", "rho_kg_m3": args.rho_kg_m3} if args.rho_kg_m3
+               else {"mode": "variable", "model": args.model})
+    samples = decay_lifetimes(args.altitudes_km, epoch=args.epoch, floor_km=args.floor_km,
+                              max_days=args.max_days, density=density, threads=args.threads)
+    for s in samples:
+        print(f"  {s.altitude_km:6.1f} km  v = {s.speed_m_s:8.2f} m/s  lifetime "
+              + (f"{s.lifetime_days:8.1f} days" if s.reached_floor else f"> {args.max_days:g} days"))
+    try:
+        c1, c2 = fit_samples(samples)
+    except ValueError as exc:
+        raise InputError("--max-days", str(exc), "raise --max-days or lower the altitudes") from None
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_atomic(out / "lifetime_fit.json", {
+        "c1_s": c1, "c2_s_per_m": c2, "floor_km": args.floor_km, "epoch": args.epoch,
+        "density": density, "samples": [s.__dict__ for s in samples],
+        "command": "dragval lifetime-fit " + " ".join(sys.argv[2:])})
+    ok = [s for s in samples if s.reached_floor]
+    plot_lifetime_figure([s.speed_m_s for s in ok], [s.lifetime_days * 86400 for s in ok],
+                         LifetimeModel(c1, c2), out / "fig1_lifetime_orekit.png",
+                         f"Lifetime to {args.floor_km:g} km from Orekit decay runs ({density.get('model', 'constant')})")
+    print(f"lifetime: {{c1_s: {c1:.6e}, c2_s_per_m: {c2:.8g}}}   -> {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="dragval",
@@ -121,6 +151,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--full", action="store_true",
                    help="sin-2017: also replay the N = 105 plans (~15,000 satellite-days each)")
     p.set_defaults(func=_cmd_tables)
+
+    p = sub.add_parser("lifetime-fit", help="fit L(v) = c1 exp(c2 v) to Orekit decay runs (Li & Mason Fig. 1)")
+    p.add_argument("--altitudes-km", type=float, nargs="+", default=[350, 375, 400, 425, 450])
+    p.add_argument("--floor-km", type=float, default=150.0, help="lifetime ends at this geodetic altitude")
+    p.add_argument("--max-days", type=float, default=3650.0)
+    p.add_argument("--model", default="nrlmsise00", choices=["nrlmsise00", "dtm2000", "jb2008", "harris-priester"])
+    p.add_argument("--rho-kg-m3", type=float, help="constant density instead of a model")
+    p.add_argument("--epoch", default="2014-02-11T00:00:00Z")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--out", default="reports/li_mason_2014")
+    p.set_defaults(func=_cmd_lifetime_fit)
 
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")
     p.set_defaults(func=_cmd_schema)

@@ -31,13 +31,19 @@ def initial_orbit(orbit: InitialOrbit, offsets: OrbitOffsets, date, env: Environ
         PositionAngleType.TRUE, env.inertial, date, env.mu_m3_s2)
 
 
-def integrator(settings: Integrator, orbit):
+def _orbit_type(settings: Integrator):
     from org.orekit.orbits import OrbitType
-    from org.orekit.propagation import ToleranceProvider
+
+    return {"cartesian": OrbitType.CARTESIAN, "equinoctial": OrbitType.EQUINOCTIAL}[settings.orbit_type]
+
+
+def integrator(settings: Integrator, orbit):
     from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+    from org.orekit.orbits import PositionAngleType
+    from org.orekit.propagation import ToleranceProvider
 
     tol = ToleranceProvider.getDefaultToleranceProvider(settings.position_tolerance_m).getTolerances(
-        orbit, OrbitType.CARTESIAN)
+        orbit, _orbit_type(settings), PositionAngleType.TRUE)
     return DormandPrince853Integrator(settings.min_step_s, settings.max_step_s, tol[0], tol[1])
 
 
@@ -58,12 +64,13 @@ class SatelliteJob:
 
 def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaProfile,
                      atmosphere, env: Environment, to_date):
-    from org.orekit.orbits import OrbitType
+    from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
     from org.orekit.propagation.numerical import NumericalPropagator
 
     prop = NumericalPropagator(integrator(truth.integrator, orbit))
-    prop.setOrbitType(OrbitType.CARTESIAN)
+    prop.setOrbitType(_orbit_type(truth.integrator))
+    prop.setPositionAngleType(PositionAngleType.TRUE)
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
     for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date):
         prop.addForceModel(force)

@@ -9,6 +9,7 @@ Library API (a notebook calls these directly; the CLI is a thin layer over them)
 
 from __future__ import annotations
 
+import functools
 import json
 import platform
 import threading
@@ -49,8 +50,11 @@ def check_scenario(scenario: Scenario, base: Path, intervals=None) -> list[AreaP
     return profiles
 
 
+@functools.lru_cache(maxsize=1)
 def code_digest() -> str:
-    """Digest of the package's own source: a code change invalidates cached results."""
+    """Digest of the package's own source: a code change invalidates cached results.
+
+    Computed once per process, so a long run keys its results by the code it loaded."""
     import hashlib
 
     h = hashlib.sha256()
@@ -104,13 +108,15 @@ def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, na
 
 def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
                         env: Environment, *, step_handlers=(), on_sampler=None,
-                        weather_step_s: float | None = None) -> np.ndarray:
+                        weather_step_s: float | None = None,
+                        stop_altitude_m: float | None = None) -> np.ndarray:
     """Propagate one fleet member over the run span; rows of `sampling.COLUMNS`.
 
     `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
     them to see where integrator steps end); `on_sampler` receives the sampler before the
     propagation starts, so progress can be read while it runs. `weather_step_s` ends steps on
-    the space-weather grid (atmosphere.weather_step_s).
+    the space-weather grid (atmosphere.weather_step_s). `stop_altitude_m` ends the propagation
+    when the geodetic altitude falls through it (decay runs); the rows end there.
     """
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
@@ -128,6 +134,12 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
         detector = weather_grid_detector(weather_step_s, epoch, epoch.shiftedBy(duration_s), env.utc)
         if detector is not None:
             prop.addEventDetector(detector)
+    if stop_altitude_m is not None:
+        from org.orekit.propagation.events import AltitudeDetector
+        from org.orekit.propagation.events.handlers import StopOnDecreasing
+
+        prop.addEventDetector(AltitudeDetector(float(stop_altitude_m), env.earth)
+                              .withHandler(StopOnDecreasing()))
     if on_sampler is not None:
         on_sampler(sampler)
     prop.propagate(epoch.shiftedBy(duration_s))

@@ -226,6 +226,9 @@ class Integrator(_Strict):
     """Defaults were chosen on the speed/accuracy frontier (see reports/benchmarks.md)."""
 
     type: Literal["dormand_prince_853"] = "dormand_prince_853"
+    orbit_type: Literal["cartesian", "equinoctial"] = Field(
+        "cartesian", description="state integrated: equinoctial elements make Kepler motion "
+                                 "nearly linear, so the same accuracy needs fewer steps")
     position_tolerance_m: float = Field(1.0, gt=0, le=100)
     min_step_s: float = Field(1e-3, gt=0)
     max_step_s: float = Field(300.0, gt=0, le=3000)

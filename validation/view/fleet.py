@@ -58,38 +58,51 @@ def fleet_from_table(case_traj: pd.DataFrame, *, velocities: bool = False) -> Fl
     cases = pd.unique(case_traj["case"])
     if len(cases) != 1:
         raise ValueError(f"expected one density case, got {list(cases)}")
-    sat = case_traj["sat_index"].to_numpy()
-    t = case_traj["elapsed_s"].to_numpy()
-    # replay concatenates satellites in fleet order, each in time order: skip the sort then
-    ordered = bool(np.all((np.diff(sat) > 0) | ((np.diff(sat) == 0) & (np.diff(t) > 0))))
-    if not ordered:
+    if not _satellite_major(case_traj):
         case_traj = case_traj.sort_values(["sat_index", "elapsed_s"], kind="stable")
-        sat = case_traj["sat_index"].to_numpy()
-        t = case_traj["elapsed_s"].to_numpy()
-    sat_index, starts = np.unique(sat, return_index=True)
-    n = len(sat_index)
+    sat = case_traj["sat_index"].to_numpy()
+    starts = np.flatnonzero(np.r_[True, sat[1:] != sat[:-1]])
+    n = len(starts)
     if len(case_traj) % n:
         raise ValueError("satellites have different numbers of samples")
     t_count = len(case_traj) // n
-    grid = t.reshape(n, t_count)
+    grid = case_traj["elapsed_s"].to_numpy().reshape(n, t_count)
     if not np.all(grid == grid[:1]):
         raise ValueError("satellites are not sampled on one time grid")
 
-    def wide(column: str, scale: float = 1.0) -> np.ndarray:
-        values = case_traj[column].to_numpy(dtype=float).reshape(n, t_count).T
-        return np.ascontiguousarray(values * scale if scale != 1.0 else values)
+    def wide(column: str) -> np.ndarray:
+        return np.ascontiguousarray(case_traj[column].to_numpy(dtype=float).reshape(n, t_count).T)
 
-    def vectors(columns: tuple[str, str, str]) -> np.ndarray:
-        return np.stack([wide(c, 1e-3) for c in columns], axis=-1)
+    def vectors_km(columns: tuple[str, str, str]) -> np.ndarray:
+        out = np.empty((t_count, n, 3))
+        for k, column in enumerate(columns):
+            out[:, :, k] = case_traj[column].to_numpy(dtype=float).reshape(n, t_count).T
+        out *= 1e-3
+        return out
 
     times = case_traj["time_utc"].iloc[:t_count]
     time_utc = times.dt.tz_convert("UTC").dt.tz_localize(None).to_numpy().astype("datetime64[ns]")
-    names = [str(v) for v in case_traj["satellite"].iloc[starts]]
     return Fleet(
-        case=str(cases[0]), names=names, sat_index=sat_index.astype(int),
-        elapsed_s=grid[0].astype(float), time_utc=time_utc, xyz_km=vectors(("x_m", "y_m", "z_m")),
-        vxyz_km_s=vectors(("vx_m_s", "vy_m_s", "vz_m_s")) if velocities else None,
+        case=str(cases[0]), names=[str(v) for v in case_traj["satellite"].iloc[starts]],
+        sat_index=sat[starts].astype(int), elapsed_s=grid[0].astype(float), time_utc=time_utc,
+        xyz_km=vectors_km(("x_m", "y_m", "z_m")),
+        vxyz_km_s=vectors_km(("vx_m_s", "vy_m_s", "vz_m_s")) if velocities else None,
         **{c: wide(c) for c in _WIDE})
+
+
+def _satellite_major(case_traj: pd.DataFrame) -> bool:
+    """Rows in blocks of one satellite each, in fleet order, each block in time order: how
+    replay writes them, so the (costly) sort can be skipped."""
+    sat = case_traj["sat_index"].to_numpy()
+    starts = np.flatnonzero(np.r_[True, sat[1:] != sat[:-1]])
+    n = len(starts)
+    if len(sat) % n or np.any(np.diff(sat[starts]) <= 0):
+        return False
+    t_count = len(sat) // n
+    if np.any(starts != np.arange(n) * t_count):
+        return False
+    t = case_traj["elapsed_s"].to_numpy().reshape(n, t_count)
+    return bool(np.all(np.diff(t[0]) > 0) and np.all(t == t[:1]))
 
 
 def fleets_from_table(traj: pd.DataFrame, cases: list[str], *, velocities: bool = False) -> list[Fleet]:

@@ -55,8 +55,10 @@ def log_scene_frame(rec: rr.RecordingStream) -> None:
     rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
 
 
-def log_earth(rec: rr.RecordingStream, fleet: Fleet | None = None) -> None:
-    """WGS84 ellipsoid and graticule; turning with GMST on the fleet's grid when given."""
+def log_earth(rec: rr.RecordingStream, fleet: Fleet | None = None,
+              rows: np.ndarray | None = None) -> None:
+    """WGS84 ellipsoid and graticule; turning with GMST on the fleet's grid (`rows` of it)
+    when given."""
     rec.log(paths.EARTH, rr.Ellipsoids3D(half_sizes=[[WGS84_A_KM, WGS84_A_KM, WGS84_B_KM]],
                                          colors=[EARTH_RGBA], fill_mode=rr.components.FillMode.Solid),
             static=True)
@@ -64,8 +66,9 @@ def log_earth(rec: rr.RecordingStream, fleet: Fleet | None = None) -> None:
                                              radii=[rr.components.Radius.ui_points(0.7)]),
             static=True)
     if fleet is not None:
-        quaternions = z_rotation_quaternions_xyzw(gmst_rad(fleet.time_utc)).astype(np.float32)
-        rec.send_columns(paths.EARTH, indexes=time_columns(fleet),
+        utc = fleet.time_utc if rows is None else fleet.time_utc[rows]
+        quaternions = z_rotation_quaternions_xyzw(gmst_rad(utc)).astype(np.float32)
+        rec.send_columns(paths.EARTH, indexes=time_columns(fleet, rows),
                          columns=rr.Transform3D.columns(quaternion=quaternions))
 
 
@@ -213,7 +216,7 @@ def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str]
         rec.send_blueprint(default_blueprint(chosen, facts.period_s, utility=utility is not None))
     log_scene_frame(rec)
     first = fleets[0]
-    log_earth(rec, first.rows(decimation_rows(first.n_times, decimate)) if rotate_earth else None)
+    log_earth(rec, first if rotate_earth else None, decimation_rows(first.n_times, decimate))
     for fleet in fleets:
         log_case(rec, fleet, facts, decimate=decimate, planned=planned, utility=utility)
 

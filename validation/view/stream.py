@@ -82,8 +82,8 @@ class Streamer:
         # the Earth turns on the run's time grid, known once the first satellite is in
         if not self.started:
             self.started = True
-            log_earth(self.rec, fleet.rows(decimation_rows(fleet.n_times, self.decimate))
-                      if self.rotate_earth else None)
+            log_earth(self.rec, fleet if self.rotate_earth else None,
+                      decimation_rows(fleet.n_times, self.decimate))
 
     def _log_complete(self, case: str, fleet) -> None:
         log_case(self.rec, fleet, self.facts, decimate=self.decimate,

@@ -1,0 +1,78 @@
+"""Orbital lifetime from our own decay runs: the data behind L(v) = c1 exp(c2 v) (Li & Mason
+Figure 1, whose STK-derived constants are unpublished).
+
+Each sample is one satellite at nominal area propagated from a circular orbit until its geodetic
+altitude falls through `floor_km`. The decay model is reduced on purpose: J2 gravity and drag
+(NRLMSISE-00 by default). Tesserals, SRP and third bodies move the mean semi-major axis by
+metres over a lifetime of ~10⁴ km of cumulative decay, while they would triple the cost.
+"""
+
+from __future__ import annotations
+
+import math
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import runtime
+from .atmosphere import build_atmosphere, weather_step_s
+from .forces import environment
+from .replay import propagate_satellite
+from .sampling import COLUMNS
+from .scenario import parse_scenario
+from .schedule import resolve_profiles
+
+
+@dataclass(frozen=True)
+class LifetimeSample:
+    altitude_km: float
+    speed_m_s: float
+    lifetime_days: float
+    reached_floor: bool
+
+
+def decay_scenario(altitude_km: float, epoch: str, max_days: float, density: dict, spacecraft: dict | None):
+    return parse_scenario({
+        "name": f"decay-{altitude_km:g}", "epoch": epoch, "duration_days": max_days,
+        "sample_step_s": 86400.0 / 4,
+        "spacecraft": spacecraft or {},
+        "fleet": {"count": 1, "orbit": {"altitude_km": altitude_km, "inclination_deg": 51.6}},
+        "truth": {"gravity": {"degree": 2, "order": 0}, "srp": {"enabled": False},
+                  "third_bodies": {"sun": False, "moon": False}, "density": density},
+    })
+
+
+def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_km: float = 150.0,
+                    max_days: float = 3650.0, density: dict | None = None,
+                    spacecraft: dict | None = None, threads: int = 2) -> list[LifetimeSample]:
+    """Lifetime at each initial altitude, in parallel threads of the one JVM."""
+    density = density or {"mode": "variable", "model": "nrlmsise00"}
+    runtime.start()
+    env = environment()
+    t_col, a_col = COLUMNS.index("elapsed_s"), COLUMNS.index("altitude_m")
+
+    def one(altitude_km: float) -> LifetimeSample:
+        sc = decay_scenario(altitude_km, epoch, max_days, density, spacecraft)
+        atm = build_atmosphere(sc.truth.density[0], env.earth)
+        (profile,) = resolve_profiles(sc, Path("."))
+        rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]),
+                                   stop_altitude_m=floor_km * 1e3)
+        reached = rows[-1, t_col] < max_days * 86400.0 - 1.0
+        a0 = 6378137.0 + altitude_km * 1e3
+        return LifetimeSample(altitude_km, math.sqrt(env.mu_m3_s2 / a0),
+                              float(rows[-1, t_col] / 86400.0) if reached else math.nan, bool(reached))
+
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        return list(pool.map(one, altitudes_km))
+
+
+def fit_samples(samples: list[LifetimeSample]):
+    """(c1_s, c2_s_per_m) from the samples that reached the floor."""
+    from .planners.li_mason.lifetime import fit_lifetime
+
+    ok = [s for s in samples if s.reached_floor]
+    if len(ok) < 2:
+        raise ValueError("fewer than two decay runs reached the floor: raise max_days")
+    return fit_lifetime(np.array([s.speed_m_s for s in ok]), np.array([s.lifetime_days * 86400.0 for s in ok]))
