@@ -69,17 +69,21 @@ def throughput(quick: bool) -> dict:
     return {"sat_days_per_run": 4 * days, **results}
 
 
-def accuracy(quick: bool) -> dict:
-    """Along-track separation after 71 days: default integrator vs a tight reference."""
+REFERENCE = {"orbit_type": "cartesian", "position_tolerance_m": 1e-5, "max_step_s": 30.0}
+
+
+def accuracy(quick: bool, candidate: dict | None = None) -> dict:
+    """Along-track separation after 71 days: an integrator setting (default: the scenario
+    defaults) against a tight reference (Cartesian, 1e-5 m, max step 30 s)."""
     days = 20 if quick else 71
     intervals = [{"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-14T00:00:00Z"}]
-    tight = {"position_tolerance_m": 1e-4, "max_step_s": 60.0}
-    out = {"days": days, "reference": tight, "cases": {}}
+    tight = REFERENCE
+    out = {"days": days, "reference": tight, "candidate": candidate or "scenario defaults", "cases": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for label, density in [("constant", {"mode": "constant"}),
                                ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
             seps = {}
-            for name, integ in [("default", None), ("reference", tight)]:
+            for name, integ in [("default", candidate), ("reference", tight)]:
                 _, run = timed_run(fleet_doc(f"acc-{label}-{name}", 2, days, density, integ,
                                              step_s=3600.0, intervals=intervals), tmp)
                 s = metrics.successive_separations_deg(run.trajectories)["sat0-sat1"]
@@ -107,6 +111,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter runs (smoke test of the benchmark)")
     ap.add_argument("--part", choices=["throughput", "accuracy", "all"], default="all")
+    ap.add_argument("--candidate", help='integrator settings as JSON, e.g. \'{"orbit_type": "equinoctial"}\'')
     args = ap.parse_args()
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
     data = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else {}
@@ -115,7 +120,9 @@ def main() -> None:
     if args.part in ("throughput", "all"):
         data["throughput"] = throughput(args.quick)
     if args.part in ("accuracy", "all"):
-        data["accuracy"] = accuracy(args.quick)
+        result = accuracy(args.quick, json.loads(args.candidate) if args.candidate else None)
+        data.setdefault("accuracy_runs", []).append(result)
+        data["accuracy"] = result
     OUT_JSON.write_text(json.dumps(data, indent=2) + "\n")
     print(json.dumps(data, indent=2))
 

@@ -40,8 +40,9 @@ truth:
     - {mode: variable, model: nrlmsise00}
   integrator:
     type: dormand_prince_853
-    position_tolerance_m: 1.0
+    orbit_type: equinoctial
+    position_tolerance_m: 1.0e-4
     min_step_s: 0.001
-    max_step_s: 300
+    max_step_s: 3000
 execution:
   threads: 2

@@ -124,11 +124,14 @@ def test_switch_changes_decay_rate_by_area_ratio_and_steps_end_on_it(orekit):
         assert np.min(np.abs(step_ends - switch)) < 1e-6, f"no step ends at {switch} s"
 
 
-def test_two_body_energy_is_conserved(orekit):
-    # At the default 300 s step cap DormandPrince853's truncation error alone is 1.9e-9 per day
-    # in energy (1.3 cm/day in a; measured, see reports/benchmarks.md); the tolerance does not
-    # change it because the cap, not the error control, sets the step. 150 s gives 4e-12.
-    doc = _scenario(integrator={"max_step_s": 150})
+@pytest.mark.parametrize("integrator", [
+    {},  # the defaults: equinoctial elements, 1e-4 m
+    # Cartesian at a 150 s cap; at 300 s DormandPrince853's truncation error alone is 1.9e-9 per
+    # day (1.3 cm/day in a, measured) whatever the tolerance, since the cap sets the step.
+    {"orbit_type": "cartesian", "position_tolerance_m": 1.0, "max_step_s": 150},
+], ids=["default", "cartesian-150s"])
+def test_two_body_energy_is_conserved(orekit, integrator):
+    doc = _scenario(integrator=integrator)
     doc["duration_days"] = 1
     sc = parse_scenario(doc)
     env = environment()

@@ -55,7 +55,8 @@ def test_run_folder_contents(tiny_run):
     assert run.manifest["runtime"]["java_version"]
     assert set(run.metrics) == {"constant", "harris-priester"}
     resolved = yaml.safe_load((run.path / "scenario.resolved.yaml").read_text())
-    assert resolved["truth"]["integrator"]["max_step_s"] == 300.0
+    assert resolved["truth"]["integrator"]["max_step_s"] == 3000.0
+    assert resolved["truth"]["integrator"]["orbit_type"] == "equinoctial"
 
 
 def test_high_drag_satellite_drops_and_leads(tiny_run):
@@ -160,3 +161,20 @@ def test_load_run_rejects_incomplete_folder(tmp_path):
     (tmp_path / "manifest.json").write_text(json.dumps({}))
     with pytest.raises(InputError, match="incomplete"):
         load_run(tmp_path)
+
+
+def test_schedule_override_is_what_gets_flown(tmp_path, orekit):
+    """A planner's intervals replace the scenario's own schedule, in the physics and the table."""
+    from conftest import BASE_SCENARIO
+    from validation.scenario import Interval
+
+    doc = dict(BASE_SCENARIO, duration_days=0.5, schedule={"kind": "nominal"})
+    override = [Interval(satellite=1, start_utc="2014-02-11T01:00:00Z", end_utc="2014-02-11T05:00:00Z",
+                         area_m2=0.2)]
+    run = load_run(replay(parse_scenario(doc), Path("."), tmp_path / "o", intervals=override))
+    traj = run.case("constant")
+    flown = traj[traj.area_m2 == 0.2]
+    assert set(flown.satellite) == {"sat1"}
+    assert flown.time_utc.iloc[0] == pd.Timestamp("2014-02-11T01:00:00Z")
+    drop = metrics.altitude_drop_km(traj)
+    assert drop["sat1"] > 1.5 * drop["sat0"]

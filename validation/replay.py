@@ -220,7 +220,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     `ProcessPoolExecutor`); satellites then run there via `compute_piece` instead of in local
     threads, and progress advances per finished satellite.
     """
-    profiles = check_scenario(scenario, base)
+    profiles = check_scenario(scenario, base, intervals)
     rt = runtime.start()
     env = _shared("env", environment)
     members = scenario.fleet.members()

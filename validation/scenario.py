@@ -227,11 +227,11 @@ class Integrator(_Strict):
 
     type: Literal["dormand_prince_853"] = "dormand_prince_853"
     orbit_type: Literal["cartesian", "equinoctial"] = Field(
-        "cartesian", description="state integrated: equinoctial elements make Kepler motion "
+        "equinoctial", description="state integrated: equinoctial elements make Kepler motion "
                                  "nearly linear, so the same accuracy needs fewer steps")
-    position_tolerance_m: float = Field(1.0, gt=0, le=100)
+    position_tolerance_m: float = Field(1e-4, gt=0, le=100)
     min_step_s: float = Field(1e-3, gt=0)
-    max_step_s: float = Field(300.0, gt=0, le=3000)
+    max_step_s: float = Field(3000.0, gt=0, le=3000)
 
     @model_validator(mode="after")
     def _steps(self):
