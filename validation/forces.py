@@ -65,6 +65,16 @@ def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date
     return force
 
 
+# Solar flux constant as Orekit's default light-flux models have it: 4.56e-6 N/m² at 1.4959787e11 m.
+_SOLAR_K_REF = 4.56e-6 * 149597870000.0 ** 2
+# Eclipse detection: entry/exit are searched every 300 s and located to 1 ms. Orekit's default
+# (60 s, 1e-7 s) cost ~45 % of a full-model propagation and moved the position by 0.1 mm over
+# 5 days (measured). A shadow shorter than 300 s happens only near the eclipse-free beta angle;
+# missing its step ends loses local accuracy there, not the shadow: the flux is shadowed anyway.
+_ECLIPSE_MAX_CHECK_S = 300.0
+_ECLIPSE_THRESHOLD_S = 1e-3
+
+
 def srp_force(spacecraft: Spacecraft, env: Environment):
     """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth.
 
@@ -72,14 +82,17 @@ def srp_force(spacecraft: Spacecraft, env: Environment):
     floor of ~0.4-1 km over 10 days at any tolerance (measured against a tight reference), where
     this light-flux model, whose eclipse detectors end steps on the same shadow its flux uses,
     is back at the no-eclipse error level. See reports/benchmarks.md, "SRP accuracy floor".
+    One instance per satellite: the flux model caches the last Sun position it computed.
     """
     from org.orekit.forces.radiation import (ConicallyShadowedLightFluxModel,
                                              IsotropicRadiationSingleCoefficient, RadiationPressureModel)
+    from org.orekit.propagation.events import EventDetectionSettings
     from org.orekit.utils import Constants
 
     sensitive = IsotropicRadiationSingleCoefficient(spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient)
-    flux = ConicallyShadowedLightFluxModel(Constants.SUN_RADIUS, env.sun,
-                                           Constants.WGS84_EARTH_EQUATORIAL_RADIUS)
+    settings = EventDetectionSettings(_ECLIPSE_MAX_CHECK_S, _ECLIPSE_THRESHOLD_S, 100)
+    flux = ConicallyShadowedLightFluxModel(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun,
+                                           Constants.WGS84_EARTH_EQUATORIAL_RADIUS, settings)
     return RadiationPressureModel(flux, sensitive)
 
 
