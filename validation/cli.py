@@ -165,6 +165,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")
     p.set_defaults(func=_cmd_schema)
+
+    from .nightly import register as register_nightly
+
+    register_nightly(sub)
     return parser
 
 

@@ -22,7 +22,8 @@ class InputError(Exception):
         text = f"{self.field}: {self.problem}"
         if self.fix:
             text += f" (fix: {self.fix})"
-        return text
+        # one line whatever the input echoed into it (a YAML key may hold a newline)
+        return text.replace("\r", "\\r").replace("\n", "\\n")
 
 
 class OrekitDataError(InputError):

@@ -27,6 +27,7 @@ from pathlib import Path
 from . import baseline, runtime
 from .errors import InputError
 from .pipeline import run_scenario
+from .planning import check_planner
 from .replay import check_scenario, load_run, run_key
 from .scenario import Scenario, load_scenario
 from .storage import write_bytes_atomic, write_json_atomic, write_text_atomic
@@ -68,6 +69,7 @@ def select(directory: Path, tags: list[str] | None = None) -> list[Selected]:
         try:
             scenario, base = load_scenario(path)
             if tags is None or set(tags) & set(scenario.tags):
+                check_planner(scenario)
                 check_scenario(scenario, base)
                 chosen.append(Selected(path, scenario, base))
         except InputError as exc:
@@ -133,7 +135,7 @@ class _Progress:
         self.done += 1
         self.before += item.sat_days
         self.bar.n = self.before
-        self.bar.set_description(self._label())
+        self.bar.set_description_str(self._label())
 
     def close(self) -> None:
         self.bar.close()

@@ -64,6 +64,8 @@ def li_mason_problem(scenario: Scenario):
     sc = scenario.spacecraft
     p = scenario.planner
     opts = _options(scenario, {"n_intervals": 150, "step_s": 5550.0})
+    if len(scenario.fleet.members()) < 2:
+        raise InputError("fleet.count", "phasing needs at least 2 satellites", "use fleet.count >= 2")
     return PhasingProblem(
         spacecraft=Spacecraft(mass_kg=sc.mass_kg, drag_coefficient=sc.drag_coefficient,
                               area_min_m2=sc.area_nominal_m2, area_max_m2=sc.area_max_m2),

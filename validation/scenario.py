@@ -22,7 +22,7 @@ from .timeutil import iso_utc, parse_utc
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class Spacecraft(_Strict):
@@ -285,6 +285,14 @@ class Scenario(_Strict):
     lifetime: Lifetime | None = None
 
     @model_validator(mode="after")
+    def _span(self):
+        try:
+            self.end_utc
+        except OverflowError:
+            raise ValueError("epoch + duration_days is past the year 9999") from None
+        return self
+
+    @model_validator(mode="after")
     def _planner_schedule(self):
         if isinstance(self.schedule, PlannerSchedule) and self.planner is None:
             raise ValueError("schedule.kind is 'planner' but there is no planner block")
@@ -316,13 +324,26 @@ class Scenario(_Strict):
         return hashlib.sha256(text.encode()).hexdigest()
 
 
+_TAGS = {"nominal", "intervals", "csv", "planner", "constant", "variable"}
+_UNION_MEMBERS = {"int", "str", "float", "bool"}
+
+
 def _field_path(loc: tuple) -> str:
+    """pydantic's error location as the user's dotted field path. Discriminated unions put the
+    tag in the location (schedule → 'intervals' → intervals …) and plain unions the member
+    type tried (satellite → 'int'); neither is a field the user wrote."""
     parts: list[str] = []
-    for item in loc:
+    items = list(loc)
+    while items and items[-1] in _UNION_MEMBERS:
+        items.pop()
+    for k, item in enumerate(items):
+        prev = items[k - 1] if k else None
+        is_tag = item in _TAGS and (prev == "schedule" or (isinstance(prev, int) and k >= 2
+                                                           and items[k - 2] == "density"))
+        if is_tag:
+            continue
         if isinstance(item, int):
             parts.append(f"[{item}]")
-        elif item in ("nominal", "intervals", "csv", "planner", "constant", "variable") and parts:
-            continue  # discriminator tags pydantic puts in the location; not a user field
         else:
             parts.append(("." if parts else "") + str(item))
     return "".join(parts) or "scenario"

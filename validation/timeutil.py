@@ -12,13 +12,16 @@ def parse_utc(text: str) -> datetime:
     value = datetime.fromisoformat(text.strip().replace("Z", "+00:00"))
     if value.tzinfo is None:
         raise ValueError("has no time zone; write it in UTC with a trailing 'Z'")
-    return value.astimezone(timezone.utc)
+    try:
+        return value.astimezone(timezone.utc)
+    except OverflowError:
+        raise ValueError("is outside the years 1 … 9999 once converted to UTC") from None
 
 
 def iso_utc(value: datetime) -> str:
     """An aware datetime as ISO-8601 with a trailing 'Z' (microsecond precision when needed)."""
     value = value.astimezone(timezone.utc)
-    text = value.strftime("%Y-%m-%dT%H:%M:%S")
+    text = f"{value.year:04d}-{value:%m-%dT%H:%M:%S}"  # strftime does not pad years below 1000
     if value.microsecond:
         text += f".{value.microsecond:06d}"
     return text + "Z"

@@ -6,6 +6,7 @@ scenario before any satellite has been propagated.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from .earth import WGS84_A_KM, orbital_period_s
@@ -39,4 +40,4 @@ class ViewFacts:
                    area_max_m2=float(craft["area_max_m2"]), period_s=orbital_period_s(sma_km))
 
     def only(self, cases: list[str]) -> "ViewFacts":
-        return ViewFacts(cases, self.names, self.area_nominal_m2, self.area_max_m2, self.period_s)
+        return dataclasses.replace(self, cases=cases)

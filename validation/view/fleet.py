@@ -15,7 +15,7 @@ import pandas as pd
 from .. import metrics
 
 # (T, N) columns taken from the table as they are; units are in the names
-_WIDE = ("altitude_km", "area_m2", "density_kg_m3", "arglat_mean_deg")
+_WIDE = ("sma_mean_km", "area_m2", "density_kg_m3", "arglat_mean_deg")
 
 
 @dataclass(frozen=True)
@@ -28,7 +28,7 @@ class Fleet:
     elapsed_s: np.ndarray
     time_utc: np.ndarray          # datetime64[ns], UTC without a zone: what Rerun's timestamps take
     xyz_km: np.ndarray            # GCRF
-    altitude_km: np.ndarray
+    sma_mean_km: np.ndarray
     area_m2: np.ndarray
     density_kg_m3: np.ndarray
     arglat_mean_deg: np.ndarray

@@ -13,9 +13,11 @@ GRATICULE = "/earth/graticule"
 
 # time series, one entity per quantity and case, one scalar column per satellite (or pair)
 SEPARATION = "/plots/separation_deg"
-ALTITUDE = "/plots/altitude_km"
+# mean semi-major axis minus the equatorial radius: the decay, without the ±10 km swing of
+# geodetic altitude with latitude (which is in the run table)
+MEAN_ALTITUDE = "/plots/mean_altitude_km"
 AREA = "/plots/area_m2"
-DENSITY = "/plots/density_kg_km3"   # kg/km³ = 1e-12 kg/m³: readable tick labels
+DENSITY = "/plots/density_g_km3"   # g/km³ = 1e-12 kg/m³: readable tick labels
 UTILITY = "/plots/utility_rad_s"
 
 

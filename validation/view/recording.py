@@ -3,8 +3,8 @@
 Logging row by row costs ~100 µs per call; a 105-satellite, 71-day fleet at 60 s is 10⁷ samples,
 so everything here is shaped as whole columns: one Points3D entity per density case with one
 point per satellite in every row, and one Scalars entity per quantity and case with one column
-per satellite. Positions in km (Rerun stores float32: ~1 m at orbit radius), times on a UTC
-timestamp timeline and an `elapsed` duration timeline.
+per satellite. Positions in km (Rerun stores float32: under 0.5 m at orbit radius), times on a
+UTC timestamp timeline and an `elapsed` duration timeline.
 """
 
 from __future__ import annotations
@@ -40,9 +40,10 @@ TRAIL_RADIUS = rr.components.Radius.ui_points(1.0)
 # the satellite, running at most one strip's span ahead of it.
 TRAIL_SPACING_S = 120.0
 TRAIL_STRIP_SPAN_S = 360.0
-KG_M3_TO_KG_KM3 = 1e9
+KG_M3_TO_G_KM3 = 1e12
 # the Arrow type Rerun gives LineStrip3D, read off its own converter
-_LINE_STRIP_TYPE = rr.components.LineStrip3DBatch(np.zeros((1, 2, 3), np.float32)).as_arrow_array().type
+_LINE_STRIP_TYPE = rr.components.LineStrip3DBatch(np.zeros((1, 2, 3), np.float32)) \
+    .as_arrow_array().type
 
 
 def time_columns(fleet: Fleet, rows: np.ndarray | None = None) -> list[rr.TimeColumn]:
@@ -107,7 +108,8 @@ def log_trails(rec: rr.RecordingStream, fleet: Fleet) -> None:
     rec.log(path, rr.LineStrips3D.from_fields(radii=[TRAIL_RADIUS],
                                               colors=satellite_palette(fleet.n_sats)), static=True)
     rec.send_columns(path, indexes=time_columns(fleet, rows[:, 0]),
-                     columns=rr.LineStrips3D.columns(strips=strips_array(strips.reshape(-1, 3), per_strip))
+                     columns=rr.LineStrips3D.columns(strips=strips_array(strips.reshape(-1, 3),
+                                                                         per_strip))
                      .partition(np.full(len(rows), fleet.n_sats)))
 
 
@@ -116,7 +118,8 @@ def strips_array(points: np.ndarray, per_strip: int) -> pa.ListArray:
     (~1.5 µs each, seconds for 10⁶ strips); an array of its own type is taken as it is."""
     points = np.ascontiguousarray(points, dtype=np.float32)
     offsets = np.arange(0, len(points) + 1, per_strip, dtype=np.int32)
-    xyz = pa.FixedSizeListArray.from_arrays(pa.array(points.reshape(-1)), type=_LINE_STRIP_TYPE.value_type)
+    xyz = pa.FixedSizeListArray.from_arrays(pa.array(points.reshape(-1)),
+                                            type=_LINE_STRIP_TYPE.value_type)
     return pa.ListArray.from_arrays(offsets, xyz, type=_LINE_STRIP_TYPE)
 
 
@@ -129,7 +132,8 @@ def log_series(rec: rr.RecordingStream, path: str, fleet: Fleet, rows: np.ndarra
     rec.log(path, rr.SeriesLines(names=names, colors=colours, widths=[width] * len(names),
                                  interpolation_mode=mode), static=True)
     rec.send_columns(path, indexes=time_columns(fleet, rows),
-                     columns=rr.Scalars.columns(scalars=np.ascontiguousarray(values, dtype=np.float64)))
+                     columns=rr.Scalars.columns(scalars=np.ascontiguousarray(values,
+                                                                             dtype=np.float64)))
 
 
 def log_case(rec: rr.RecordingStream, full: Fleet, facts: ViewFacts, *, decimate: int = 1,
@@ -153,9 +157,10 @@ def log_case(rec: rr.RecordingStream, full: Fleet, facts: ViewFacts, *, decimate
     if full.n_sats > 1:
         log_series(rec, paths.plot(paths.SEPARATION, case, "achieved"), fleet, None, separations,
                    [f"{p} ({case})" for p in pair_names(full.names)], palette[:-1])
-    log_series(rec, paths.plot(paths.ALTITUDE, case), fleet, None, fleet.altitude_km, labels, palette)
+    log_series(rec, paths.plot(paths.MEAN_ALTITUDE, case), fleet, None,
+               fleet.sma_mean_km - WGS84_A_KM, labels, palette)
     log_series(rec, paths.plot(paths.DENSITY, case), fleet, None,
-               fleet.density_kg_m3 * KG_M3_TO_KG_KM3, labels, palette)
+               fleet.density_kg_m3 * KG_M3_TO_G_KM3, labels, palette)
     area_rows = np.union1d(change_rows(full.area_m2), [full.n_times - 1])
     log_series(rec, paths.plot(paths.AREA, case), full, area_rows, full.area_m2[area_rows], labels,
                palette, steps=True)
@@ -206,8 +211,8 @@ def _faded(rgba: np.ndarray) -> np.ndarray:
 def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str] | None = None,
             planned: pd.DataFrame | None = None, utility: Utility | None = None,
             rotate_earth: bool = True, blueprint: bool = True) -> None:
-    """A finished run (validation.replay.Run): the Earth, then every (chosen) case, then the
-    default blueprint. `planned` and `utility` are the planners' hooks (see planned.py and
+    """A finished run (validation.replay.Run): the default blueprint, the Earth, then every
+    (chosen) case. `planned` and `utility` are the planners' hooks (see planned.py and
     `Utility`); `rotate_earth` False leaves the Earth fixed in GCRF."""
     facts = ViewFacts.from_run(run)
     chosen = _chosen_cases(facts.cases, cases)

@@ -37,6 +37,10 @@ def preview_stride(n_sats: int, n_times: int, decimate: int, budget: int = PREVI
     return decimate * math.ceil(coarse / decimate)
 
 
+def _fleet_order(pieces: dict[int, pd.DataFrame]) -> pd.DataFrame:
+    return pd.concat([pieces[k] for k in sorted(pieces)], ignore_index=True)
+
+
 class Streamer:
     def __init__(self, rec: rr.RecordingStream, facts: ViewFacts, *, decimate: int = 1,
                  rotate_earth: bool = True, move_into_run: Path | None = None,
@@ -48,6 +52,7 @@ class Streamer:
         self.move_into_run = move_into_run
         self.preview_budget = preview_budget
         self.pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
+        self.preview_pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
         self.previewed: dict[str, np.ndarray] = {}
         self.logged: set[str] = set()
         self.started = False
@@ -62,21 +67,23 @@ class Streamer:
     def on_piece(self, frame: pd.DataFrame) -> None:
         """One satellite's finished trajectory table (any density case)."""
         case = str(frame["case"].iloc[0])
+        sat = int(frame["sat_index"].iloc[0])
         with self.lock:
             arrived = self.pieces[case]
-            arrived[int(frame["sat_index"].iloc[0])] = frame
-            fleet = fleet_from_table(pd.concat([arrived[k] for k in sorted(arrived)],
-                                               ignore_index=True))
-            self._ensure_earth(fleet)
+            arrived[sat] = frame
+            if not self.started:
+                self._ensure_earth(fleet_from_table(frame))
             if len(arrived) == len(self.facts.names):
-                self._log_complete(case, fleet)
-            else:
-                stride = preview_stride(len(self.facts.names), fleet.n_times, self.decimate,
-                                        self.preview_budget)
-                rows = decimation_rows(fleet.n_times, stride)
-                preview = fleet.rows(rows)
-                log_sats(self.rec, preview, preview, np.arange(len(rows)), self.facts)
-                self.previewed[case] = rows
+                self._log_complete(case, fleet_from_table(_fleet_order(arrived)))
+                return
+            # previews only need their own rows: keep those per satellite rather than
+            # re-assembling the whole case at every arrival
+            rows = decimation_rows(len(frame), preview_stride(len(self.facts.names), len(frame),
+                                                              self.decimate, self.preview_budget))
+            self.preview_pieces[case][sat] = frame.iloc[rows]
+            preview = fleet_from_table(_fleet_order(self.preview_pieces[case]))
+            log_sats(self.rec, preview, preview, np.arange(len(rows)), self.facts)
+            self.previewed[case] = rows
 
     def _ensure_earth(self, fleet) -> None:
         # the Earth turns on the run's time grid, known once the first satellite is in
@@ -90,6 +97,7 @@ class Streamer:
                  extra_colour_rows=self.previewed.get(case))
         self.logged.add(case)
         self.pieces[case] = {}          # the table is in the run folder now; free the memory
+        self.preview_pieces[case] = {}
 
     def close(self, run_dir: Path | None = None) -> None:
         """Finish the recording. With the finished `run_dir`, cases whose satellites were resumed
