@@ -162,20 +162,21 @@ def markdown(report: dict) -> str:
         for r in report["results"])
     return f"""# Rerun logging benchmark
 
-`validation.view.log_run` of a synthetic run table ({report['sats']} satellites × {report['days']:g}
-days at {report['step_s']:g} s = {report['samples']:,} satellite-samples, one density case) into a
-`.rrd` file: positions (one Points3D entity, {report['sats']} points per row), trails, Earth rotation,
-successive separations, altitude, area and density (one Scalars entity per quantity, a column per
-satellite). Times include reshaping the table and the flush to disk; building the synthetic table
-is not timed. CPU is the whole process's (Rerun encodes on its own threads). rerun-sdk
-{report['rerun_sdk']}, {report['host']['cpus']} cores shared with other jobs (1-min load average
-after each run in the last column), {report['date_utc']}.
+`validation.view.log_run` of a synthetic run table ({report['sats']} satellites ×
+{report['days']:g} days at {report['step_s']:g} s = {report['samples']:,} satellite-samples, one
+density case) into a `.rrd` file: positions (one Points3D entity, {report['sats']} points per
+row), trails, Earth rotation, and successive
+separations, mean altitude, area and density (one Scalars entity per quantity, a column per
+satellite or pair). Times include reshaping the table and the flush to disk; building the
+synthetic table is not timed. CPU is the whole process's (Rerun encodes on its own threads).
+rerun-sdk {report['rerun_sdk']}, {report['host']['cpus']} cores shared with other jobs (1-min load
+average after each run in the last column), {report['date_utc']}.
 
 ```bash
 {report['command']}
 ```
 
-| decimate | wall (s), best run | send (s) | flush (s) | CPU (s) | .rrd (MB) | every run, wall (s) | load average at each |
+| decimate | wall (s), best | send (s) | flush (s) | CPU (s) | .rrd (MB) | every run (s) | load at each |
 |---|---|---|---|---|---|---|---|
 {rows}
 

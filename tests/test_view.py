@@ -19,7 +19,7 @@ from validation.errors import InputError
 from validation.scenario import parse_scenario
 from validation.view import (Streamer, add_run_options, log_run, open_stream, register,
                              streamer_from_args, view)
-from validation.view import earth, fleet as fleet_mod, paths, style
+from validation.view import earth, fleet as fleet_mod, paths, session, style
 
 rr = pytest.importorskip("rerun")
 from rerun.chunk import RrdReader  # noqa: E402
@@ -42,8 +42,7 @@ def tiny(tmp_path_factory, orekit):
     add_run_options(parser)
     args = parser.parse_args(["--rerun"])
     with pytest.MonkeyPatch.context() as mp:
-        mp.delenv("DISPLAY", raising=False)
-        mp.delenv("WAYLAND_DISPLAY", raising=False)
+        mp.setattr(session, "spawn_unavailable_reason", lambda: "no display (test)")
         streamer = streamer_from_args(args, scenario, tmp / "tiny")
     assert streamer is not None and streamer_from_args(parser.parse_args([]), scenario, tmp) is None
     run_dir = replay(scenario, Path("."), tmp / "tiny", on_piece=streamer.on_piece)
@@ -175,8 +174,8 @@ def test_colour_filled_latest_at_matches_area_column(tiny, saved):
     """At every sample the viewer's latest-at colour is the drag mode the table says."""
     run, _ = tiny
     table = _table(_store(saved), paths.sats("constant"), fill_latest_at=True)
-    colours = np.array([[style_rgba(c) for c in row]
-                        for row in table.column(f"{paths.sats('constant')}:Points3D:colors").to_pylist()])
+    packed = table.column(f"{paths.sats('constant')}:Points3D:colors").to_pylist()
+    colours = np.array([[style_rgba(c) for c in row] for row in packed])
     sat0 = run.case("constant").query("sat_index == 0").sort_values("elapsed_s")
     high = sat0["area_m2"].to_numpy() == 0.225
     assert high.sum() == 72                          # 6 h of 300 s samples
@@ -202,10 +201,10 @@ def test_streamed_recording_ends_with_the_full_case(tiny, saved):
         got = table.column(f"{entity}:Points3D:positions").to_pylist()
         want = _table(_store(saved), entity).column(f"{entity}:Points3D:positions").to_pylist()
         assert got == want
-    # the preview (first satellite only) was sent before the case was complete
-    rows = [ch.num_rows for ch in RrdReader(streamed).stream()
-            if str(ch.entity_path) == paths.sats(CASES[0]) and not ch.is_static]
-    assert sum(rows) > N_SAMPLES + 2
+    # the preview (the first satellite to finish, alone) was sent before the case was complete;
+    # a 2 x 289 case is far under the preview budget, so on every sample
+    for case in CASES:
+        assert _single_point_rows(streamed, paths.sats(case)) == N_SAMPLES
     assert paths.plot(paths.MEAN_ALTITUDE, CASES[1]) in _entities(streamed)
     assert not list(run.path.parent.glob("*.partial"))
 
@@ -225,20 +224,32 @@ def test_streamed_previews_never_outlive_the_final_case(tiny, tmp_path):
                 assert case not in streamer.logged
     streamer.close()
     entity = paths.sats("constant")
-    # previews on every 6th sample (2 x 289 / 100 -> 6, a multiple of the decimation), one point
-    chunks = [ch for ch in RrdReader(path).stream() if str(ch.entity_path) == entity and not ch.is_static]
-    preview = [ch for ch in chunks if "Points3D:positions" in ch.to_record_batch().schema.names
-               and len(ch.to_record_batch().column("Points3D:positions")[0]) == 1]
-    assert sum(ch.num_rows for ch in preview) == len(range(0, N_SAMPLES, 6))   # 288 = 48 x 6: ends on the grid
+    # previews on every 6th sample (2 x 289 / 100 -> 6, a multiple of the decimation); 288 = 48 x 6,
+    # so the grid ends on the last sample
+    assert _single_point_rows(path, entity) == len(range(0, N_SAMPLES, 6))
     table = _table(_store(path), entity, fill_latest_at=True)
     positions = table.column(f"{entity}:Points3D:positions").to_pylist()
     colours = table.column(f"{entity}:Points3D:colors").to_pylist()
     assert all(len(p) == 2 and len(c) == 2 for p, c in zip(positions, colours))
-    high = table.column("utc").to_pandas().dt.tz_localize("UTC").between(SWITCH_ON, SWITCH_OFF, inclusive="left")
+    utc = table.column("utc").to_pandas().dt.tz_localize("UTC")
+    high = utc.between(SWITCH_ON, SWITCH_OFF, inclusive="left").to_numpy()
     sat0 = np.array([style_rgba(c[0]) for c in colours])
-    assert np.all(sat0[high.to_numpy()] == style.MAXIMUM_RGBA) and np.all(sat0[~high.to_numpy()] == style.NOMINAL_RGBA)
-    final = run.case("constant").sort_values(["elapsed_s", "sat_index"])[["x_m", "y_m", "z_m"]].to_numpy()
-    assert np.abs(np.array(positions[-1]) - final[-2:] / 1e3).max() < 1e-3
+    assert np.all(sat0[high] == style.MAXIMUM_RGBA) and np.all(sat0[~high] == style.NOMINAL_RGBA)
+    traj = run.case("constant").sort_values(["elapsed_s", "sat_index"])
+    final_km = traj[["x_m", "y_m", "z_m"]].to_numpy()[-2:] / 1e3
+    assert np.abs(np.array(positions[-1]) - final_km).max() < 1e-3
+
+
+def _single_point_rows(path, entity):
+    """Position rows holding one satellite: previews sent while the case was incomplete."""
+    rows = 0
+    for ch in RrdReader(path).stream():
+        if str(ch.entity_path) != entity or ch.is_static:
+            continue
+        batch = ch.to_record_batch()
+        if "Points3D:positions" in batch.schema.names:
+            rows += sum(len(p) == 1 for p in batch.column("Points3D:positions").to_pylist())
+    return rows
 
 
 def test_close_logs_cases_that_were_resumed(tiny, tmp_path):
@@ -310,12 +321,15 @@ def test_planned_ghosts_and_utility(tiny, tmp_path):
     planned separation is 1° smaller, and the utility hook's output is logged as given."""
     run, _ = tiny
     traj = run.case("constant")
+    lead_deg = np.where(traj["satellite"] == "sat1", 1.0, 0.0)
     planned = traj[["elapsed_s", "satellite"]].assign(
-        arglat_deg=np.mod(traj["arglat_mean_deg"] + np.where(traj["satellite"] == "sat1", 1.0, 0.0), 360))
+        arglat_deg=np.mod(traj["arglat_mean_deg"] + lead_deg, 360))
     planned = planned[planned["elapsed_s"] <= 43200]                 # the plan covers half a day
 
     def utility(times_s, separations_rad):
-        return np.cumsum(separations_rad.sum(axis=0)) + times_s * 0.0
+        """Trapezoid integral of the summed separations, the shape planners' utilities take."""
+        f = separations_rad.sum(axis=0)
+        return np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(times_s))])
 
     path = tmp_path / "planned.rrd"
     rec = rr.RecordingStream("dragval-test")
@@ -330,12 +344,14 @@ def test_planned_ghosts_and_utility(tiny, tmp_path):
     assert ghosts.shape == (43200 // 300 + 1, 2, 3)
     fleet = fleet_mod.fleet_from_table(traj, velocities=True)
     achieved = fleet.xyz_km[: len(ghosts)]
-    cos = np.sum(ghosts * achieved, axis=-1) / np.linalg.norm(ghosts, axis=-1) / np.linalg.norm(achieved, axis=-1)
+    norms = np.linalg.norm(ghosts, axis=-1) * np.linalg.norm(achieved, axis=-1)
+    cos = np.sum(ghosts * achieved, axis=-1) / norms
     angle = np.degrees(np.arccos(np.clip(cos, -1, 1)))
     assert np.allclose(angle[:, 0], 0.0, atol=0.02)
     assert np.allclose(angle[:, 1], 1.0, atol=0.02)
     # ahead means along the velocity
-    assert np.all(np.sum((ghosts[:, 1] - achieved[:, 1]) * fleet.vxyz_km_s[: len(ghosts), 1], axis=-1) > 0)
+    velocity = fleet.vxyz_km_s[: len(ghosts), 1]
+    assert np.all(np.sum((ghosts[:, 1] - achieved[:, 1]) * velocity, axis=-1) > 0)
 
     achieved_sep = _scalars(store, paths.plot(paths.SEPARATION, "constant", "achieved"))
     planned_sep = _scalars(store, paths.plot(paths.SEPARATION, "constant", "planned"))
@@ -343,8 +359,9 @@ def test_planned_ghosts_and_utility(tiny, tmp_path):
     assert np.allclose(planned_sep, achieved_sep[: len(ghosts)] - 1.0, atol=1e-9)
 
     logged = _scalars(store, paths.plot(paths.UTILITY, "constant", "achieved"))
-    want = utility(fleet.elapsed_s, np.radians(fleet_mod.successive_separations_deg(fleet.arglat_mean_deg).T))
-    assert np.allclose(logged, want, rtol=0, atol=0)
+    separations_rad = np.radians(fleet_mod.successive_separations_deg(fleet.arglat_mean_deg).T)
+    assert np.array_equal(logged, utility(fleet.elapsed_s, separations_rad))
+    assert logged[-1] > 0
 
 
 def _scalars(store, entity, columns=1):
@@ -413,10 +430,24 @@ def test_missing_or_incomplete_run_folder_exits_2(tmp_path, monkeypatch, capsys)
     assert not (tmp_path / "y.rrd").exists() and not (incomplete / "view.rrd").exists()
 
 
-def test_cli_without_display_saves_into_run_folder(tiny, monkeypatch, capsys):
-    run, _ = tiny
+def test_spawn_needs_a_viewer_binary_and_a_display(monkeypatch):
+    monkeypatch.setattr(session.shutil, "which", lambda name: None)
+    assert "binary" in session.spawn_unavailable_reason()
+    monkeypatch.setattr(session.shutil, "which", lambda name: "/usr/bin/rerun")
+    monkeypatch.setattr(session.sys, "platform", "linux")
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert "display" in session.spawn_unavailable_reason()
+    monkeypatch.setenv("DISPLAY", ":0")
+    assert session.spawn_unavailable_reason() is None
+    assert session.grpc_url("10.0.0.2:9877") == "rerun+http://10.0.0.2:9877/proxy"
+    assert session.grpc_url("9877") == "rerun+http://127.0.0.1:9877/proxy"
+    assert session.grpc_url("rerun+https://h/proxy") == "rerun+https://h/proxy"
+
+
+def test_cli_without_display_saves_into_run_folder(tiny, monkeypatch, capsys):
+    run, _ = tiny
+    monkeypatch.setattr(session, "spawn_unavailable_reason", lambda: "no display (test)")
     target = run.path / "view.rrd"
     target.unlink(missing_ok=True)
     assert _cli_main(monkeypatch, ["view", str(run.path), "--decimate", "20"]) == 0

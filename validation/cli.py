@@ -59,11 +59,21 @@ def _cmd_run(args) -> int:
 
     scenario, base = load_scenario(args.scenario)
     out = Path(args.out) if args.out else Path("runs") / scenario.name
+    from .view import streamer_from_args
+
+    streamer = streamer_from_args(args, scenario, out)  # None without --rerun
     bar, update = _progress_bar(scenario.name)
     try:
-        run_dir = run_scenario(scenario, base, out, progress=update, threads=args.threads)
+        run_dir = run_scenario(scenario, base, out, progress=update, threads=args.threads,
+                               on_piece=streamer.on_piece if streamer else None)
+    except BaseException:
+        if streamer:
+            streamer.close()
+        raise
     finally:
         bar.close()
+    if streamer:
+        streamer.close(run_dir)
     run = load_run(run_dir)
     m = run.manifest
     print(f"{scenario.name}: {m['sat_days_computed']:g} sat-days computed "
@@ -136,6 +146,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", help="scenario YAML file")
     p.add_argument("--out", help="run folder (default: runs/<scenario name>)")
     p.add_argument("--threads", type=int, help="propagation threads (default: execution.threads)")
+    from .view import add_run_options, register as register_view
+
+    add_run_options(p)
     p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("validate", help="check a scenario file without running it")
@@ -169,6 +182,7 @@ def build_parser() -> argparse.ArgumentParser:
     from .nightly import register as register_nightly
 
     register_nightly(sub)
+    register_view(sub)
     return parser
 
 

@@ -2,16 +2,13 @@
 
 The lead's cli.py calls `register(subparsers)` and, for `run`, `add_run_options(parser)` then
 `streamer_from_args(args, scenario, out)`; errors are InputError, which cli.main turns into one
-line on stderr and exit status 2.
+line on stderr and exit status 2. Rerun is imported only when a command uses it.
 """
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
-
-from .session import VIEW_FILE, open_stream, view
-from .stream import Streamer
 
 SPAWN = "spawn"     # `--rerun` without an address
 
@@ -47,6 +44,8 @@ def register(subparsers) -> argparse.ArgumentParser:
 
 
 def cmd_view(args) -> int:
+    from .session import view
+
     spawn = not (args.save or args.connect)
     written = view(args.run_dir, save=args.save, connect=args.connect, spawn=spawn,
                    cases=args.case, decimate=args.decimate, rotate_earth=not args.fixed_earth)
@@ -64,17 +63,22 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
                         help="keep every N-th sample in the stream (default 1)")
 
 
-def streamer_from_args(args, scenario, out: Path) -> Streamer | None:
-    """The streamer `--rerun` asks for, or None. Call `close(run_dir)` on it after replay."""
+def streamer_from_args(args, scenario, out: Path):
+    """The streamer `--rerun` asks for, or None. Pass `on_piece` to replay, then call
+    `close(run_dir)`; after a failed or interrupted replay `close()` (the recording then stays
+    beside the run, as <out>.view.rrd, when it was saved rather than sent)."""
     address = getattr(args, "rerun", None)
     if address is None:
         return None
+    from .session import VIEW_FILE, open_stream
+    from .stream import Streamer
+
     out = Path(out)
     # the run folder only exists once committed: save beside it, close() moves the file in
     fallback = out.parent / f"{out.name}.{VIEW_FILE}"
     rec, saved = open_stream(scenario.name, save=None, connect=None if address == SPAWN else address,
                              spawn=address == SPAWN, fallback=fallback)
-    return Streamer.from_scenario(scenario, rec, decimate=args.rerun_decimate,
+    return Streamer.from_scenario(scenario, rec, decimate=getattr(args, "rerun_decimate", 1),
                                   move_into_run=saved if saved == fallback else None)
 
 

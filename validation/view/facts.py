@@ -6,7 +6,6 @@ scenario before any satellite has been propagated.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 from .earth import WGS84_A_KM, orbital_period_s
@@ -38,6 +37,3 @@ class ViewFacts:
         craft = doc["spacecraft"]
         return cls(cases=cases, names=names, area_nominal_m2=float(craft["area_nominal_m2"]),
                    area_max_m2=float(craft["area_max_m2"]), period_s=orbital_period_s(sma_km))
-
-    def only(self, cases: list[str]) -> "ViewFacts":
-        return dataclasses.replace(self, cases=cases)
