@@ -93,6 +93,7 @@ def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
 
 
 SIN_TEMPLATE = "sin_2017_n5_lp.yaml"
+SIN_REPLAYED = {"lp_n5", "mpc_highs_n5", "nlp_n5"}
 
 
 def ring_spacing_error_deg(final_successive_deg) -> float:
@@ -123,7 +124,9 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
 
     def replay_cb(schedule_df: pd.DataFrame, meta: dict) -> dict:
         n = int(meta["params"]["n_sat"])
-        if n > 5 and not full:
+        # the variants (MPC with the interior-point LP, NLP without the rate bound) are planner
+        # studies; the replayed rows are the three methods the papers publish
+        if (n > 5 and not full) or (not full and meta["case_id"] not in SIN_REPLAYED):
             return {}
         fleet = template.fleet.model_copy(update={"count": n})
         scenario = template.model_copy(update={
