@@ -146,18 +146,21 @@ def test_cache_key_match():
     assert not nightly.same_run(None, key)
 
 
+def _shift_baseline(accepted, metric, delta):
+    def shift(entries):
+        for e in entries:
+            if e["metric"] == metric:
+                e["value"] += delta
+        return entries
+
+    _edit_baseline(accepted, shift)
+
+
 def test_within_tolerance_passes(first, accepted, capsys):
     entries = yaml.safe_load((accepted / "nA.yaml").read_text())
     assert [sorted(e) for e in entries] == [["metric", "tolerance", "value", "why"]] * len(entries)
     metric = "constant.max_altitude_drop_km"
-
-    def nudge(entries):
-        for e in entries:
-            if e["metric"] == metric:
-                e["value"] += 0.5e-3  # half the tolerance
-        return entries
-
-    _edit_baseline(accepted, nudge)
+    _shift_baseline(accepted, metric, 0.5e-3)  # half the tolerance
     assert _nightly(first.scen, first.out, accepted, "--tag", "nightly") == 0
     assert "nA: cached, pass" in capsys.readouterr().out
     got = _metrics(_summary(first.out), "nA")
@@ -168,14 +171,7 @@ def test_within_tolerance_passes(first, accepted, capsys):
 
 def test_tolerance_breach_exits_1_and_names_the_metric(first, accepted, capsys):
     metric = "constant.final_successive_separation_deg.sat0-sat1"
-
-    def breach(entries):
-        for e in entries:
-            if e["metric"] == metric:
-                e["value"] += 2e-3  # twice the tolerance
-        return entries
-
-    _edit_baseline(accepted, breach)
+    _shift_baseline(accepted, metric, 2e-3)  # twice the tolerance
     assert _nightly(first.scen, first.out, accepted, "--tag", "nightly") == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("dragval: regression: nA: " + metric), err
