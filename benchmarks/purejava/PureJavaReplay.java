@@ -1,0 +1,124 @@
+// The replay's default truth model as a plain Java program, for the dragval / pure-Java ratio.
+// Same Orekit jars, data, forces, integrator and 60 s sampling (DragvalSampler) as dragval's
+// defaults; one satellite per task, tasks on a fixed thread pool.
+//
+// usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00
+import java.io.File;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+
+import org.hipparchus.ode.nonstiff.DormandPrince853Integrator;
+import org.orekit.bodies.CelestialBody;
+import org.orekit.bodies.CelestialBodyFactory;
+import org.orekit.bodies.OneAxisEllipsoid;
+import org.orekit.data.DataContext;
+import org.orekit.data.DirectoryCrawler;
+import org.orekit.forces.drag.IsotropicDrag;
+import org.orekit.forces.drag.TimeSpanDragForce;
+import org.orekit.forces.gravity.HolmesFeatherstoneAttractionModel;
+import org.orekit.forces.gravity.ThirdBodyAttraction;
+import org.orekit.forces.gravity.potential.GravityFieldFactory;
+import org.orekit.forces.radiation.ConicallyShadowedLightFluxModel;
+import org.orekit.forces.radiation.IsotropicRadiationSingleCoefficient;
+import org.orekit.forces.radiation.RadiationPressureModel;
+import org.orekit.frames.Frame;
+import org.orekit.frames.FramesFactory;
+import org.orekit.models.earth.atmosphere.Atmosphere;
+import org.orekit.models.earth.atmosphere.NRLMSISE00;
+import org.orekit.models.earth.atmosphere.SimpleExponentialAtmosphere;
+import org.orekit.models.earth.atmosphere.data.CssiSpaceWeatherData;
+import org.orekit.orbits.KeplerianOrbit;
+import org.orekit.orbits.OrbitType;
+import org.orekit.orbits.PositionAngleType;
+import org.orekit.propagation.SpacecraftState;
+import org.orekit.propagation.ToleranceProvider;
+import org.orekit.propagation.conversion.osc2mean.EcksteinHechlerTheory;
+import org.orekit.propagation.conversion.osc2mean.FixedPointConverter;
+import org.orekit.propagation.events.DateDetector;
+import org.orekit.propagation.events.EventDetectionSettings;
+import org.orekit.propagation.events.handlers.ResetDerivativesOnEvent;
+import org.orekit.propagation.numerical.NumericalPropagator;
+import org.orekit.time.AbsoluteDate;
+import org.orekit.time.TimeScale;
+import org.orekit.time.TimeScalesFactory;
+import org.orekit.utils.Constants;
+import org.orekit.utils.IERSConventions;
+
+public class PureJavaReplay {
+
+    public static void main(String[] args) throws Exception {
+        DataContext.getDefault().getDataProvidersManager().addProvider(new DirectoryCrawler(new File(args[0])));
+        final double days = Double.parseDouble(args[1]);
+        final int sats = Integer.parseInt(args[2]);
+        final int threads = Integer.parseInt(args[3]);
+        final boolean msis = args[4].equals("nrlmsise00");
+        final TimeScale utc = TimeScalesFactory.getUTC();
+        final Frame gcrf = FramesFactory.getGCRF();
+        final OneAxisEllipsoid earth = new OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
+                Constants.WGS84_EARTH_FLATTENING, FramesFactory.getITRF(IERSConventions.IERS_2010, true));
+        final CelestialBody sun = CelestialBodyFactory.getSun();
+        final CelestialBody moon = CelestialBodyFactory.getMoon();
+        final AbsoluteDate epoch = new AbsoluteDate(2014, 2, 11, 0, 0, 0.0, utc);
+        final double mu = GravityFieldFactory.getNormalizedProvider(2, 0).getMu();
+        final Atmosphere atm = msis
+                ? new NRLMSISE00(new CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES), sun, earth)
+                : new SimpleExponentialAtmosphere(earth, 2.5e-12, 400e3, 1e15);
+        for (int pass = 0; pass < 2; pass++) {  // pass 0 warms the JIT up
+            final double d = pass == 0 ? 2.0 : days;
+            final long t0 = System.nanoTime();
+            final ExecutorService pool = Executors.newFixedThreadPool(threads);
+            final List<Future<Integer>> results = new ArrayList<>();
+            for (int k = 0; k < sats; k++) {
+                results.add(pool.submit(() -> {
+                    final KeplerianOrbit orbit = new KeplerianOrbit(6378137.0 + 400e3, 0.0, Math.toRadians(51.6), 0.0, 0.0, 0.0,
+                            PositionAngleType.TRUE, gcrf, epoch, mu);
+                    final double[][] tol = ToleranceProvider.getDefaultToleranceProvider(1e-4)
+                            .getTolerances(orbit, OrbitType.EQUINOCTIAL, PositionAngleType.TRUE);
+                    final NumericalPropagator prop = new NumericalPropagator(
+                            new DormandPrince853Integrator(1e-3, 3000.0, tol[0], tol[1]));
+                    prop.setOrbitType(OrbitType.EQUINOCTIAL);
+                    prop.setPositionAngleType(PositionAngleType.TRUE);
+                    prop.setInitialState(new SpacecraftState(orbit).withMass(4.9));
+                    prop.addForceModel(new HolmesFeatherstoneAttractionModel(earth.getBodyFrame(),
+                            GravityFieldFactory.getNormalizedProvider(10, 10)));
+                    prop.addForceModel(new ThirdBodyAttraction(sun));
+                    prop.addForceModel(new ThirdBodyAttraction(moon));
+                    prop.addForceModel(new RadiationPressureModel(
+                            new ConicallyShadowedLightFluxModel(4.56e-6 * 149597870000.0 * 149597870000.0,
+                                    Constants.SUN_RADIUS, sun, Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
+                                    new EventDetectionSettings(300.0, 1e-3, 100)),
+                            new IsotropicRadiationSingleCoefficient(0.0371, 1.3)));
+                    final TimeSpanDragForce drag = new TimeSpanDragForce(atm, new IsotropicDrag(0.0371, 2.2));
+                    drag.addDragSensitiveValidAfter(new IsotropicDrag(0.225, 2.2), epoch.shiftedBy(86400.0));
+                    drag.addDragSensitiveValidAfter(new IsotropicDrag(0.0371, 2.2), epoch.shiftedBy(2 * 86400.0));
+                    prop.addForceModel(drag);
+                    if (msis) {
+                        final DateDetector grid = new DateDetector(epoch.shiftedBy(10800.0)).withHandler(new ResetDerivativesOnEvent());
+                        for (int j = 2; j * 10800.0 <= d * 86400.0; j++) {
+                            grid.addEventDate(epoch.shiftedBy(j * 10800.0));
+                        }
+                        prop.addEventDetector(grid);
+                    }
+                    final DragvalSampler sampler = new DragvalSampler(epoch, gcrf, earth, atm,
+                            new FixedPointConverter(new EcksteinHechlerTheory(GravityFieldFactory.getUnnormalizedProvider(6, 0))),
+                            utc, (int) (d * 1440) + 1);
+                    prop.getMultiplexer().add(60.0, sampler);
+                    prop.propagate(epoch.shiftedBy(d * 86400.0));
+                    return sampler.size();
+                }));
+            }
+            for (Future<Integer> f : results) {
+                f.get();
+            }
+            pool.shutdown();
+            final double wall = (System.nanoTime() - t0) * 1e-9;
+            if (pass == 1) {
+                System.out.printf("ms_per_sat_day %.3f wall_s %.3f sats %d days %.1f threads %d%n",
+                        1e3 * wall / (sats * d), wall, sats, d, threads);
+            }
+        }
+    }
+}
