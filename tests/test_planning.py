@@ -74,3 +74,32 @@ def test_ring_spacing_error():
     assert ring_spacing_error_deg([72.0, 72.0, 72.0, 72.0]) == pytest.approx(0.0)
     assert ring_spacing_error_deg([73.0, 72.0, 72.0, 72.0]) == pytest.approx(1.0)
     assert ring_spacing_error_deg([72.0, 72.0, 72.0, 71.5]) == pytest.approx(0.5)
+
+
+def test_mpc_closed_on_orekit_applies_its_commands(orekit):
+    """The Orekit plant flies the MPC's daily commands and feeds back a consistent state."""
+    import numpy as np
+
+    from validation.orekit_plant import OrekitPlant
+    from validation.planners.sin2017.mpc import run_mpc
+    from validation.planning_sin2017 import sin2017_params
+
+    doc = _sin_doc(horizon_days=2, options={"eps_theta_deg": 0.1, "eps_omega_rad_s": 1e-9})
+    doc["duration_days"] = 2
+    doc["truth"]["density"] = [{"mode": "constant", "rho_kg_m3": 5.9616e-13}]
+    scenario = parse_scenario(doc)
+    p, _ = sin2017_params(scenario)
+    plant = OrekitPlant(scenario, scenario.truth.density[0])
+    res = run_mpc(p, plant=plant)
+    sc = scenario.spacecraft
+    assert res.u_m2.shape == (5, 2)
+    assert np.all((res.u_m2 >= sc.area_nominal_m2 - 1e-12) & (res.u_m2 <= sc.area_max_m2 + 1e-12))
+    assert np.array_equal(plant.area, res.u_m2[:, -1])  # the last command is what Orekit flew
+    # two days cannot spread a ring: the hard problem is infeasible, so every day is relaxed
+    assert not res.feasible and all(d.relaxed for d in res.days)
+    drop = -res.dr_m[:, -1]
+    assert np.all(drop > 0) and np.all(drop < 2e3)  # metres of decay in two days at 475 km
+    # satellites flying more maximum-area time lose more altitude
+    high_time = (res.u_m2 > sc.area_nominal_m2 * 1.5).sum(axis=1)
+    if high_time.max() > high_time.min():
+        assert drop[np.argmax(high_time)] > drop[np.argmin(high_time)]

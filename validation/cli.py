@@ -95,6 +95,9 @@ def _cmd_tables(args) -> int:
             out = Path(args.out or "reports/li_mason_2014")
             table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=update,
                                          threads=args.threads)
+        elif args.mpc_orekit:
+            out = Path(args.out or "reports/sin_2017")
+            table = tables.sin_2017_mpc_orekit(Path(args.scenarios), out, threads=args.threads)
         else:
             out = Path(args.out or "reports/sin_2017")
             table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=update,
@@ -163,6 +166,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int)
     p.add_argument("--full", action="store_true",
                    help="sin-2017: also replay the N = 105 plans (~15,000 satellite-days each)")
+    p.add_argument("--mpc-orekit", action="store_true",
+                   help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
     p.set_defaults(func=_cmd_tables)
 
     p = sub.add_parser("lifetime-fit", help="fit L(v) = c1 exp(c2 v) to Orekit decay runs (Li & Mason Fig. 1)")

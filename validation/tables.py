@@ -149,6 +149,70 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
     return table
 
 
+def sin_2017_mpc_orekit(scenarios: Path, out: Path, *, eps_omega_rad_s: float = 1e-9,
+                        threads: int | None = None) -> pd.DataFrame:
+    """The shrinking-horizon MPC closed on the Orekit truth (one day per step), N = 5, for each
+    density case of the template scenario; writes mpc_orekit.{md,csv} and a figure.
+
+    ε_ω is physical here (default 1e-9 rad/s ≈ 5°/year of drift): the fleet state comes from
+    mean elements whose rate noise is ~1e-10 rad/s, so the planners' 1e-18 cannot be met."""
+    import math
+    import time
+
+    import numpy as np
+
+    from .orekit_plant import OrekitPlant
+    from .planners.sin2017.mpc import run_mpc
+    from .planning_sin2017 import sin2017_params
+
+    template, _ = load_scenario(scenarios / SIN_TEMPLATE)
+    p, _ = sin2017_params(template)
+    p = p.with_edges(eps_omega_rad_s=eps_omega_rad_s)
+    rows, series = [], {}
+    for density in template.truth.density:
+        t0 = time.perf_counter()
+        res = run_mpc(p, plant=OrekitPlant(template, density, threads or template.execution.threads))
+        seps = np.degrees(res.dtheta_rad[:-1] - res.dtheta_rad[1:])
+        series[density.label] = seps
+        relaxed = [d for d in res.days if d.relaxed]
+        rows.append({"plant": f"Orekit, {density.label}", "N": p.n_sat, "T_days": p.n_steps,
+                     "eps_theta_deg": math.degrees(p.eps_theta_rad), "eps_omega_rad_s": p.eps_omega_rad_s,
+                     "altitude_drop_km": float(np.max(-res.dr_m[:, -1]) / 1e3),
+                     "worst_spacing_error_deg": ring_spacing_error_deg(seps[:, -1]),
+                     "final_relative_rate_rad_s": float(np.ptp(res.domega_rad_s[:, -1])),
+                     "feasible": bool(res.feasible), "relaxed_days": len(relaxed),
+                     "max_spacing_slack_deg": max((d.max_slack_spacing_deg for d in relaxed), default=0.0),
+                     "wall_s": time.perf_counter() - t0})
+    table = pd.DataFrame(rows)
+    out.mkdir(parents=True, exist_ok=True)
+    table.to_csv(out / "mpc_orekit.csv", index=False)
+    from .planners.sin2017.tables import to_markdown
+
+    (out / "mpc_orekit.md").write_text(to_markdown(table))
+    _plot_spacings(out / "fig_mpc_orekit.png", series, 360.0 / p.n_sat)
+    return table
+
+
+def _plot_spacings(path: Path, series: dict, target_deg: float) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(series), figsize=(5 * len(series), 3.5), squeeze=False)
+    for ax, (label, seps) in zip(axes[0], series.items()):
+        for i, s in enumerate(seps):
+            ax.plot(range(len(s)), s, label=f"θ{i} − θ{i + 1}")
+        ax.axhline(target_deg, color="k", lw=0.8, ls="--")
+        ax.set_title(f"MPC closed on Orekit ({label})")
+        ax.set_xlabel("day")
+        ax.set_ylabel("successive spacing (deg)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def _replay_manifest(out: Path, runs: dict[str, Run]) -> None:
     """Which run folders (and cache keys) a report was built from."""
     from .storage import write_json_atomic
@@ -158,4 +222,5 @@ def _replay_manifest(out: Path, runs: dict[str, Run]) -> None:
             "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
 
 
-__all__ = ["achieved_series", "li_mason_2014", "ring_spacing_error_deg", "sin_2017"]
+__all__ = ["achieved_series", "li_mason_2014", "ring_spacing_error_deg", "sin_2017",
+           "sin_2017_mpc_orekit"]

@@ -1,0 +1,101 @@
+"""The Orekit truth model as the plant of the Sin 2017 MPC: closed loop on high fidelity.
+
+Each call advances every satellite one planning step (a day) in Orekit with the commanded area
+and returns the fleet state the MPC re-plans from, built from Eckstein-Hechler mean elements:
+radius r = r₀ + (a_mean − a_mean(0)), rate ω = √(μ/r³) (the planner's own relation), along-track
+angle θ = unwrapped mean argument of latitude − its initial value. J2's common-mode drift of θ
+cancels in the spacings the MPC constrains.
+"""
+
+from __future__ import annotations
+
+import math
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from . import runtime
+from .atmosphere import build_atmosphere, weather_grid_detector, weather_step_s
+from .forces import environment, force_models
+from .propagation import initial_orbit, integrator
+from .sampling import mean_converter
+from .scenario import Density, Scenario
+from .schedule import AreaProfile
+from .timeutil import to_absolute_date
+
+
+class OrekitPlant:
+    """Callable `plant(state, u_m2, p, day) -> FleetState` for `planners.sin2017.mpc.run_mpc`."""
+
+    def __init__(self, scenario: Scenario, density: Density, threads: int = 2):
+        runtime.start()
+        from org.orekit.orbits import PositionAngleType
+        from org.orekit.propagation import SpacecraftState
+        from org.orekit.propagation.numerical import NumericalPropagator
+
+        from .propagation import _orbit_type
+
+        env = environment()
+        self.env, self.scenario, self.threads = env, scenario, threads
+        self.epoch = to_absolute_date(scenario.epoch_utc)
+        sc = scenario.spacecraft
+        atm = build_atmosphere(density, env.earth)
+        nominal = AreaProfile(sc.area_nominal_m2, (), ())
+        step = weather_step_s(density)
+        end = self.epoch.shiftedBy(scenario.duration_days * 86400.0)
+        self.props, self.drags, self.converters = [], [], []
+        self.area = np.full(len(scenario.fleet.members()), sc.area_nominal_m2)
+        for member in scenario.fleet.members():
+            orbit = initial_orbit(scenario.fleet.orbit, member.offsets, self.epoch, env)
+            prop = NumericalPropagator(integrator(scenario.truth.integrator, orbit))
+            prop.setOrbitType(_orbit_type(scenario.truth.integrator))
+            prop.setPositionAngleType(PositionAngleType.TRUE)
+            prop.setInitialState(SpacecraftState(orbit).withMass(sc.mass_kg))
+            forces = force_models(scenario.truth, sc, nominal, atm, env, None)
+            for force in forces:
+                prop.addForceModel(force)
+            if step:
+                detector = weather_grid_detector(step, self.epoch, end, env.utc)
+                if detector is not None:
+                    prop.addEventDetector(detector)
+            self.props.append(prop)
+            self.drags.append(forces[-1])  # force_models puts drag last
+            self.converters.append(mean_converter())
+        first = [self._mean(k, prop.getInitialState().getOrbit()) for k, prop in enumerate(self.props)]
+        self.a0_m = first[0][0]
+        self.alpha0 = np.array([alpha for _, alpha in first])
+        self.theta = np.zeros(len(self.props))
+
+    def _mean(self, k: int, orbit) -> tuple[float, float]:
+        from org.orekit.orbits import OrbitType
+
+        mean = OrbitType.CIRCULAR.convertType(self.converters[k].convertToMean(orbit))
+        return float(mean.getA()), float(mean.getAlphaM())
+
+    def __call__(self, state, u_m2, p, day: int):
+        from org.orekit.forces.drag import IsotropicDrag
+
+        from .planners.sin2017.model import FleetState
+
+        start = self.epoch.shiftedBy(day * p.dt_s)
+        stop = self.epoch.shiftedBy((day + 1) * p.dt_s)
+        cd = self.scenario.spacecraft.drag_coefficient
+        for k, area in enumerate(np.asarray(u_m2, float)):
+            if area != self.area[k]:
+                self.drags[k].addDragSensitiveValidAfter(IsotropicDrag(float(area), cd), start)
+                self.area[k] = area
+
+        def advance(k: int):
+            return self._mean(k, self.props[k].propagate(stop).getOrbit())
+
+        with ThreadPoolExecutor(max_workers=self.threads) as pool:
+            means = list(pool.map(advance, range(len(self.props))))
+        a = np.array([m[0] for m in means])
+        alpha = np.array([m[1] for m in means])
+        r = p.r0_m + (a - self.a0_m)
+        omega = np.sqrt(p.mu_m3_s2 / r ** 3)
+        # one day is ~15 revolutions: unwrap against the angle the mean motion predicts
+        predicted = self.theta + omega * p.dt_s
+        raw = alpha - self.alpha0
+        self.theta = raw + 2 * math.pi * np.round((predicted - raw) / (2 * math.pi))
+        return FleetState.from_absolute(r, omega, self.theta, (day + 1) * p.dt_s)
