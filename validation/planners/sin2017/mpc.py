@@ -92,6 +92,19 @@ def _plan_day(prob, lp_method: str):
         return try_solve_lp(prob, "highs-ds"), "highs-ds"
 
 
+def _soft_day(prob, method: str):
+    """The relaxed day's LP; when one HiGHS method stalls numerically (status 4 was seen on
+    states fed back from Orekit) the others are tried before giving up."""
+
+    tried = []
+    for m in [method] + [m for m in ("highs-ipm", "highs-ds") if m != method]:
+        try:
+            return solve_soft_lp(prob, m), m
+        except PlannerError as exc:
+            tried.append(f"{m}: {exc}")
+    raise PlannerError("soft LP failed with every HiGHS method: " + "; ".join(tried))
+
+
 def run_mpc(p: Sin2017Params, plant: Plant | None = None, state0: FleetState | None = None,
             on_day: Callable[[DayRecord, FleetState], None] | None = None,
             lp_method: str = "highs") -> MPCResult:
@@ -121,7 +134,7 @@ def run_mpc(p: Sin2017Params, plant: Plant | None = None, state0: FleetState | N
         plan, method = _plan_day(prob, lp_method)
         relaxed = plan is None
         if relaxed:
-            plan = solve_soft_lp(prob, method)
+            plan, method = _soft_day(prob, method)
         u_applied[:, day] = plan.u_m2[:, 0]
         rec = DayRecord(day, prob.horizon, relaxed,
                         math.degrees(float(np.max(plan.slack_spacing_rad))),
