@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 
-def _wide(traj: pd.DataFrame, column: str) -> pd.DataFrame:
+def wide(traj: pd.DataFrame, column: str) -> pd.DataFrame:
     """time × satellite table of one column, satellites in fleet order."""
     order = traj.drop_duplicates("satellite").sort_values("sat_index")["satellite"].tolist()
     wide = traj.pivot(index="elapsed_s", columns="satellite", values=column)
@@ -32,7 +32,7 @@ def angle_difference_deg(a_deg: np.ndarray, b_deg: np.ndarray) -> np.ndarray:
 def successive_separations_deg(traj: pd.DataFrame) -> pd.DataFrame:
     """θ_i = u_i − u_{i+1} (mean argument of latitude, unwrapped), one column per pair
     'A-B'; positive when A leads B. Index: elapsed_s."""
-    u = _wide(traj, "arglat_mean_deg")
+    u = wide(traj, "arglat_mean_deg")
     names = list(u.columns)
     return pd.DataFrame({f"{a}-{b}": angle_difference_deg(u[a].to_numpy(), u[b].to_numpy())
                          for a, b in zip(names, names[1:])}, index=u.index)
@@ -40,24 +40,24 @@ def successive_separations_deg(traj: pd.DataFrame) -> pd.DataFrame:
 
 def separations_from_first_deg(traj: pd.DataFrame) -> pd.DataFrame:
     """u_1 − u_k for every satellite k (the papers' 'angle to the first satellite')."""
-    wide = _wide(traj, "arglat_mean_deg")
-    u = wide.to_numpy()
-    return pd.DataFrame(angle_difference_deg(u[:, :1], u), index=wide.index, columns=wide.columns)
+    table = wide(traj, "arglat_mean_deg")
+    u = table.to_numpy()
+    return pd.DataFrame(angle_difference_deg(u[:, :1], u), index=table.index, columns=table.columns)
 
 
 def altitude_drop_km(traj: pd.DataFrame) -> pd.Series:
     """Initial minus final mean semi-major axis per satellite: the altitude spent, free of the
     ±10 km geodetic oscillation with latitude."""
-    wide = _wide(traj, "sma_mean_km")
-    return wide.iloc[0] - wide.iloc[-1]
+    table = wide(traj, "sma_mean_km")
+    return table.iloc[0] - table.iloc[-1]
 
 
 def raan_spread_deg(traj: pd.DataFrame) -> pd.Series:
     """max − min RAAN across the fleet at each instant (unwrapped), index elapsed_s."""
-    wide = _wide(traj, "raan_deg")
-    raan = wide.to_numpy()
+    table = wide(traj, "raan_deg")
+    raan = table.to_numpy()
     rel = angle_difference_deg(raan, raan[:, :1])  # relative to the first satellite
-    return pd.Series(rel.max(axis=1) - rel.min(axis=1), index=wide.index)
+    return pd.Series(rel.max(axis=1) - rel.min(axis=1), index=table.index)
 
 
 def at_elapsed(series: pd.Series | pd.DataFrame, elapsed_s: float):

@@ -16,8 +16,8 @@ import numpy as np
 
 from . import runtime
 from .atmosphere import build_atmosphere, weather_grid_detector, weather_step_s
-from .forces import environment, force_models
-from .propagation import initial_orbit, integrator
+from .forces import environment
+from .propagation import build_propagator, initial_orbit
 from .sampling import mean_converter
 from .scenario import Density, Scenario
 from .schedule import AreaProfile
@@ -29,11 +29,7 @@ class OrekitPlant:
 
     def __init__(self, scenario: Scenario, density: Density, threads: int = 2):
         runtime.start()
-        from org.orekit.orbits import PositionAngleType
-        from org.orekit.propagation import SpacecraftState
-        from org.orekit.propagation.numerical import NumericalPropagator
-
-        from .propagation import _orbit_type
+        from org.orekit.forces.drag import TimeSpanDragForce
 
         env = environment()
         self.env, self.scenario, self.threads = env, scenario, threads
@@ -47,19 +43,14 @@ class OrekitPlant:
         self.area = np.full(len(scenario.fleet.members()), sc.area_nominal_m2)
         for member in scenario.fleet.members():
             orbit = initial_orbit(scenario.fleet.orbit, member.offsets, self.epoch, env)
-            prop = NumericalPropagator(integrator(scenario.truth.integrator, orbit))
-            prop.setOrbitType(_orbit_type(scenario.truth.integrator))
-            prop.setPositionAngleType(PositionAngleType.TRUE)
-            prop.setInitialState(SpacecraftState(orbit).withMass(sc.mass_kg))
-            forces = force_models(scenario.truth, sc, nominal, atm, env, None)
-            for force in forces:
-                prop.addForceModel(force)
+            prop = build_propagator(scenario.truth, sc, orbit, nominal, atm, env, None)
             if step:
                 detector = weather_grid_detector(step, self.epoch, end, env.utc)
                 if detector is not None:
                     prop.addEventDetector(detector)
             self.props.append(prop)
-            self.drags.append(forces[-1])  # force_models puts drag last
+            # the schedule is not known ahead: each day adds its span to the drag force
+            self.drags.append(next(f for f in prop.getAllForceModels() if isinstance(f, TimeSpanDragForce)))
             self.converters.append(mean_converter())
         first = [self._mean(k, prop.getInitialState().getOrbit()) for k, prop in enumerate(self.props)]
         self.a0_m = first[0][0]

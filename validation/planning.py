@@ -27,7 +27,7 @@ class PlanResult:
     detail: object = None  # e.g. the SBB search with its utility-versus-t1 curve
 
 
-def _options(scenario: Scenario, allowed: dict) -> dict:
+def planner_options(scenario: Scenario, allowed: dict) -> dict:
     """The planner options with defaults; an unknown option names itself."""
     given = dict(scenario.planner.options)
     for key in given:
@@ -63,7 +63,7 @@ def li_mason_problem(scenario: Scenario):
                          "drop the per-satellite offsets or use an explicit schedule")
     sc = scenario.spacecraft
     p = scenario.planner
-    opts = _options(scenario, {"n_intervals": 150, "step_s": 5550.0})
+    opts = planner_options(scenario, {"n_intervals": 150, "step_s": 5550.0})
     if len(scenario.fleet.members()) < 2:
         raise InputError("fleet.count", "phasing needs at least 2 satellites", "use fleet.count >= 2")
     return PhasingProblem(

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 
 from .errors import InputError
-from .planning import PlanResult, _options, register_planner
+from .planning import PlanResult, planner_options, register_planner
 from .scenario import Scenario
 
 _OPTIONS = {"eps_theta_deg": 0.1, "eps_omega_rad_s": 1e-18, "lp_method": "highs"}
@@ -18,7 +18,7 @@ _OPTIONS = {"eps_theta_deg": 0.1, "eps_omega_rad_s": 1e-18, "lp_method": "highs"
 def sin2017_params(scenario: Scenario):
     from .planners.sin2017.model import Sin2017Params
 
-    opts = _options(scenario, _OPTIONS)
+    opts = planner_options(scenario, _OPTIONS)
     base = Sin2017Params()
     orbit = scenario.fleet.orbit
     if orbit.semi_major_axis_km is None:

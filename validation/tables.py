@@ -28,8 +28,8 @@ def achieved_series(traj: pd.DataFrame) -> dict:
     from .propagation import WGS84_EQUATORIAL_RADIUS_M
 
     seps = metrics.successive_separations_deg(traj)
-    sma = metrics._wide(traj, "sma_mean_km")
-    raan = metrics._wide(traj, "raan_deg")
+    sma = metrics.wide(traj, "sma_mean_km")
+    raan = metrics.wide(traj, "raan_deg")
     return {
         "time_s": seps.index.to_numpy(dtype=float),
         "separation_deg": seps.to_numpy().T,
