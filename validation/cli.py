@@ -101,7 +101,8 @@ def _cmd_tables(args) -> int:
         else:
             out = Path(args.out or "reports/sin_2017")
             table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=update,
-                                    threads=args.threads, full=args.full)
+                                    threads=args.threads, full=args.full,
+                                    n105_mpc_constant=args.n105_mpc_constant)
     finally:
         bar.close()
     print(table.to_string(index=False))
@@ -166,6 +167,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int)
     p.add_argument("--full", action="store_true",
                    help="sin-2017: also replay the N = 105 plans (~15,000 satellite-days each)")
+    p.add_argument("--n105-mpc-constant", action="store_true",
+                   help="sin-2017: replay the N = 105 MPC plan in constant density only (~7,500 satellite-days)")
     p.add_argument("--mpc-orekit", action="store_true",
                    help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
     p.set_defaults(func=_cmd_tables)

@@ -107,11 +107,13 @@ def ring_spacing_error_deg(final_successive_deg) -> float:
 
 def sin_2017(scenarios: Path, out: Path, runs: Path, *,
              progress: Callable[[float, float], None] | None = None,
-             threads: int | None = None, full: bool = False) -> pd.DataFrame:
+             threads: int | None = None, full: bool = False,
+             n105_mpc_constant: bool = False) -> pd.DataFrame:
     """The Sin 2017 / Andenmatten 2018 tables with Orekit columns into `out`.
 
     Every plan is replayed with the template scenario's truth model (sin_2017_n5_lp.yaml) for
-    its fleet size. N = 105 replays (2 × 7455 satellite-days per plan) run only with `full`."""
+    its fleet size. N = 105 replays (2 × 7455 satellite-days per plan) run only with `full`;
+    `n105_mpc_constant` replays just the N = 105 MPC plan, in constant density only."""
     from .planners.sin2017 import tables as st
     from .planning_sin2017 import sin2017_params
     from .replay import replay
@@ -126,18 +128,25 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
         n = int(meta["params"]["n_sat"])
         # the variants (MPC with the interior-point LP, NLP without the rate bound) are planner
         # studies; the replayed rows are the three methods the papers publish
-        if (n > 5 and not full) or (not full and meta["case_id"] not in SIN_REPLAYED):
+        only_constant = n105_mpc_constant and not full and meta["case_id"] == "mpc_highs_n105"
+        if not (full or only_constant or (n <= 5 and meta["case_id"] in SIN_REPLAYED)):
             return {}
         fleet = template.fleet.model_copy(update={"count": n})
+        truth = template.truth
+        if only_constant:
+            truth = truth.model_copy(update={"density": [d for d in truth.density if d.label == "constant"]})
         scenario = template.model_copy(update={
-            "name": f"sin_2017_{meta['case_id']}", "fleet": fleet, "planner": None,
+            "name": f"sin_2017_{meta['case_id']}", "fleet": fleet, "planner": None, "truth": truth,
             "schedule": NominalSchedule(kind="nominal")})
         run = load_run(replay(scenario, base, runs / scenario.name, progress=progress, threads=threads,
                               intervals=intervals_from_frame(schedule_df)))
         runs_used[meta["case_id"]] = run
         cells = {}
         for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
-            m = run.metrics[_case_label(run, density)]
+            try:
+                m = run.metrics[_case_label(run, density)]
+            except KeyError:  # that density case was not replayed
+                continue
             cells[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
             cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(
                 m["final_successive_separation_deg"].values())
