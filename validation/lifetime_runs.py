@@ -51,7 +51,7 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
     density = density or {"mode": "variable", "model": "nrlmsise00"}
     runtime.start()
     env = environment()
-    t_col, a_col = COLUMNS.index("elapsed_s"), COLUMNS.index("altitude_m")
+    t_col = COLUMNS.index("elapsed_s")
 
     def one(altitude_km: float) -> LifetimeSample:
         sc = decay_scenario(altitude_km, epoch, max_days, density, spacecraft)

@@ -154,7 +154,6 @@ def start() -> Runtime:
             orekit_jpype.initVM()
         _load_data(data_path)
 
-        from org.orekit.utils import Constants  # noqa: F401  (forces class loading now)
         from java.lang import System
 
         orekit_version = next(
