@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from datetime import datetime
 
+from . import jvm_helpers
 from .errors import InputError
 from .scenario import ConstantDensity, Density, VariableDensity
 from .timeutil import iso_utc, to_absolute_date
@@ -66,20 +67,27 @@ def weather_grid_detector(step_s: float, start, end, utc):
     return detector
 
 
-def build_atmosphere(density: Density, earth, weather=None):
+def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None):
     """An Orekit Atmosphere for one density case. `earth` is the body whose frame the
-    atmosphere rotates with (ITRF for the truth model; an inertial frame gives a still one)."""
+    atmosphere rotates with (ITRF for the truth model; an inertial frame gives a still one).
+    `sun` defaults to Orekit's; `span` (start, end, utc) lets NRLMSISE-00 read its space weather
+    from a table of that span (jvm_helpers.tabulated_weather: same numbers, ~20 % faster)."""
     from org.orekit.bodies import CelestialBodyFactory
     from org.orekit.models.earth.atmosphere import (DTM2000, JB2008, NRLMSISE00, HarrisPriester,
                                                     SimpleExponentialAtmosphere)
 
     if isinstance(density, ConstantDensity):
+        fast = jvm_helpers.constant_atmosphere(earth.getBodyFrame(), density.rho_kg_m3)
+        if fast is not None:
+            return fast
         return SimpleExponentialAtmosphere(earth, density.rho_kg_m3, _REFERENCE_ALTITUDE_M,
                                            _FLAT_SCALE_HEIGHT_M)
-    sun = CelestialBodyFactory.getSun()
+    sun = sun if sun is not None else CelestialBodyFactory.getSun()
     if density.model == "harris-priester":
         return HarrisPriester(sun, earth)
     weather = weather if weather is not None else space_weather(density)
+    if span is not None and density.model == "nrlmsise00":
+        weather = jvm_helpers.tabulated_weather(weather, *span)
     cls = {"nrlmsise00": NRLMSISE00, "dtm2000": DTM2000, "jb2008": JB2008}[density.model]
     return cls(weather, sun, earth)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from . import jvm_helpers
 from .scenario import Density, Spacecraft, Truth
 from .schedule import AreaProfile
 
@@ -22,7 +23,9 @@ class Environment:
 
 def environment() -> Environment:
     """Frames and bodies. ITRF uses IERS 2010 with simple EOP interpolation: the tidal EOP
-    corrections it skips are below a milliarcsecond, far under anything drag can resolve."""
+    corrections it skips are below a milliarcsecond, far under anything drag can resolve.
+    With the Java helpers the Earth frame and the Sun remember their last date per thread
+    (jvm_helpers): the same numbers, computed once per force evaluation instead of 3-4 times."""
     from org.orekit.bodies import CelestialBodyFactory, OneAxisEllipsoid
     from org.orekit.forces.gravity.potential import GravityFieldFactory
     from org.orekit.frames import FramesFactory
@@ -30,11 +33,13 @@ def environment() -> Environment:
     from org.orekit.utils import Constants, IERSConventions
 
     itrf = FramesFactory.getITRF(IERSConventions.IERS_2010, True)
-    earth = OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS, Constants.WGS84_EARTH_FLATTENING, itrf)
+    gcrf = FramesFactory.getGCRF()
+    earth = OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS, Constants.WGS84_EARTH_FLATTENING,
+                             jvm_helpers.earth_frame(gcrf, itrf))
     return Environment(
-        inertial=FramesFactory.getGCRF(),
+        inertial=gcrf,
         earth=earth,
-        sun=CelestialBodyFactory.getSun(),
+        sun=jvm_helpers.memo_body(CelestialBodyFactory.getSun()),
         moon=CelestialBodyFactory.getMoon(),
         utc=TimeScalesFactory.getUTC(),
         mu_m3_s2=float(GravityFieldFactory.getNormalizedProvider(2, 0).getMu()),

@@ -55,7 +55,7 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
 
     def one(altitude_km: float) -> LifetimeSample:
         sc = decay_scenario(altitude_km, epoch, max_days, density, spacecraft)
-        atm = build_atmosphere(sc.truth.density[0], env.earth)
+        atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
         (profile,) = resolve_profiles(sc, Path("."))
         rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]),
                                    stop_altitude_m=floor_km * 1e3)

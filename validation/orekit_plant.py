@@ -35,10 +35,10 @@ class OrekitPlant:
         self.env, self.scenario, self.threads = env, scenario, threads
         self.epoch = to_absolute_date(scenario.epoch_utc)
         sc = scenario.spacecraft
-        atm = build_atmosphere(density, env.earth)
         nominal = AreaProfile(sc.area_nominal_m2, (), ())
         step = weather_step_s(density)
         end = self.epoch.shiftedBy(scenario.duration_days * 86400.0)
+        atm = build_atmosphere(density, env.earth, sun=env.sun, span=(self.epoch, end, env.utc))
         self.props, self.drags, self.converters = [], [], []
         self.area = np.full(len(scenario.fleet.members()), sc.area_nominal_m2)
         for member in scenario.fleet.members():

@@ -64,6 +64,7 @@ class SatelliteJob:
 
 def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaProfile,
                      atmosphere, env: Environment, to_date):
+    from org.orekit.attitudes import FrameAlignedProvider
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
     from org.orekit.propagation.numerical import NumericalPropagator
@@ -71,6 +72,10 @@ def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaP
     prop = NumericalPropagator(integrator(truth.integrator, orbit))
     prop.setOrbitType(_orbit_type(truth.integrator))
     prop.setPositionAngleType(PositionAngleType.TRUE)
+    # Every force here is attitude-independent (isotropic drag and SRP); aligning the attitude
+    # with the propagation frame spares Orekit's default (EME2000) a frame transform per
+    # evaluation (~3 % of a replay, JFR profile).
+    prop.setAttitudeProvider(FrameAlignedProvider(env.inertial))
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
     for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date):
         prop.addForceModel(force)

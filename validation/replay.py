@@ -158,6 +158,16 @@ def _shared(key, make):
         return _process_env[key]
 
 
+def _case_atmosphere(scenario: Scenario, density, env: Environment):
+    """One atmosphere per density case and run span, shared by the case's satellites: the
+    space-weather caches are thread-safe, and the weather table covers the span."""
+    start = to_absolute_date(scenario.epoch_utc)
+    end = start.shiftedBy(scenario.duration_days * 86400.0)
+    key = ("atm", density.model_dump_json(), scenario.epoch_utc, scenario.duration_days)
+    return _shared(key, lambda: build_atmosphere(density, env.earth, sun=env.sun,
+                                                 span=(start, end, env.utc)))
+
+
 def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
                   intervals: list | None = None) -> pd.DataFrame:
     """One satellite of one density case as a trajectory table, from plain arguments.
@@ -170,7 +180,7 @@ def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
     runtime.start()
     env = _shared("env", environment)
     density = next(d for d in scenario.truth.density if d.label == case)
-    atm = _shared(("atm", density.model_dump_json()), lambda: build_atmosphere(density, env.earth))
+    atm = _case_atmosphere(scenario, density, env)
     values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
                                  weather_step_s=weather_step_s(density))
     name = scenario.fleet.members()[sat_index].name
@@ -236,10 +246,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     tracker = _Progress(len(tasks) * scenario.duration_days, step_s, progress)
     tracker.done_days = (len(tasks) - len(todo)) * scenario.duration_days
 
-    # One atmosphere per case, shared by its satellites: the space-weather caches are
-    # thread-safe and sharing them saves reloading the files per satellite.
-    atmospheres = {d.label: _shared(("atm", d.model_dump_json()), lambda d=d: build_atmosphere(d, env.earth))
-                   for d in scenario.truth.density}
+    atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in scenario.truth.density}
 
     def finish(task: _Task, frame: pd.DataFrame) -> None:
         write_parquet_atomic(staging.piece(task.piece), frame)

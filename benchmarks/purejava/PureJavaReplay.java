@@ -1,6 +1,7 @@
 // The replay's default truth model as a plain Java program, for the dragval / pure-Java ratio.
 // Same Orekit jars, data, forces, integrator and 60 s sampling (DragvalSampler) as dragval's
-// defaults; one satellite per task, tasks on a fixed thread pool.
+// defaults, and the same helpers (memo Earth frame and Sun, constant atmosphere, tabulated
+// space weather, inertial attitude); one satellite per task, tasks on a fixed thread pool.
 //
 // usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00
 import java.io.File;
@@ -11,6 +12,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 
 import org.hipparchus.ode.nonstiff.DormandPrince853Integrator;
+import org.orekit.attitudes.FrameAlignedProvider;
 import org.orekit.bodies.CelestialBody;
 import org.orekit.bodies.CelestialBodyFactory;
 import org.orekit.bodies.OneAxisEllipsoid;
@@ -28,7 +30,6 @@ import org.orekit.frames.Frame;
 import org.orekit.frames.FramesFactory;
 import org.orekit.models.earth.atmosphere.Atmosphere;
 import org.orekit.models.earth.atmosphere.NRLMSISE00;
-import org.orekit.models.earth.atmosphere.SimpleExponentialAtmosphere;
 import org.orekit.models.earth.atmosphere.data.CssiSpaceWeatherData;
 import org.orekit.orbits.KeplerianOrbit;
 import org.orekit.orbits.OrbitType;
@@ -58,14 +59,16 @@ public class PureJavaReplay {
         final TimeScale utc = TimeScalesFactory.getUTC();
         final Frame gcrf = FramesFactory.getGCRF();
         final OneAxisEllipsoid earth = new OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
-                Constants.WGS84_EARTH_FLATTENING, FramesFactory.getITRF(IERSConventions.IERS_2010, true));
-        final CelestialBody sun = CelestialBodyFactory.getSun();
+                Constants.WGS84_EARTH_FLATTENING,
+                DragvalMemoEarthFrame.create(gcrf, FramesFactory.getITRF(IERSConventions.IERS_2010, true)));
+        final CelestialBody sun = new DragvalMemoBody(CelestialBodyFactory.getSun());
         final CelestialBody moon = CelestialBodyFactory.getMoon();
         final AbsoluteDate epoch = new AbsoluteDate(2014, 2, 11, 0, 0, 0.0, utc);
         final double mu = GravityFieldFactory.getNormalizedProvider(2, 0).getMu();
         final Atmosphere atm = msis
-                ? new NRLMSISE00(new CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES), sun, earth)
-                : new SimpleExponentialAtmosphere(earth, 2.5e-12, 400e3, 1e15);
+                ? new NRLMSISE00(new DragvalWeather(new CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES),
+                                                    epoch, epoch.shiftedBy(days * 86400.0), utc), sun, earth)
+                : new DragvalConstantAtmosphere(earth.getBodyFrame(), 2.5e-12);
         for (int pass = 0; pass < 2; pass++) {  // pass 0 warms the JIT up
             final double d = pass == 0 ? 2.0 : days;
             final long t0 = System.nanoTime();
@@ -81,6 +84,7 @@ public class PureJavaReplay {
                             new DormandPrince853Integrator(1e-3, 3000.0, tol[0], tol[1]));
                     prop.setOrbitType(OrbitType.EQUINOCTIAL);
                     prop.setPositionAngleType(PositionAngleType.TRUE);
+                    prop.setAttitudeProvider(new FrameAlignedProvider(gcrf));
                     prop.setInitialState(new SpacecraftState(orbit).withMass(4.9));
                     prop.addForceModel(new HolmesFeatherstoneAttractionModel(earth.getBodyFrame(),
                             GravityFieldFactory.getNormalizedProvider(10, 10)));
