@@ -166,7 +166,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs", default="runs", help="where the replay run folders go (reused when unchanged)")
     p.add_argument("--threads", type=int)
     p.add_argument("--full", action="store_true",
-                   help="sin-2017: also replay the N = 105 plans (~15,000 satellite-days each)")
+                   help="sin-2017: also replay the N = 105 LP (relaxed), MPC and NLP plans in both densities "
+                        "(3 × 14,910 satellite-days, ~75 min on 2 cores)")
     p.add_argument("--n105-mpc-constant", action="store_true",
                    help="sin-2017: replay the N = 105 MPC plan in constant density only (~7,500 satellite-days)")
     p.add_argument("--mpc-orekit", action="store_true",

@@ -325,6 +325,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
         "wall_s": wall_s,
         "ms_per_sat_day_wall": 1e3 * wall_s / computed_sat_days if computed_sat_days else None,
         "sampler": "java" if rt.compiled_helpers else "python",
+        "jvm_helpers": bool(rt.compiled_helpers),
     })
     return staging.commit()
 

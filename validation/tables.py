@@ -94,6 +94,8 @@ def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
 
 SIN_TEMPLATE = "sin_2017_n5_lp.yaml"
 SIN_REPLAYED = {"lp_n5", "mpc_highs_n5", "nlp_n5"}
+# N = 105 at eps_theta = 0.1 deg has no LP plan: the open-loop row replays the relaxed one
+SIN_REPLAYED_N105 = {"lp_relaxed_n105", "mpc_highs_n105", "nlp_n105"}
 
 
 def ring_spacing_error_deg(final_successive_deg) -> float:
@@ -112,8 +114,10 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
     """The Sin 2017 / Andenmatten 2018 tables with Orekit columns into `out`.
 
     Every plan is replayed with the template scenario's truth model (sin_2017_n5_lp.yaml) for
-    its fleet size. N = 105 replays (2 × 7455 satellite-days per plan) run only with `full`;
-    `n105_mpc_constant` replays just the N = 105 MPC plan, in constant density only."""
+    its fleet size. The N = 105 replays of the three published methods (2 × 7455 satellite-days
+    per plan) run only with `full`; `n105_mpc_constant` replays just the N = 105 MPC plan, in
+    constant density only. Planner variants (interior-point MPC, NLP without the rate bound)
+    are planner studies and are not replayed."""
     from .planners.sin2017 import tables as st
     from .planning_sin2017 import sin2017_params
     from .replay import replay
@@ -129,7 +133,8 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
         # the variants (MPC with the interior-point LP, NLP without the rate bound) are planner
         # studies; the replayed rows are the three methods the papers publish
         only_constant = n105_mpc_constant and not full and meta["case_id"] == "mpc_highs_n105"
-        if not (full or only_constant or (n <= 5 and meta["case_id"] in SIN_REPLAYED)):
+        wanted = SIN_REPLAYED | (SIN_REPLAYED_N105 if full else set())
+        if not (only_constant or meta["case_id"] in wanted):
             return {}
         fleet = template.fleet.model_copy(update={"count": n})
         truth = template.truth

@@ -3,7 +3,8 @@
 // defaults, and the same helpers (memo Earth frame and Sun, constant atmosphere, tabulated
 // space weather, inertial attitude); one satellite per task, tasks on a fixed thread pool.
 //
-// usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00
+// usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00 [REPEATS]
+// prints the best of REPEATS timed passes (default 1), after a 2-day JIT warm-up pass.
 import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
@@ -56,6 +57,7 @@ public class PureJavaReplay {
         final int sats = Integer.parseInt(args[2]);
         final int threads = Integer.parseInt(args[3]);
         final boolean msis = args[4].equals("nrlmsise00");
+        final int repeats = args.length > 5 ? Integer.parseInt(args[5]) : 1;
         final TimeScale utc = TimeScalesFactory.getUTC();
         final Frame gcrf = FramesFactory.getGCRF();
         final OneAxisEllipsoid earth = new OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
@@ -69,7 +71,8 @@ public class PureJavaReplay {
                 ? new NRLMSISE00(new DragvalWeather(new CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES),
                                                     epoch, epoch.shiftedBy(days * 86400.0), utc), sun, earth)
                 : new DragvalConstantAtmosphere(earth.getBodyFrame(), 2.5e-12);
-        for (int pass = 0; pass < 2; pass++) {  // pass 0 warms the JIT up
+        double best = Double.POSITIVE_INFINITY;
+        for (int pass = 0; pass <= repeats; pass++) {  // pass 0 warms the JIT up
             final double d = pass == 0 ? 2.0 : days;
             final long t0 = System.nanoTime();
             final ExecutorService pool = Executors.newFixedThreadPool(threads);
@@ -119,9 +122,12 @@ public class PureJavaReplay {
             }
             pool.shutdown();
             final double wall = (System.nanoTime() - t0) * 1e-9;
-            if (pass == 1) {
-                System.out.printf("ms_per_sat_day %.3f wall_s %.3f sats %d days %.1f threads %d%n",
-                        1e3 * wall / (sats * d), wall, sats, d, threads);
+            if (pass > 0) {
+                best = Math.min(best, wall);
+            }
+            if (pass == repeats) {
+                System.out.printf("ms_per_sat_day %.3f wall_s %.3f sats %d days %.1f threads %d repeats %d%n",
+                        1e3 * best / (sats * d), best, sats, d, threads, repeats);
             }
         }
     }
