@@ -1,13 +1,12 @@
 """Scenario planner blocks: the bridge from YAML to the planners and into replay."""
 
-import copy
 from pathlib import Path
 
 import pytest
 import yaml
 
 from validation.cli import main
-from validation.errors import InfeasiblePlan, InputError
+from validation.errors import InputError
 from validation.planning import check_planner, plan_scenario
 from validation.scenario import load_scenario, parse_scenario
 from validation.schedule import intervals_from_frame, resolve_profiles

@@ -1,6 +1,5 @@
 """Lifetime model L(v) = c1 exp(c2 v) (Li & Mason Figure 1)."""
 
-import math
 
 import numpy as np
 import pytest

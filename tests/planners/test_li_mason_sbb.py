@@ -1,6 +1,5 @@
 """Singular bang-bang planner against its constant-density closed form (sbb.py docstring)."""
 
-import math
 
 import numpy as np
 import pytest

@@ -1,6 +1,5 @@
 """Taylor model (Li & Mason Eqs 2-8) against closed forms."""
 
-import math
 
 import numpy as np
 import pytest
