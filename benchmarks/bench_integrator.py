@@ -4,8 +4,8 @@
 
 One satellite with a high-drag day, full truth model (10x10, SRP with conical shadow, Sun, Moon,
 drag). For each integrator setting: steps per day, CPU time and the position error after
-`--days` against a tight reference (Cartesian, 1e-5 m, max step 30 s). Writes
-reports/benchmarks/integrator.json.
+`--days` against a tight reference (Cartesian, 1e-6 m, max step 30 s). Integrators:
+DormandPrince853, Adams-Moulton and Gragg-Bulirsch-Stoer. Writes reports/benchmarks/integrator.json.
 """
 
 from __future__ import annotations
@@ -21,30 +21,40 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from validation import runtime  # noqa: E402
+from validation import propagation, runtime  # noqa: E402
 from validation.atmosphere import build_atmosphere, weather_step_s  # noqa: E402
 from validation.forces import environment  # noqa: E402
+from validation.propagation import integrator as make_integrator  # noqa: E402
 from validation.replay import propagate_satellite  # noqa: E402
 from validation.scenario import parse_scenario  # noqa: E402
 from validation.schedule import resolve_profiles  # noqa: E402
 
+DP853 = "dormand_prince_853"
 SETTINGS = [
-    ("cartesian", 1.0, 300.0), ("cartesian", 1e-3, 300.0), ("cartesian", 1e-2, 1000.0),
-    ("equinoctial", 1.0, 300.0), ("equinoctial", 1e-2, 3000.0), ("equinoctial", 1e-3, 3000.0),
-    ("equinoctial", 1e-4, 3000.0), ("equinoctial", 1e-5, 3000.0),
-]
-REFERENCE = ("cartesian", 1e-5, 30.0)
+    (DP853, "cartesian", 1.0, 300.0), (DP853, "cartesian", 1e-3, 300.0), (DP853, "cartesian", 1e-2, 1000.0),
+    (DP853, "equinoctial", 1.0, 300.0), (DP853, "equinoctial", 1e-2, 3000.0),
+    (DP853, "equinoctial", 1e-3, 3000.0), (DP853, "equinoctial", 1e-4, 3000.0),
+    (DP853, "equinoctial", 1e-5, 3000.0),
+    (DP853, "equinoctial", 1e-6, 3000.0),
+] + [("adams_moulton", "equinoctial", tol, 3000.0) for tol in (1e-3, 1e-4, 1e-5)] \
+  + [("gragg_bulirsch_stoer", "equinoctial", tol, 3000.0) for tol in (1e-2, 1e-3, 1e-4, 1e-5)] \
+  + [("gragg_bulirsch_stoer", "cartesian", 1e-4, 300.0), (DP853, "cartesian", 1e-5, 30.0)]
+MIN_STEP_S = 1e-6  # Adams-Moulton's restarts need steps below the scenario default of 1 ms
+# Converged: within 0.6 m of Cartesian DP853 1e-5 m / 30 s and of GBS equinoctial 1e-7 m after
+# 10 days (measured), where the default setting is ~20 m away.
+REFERENCE = (DP853, "cartesian", 1e-6, 30.0)
 
 
-def doc(days, model, orbit_type, tol, max_step):
+def doc(days, model, kind, orbit_type, tol, max_step):
     density = {"mode": "constant"} if model == "constant" else {"mode": "variable", "model": model}
     return {"name": "frontier", "epoch": "2014-02-11T00:00:00Z", "duration_days": days,
             "sample_step_s": 86400.0,
             "fleet": {"count": 1, "orbit": {"altitude_km": 400, "inclination_deg": 51.6}},
             "schedule": {"kind": "intervals", "intervals": [
                 {"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-13T00:00:00Z"}]},
-            "truth": {"density": density, "integrator": {"orbit_type": orbit_type,
-                                                         "position_tolerance_m": tol, "max_step_s": max_step}}}
+            "truth": {"density": density, "integrator": {"type": kind, "orbit_type": orbit_type,
+                                                         "position_tolerance_m": tol, "max_step_s": max_step,
+                                                         "min_step_s": MIN_STEP_S}}}
 
 
 def run(days, model, setting, env):
@@ -72,31 +82,60 @@ def run(days, model, setting, env):
     (profile,) = resolve_profiles(sc, ROOT)
     atm = build_atmosphere(sc.truth.density[0], env.earth)
     count = Count()
-    t0 = time.process_time()
-    rows = propagate_satellite(sc, 0, profile, atm, env, step_handlers=[count],
-                               weather_step_s=weather_step_s(sc.truth.density[0]))
-    return rows[-1, 2:5], count.n / days, time.process_time() - t0
+    built = []
+
+    def keep(settings, orbit):
+        built.append(make_integrator(settings, orbit))
+        return built[-1]
+
+    propagation.integrator = keep  # to read its evaluation counter afterwards
+    try:
+        t0 = time.process_time()
+        rows = propagate_satellite(sc, 0, profile, atm, env, step_handlers=[count],
+                                   weather_step_s=weather_step_s(sc.truth.density[0]))
+        cpu = time.process_time() - t0
+    finally:
+        propagation.integrator = make_integrator
+    (integ,) = built
+    evaluations = integ.getEvaluations()
+    if hasattr(integ, "getStarterIntegrator"):  # Adams: the restarts after events run on this
+        evaluations += integ.getStarterIntegrator().getEvaluations()
+    return rows[-1, 2:5], count.n / days, evaluations / days, cpu
 
 
 def main():
+    global MIN_STEP_S
     ap = argparse.ArgumentParser()
     ap.add_argument("--days", type=float, default=10.0)
     ap.add_argument("--model", default="nrlmsise00")
+    ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "integrator.json"))
+    ap.add_argument("--types", nargs="*", help="only these integrator types (default: all)")
+    ap.add_argument("--min-step", type=float, default=MIN_STEP_S, help="min_step_s of every setting")
     args = ap.parse_args()
+    MIN_STEP_S = args.min_step
     runtime.start()
     env = environment()
     run(2, args.model, SETTINGS[0], env)  # JIT warm-up
-    ref, ref_steps, ref_cpu = run(args.days, args.model, REFERENCE, env)
+    ref, ref_steps, _, _ = run(args.days, args.model, REFERENCE, env)
     rows = []
     for setting in SETTINGS:
-        pos, steps, cpu = run(args.days, args.model, setting, env)
-        rows.append({"orbit_type": setting[0], "position_tolerance_m": setting[1], "max_step_s": setting[2],
-                     "steps_per_day": steps, "cpu_ms_per_day": 1e3 * cpu / args.days,
-                     "error_m": float(np.linalg.norm(pos - ref))})
+        if args.types and setting[0] not in args.types:
+            continue
+        try:
+            pos, steps, evaluations, cpu = run(args.days, args.model, setting, env)
+        except Exception as exc:  # an integrator that cannot finish is a frontier point too
+            rows.append({"integrator": setting[0], "orbit_type": setting[1],
+                         "position_tolerance_m": setting[2], "max_step_s": setting[3],
+                         "failed": str(exc).splitlines()[0]})
+            print(rows[-1], flush=True)
+            continue
+        rows.append({"integrator": setting[0], "orbit_type": setting[1], "position_tolerance_m": setting[2],
+                     "max_step_s": setting[3], "steps_per_day": steps, "evaluations_per_day": evaluations,
+                     "cpu_ms_per_day": 1e3 * cpu / args.days, "error_m": float(np.linalg.norm(pos - ref))})
         print(rows[-1], flush=True)
-    out = ROOT / "reports" / "benchmarks" / "integrator.json"
+    out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"days": args.days, "model": args.model, "reference": REFERENCE,
+    out.write_text(json.dumps({"days": args.days, "model": args.model, "min_step_s": MIN_STEP_S, "reference": REFERENCE,
                                "reference_steps_per_day": ref_steps, "rows": rows,
                                "command": "python benchmarks/bench_integrator.py " + " ".join(sys.argv[1:])},
                               indent=2) + "\n")

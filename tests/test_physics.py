@@ -49,9 +49,12 @@ def _a_oracle(a0, rho, k, mu, t):
     return (math.sqrt(a0) - 0.5 * rho * k * math.sqrt(mu) * t) ** 2
 
 
-def test_drag_only_decay_matches_analytic_rate(orekit):
+@pytest.mark.parametrize("kind", ["dormand_prince_853", "adams_moulton", "gragg_bulirsch_stoer"])
+def test_drag_only_decay_matches_analytic_rate(orekit, kind):
     rho = 2.5e-12
-    doc = _scenario()
+    doc = _scenario(integrator={"type": kind})
+    # The high-drag interval ends on the run's last date: a switch there used to make
+    # Adams-Moulton restart on an empty interval.
     doc["schedule"] = {"kind": "intervals", "intervals": [
         {"satellite": 0, "start_utc": "2014-02-11T00:00:00Z", "end_utc": "2014-02-13T00:00:00Z"}]}
     sc = parse_scenario(doc)
@@ -129,12 +132,22 @@ def test_switch_changes_decay_rate_by_area_ratio_and_steps_end_on_it(orekit):
     # Cartesian at a 150 s cap; at 300 s DormandPrince853's truncation error alone is 1.9e-9 per
     # day (1.3 cm/day in a, measured) whatever the tolerance, since the cap sets the step.
     {"orbit_type": "cartesian", "position_tolerance_m": 1.0, "max_step_s": 150},
-], ids=["default", "cartesian-150s"])
+    {"type": "adams_moulton"},
+    {"type": "gragg_bulirsch_stoer"},
+], ids=["default", "cartesian-150s", "adams-moulton", "gbs"])
 def test_two_body_energy_is_conserved(orekit, integrator):
+    from validation.propagation import integrator as make_integrator, initial_orbit
+    from validation.timeutil import to_absolute_date
+
     doc = _scenario(integrator=integrator)
     doc["duration_days"] = 1
     sc = parse_scenario(doc)
     env = environment()
+    built = make_integrator(sc.truth.integrator, initial_orbit(
+        sc.fleet.orbit, sc.fleet.members()[0].offsets, to_absolute_date(sc.epoch_utc), env))
+    expected = {"dormand_prince_853": "Dormand-Prince 8 (5, 3)", "adams_moulton": "Adams-Moulton",
+                "gragg_bulirsch_stoer": "Gragg-Bulirsch-Stoer"}[sc.truth.integrator.type]
+    assert built.getName() == expected
     (profile,) = resolve_profiles(sc, Path("."))
     v = propagate_satellite(sc, 0, profile, None, env)
     r = np.linalg.norm(v[:, [C["x_m"], C["y_m"], C["z_m"]]], axis=1)

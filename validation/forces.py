@@ -57,14 +57,18 @@ def gravity_force(truth: Truth, env: Environment):
     return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), provider)
 
 
-def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date):
+def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date, end_s=None):
     """Drag whose area follows the schedule. TimeSpanDragForce registers a date detector on every
-    switch, so integrator steps end exactly there instead of smearing the change over a step."""
+    switch, so integrator steps end exactly there instead of smearing the change over a step.
+    Switches at or after `end_s` (seconds from the epoch) are left out: they change nothing, and
+    an event on the final date makes Adams-Moulton restart on an empty interval and fail."""
     from org.orekit.forces.drag import IsotropicDrag, TimeSpanDragForce
 
     cd = spacecraft.drag_coefficient
     force = TimeSpanDragForce(atmosphere, IsotropicDrag(profile.nominal_m2, cd))
     for t_s, area in zip(profile.switch_s, profile.areas_m2):
+        if end_s is not None and t_s >= end_s:
+            break
         # A fresh IsotropicDrag per span: TimeSpanDragForce renames the drivers it is given.
         force.addDragSensitiveValidAfter(IsotropicDrag(area, cd), to_date(t_s))
     return force
@@ -102,7 +106,7 @@ def srp_force(spacecraft: Spacecraft, env: Environment):
 
 
 def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atmosphere,
-                 env: Environment, to_date) -> list:
+                 env: Environment, to_date, end_s=None) -> list:
     """All forces for one satellite, in a fixed order (the order changes summation, so bits)."""
     from org.orekit.forces.gravity import ThirdBodyAttraction
 
@@ -117,7 +121,7 @@ def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atm
     if truth.srp.enabled and spacecraft.srp_area_m2 > 0:
         forces.append(srp_force(spacecraft, env))
     if atmosphere is not None:
-        forces.append(drag_force(atmosphere, spacecraft, profile, to_date))
+        forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s))
     return forces
 
 

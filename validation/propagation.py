@@ -38,13 +38,19 @@ def _orbit_type(settings: Integrator):
 
 
 def integrator(settings: Integrator, orbit):
-    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+    from org.hipparchus.ode.nonstiff import (AdamsMoultonIntegrator, DormandPrince853Integrator,
+                                             GraggBulirschStoerIntegrator)
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import ToleranceProvider
 
     tol = ToleranceProvider.getDefaultToleranceProvider(settings.position_tolerance_m).getTolerances(
         orbit, _orbit_type(settings), PositionAngleType.TRUE)
-    return DormandPrince853Integrator(settings.min_step_s, settings.max_step_s, tol[0], tol[1])
+    steps = (settings.min_step_s, settings.max_step_s, tol[0], tol[1])
+    if settings.type == "adams_moulton":
+        return AdamsMoultonIntegrator(settings.adams_steps, *steps)
+    if settings.type == "gragg_bulirsch_stoer":
+        return GraggBulirschStoerIntegrator(*steps)
+    return DormandPrince853Integrator(*steps)
 
 
 @dataclass
@@ -63,7 +69,7 @@ class SatelliteJob:
 
 
 def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaProfile,
-                     atmosphere, env: Environment, to_date):
+                     atmosphere, env: Environment, to_date, end_s=None):
     from org.orekit.attitudes import FrameAlignedProvider
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
@@ -77,6 +83,6 @@ def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaP
     # evaluation (~3 % of a replay, JFR profile).
     prop.setAttitudeProvider(FrameAlignedProvider(env.inertial))
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
-    for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date):
+    for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date, end_s):
         prop.addForceModel(force)
     return prop

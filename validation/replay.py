@@ -125,7 +125,7 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     member = scenario.fleet.members()[sat_index]
     orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
     prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profile, atmosphere, env,
-                            lambda t_s: epoch.shiftedBy(float(t_s)))
+                            lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s)
     sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atmosphere, env.utc, n_rows)
     prop.getMultiplexer().add(float(scenario.sample_step_s), sampler)
     for handler in step_handlers:

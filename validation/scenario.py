@@ -225,7 +225,13 @@ Density = Annotated[Union[ConstantDensity, VariableDensity], Field(discriminator
 class Integrator(_Strict):
     """Defaults were chosen on the speed/accuracy frontier (see reports/benchmarks.md)."""
 
-    type: Literal["dormand_prince_853"] = "dormand_prince_853"
+    type: Literal["dormand_prince_853", "adams_moulton", "gragg_bulirsch_stoer"] = Field(
+        "dormand_prince_853",
+        description="Hipparchus integrator: adaptive Runge-Kutta 8(5,3), adaptive Adams-Moulton "
+                    "multistep (restarts with a DormandPrince853 starter after every event), or "
+                    "Gragg-Bulirsch-Stoer extrapolation")
+    adams_steps: int = Field(5, ge=2, le=7, description="adams_moulton: steps kept (order = steps + 1); "
+                                                        "8 or more reach the minimum step even in two-body motion")
     orbit_type: Literal["cartesian", "equinoctial"] = Field(
         "equinoctial", description="state integrated: equinoctial elements make Kepler motion "
                                  "nearly linear, so the same accuracy needs fewer steps")
