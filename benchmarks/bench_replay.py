@@ -1,6 +1,7 @@
-"""Replay benchmarks: throughput (ms per satellite-day, 1 and 2 threads) and 71-day accuracy.
+"""Replay benchmarks: throughput (ms per satellite-day, 1 and 2 threads), 71-day accuracy, the
+cost of sampling, and the cost and effect of the tidal EOP corrections.
 
-    .venv/bin/python benchmarks/bench_replay.py [--quick] [--part throughput|accuracy|all]
+    .venv/bin/python benchmarks/bench_replay.py [--quick] [--part throughput|accuracy|sampling|eop|all]
 
 Writes reports/benchmarks/replay.json and the replay section of reports/benchmarks.md.
 """
@@ -120,6 +121,65 @@ def throughput(quick: bool) -> dict:
     return {"sat_days_per_run": sats * days, "sample_step_s": 60.0, **results}
 
 
+SAMPLE_STEPS_S = (10.0, 60.0, 600.0, 3600.0)
+
+
+def sampling(quick: bool) -> dict:
+    """Cost of the sampler: ms per satellite-day (1 thread, constant density, best of REPEATS)
+    at several sampling steps; the excess over the coarsest step, per sample, is what one row
+    (state, osculating and Eckstein-Hechler mean elements, altitude, density) costs."""
+    days = 3 if quick else 10
+    sats = 4
+    out = {"sats": sats, "days": days, "rows": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        timed_run(fleet_doc("warm", 2, 3, {"mode": "constant"}), tmp)
+        for step in SAMPLE_STEPS_S:
+            walls = [timed_run(fleet_doc(f"smp-{int(step)}-{rep}", sats, days, {"mode": "constant"}, threads=1,
+                                         step_s=step, intervals=_same_day_interval(sats)), tmp)[0]
+                     for rep in range(REPEATS)]
+            out["rows"].append({"sample_step_s": step, "ms_per_sat_day": 1e3 * min(walls) / (sats * days)})
+            print(out["rows"][-1], flush=True)
+    base = out["rows"][-1]
+    for row in out["rows"]:
+        extra_samples = 86400.0 / row["sample_step_s"] - 86400.0 / base["sample_step_s"]
+        if extra_samples > 0:
+            row["us_per_sample"] = 1e3 * (row["ms_per_sat_day"] - base["ms_per_sat_day"]) / extra_samples
+    return out
+
+
+def eop(quick: bool) -> dict:
+    """Earth orientation: ITRF with simple EOP interpolation (the default) against the same with
+    the tidal corrections, one satellite, NRLMSISE-00, a high-drag day: position difference at the
+    end and CPU time per day (best of REPEATS)."""
+    import numpy as np
+
+    from validation.atmosphere import build_atmosphere, weather_step_s
+    from validation.forces import environment
+    from validation.replay import propagate_satellite
+    from validation.schedule import resolve_profiles
+
+    days = 3 if quick else 10
+    density = {"mode": "variable", "model": "nrlmsise00"}
+    sc = parse_scenario(fleet_doc("eop", 1, days, density, step_s=86400.0, intervals=_same_day_interval(1)))
+    (profile,) = resolve_profiles(sc, ROOT)
+    runtime.start()
+    out = {"days": days}
+    final = {}
+    for simple in (True, False, True):  # the first pass also warms the JIT
+        env = environment(simple_eop=simple)
+        atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+        cpus = []
+        for _ in range(REPEATS):
+            t0 = time.process_time()
+            rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]))
+            cpus.append(time.process_time() - t0)
+        final[simple] = rows[-1, 2:5]
+        out["cpu_ms_per_day_simple_eop" if simple else "cpu_ms_per_day_tidal_eop"] = 1e3 * min(cpus) / days
+    out["position_difference_m"] = float(np.linalg.norm(final[True] - final[False]))
+    print(out, flush=True)
+    return out
+
+
 REFERENCE = {"orbit_type": "cartesian", "position_tolerance_m": 1e-5, "max_step_s": 30.0}
 
 
@@ -161,7 +221,7 @@ def machine() -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter runs (smoke test of the benchmark)")
-    ap.add_argument("--part", choices=["throughput", "accuracy", "all"], default="all")
+    ap.add_argument("--part", choices=["throughput", "accuracy", "sampling", "eop", "all"], default="all")
     ap.add_argument("--candidate", help='integrator settings as JSON, e.g. \'{"orbit_type": "equinoctial"}\'')
     args = ap.parse_args()
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
@@ -170,6 +230,10 @@ def main() -> None:
     data["command"] = "python benchmarks/bench_replay.py " + " ".join(sys.argv[1:])
     if args.part in ("throughput", "all"):
         data["throughput"] = throughput(args.quick)
+    if args.part in ("sampling", "all"):
+        data["sampling"] = sampling(args.quick)
+    if args.part in ("eop", "all"):
+        data["eop"] = eop(args.quick)
     if args.part in ("accuracy", "all"):
         result = accuracy(args.quick, json.loads(args.candidate) if args.candidate else None)
         data.setdefault("accuracy_runs", []).append(result)

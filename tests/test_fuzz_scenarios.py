@@ -170,7 +170,9 @@ documents = st.one_of(  # mutated valid documents three times as often as each r
 def _keys(node, found: set) -> set:
     if isinstance(node, dict):
         for key, value in node.items():
-            found.update(re.findall(r"[^.\[\]\s]+", str(key)))
+            # as written, and as the one-line message escapes it (a key may hold \r or \n)
+            for form in (str(key), str(key).replace("\r", "\\r").replace("\n", "\\n")):
+                found.update(re.findall(r"[^.\[\]\s]+", form))
             _keys(value, found)
     elif isinstance(node, list):
         for value in node:

@@ -187,3 +187,33 @@ def test_schedule_override_is_what_gets_flown(tmp_path, orekit):
     assert flown.time_utc.iloc[0] == pd.Timestamp("2014-02-11T01:00:00Z")
     drop = metrics.altitude_drop_km(traj)
     assert drop["sat1"] > 1.5 * drop["sat0"]
+
+
+def test_replay_bits_do_not_depend_on_what_the_process_computed_before(orekit):
+    """Orekit anchors its celestial-pole interpolation grid at the first date a frame tree is
+    asked for; forces.environment() builds a tree per call so that earlier work cannot move it."""
+    from org.orekit.frames import FramesFactory
+    from org.orekit.utils import IERSConventions
+
+    from conftest import BASE_SCENARIO
+    from validation.atmosphere import build_atmosphere
+    from validation.forces import environment
+    from validation.replay import propagate_satellite
+    from validation.schedule import resolve_profiles
+    from validation.timeutil import to_absolute_date
+
+    sc = parse_scenario(dict(BASE_SCENARIO, duration_days=0.5))
+    profile = resolve_profiles(sc, Path("."))[0]
+    elsewhere = to_absolute_date(sc.epoch_utc).shiftedBy(-0.37 * 86400.0)
+
+    def run(env):
+        return propagate_satellite(sc, 0, profile, build_atmosphere(sc.truth.density[0], env.earth), env)
+
+    clean = run(environment())
+    polluted = environment()
+    polluted.inertial.getTransformTo(polluted.earth.getBodyFrame(), elsewhere)
+    # the hazard is real: a tree first asked at another date gives other bits (else this test
+    # could not fail)
+    assert not np.array_equal(run(polluted), clean)
+    FramesFactory.getGCRF().getTransformTo(FramesFactory.getITRF(IERSConventions.IERS_2010, True), elsewhere)
+    np.testing.assert_array_equal(run(environment()), clean)

@@ -21,19 +21,30 @@ class Environment:
     mu_m3_s2: float
 
 
-def environment() -> Environment:
+def environment(simple_eop: bool = True) -> Environment:
     """Frames and bodies. ITRF uses IERS 2010 with simple EOP interpolation: the tidal EOP
-    corrections it skips are below a milliarcsecond, far under anything drag can resolve.
+    corrections it skips are below a milliarcsecond, far under anything drag can resolve
+    (`simple_eop=False` keeps them; reports/benchmarks.md measures the difference).
     With the Java helpers the Earth frame and the Sun remember their last date per thread
-    (jvm_helpers): the same numbers, computed once per force evaluation instead of 3-4 times."""
+    (jvm_helpers): the same numbers, computed once per force evaluation instead of 3-4 times.
+
+    Each call builds its own frame tree. Orekit interpolates the celestial-pole transform on a
+    grid that its cache anchors at the first date anyone asked for, so the shared
+    `FramesFactory` tree gives bits that depend on what the process computed before (measured:
+    ~2e-6 m in an ITRF position after one earlier query at another date). A tree of one's own,
+    first asked at the run's epoch, gives the same bits in a fresh process, after other runs,
+    in local threads and on Dask workers."""
     from org.orekit.bodies import CelestialBodyFactory, OneAxisEllipsoid
+    from org.orekit.data import DataContext
     from org.orekit.forces.gravity.potential import GravityFieldFactory
-    from org.orekit.frames import FramesFactory
+    from org.orekit.frames import Frames
     from org.orekit.time import TimeScalesFactory
     from org.orekit.utils import Constants, IERSConventions
 
-    itrf = FramesFactory.getITRF(IERSConventions.IERS_2010, True)
-    gcrf = FramesFactory.getGCRF()
+    context = DataContext.getDefault()
+    frames = Frames.of(context.getTimeScales(), context.getCelestialBodies())
+    itrf = frames.getITRF(IERSConventions.IERS_2010, simple_eop)
+    gcrf = frames.getGCRF()  # the root frame, the same object in every tree
     earth = OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS, Constants.WGS84_EARTH_FLATTENING,
                              jvm_helpers.earth_frame(gcrf, itrf))
     return Environment(

@@ -178,7 +178,7 @@ def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
     scenario = Scenario.model_validate(scenario_doc)
     profiles = resolve_profiles(scenario, Path(base), intervals)
     runtime.start()
-    env = _shared("env", environment)
+    env = _shared(("env", scenario.epoch_utc), environment)
     density = next(d for d in scenario.truth.density if d.label == case)
     atm = _case_atmosphere(scenario, density, env)
     values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
@@ -232,7 +232,9 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     """
     profiles = check_scenario(scenario, base, intervals)
     rt = runtime.start()
-    env = _shared("env", environment)
+    # One frame tree per epoch (forces.environment): its interpolation grid is anchored at the
+    # epoch whatever ran before in this process, the same as on a fresh Dask worker.
+    env = _shared(("env", scenario.epoch_utc), environment)
     members = scenario.fleet.members()
     step_s = scenario.sample_step_s
 
