@@ -192,3 +192,39 @@ def test_nrlmsise_replay_is_bit_identical_with_and_without_helpers(helpers):
     assert fast_env.sun.getClass().getSimpleName() == "DragvalMemoBody"
     assert plain_env.sun.getClass().getSimpleName() != "DragvalMemoBody"
     np.testing.assert_array_equal(fast, plain)
+
+
+def test_scheduled_drag_gives_time_span_drag_bits(helpers):
+    """DragvalScheduledDrag against Orekit's TimeSpanDragForce on a schedule with 24 switches
+    (one at the run's end, which both leave out): the same bits, NRLMSISE-00 included."""
+    from validation import jvm_helpers
+    from validation.atmosphere import build_atmosphere
+    from validation.forces import environment
+    from validation.replay import propagate_satellite
+    from validation.schedule import resolve_profiles
+    from conftest import BASE_SCENARIO
+
+    intervals = [{"satellite": 0, "start_utc": f"2014-02-11T{h:02d}:00:00Z", "end_utc": f"2014-02-11T{h + 1:02d}:00:00Z"}
+                 for h in range(0, 24, 2)]
+    doc = dict(BASE_SCENARIO, duration_days=1, truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
+               schedule={"kind": "intervals", "intervals": intervals})
+    sc = parse_scenario(doc)
+    profile = resolve_profiles(sc, Path("."))[0]
+    assert len(profile.switch_s) == 24
+    env = environment()
+    atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+    fast = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    real = jvm_helpers.scheduled_drag
+    jvm_helpers.scheduled_drag = lambda *args: None
+    try:
+        plain = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    finally:
+        jvm_helpers.scheduled_drag = real
+    np.testing.assert_array_equal(fast, plain)
+    # the schedule shows in the result: satellite 0 decays faster than with no switching at all
+    nominal = resolve_profiles(parse_scenario(dict(doc, schedule={"kind": "nominal"})), Path("."))[0]
+    quiet = propagate_satellite(sc, 0, nominal, atm, env, weather_step_s=10800.0)
+    from validation.sampling import COLUMNS
+
+    sma = list(COLUMNS).index("sma_m")
+    assert fast[-1, sma] < quiet[-1, sma] - 1.0

@@ -1,8 +1,8 @@
 """Java helpers from `jvm_src/` that make a replay cheaper, each with its plain-Orekit fallback.
 
 They are compiled at JVM start when a `javac` is on the PATH (runtime.compiled_helpers). The
-memo frame, memo body and weather table give the same numbers as the plain Orekit objects they
-stand in for (tested); the constant atmosphere differs from its exponential stand-in by 2e-10
+memo frame, memo body, weather table and scheduled drag give the same numbers as the plain Orekit
+objects they stand in for (tested); the constant atmosphere differs from its exponential stand-in by 2e-10
 in density. Which set was used is recorded in every run manifest ("sampler").
 """
 
@@ -52,3 +52,16 @@ def tabulated_weather(weather, start, end, utc):
         if "varies inside the cell" not in str(exc):
             raise
         return weather
+
+
+def scheduled_drag(atmosphere, spacecraft: list, starts: list):
+    """Drag following `spacecraft[0]` before `starts[0]` and `spacecraft[k + 1]` from
+    `starts[k]`, at a cost that does not grow with the number of switches; None without javac."""
+    cls = _java("DragvalScheduledDrag")
+    if cls is None:
+        return None
+    import jpype
+    from org.orekit.forces.drag import DragSensitive
+    from org.orekit.time import AbsoluteDate
+
+    return cls(atmosphere, jpype.JArray(DragSensitive)(spacecraft), jpype.JArray(AbsoluteDate)(starts))
