@@ -217,3 +217,28 @@ def test_replay_bits_do_not_depend_on_what_the_process_computed_before(orekit):
     assert not np.array_equal(run(polluted), clean)
     FramesFactory.getGCRF().getTransformTo(FramesFactory.getITRF(IERSConventions.IERS_2010, True), elsewhere)
     np.testing.assert_array_equal(run(environment()), clean)
+
+
+def test_n105_table_is_built_from_finished_run_folders(tiny_run, tmp_path):
+    import shutil
+
+    from validation.errors import InputError
+    from validation.tables import ring_spacing_error_deg, sin_2017_n105_from_runs
+
+    run, _ = tiny_run
+    runs = tmp_path / "runs"
+    shutil.copytree(run.path, runs / "sin_2017_nlp_n105")
+    out = tmp_path / "report"
+    out.mkdir()
+    pd.DataFrame({"case_id": ["nlp_n105"], "predicted_drop_km": [10.23]}).to_csv(out / "planner_table.csv", index=False)
+    table = sin_2017_n105_from_runs(out, runs)
+    (row,) = table.to_dict("records")
+    m = run.metrics["constant"]
+    assert row["case_id"] == "nlp_n105" and row["predicted_drop_km"] == 10.23
+    assert row["orekit_const_drop_km"] == m["max_altitude_drop_km"]
+    assert row["orekit_var_drop_km"] == run.metrics["harris-priester"]["max_altitude_drop_km"]
+    assert row["orekit_const_spacing_err_deg"] == ring_spacing_error_deg(m["final_successive_separation_deg"].values())
+    assert row["code_digest"] == run.manifest["cache_key"].split("|")[2]
+    assert {p.name for p in out.iterdir()} >= {"n105_orekit.md", "n105_orekit.csv", "n105_orekit.tex", "runs_n105.json"}
+    with pytest.raises(InputError, match="no finished N = 105 run folder"):
+        sin_2017_n105_from_runs(tmp_path / "empty", tmp_path / "none")

@@ -98,6 +98,9 @@ def _cmd_tables(args) -> int:
         elif args.mpc_orekit:
             out = Path(args.out or "reports/sin_2017")
             table = tables.sin_2017_mpc_orekit(Path(args.scenarios), out, threads=args.threads)
+        elif args.n105_from_runs:
+            out = Path(args.out or "reports/sin_2017")
+            table = tables.sin_2017_n105_from_runs(out, Path(args.runs))
         else:
             out = Path(args.out or "reports/sin_2017")
             table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=update,
@@ -170,6 +173,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "(3 × 14,910 satellite-days, ~75 min on 2 cores)")
     p.add_argument("--n105-mpc-constant", action="store_true",
                    help="sin-2017: replay the N = 105 MPC plan in constant density only (~7,500 satellite-days)")
+    p.add_argument("--n105-from-runs", action="store_true",
+                   help="sin-2017: tabulate the finished N = 105 replays in --runs (n105_orekit.*) "
+                        "without planning or propagating")
     p.add_argument("--mpc-orekit", action="store_true",
                    help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
     p.set_defaults(func=_cmd_tables)

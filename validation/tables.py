@@ -227,14 +227,58 @@ def _plot_spacings(path: Path, series: dict, target_deg: float) -> None:
     plt.close(fig)
 
 
-def _replay_manifest(out: Path, runs: dict[str, Run]) -> None:
+def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
+    """The N = 105 Orekit replays (3 × 14,910 satellite-days, hours of CPU) tabulated from the
+    finished run folders `runs/sin_2017_<case>_n105`, without planning or propagating again,
+    into `out/n105_orekit.{md,csv,tex}`. Each row names its run's cache key (scenario, code,
+    Orekit data) and wall time, so a row from older code is visible as such."""
+    import numpy as np
+
+    from .planners.sin2017.tables import write_table
+
+    planned = {}
+    planner_csv = out / "planner_table.csv"
+    if planner_csv.exists():
+        planned = pd.read_csv(planner_csv).set_index("case_id")["predicted_drop_km"].to_dict()
+    rows, used = [], {}
+    for case_id in sorted(SIN_REPLAYED_N105):
+        folder = runs / f"sin_2017_{case_id}"
+        if not (folder / "manifest.json").exists():
+            continue
+        run = load_run(folder)
+        used[case_id] = run
+        row = {"case_id": case_id, "predicted_drop_km": planned.get(case_id, np.nan)}
+        for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
+            try:
+                m = run.metrics[_case_label(run, density)]
+            except KeyError:
+                continue
+            row[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
+            row[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(m["final_successive_separation_deg"].values())
+        row["sat_days"] = run.manifest["sat_days_total"]
+        row["wall_min"] = run.manifest["wall_s"] / 60.0
+        row["code_digest"] = run.manifest["cache_key"].split("|")[2]
+        row["finished_utc"] = run.manifest["finished_utc"][:19] + "Z"
+        rows.append(row)
+    if not rows:
+        from .errors import InputError
+
+        raise InputError(str(runs), "no finished N = 105 run folder (sin_2017_*_n105) there",
+                         "run `dragval tables sin-2017 --full` first, or pass --runs")
+    table = pd.DataFrame(rows)
+    write_table(table, out, "n105_orekit")
+    _replay_manifest(out, used, name="runs_n105.json")
+    return table
+
+
+def _replay_manifest(out: Path, runs: dict[str, Run], name: str = "runs.json") -> None:
     """Which run folders (and cache keys) a report was built from."""
     from .storage import write_json_atomic
 
-    write_json_atomic(out / "runs.json", {
+    write_json_atomic(out / name, {
         m: {"run": str(r.path), "cache_key": r.manifest["cache_key"], "cases": r.manifest["cases"],
             "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
 
 
 __all__ = ["achieved_series", "li_mason_2014", "ring_spacing_error_deg", "sin_2017",
-           "sin_2017_mpc_orekit"]
+           "sin_2017_mpc_orekit", "sin_2017_n105_from_runs"]
