@@ -1,7 +1,7 @@
 """Replay benchmarks: throughput (ms per satellite-day, 1 and 2 threads), 71-day accuracy, the
-cost of sampling, and the cost and effect of the tidal EOP corrections.
+cost of sampling, of drag switches, and the cost and effect of the tidal EOP corrections.
 
-    .venv/bin/python benchmarks/bench_replay.py [--quick] [--part throughput|accuracy|sampling|eop|all]
+    .venv/bin/python benchmarks/bench_replay.py [--quick] [--part throughput|accuracy|sampling|eop|switches|all]
 
 Writes reports/benchmarks/replay.json and the replay section of reports/benchmarks.md.
 """
@@ -147,6 +147,52 @@ def sampling(quick: bool) -> dict:
     return out
 
 
+def switches(quick: bool) -> dict:
+    """Cost of drag switching: one satellite, 1 thread, CPU ms per day with 2, 20 and 80 area
+    switches, with dragval's scheduled drag (jvm_src/DragvalScheduledDrag.java) and with
+    Orekit's TimeSpanDragForce (the fallback), in constant density and NRLMSISE-00."""
+    from datetime import datetime, timedelta
+
+    from validation import jvm_helpers
+    from validation.atmosphere import build_atmosphere, weather_step_s
+    from validation.forces import environment
+    from validation.replay import propagate_satellite
+    from validation.schedule import resolve_profiles
+
+    days = 3 if quick else 10
+    epoch = datetime(2014, 2, 11)
+    runtime.start()
+    env = environment()
+    helper = jvm_helpers.scheduled_drag
+    out = {"days": days, "rows": []}
+    for label, density in [("constant", {"mode": "constant"}),
+                           ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+        for n in (1, 10, 40):
+            span = days * 86400.0 / n
+            intervals = [{"satellite": 0,
+                          "start_utc": (epoch + timedelta(seconds=k * span)).isoformat() + "Z",
+                          "end_utc": (epoch + timedelta(seconds=(k + 0.5) * span)).isoformat() + "Z"}
+                         for k in range(n)]
+            sc = parse_scenario(fleet_doc("sw", 1, days, density, step_s=600.0, intervals=intervals))
+            (profile,) = resolve_profiles(sc, ROOT)
+            atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+            row = {"density": label, "switches": len(profile.switch_s)}
+            for name, fn in (("scheduled_drag", helper), ("time_span_drag_force", lambda *a: None)):
+                jvm_helpers.scheduled_drag = fn
+                try:
+                    cpus = []
+                    for _ in range(REPEATS):
+                        t0 = time.process_time()
+                        propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]))
+                        cpus.append(time.process_time() - t0)
+                finally:
+                    jvm_helpers.scheduled_drag = helper
+                row[f"cpu_ms_per_day_{name}"] = 1e3 * min(cpus) / days
+            out["rows"].append(row)
+            print(row, flush=True)
+    return out
+
+
 def eop(quick: bool) -> dict:
     """Earth orientation: ITRF with simple EOP interpolation (the default) against the same with
     the tidal corrections, one satellite, NRLMSISE-00, a high-drag day: position difference at the
@@ -221,7 +267,7 @@ def machine() -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter runs (smoke test of the benchmark)")
-    ap.add_argument("--part", choices=["throughput", "accuracy", "sampling", "eop", "all"], default="all")
+    ap.add_argument("--part", choices=["throughput", "accuracy", "sampling", "eop", "switches", "all"], default="all")
     ap.add_argument("--candidate", help='integrator settings as JSON, e.g. \'{"orbit_type": "equinoctial"}\'')
     args = ap.parse_args()
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
@@ -232,6 +278,8 @@ def main() -> None:
         data["throughput"] = throughput(args.quick)
     if args.part in ("sampling", "all"):
         data["sampling"] = sampling(args.quick)
+    if args.part in ("switches", "all"):
+        data["switches"] = switches(args.quick)
     if args.part in ("eop", "all"):
         data["eop"] = eop(args.quick)
     if args.part in ("accuracy", "all"):

@@ -170,7 +170,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int)
     p.add_argument("--full", action="store_true",
                    help="sin-2017: also replay the N = 105 LP (relaxed), MPC and NLP plans in both densities "
-                        "(3 × 14,910 satellite-days, ~75 min on 2 cores)")
+                        "(3 × 14,910 satellite-days, ~1 h on 2 cores: 17.6 min measured per plan)")
     p.add_argument("--n105-mpc-constant", action="store_true",
                    help="sin-2017: replay the N = 105 MPC plan in constant density only (~7,500 satellite-days)")
     p.add_argument("--n105-from-runs", action="store_true",
