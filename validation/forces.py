@@ -68,7 +68,8 @@ def gravity_force(truth: Truth, env: Environment):
     return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), provider)
 
 
-def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date, end_s=None):
+def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date, end_s=None,
+               extendable: bool = False):
     """Drag whose area follows the schedule, with a date detector on every switch, so integrator
     steps end exactly there instead of smearing the change over a step. Switches at or after
     `end_s` (seconds from the epoch) are left out: they change nothing, and an event on the
@@ -76,13 +77,15 @@ def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date
 
     With the Java helpers this is `DragvalScheduledDrag` (jvm_src/), whose cost does not grow
     with the number of switches; Orekit's TimeSpanDragForce, the fallback, walks every span's
-    driver at every evaluation (6x slower per day with 40 switches, measured)."""
+    driver at every evaluation (6x slower per day with 40 switches, measured). `extendable`
+    forces a TimeSpanDragForce, to which spans can still be added while propagating (the MPC
+    closed on Orekit learns its schedule one day at a time)."""
     from org.orekit.forces.drag import IsotropicDrag, TimeSpanDragForce
 
     cd = spacecraft.drag_coefficient
     spans = [(t_s, area) for t_s, area in zip(profile.switch_s, profile.areas_m2)
              if end_s is None or t_s < end_s]
-    fast = jvm_helpers.scheduled_drag(
+    fast = None if extendable else jvm_helpers.scheduled_drag(
         atmosphere, [IsotropicDrag(profile.nominal_m2, cd)] + [IsotropicDrag(area, cd) for _, area in spans],
         [to_date(t_s) for t_s, _ in spans])
     if fast is not None:
@@ -126,7 +129,7 @@ def srp_force(spacecraft: Spacecraft, env: Environment):
 
 
 def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atmosphere,
-                 env: Environment, to_date, end_s=None) -> list:
+                 env: Environment, to_date, end_s=None, extendable_drag: bool = False) -> list:
     """All forces for one satellite, in a fixed order (the order changes summation, so bits)."""
     from org.orekit.forces.gravity import ThirdBodyAttraction
 
@@ -141,7 +144,7 @@ def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atm
     if truth.srp.enabled and spacecraft.srp_area_m2 > 0:
         forces.append(srp_force(spacecraft, env))
     if atmosphere is not None:
-        forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s))
+        forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s, extendable_drag))
     return forces
 
 

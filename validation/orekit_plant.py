@@ -43,7 +43,7 @@ class OrekitPlant:
         self.area = np.full(len(scenario.fleet.members()), sc.area_nominal_m2)
         for member in scenario.fleet.members():
             orbit = initial_orbit(scenario.fleet.orbit, member.offsets, self.epoch, env)
-            prop = build_propagator(scenario.truth, sc, orbit, nominal, atm, env, None)
+            prop = build_propagator(scenario.truth, sc, orbit, nominal, atm, env, None, extendable_drag=True)
             if step:
                 detector = weather_grid_detector(step, self.epoch, end, env.utc)
                 if detector is not None:

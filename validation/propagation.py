@@ -69,7 +69,7 @@ class SatelliteJob:
 
 
 def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaProfile,
-                     atmosphere, env: Environment, to_date, end_s=None):
+                     atmosphere, env: Environment, to_date, end_s=None, extendable_drag: bool = False):
     from org.orekit.attitudes import FrameAlignedProvider
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
@@ -83,6 +83,6 @@ def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaP
     # evaluation (~3 % of a replay, JFR profile).
     prop.setAttitudeProvider(FrameAlignedProvider(env.inertial))
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
-    for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date, end_s):
+    for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag):
         prop.addForceModel(force)
     return prop
