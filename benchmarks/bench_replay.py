@@ -147,6 +147,19 @@ def sampling(quick: bool) -> dict:
     return out
 
 
+def _best_cpu(sc, profile, atm, env):
+    """Satellite 0 of `sc` propagated REPEATS times: its rows and the least CPU seconds."""
+    from validation.atmosphere import weather_step_s
+    from validation.replay import propagate_satellite
+
+    cpus = []
+    for _ in range(REPEATS):
+        t0 = time.process_time()
+        rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]))
+        cpus.append(time.process_time() - t0)
+    return rows, min(cpus)
+
+
 def switches(quick: bool) -> dict:
     """Cost of drag switching: one satellite, 1 thread, CPU ms per day with 2, 20 and 80 area
     switches, with dragval's scheduled drag (jvm_src/DragvalScheduledDrag.java) and with
@@ -154,9 +167,8 @@ def switches(quick: bool) -> dict:
     from datetime import datetime, timedelta
 
     from validation import jvm_helpers
-    from validation.atmosphere import build_atmosphere, weather_step_s
+    from validation.atmosphere import build_atmosphere
     from validation.forces import environment
-    from validation.replay import propagate_satellite
     from validation.schedule import resolve_profiles
 
     days = 3 if quick else 10
@@ -180,14 +192,10 @@ def switches(quick: bool) -> dict:
             for name, fn in (("scheduled_drag", helper), ("time_span_drag_force", lambda *a: None)):
                 jvm_helpers.scheduled_drag = fn
                 try:
-                    cpus = []
-                    for _ in range(REPEATS):
-                        t0 = time.process_time()
-                        propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]))
-                        cpus.append(time.process_time() - t0)
+                    _, cpu_s = _best_cpu(sc, profile, atm, env)
                 finally:
                     jvm_helpers.scheduled_drag = helper
-                row[f"cpu_ms_per_day_{name}"] = 1e3 * min(cpus) / days
+                row[f"cpu_ms_per_day_{name}"] = 1e3 * cpu_s / days
             out["rows"].append(row)
             print(row, flush=True)
     return out
@@ -199,9 +207,8 @@ def eop(quick: bool) -> dict:
     end and CPU time per day (best of REPEATS)."""
     import numpy as np
 
-    from validation.atmosphere import build_atmosphere, weather_step_s
+    from validation.atmosphere import build_atmosphere
     from validation.forces import environment
-    from validation.replay import propagate_satellite
     from validation.schedule import resolve_profiles
 
     days = 3 if quick else 10
@@ -214,13 +221,9 @@ def eop(quick: bool) -> dict:
     for simple in (True, False, True):  # the first pass also warms the JIT
         env = environment(simple_eop=simple)
         atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
-        cpus = []
-        for _ in range(REPEATS):
-            t0 = time.process_time()
-            rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]))
-            cpus.append(time.process_time() - t0)
+        rows, cpu_s = _best_cpu(sc, profile, atm, env)
         final[simple] = rows[-1, 2:5]
-        out["cpu_ms_per_day_simple_eop" if simple else "cpu_ms_per_day_tidal_eop"] = 1e3 * min(cpus) / days
+        out["cpu_ms_per_day_simple_eop" if simple else "cpu_ms_per_day_tidal_eop"] = 1e3 * cpu_s / days
     out["position_difference_m"] = float(np.linalg.norm(final[True] - final[False]))
     print(out, flush=True)
     return out

@@ -77,7 +77,8 @@ def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date
 
     With the Java helpers this is `DragvalScheduledDrag` (jvm_src/), whose cost does not grow
     with the number of switches; Orekit's TimeSpanDragForce, the fallback, walks every span's
-    driver at every evaluation (6x slower per day with 40 switches, measured). `extendable`
+    driver at every evaluation (~10x slower per day with 80 switches:
+    `benchmarks/bench_replay.py --part switches`). `extendable`
     forces a TimeSpanDragForce, to which spans can still be added while propagating (the MPC
     closed on Orekit learns its schedule one day at a time)."""
     from org.orekit.forces.drag import IsotropicDrag, TimeSpanDragForce

@@ -107,6 +107,20 @@ def ring_spacing_error_deg(final_successive_deg) -> float:
     return max(abs(s - 360.0 / n) for s in seps + [closing])
 
 
+def _orekit_cells(run: Run) -> dict:
+    """The Sin 2017 tables' Orekit columns of one replay: altitude drop and worst ring spacing
+    error per density case that was replayed."""
+    cells = {}
+    for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
+        try:
+            m = run.metrics[_case_label(run, density)]
+        except KeyError:  # that density case was not replayed
+            continue
+        cells[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
+        cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(m["final_successive_separation_deg"].values())
+    return cells
+
+
 def sin_2017(scenarios: Path, out: Path, runs: Path, *,
              progress: Callable[[float, float], None] | None = None,
              threads: int | None = None, full: bool = False,
@@ -146,16 +160,7 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
         run = load_run(replay(scenario, base, runs / scenario.name, progress=progress, threads=threads,
                               intervals=intervals_from_frame(schedule_df)))
         runs_used[meta["case_id"]] = run
-        cells = {}
-        for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
-            try:
-                m = run.metrics[_case_label(run, density)]
-            except KeyError:  # that density case was not replayed
-                continue
-            cells[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
-            cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(
-                m["final_successive_separation_deg"].values())
-        return cells
+        return _orekit_cells(run)
 
     out.mkdir(parents=True, exist_ok=True)
     table = st.build_tables(out, replay_cb, params=params.with_edges(n_sat=5), epoch_utc=template.epoch)
@@ -247,14 +252,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
             continue
         run = load_run(folder)
         used[case_id] = run
-        row = {"case_id": case_id, "predicted_drop_km": planned.get(case_id, np.nan)}
-        for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
-            try:
-                m = run.metrics[_case_label(run, density)]
-            except KeyError:
-                continue
-            row[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
-            row[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(m["final_successive_separation_deg"].values())
+        row = {"case_id": case_id, "predicted_drop_km": planned.get(case_id, np.nan), **_orekit_cells(run)}
         row["sat_days"] = run.manifest["sat_days_total"]
         row["wall_min"] = run.manifest["wall_s"] / 60.0
         row["code_digest"] = run.manifest["cache_key"].split("|")[2]

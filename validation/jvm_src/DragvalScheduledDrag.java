@@ -2,8 +2,9 @@
 // number of switches.
 //
 // Orekit's TimeSpanDragForce keeps one drag-coefficient driver per span, and every evaluation
-// walks them: measured, one satellite, 10 days, constant density, 1 thread: 110 ms per day with
-// 2 switches, 260 with 20, ~1600 with 80 (a planner's schedule has 20-50). Here each span is an
+// walks them: one satellite, 10 days, constant density, 1 thread, CPU ms per day with 2 / 20 / 80
+// switches: 162 / 182 / 1189, against 142 / 105 / 122 here (benchmarks/bench_replay.py --part
+// switches; a planner's schedule has 20-50). Here each span is an
 // ordinary DragForce, the span for a date is found by binary search, and the switch dates end
 // integrator steps through the same date detector Orekit builds for its own force models.
 // A span holds from its start date (inclusive) to the next one, as in TimeSpanDragForce.
