@@ -1,4 +1,5 @@
-"""The Java speed-ups against the plain Orekit objects they stand in for: the same bits."""
+"""The Java speed-ups against the plain Orekit objects they stand in for: the same bits, or for
+the tabulated ephemerides and field, differences far below anything a replay resolves."""
 
 import dataclasses
 import random
@@ -92,55 +93,111 @@ def test_weather_table_refuses_inputs_that_vary_inside_a_cell(helpers):
     assert tabulated_weather(source, start, end, TimeScalesFactory.getUTC()) is source
 
 
-def test_memo_sun_and_earth_frame_give_orekit_bits(helpers):
+def test_tabulated_earth_frame_follows_orekit_itrf(helpers):
+    """Interpolated between exact transforms 600 s apart, over 71 days: the orientation within
+    1e-10 rad of Orekit's ITRF (measured 7e-12, i.e. 0.05 mm at 6700 km: the rounding jitter of
+    Orekit's Earth rotation angle, the same with nodes 60 s apart), the rotation rate
+    within 1e-14 rad/s, and a GCRF velocity maps to the same Earth-fixed one within 1e-6 m/s."""
+    from org.hipparchus.geometry.euclidean.threed import Rotation, Vector3D
+    from org.orekit.frames import FramesFactory
+    from org.orekit.utils import IERSConventions, PVCoordinates
+    from validation.jvm_helpers import earth_frame
+
+    c = IERSConventions.IERS_2010
+    gcrf, itrf = FramesFactory.getGCRF(), FramesFactory.getITRF(c, True)
+    table = earth_frame(gcrf, FramesFactory.getCIRF(c, True), FramesFactory.getTIRF(c, True), itrf)
+    pv = PVCoordinates(Vector3D(6.7e6, -1.2e6, 3.3e5), Vector3D(120.0, 7500.0, -900.0))
+    angle = rate = velocity = 0.0
+    for date in _span_dates(71, 1500, seed=13):
+        exact, tab = gcrf.getKinematicTransformTo(itrf, date), gcrf.getKinematicTransformTo(table, date)
+        angle = max(angle, Rotation.distance(exact.getRotation(), tab.getRotation()))
+        rate = max(rate, exact.getRotationRate().subtract(tab.getRotationRate()).getNorm())
+        velocity = max(velocity, exact.transformOnlyPV(pv).getVelocity()
+                       .subtract(tab.transformOnlyPV(pv).getVelocity()).getNorm())
+        static = gcrf.getStaticTransformTo(table, date).transformPosition(pv.getPosition())
+        assert _xyz(static) == _xyz(tab.transformPosition(pv.getPosition()))  # one transform a date
+    assert 0.0 < angle < 1e-10
+    assert rate < 1e-14
+    assert velocity < 1e-6
+
+
+def _span_dates(days, n, seed):
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    start = AbsoluteDate(2014, 2, 11, 0, 0, 0.0, TimeScalesFactory.getUTC())
+    rng = random.Random(seed)
+    return sorted((start.shiftedBy(rng.uniform(0.0, days * 86400.0)) for _ in range(n)),
+                  key=lambda d: d.durationFrom(start))
+
+
+@pytest.mark.parametrize("name, tolerance_m", [("Sun", 0.01), ("Moon", 1e-3)])
+def test_tabulated_body_follows_the_ephemeris(helpers, name, tolerance_m):
+    """Quintic Hermite between hourly JPL nodes, over 71 days in GCRF and in ITRF (where
+    NRLMSISE-00 asks for the Sun): within 1 cm of the Sun's exact 1.5e11 m (measured 6 mm,
+    the ephemeris' own segment joins) and 1 mm of the Moon's; exact on the nodes."""
     from org.orekit.bodies import CelestialBodyFactory
     from org.orekit.frames import FramesFactory
+    from org.orekit.time import AbsoluteDate
     from org.orekit.utils import IERSConventions
-    from org.hipparchus.geometry.euclidean.threed import Vector3D
-    from validation.jvm_helpers import earth_frame, memo_body
+    from validation.jvm_helpers import tabulated_body
 
     gcrf = FramesFactory.getGCRF()
     itrf = FramesFactory.getITRF(IERSConventions.IERS_2010, True)
-    memo_itrf = earth_frame(gcrf, itrf)
-    sun = CelestialBodyFactory.getSun()
-    memo_sun = memo_body(sun)
-    probe = Vector3D(6.7e6, -1.2e6, 3.3e5)
-    _, _, dates = _dates(60)
+    body = CelestialBodyFactory.getBody(name.upper() if name == "Sun" else name)
+    table = tabulated_body(body, gcrf)
+    worst = 0.0
+    for date in _span_dates(71, 1500, seed=11):
+        for frame in (gcrf, itrf):
+            worst = max(worst, table.getPosition(date, frame).subtract(body.getPosition(date, frame)).getNorm())
+    assert 0.0 < worst < tolerance_m
+    node = AbsoluteDate.J2000_EPOCH.shiftedBy(3600.0 * 123456)
+    assert _xyz(table.getPosition(node, gcrf)) == _xyz(body.getPosition(node, gcrf))
+
+
+def test_tabulated_field_follows_eigen6s(helpers):
+    """Linear interpolation between hourly snapshots of the time-variable 10 x 10 field: within
+    1e-16 of every exact normalized coefficient, while C20 itself moves by 2.4e-11 in 71 days."""
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+    from validation.jvm_helpers import tabulated_field
+
+    exact = GravityFieldFactory.getNormalizedProvider(10, 10)
+    table = tabulated_field(exact)
+    dates = _span_dates(71, 200, seed=5)
+    worst = 0.0
     for date in dates:
-        for frame in [gcrf, itrf, gcrf, gcrf]:  # the repeats are answered from the memo
-            assert _xyz(memo_sun.getPosition(date, frame)) == _xyz(sun.getPosition(date, frame))
-        for _ in range(2):
-            static = gcrf.getStaticTransformTo(memo_itrf, date).transformPosition(probe)
-            assert _xyz(static) == _xyz(gcrf.getStaticTransformTo(itrf, date).transformPosition(probe))
-            rate = memo_itrf.getKinematicTransformTo(gcrf, date).getRotationRate()
-            assert _xyz(rate) == _xyz(itrf.getKinematicTransformTo(gcrf, date).getRotationRate())
-        # From another inertial frame the path composes differently: equal to rounding only.
-        via = memo_sun.getPosition(date, memo_itrf)
-        assert np.allclose(_xyz(via), _xyz(sun.getPosition(date, itrf)), rtol=1e-14, atol=0.0)
+        a, b = exact.onDate(date), table.onDate(date)
+        for n in range(11):
+            for m in range(n + 1):
+                worst = max(worst, abs(a.getNormalizedCnm(n, m) - b.getNormalizedCnm(n, m)),
+                            abs(a.getNormalizedSnm(n, m) - b.getNormalizedSnm(n, m)))
+    assert worst < 1e-16
+    drift = exact.onDate(dates[-1]).getNormalizedCnm(2, 0) - exact.onDate(dates[0]).getNormalizedCnm(2, 0)
+    assert abs(drift) > 1e-12  # the field does vary: interpolating a constant would prove nothing
 
 
-def test_memos_are_per_thread(helpers):
+def test_tables_are_per_thread(helpers):
+    """Two threads walking interleaved dates get what one thread gets: each has its interval."""
     from org.orekit.bodies import CelestialBodyFactory
     from org.orekit.frames import FramesFactory
-    from validation.jvm_helpers import memo_body
+    from validation.jvm_helpers import tabulated_body
 
     gcrf = FramesFactory.getGCRF()
-    sun = CelestialBodyFactory.getSun()
-    memo_sun = memo_body(sun)
-    _, _, dates = _dates(200, seed=3)
-    errors = []
+    moon = CelestialBodyFactory.getMoon()
+    dates = _span_dates(10, 400, seed=3)
+    alone = [_xyz(tabulated_body(moon, gcrf).getPosition(d, gcrf)) for d in dates]
+    shared = tabulated_body(moon, gcrf)
+    got = {}
 
-    def ask(sub):
-        for date in sub:
-            if _xyz(memo_sun.getPosition(date, gcrf)) != _xyz(sun.getPosition(date, gcrf)):
-                errors.append(date)
+    def ask(k):
+        for i in range(k, len(dates), 2):
+            got[i] = _xyz(shared.getPosition(dates[i], gcrf))
 
-    workers = [threading.Thread(target=ask, args=(dates[k::2],)) for k in range(2)]
+    workers = [threading.Thread(target=ask, args=(k,)) for k in range(2)]
     for w in workers:
         w.start()
     for w in workers:
         w.join()
-    assert not errors
+    assert [got[i] for i in range(len(dates))] == alone
 
 
 def test_constant_atmosphere_matches_flat_exponential(helpers):
@@ -162,8 +219,11 @@ def test_constant_atmosphere_matches_flat_exponential(helpers):
                 _xyz(plain.getVelocity(date, p, env.inertial))
 
 
-def test_nrlmsise_replay_is_bit_identical_with_and_without_helpers(helpers):
-    """End to end: the fast Earth frame, Sun and weather table change no bit of a replay."""
+def test_nrlmsise_replay_with_and_without_helpers(helpers):
+    """End to end, half a day of NRLMSISE-00: the tabulated frame, Sun, Moon and field change bits
+    and with them the integrator's step sequence, so the replay moves at the level of the
+    integrator's own 1e-4 m tolerance per step (measured 0.15 mm; 9.5e-6 m with the exact
+    frame), not at the level of the tables' errors, which are far smaller."""
     from validation import runtime
     from validation.atmosphere import build_atmosphere
     from validation.forces import environment
@@ -189,9 +249,13 @@ def test_nrlmsise_replay_is_bit_identical_with_and_without_helpers(helpers):
         plain_env, plain = run()
     finally:
         runtime._runtime = helpers
-    assert fast_env.sun.getClass().getSimpleName() == "DragvalMemoBody"
-    assert plain_env.sun.getClass().getSimpleName() != "DragvalMemoBody"
-    np.testing.assert_array_equal(fast, plain)
+    assert fast_env.sun.getClass().getSimpleName() == "DragvalTabulatedBody"
+    assert plain_env.sun.getClass().getSimpleName() != "DragvalTabulatedBody"
+    from validation.sampling import COLUMNS
+
+    xyz = [list(COLUMNS).index(c) for c in ("x_m", "y_m", "z_m")]
+    moved = np.linalg.norm(fast[:, xyz] - plain[:, xyz], axis=1)
+    assert moved.max() < 1e-3
 
 
 def test_scheduled_drag_gives_time_span_drag_bits(helpers):

@@ -105,28 +105,28 @@ def test_same_scenario_same_bits(tiny_run, tmp_path):
     pd.testing.assert_frame_equal(frames[0], frames[1], check_exact=True)
 
 
-def test_java_and_python_samplers_agree_bit_for_bit(orekit):
+def test_java_and_python_samplers_agree_bit_for_bit(orekit, monkeypatch):
+    """The same forces, sampled by the Java helper and by the Python fallback."""
     if not orekit.compiled_helpers:
         pytest.skip("no javac: only the Python sampler exists here")
-    from validation import runtime
+    import importlib
+
     from validation.atmosphere import build_atmosphere
     from validation.forces import environment
     from validation.replay import propagate_satellite
     from validation.schedule import resolve_profiles
     from conftest import BASE_SCENARIO
 
+    replay_module = importlib.import_module("validation.replay")
     sc = parse_scenario(dict(BASE_SCENARIO, duration_days=0.4))
     env = environment()
     profile = resolve_profiles(sc, Path("."))[0]
     atm = build_atmosphere(sc.truth.density[0], env.earth)
     java = propagate_satellite(sc, 0, profile, atm, env)
-    import dataclasses
-
-    runtime._runtime = dataclasses.replace(orekit, compiled_helpers=False)
-    try:
-        python = propagate_satellite(sc, 0, profile, atm, env)
-    finally:
-        runtime._runtime = orekit
+    real = replay_module.make_sampler
+    monkeypatch.setattr(replay_module, "make_sampler", lambda compiled, *args: real(False, *args))
+    python = propagate_satellite(sc, 0, profile, atm, env)
+    assert type(python) is np.ndarray and python.shape == java.shape
     np.testing.assert_array_equal(java, python)
 
 

@@ -25,8 +25,9 @@ def environment(simple_eop: bool = True) -> Environment:
     """Frames and bodies. ITRF uses IERS 2010 with simple EOP interpolation: the tidal EOP
     corrections it skips are below a milliarcsecond, far under anything drag can resolve
     (`simple_eop=False` keeps them; reports/benchmarks.md measures the difference).
-    With the Java helpers the Earth frame and the Sun remember their last date per thread
-    (jvm_helpers): the same numbers, computed once per force evaluation instead of 3-4 times.
+    With the Java helpers the Earth frame is interpolated between exact transforms 600 s apart
+    and computed once per force evaluation instead of 3-4 times (jvm_helpers.earth_frame), and
+    the Sun and Moon between hourly ephemeris nodes (jvm_helpers.tabulated_body).
 
     Each call builds its own frame tree. Orekit interpolates the celestial-pole transform on a
     grid that its cache anchors at the first date anyone asked for, so the shared
@@ -43,15 +44,18 @@ def environment(simple_eop: bool = True) -> Environment:
 
     context = DataContext.getDefault()
     frames = Frames.of(context.getTimeScales(), context.getCelestialBodies())
-    itrf = frames.getITRF(IERSConventions.IERS_2010, simple_eop)
+    conventions = IERSConventions.IERS_2010
     gcrf = frames.getGCRF()  # the root frame, the same object in every tree
+    earth_frame = jvm_helpers.earth_frame(gcrf, frames.getCIRF(conventions, simple_eop),
+                                          frames.getTIRF(conventions, simple_eop),
+                                          frames.getITRF(conventions, simple_eop))
     earth = OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS, Constants.WGS84_EARTH_FLATTENING,
-                             jvm_helpers.earth_frame(gcrf, itrf))
+                             earth_frame)
     return Environment(
         inertial=gcrf,
         earth=earth,
-        sun=jvm_helpers.memo_body(CelestialBodyFactory.getSun()),
-        moon=CelestialBodyFactory.getMoon(),
+        sun=jvm_helpers.tabulated_body(CelestialBodyFactory.getSun(), gcrf),
+        moon=jvm_helpers.tabulated_body(CelestialBodyFactory.getMoon(), gcrf),
         utc=TimeScalesFactory.getUTC(),
         mu_m3_s2=float(GravityFieldFactory.getNormalizedProvider(2, 0).getMu()),
     )
@@ -65,7 +69,7 @@ def gravity_force(truth: Truth, env: Environment):
     if truth.gravity.degree < 2:
         return None
     provider = GravityFieldFactory.getNormalizedProvider(truth.gravity.degree, truth.gravity.order)
-    return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), provider)
+    return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), jvm_helpers.tabulated_field(provider))
 
 
 def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date, end_s=None,

@@ -1,9 +1,12 @@
 """Java helpers from `jvm_src/` that make a replay cheaper, each with its plain-Orekit fallback.
 
 They are compiled at JVM start when a `javac` is on the PATH (runtime.compiled_helpers). The
-memo frame, memo body, weather table and scheduled drag give the same numbers as the plain Orekit
-objects they stand in for (tested); the constant atmosphere differs from its exponential stand-in by 2e-10
-in density. Which set was used is recorded in every run manifest ("sampler").
+weather table and scheduled drag give the same numbers as the plain Orekit objects they stand in
+for (tested); the tabulated Earth frame, Sun, Moon and gravity field differ from the exact ones
+by 1e-11 rad, 6 mm at the Sun's distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by
+the integrator's own noise (0.15 mm in half a day, tested) and the 71-day accuracy benchmark is
+unchanged; the constant atmosphere differs from its exponential stand-in by 2e-10 in density.
+Which set was used is recorded in every run manifest ("sampler").
 """
 
 from __future__ import annotations
@@ -19,16 +22,28 @@ def _java(name: str):
     return jpype.JClass(name)
 
 
-def earth_frame(inertial, itrf):
-    """ITRF as a child of `inertial` that builds each date's transform once per thread."""
-    cls = _java("DragvalMemoEarthFrame")
-    return itrf if cls is None else cls.create(inertial, itrf)
+def earth_frame(inertial, cirf, tirf, itrf, step_s: float = 600.0):
+    """ITRF as a child of `inertial`, interpolated between exact transforms `step_s` apart
+    (within 1e-11 rad of Orekit's, tests/test_jvm_helpers.py) and computed once per date and
+    thread; `itrf` itself without javac."""
+    cls = _java("DragvalTabulatedEarthFrame")
+    return itrf if cls is None else cls.create(inertial, cirf, tirf, itrf, float(step_s))
 
 
-def memo_body(body):
-    """`body`, remembering per thread its last position (the Sun is asked three times a step)."""
-    cls = _java("DragvalMemoBody")
-    return body if cls is None else cls(body)
+def tabulated_body(body, frame, step_s: float = 3600.0):
+    """`body` whose position in `frame` is interpolated (quintic Hermite) between exact
+    ephemeris nodes `step_s` apart; within 6 mm of the exact Sun and 0.2 mm of the Moon at
+    3600 s over 71 days (tests/test_jvm_helpers.py)."""
+    cls = _java("DragvalTabulatedBody")
+    return body if cls is None else cls(body, frame, float(step_s))
+
+
+def tabulated_field(provider, step_s: float = 3600.0):
+    """A time-variable gravity field interpolated linearly between exact coefficient snapshots
+    `step_s` apart (the annual and semi-annual terms of EIGEN-6S are straight lines to ~1e-17
+    over an hour); `provider` itself without javac."""
+    cls = _java("DragvalTabulatedField")
+    return provider if cls is None else cls(provider, float(step_s))
 
 
 def constant_atmosphere(body_frame, rho_kg_m3: float):

@@ -1,10 +1,14 @@
 // The replay's default truth model as a plain Java program, for the dragval / pure-Java ratio.
 // Same Orekit jars, data, forces, integrator and 60 s sampling (DragvalSampler) as dragval's
-// defaults, and the same helpers (memo Earth frame and Sun, constant atmosphere, tabulated
-// space weather, inertial attitude); one satellite per task, tasks on a fixed thread pool.
+// defaults, and the same helpers (tabulated Earth frame, Sun, Moon and gravity field, constant
+// atmosphere, tabulated space weather, scheduled drag, inertial attitude); one satellite per task, tasks on a
+// fixed thread pool.
 //
 // usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00 [REPEATS]
 // prints the best of REPEATS timed passes (default 1), after a 2-day JIT warm-up pass.
+// For experiments: -Ddragval.exactBodies=true uses Orekit's exact ITRF, JPL Sun and Moon and
+// time-variable gravity field instead of the tabulated ones; -Ddragval.sampleStep=S samples
+// every S seconds (default 60).
 import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
@@ -20,7 +24,7 @@ import org.orekit.bodies.OneAxisEllipsoid;
 import org.orekit.data.DataContext;
 import org.orekit.data.DirectoryCrawler;
 import org.orekit.forces.drag.IsotropicDrag;
-import org.orekit.forces.drag.TimeSpanDragForce;
+import org.orekit.forces.drag.DragSensitive;
 import org.orekit.forces.gravity.HolmesFeatherstoneAttractionModel;
 import org.orekit.forces.gravity.ThirdBodyAttraction;
 import org.orekit.forces.gravity.potential.GravityFieldFactory;
@@ -60,11 +64,18 @@ public class PureJavaReplay {
         final int repeats = args.length > 5 ? Integer.parseInt(args[5]) : 1;
         final TimeScale utc = TimeScalesFactory.getUTC();
         final Frame gcrf = FramesFactory.getGCRF();
+        final boolean exactBodies = Boolean.getBoolean("dragval.exactBodies");
         final OneAxisEllipsoid earth = new OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
                 Constants.WGS84_EARTH_FLATTENING,
-                DragvalMemoEarthFrame.create(gcrf, FramesFactory.getITRF(IERSConventions.IERS_2010, true)));
-        final CelestialBody sun = new DragvalMemoBody(CelestialBodyFactory.getSun());
-        final CelestialBody moon = CelestialBodyFactory.getMoon();
+                exactBodies ? FramesFactory.getITRF(IERSConventions.IERS_2010, true)
+                        : DragvalTabulatedEarthFrame.create(gcrf, FramesFactory.getCIRF(IERSConventions.IERS_2010, true),
+                                FramesFactory.getTIRF(IERSConventions.IERS_2010, true),
+                                FramesFactory.getITRF(IERSConventions.IERS_2010, true), 600.0));
+        final double sampleStep = Double.parseDouble(System.getProperty("dragval.sampleStep", "60"));
+        final CelestialBody sun = exactBodies ? CelestialBodyFactory.getSun()
+                : new DragvalTabulatedBody(CelestialBodyFactory.getSun(), gcrf, 3600.0);
+        final CelestialBody moon = exactBodies ? CelestialBodyFactory.getMoon()
+                : new DragvalTabulatedBody(CelestialBodyFactory.getMoon(), gcrf, 3600.0);
         final AbsoluteDate epoch = new AbsoluteDate(2014, 2, 11, 0, 0, 0.0, utc);
         final double mu = GravityFieldFactory.getNormalizedProvider(2, 0).getMu();
         final Atmosphere atm = msis
@@ -89,8 +100,9 @@ public class PureJavaReplay {
                     prop.setPositionAngleType(PositionAngleType.TRUE);
                     prop.setAttitudeProvider(new FrameAlignedProvider(gcrf));
                     prop.setInitialState(new SpacecraftState(orbit).withMass(4.9));
-                    prop.addForceModel(new HolmesFeatherstoneAttractionModel(earth.getBodyFrame(),
-                            GravityFieldFactory.getNormalizedProvider(10, 10)));
+                    prop.addForceModel(new HolmesFeatherstoneAttractionModel(earth.getBodyFrame(), exactBodies
+                            ? GravityFieldFactory.getNormalizedProvider(10, 10)
+                            : new DragvalTabulatedField(GravityFieldFactory.getNormalizedProvider(10, 10), 3600.0)));
                     prop.addForceModel(new ThirdBodyAttraction(sun));
                     prop.addForceModel(new ThirdBodyAttraction(moon));
                     prop.addForceModel(new RadiationPressureModel(
@@ -98,10 +110,10 @@ public class PureJavaReplay {
                                     Constants.SUN_RADIUS, sun, Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
                                     new EventDetectionSettings(300.0, 1e-3, 100)),
                             new IsotropicRadiationSingleCoefficient(0.0371, 1.3)));
-                    final TimeSpanDragForce drag = new TimeSpanDragForce(atm, new IsotropicDrag(0.0371, 2.2));
-                    drag.addDragSensitiveValidAfter(new IsotropicDrag(0.225, 2.2), epoch.shiftedBy(86400.0));
-                    drag.addDragSensitiveValidAfter(new IsotropicDrag(0.0371, 2.2), epoch.shiftedBy(2 * 86400.0));
-                    prop.addForceModel(drag);
+                    prop.addForceModel(new DragvalScheduledDrag(atm,
+                            new DragSensitive[] {new IsotropicDrag(0.0371, 2.2), new IsotropicDrag(0.225, 2.2),
+                                                 new IsotropicDrag(0.0371, 2.2)},
+                            new AbsoluteDate[] {epoch.shiftedBy(86400.0), epoch.shiftedBy(2 * 86400.0)}));
                     if (msis) {
                         final DateDetector grid = new DateDetector(epoch.shiftedBy(10800.0)).withHandler(new ResetDerivativesOnEvent());
                         for (int j = 2; j * 10800.0 <= d * 86400.0; j++) {
@@ -111,8 +123,8 @@ public class PureJavaReplay {
                     }
                     final DragvalSampler sampler = new DragvalSampler(epoch, gcrf, earth, atm,
                             new FixedPointConverter(new EcksteinHechlerTheory(GravityFieldFactory.getUnnormalizedProvider(6, 0))),
-                            utc, (int) (d * 1440) + 1);
-                    prop.getMultiplexer().add(60.0, sampler);
+                            utc, (int) (d * 86400.0 / sampleStep) + 1);
+                    prop.getMultiplexer().add(sampleStep, sampler);
                     prop.propagate(epoch.shiftedBy(d * 86400.0));
                     return sampler.size();
                 }));
