@@ -9,7 +9,7 @@
 // rad/s) at h = 3600 s about 1e-8 m, under the rounding of a double at 3.8e8 m; the Sun's
 // geocentric motion is slower. Nodes are pure functions of their date and the grid is fixed, so
 // the bits do not depend on which dates were asked before (determinism), and each thread keeps
-// its own current interval (the fleet's threads do not share dates).
+// its own last nodes (DragvalNodes; the fleet's threads do not share dates).
 // A position in another frame (NRLMSISE-00 asks in the Earth-fixed one) is the interpolated one
 // transformed there; velocities and Field versions are passed to the exact body.
 
@@ -28,52 +28,30 @@ public final class DragvalTabulatedBody implements CelestialBody {
 
     private static final long serialVersionUID = 1L;
 
-    /** The two nodes around the last date asked for. */
-    private static final class Interval {
-        long index = Long.MIN_VALUE;
-        final double[] p0 = new double[3];
-        final double[] v0 = new double[3];
-        final double[] a0 = new double[3];
-        final double[] p1 = new double[3];
-        final double[] v1 = new double[3];
-        final double[] a1 = new double[3];
+    /** Position, velocity and acceleration at one node. */
+    private static final class Node {
+        final double[] p;
+        final double[] v;
+        final double[] a;
+
+        Node(PVCoordinates pv) {
+            p = pv.getPosition().toArray();
+            v = pv.getVelocity().toArray();
+            a = pv.getAcceleration().toArray();
+        }
     }
 
     private final CelestialBody body;
     private final Frame frame;
     private final double step;
-    private final transient ThreadLocal<Interval> current = ThreadLocal.withInitial(Interval::new);
+    private final transient DragvalNodes<Node> nodes;
 
     public DragvalTabulatedBody(CelestialBody body, Frame frame, double stepSeconds) {
         this.body = body;
         this.frame = frame;
         this.step = stepSeconds;
-    }
-
-    private void node(long index, double[] p, double[] v, double[] a) {
-        final PVCoordinates pv = body.getPVCoordinates(AbsoluteDate.J2000_EPOCH.shiftedBy(index * step), frame);
-        final Vector3D pp = pv.getPosition();
-        final Vector3D vv = pv.getVelocity();
-        final Vector3D aa = pv.getAcceleration();
-        p[0] = pp.getX(); p[1] = pp.getY(); p[2] = pp.getZ();
-        v[0] = vv.getX(); v[1] = vv.getY(); v[2] = vv.getZ();
-        a[0] = aa.getX(); a[1] = aa.getY(); a[2] = aa.getZ();
-    }
-
-    private Interval interval(long index) {
-        final Interval in = current.get();
-        if (in.index != index) {
-            if (in.index == index - 1) {  // moving forward: the old end is the new start
-                System.arraycopy(in.p1, 0, in.p0, 0, 3);
-                System.arraycopy(in.v1, 0, in.v0, 0, 3);
-                System.arraycopy(in.a1, 0, in.a0, 0, 3);
-            } else {
-                node(index, in.p0, in.v0, in.a0);
-            }
-            node(index + 1, in.p1, in.v1, in.a1);
-            in.index = index;
-        }
-        return in;
+        this.nodes = new DragvalNodes<>(k -> new Node(body.getPVCoordinates(
+                AbsoluteDate.J2000_EPOCH.shiftedBy(k * stepSeconds), frame)));
     }
 
     @Override
@@ -85,7 +63,9 @@ public final class DragvalTabulatedBody implements CelestialBody {
     private Vector3D interpolate(AbsoluteDate date) {
         final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
         final long index = (long) Math.floor(t);
-        final Interval in = interval(index);
+        final Object slots = nodes.slots();
+        final Node n0 = nodes.get(slots, index);
+        final Node n1 = nodes.get(slots, index + 1);
         final double s = t - index;
         final double s2 = s * s;
         final double s3 = s2 * s;
@@ -100,8 +80,8 @@ public final class DragvalTabulatedBody implements CelestialBody {
         final double ha1 = hh * 0.5 * (s3 - 2 * s4 + s5);
         final double[] r = new double[3];
         for (int i = 0; i < 3; i++) {
-            r[i] = hp0 * in.p0[i] + hp1 * in.p1[i] + hv0 * in.v0[i] + hv1 * in.v1[i]
-                 + ha0 * in.a0[i] + ha1 * in.a1[i];
+            r[i] = hp0 * n0.p[i] + hp1 * n1.p[i] + hv0 * n0.v[i] + hv1 * n1.v[i]
+                 + ha0 * n0.a[i] + ha1 * n1.a[i];
         }
         return new Vector3D(r[0], r[1], r[2]);
     }

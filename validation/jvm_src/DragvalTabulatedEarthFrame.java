@@ -13,7 +13,7 @@
 // at 6700 km), and as much with nodes 60 s apart: it is the rounding jitter of Orekit's rotation
 // angle (computed from UT1 days since J2000 in a double), which the straight line smooths out.
 // Nodes are pure functions of their date on a fixed grid, so the bits do not depend on the
-// order of requests; each thread keeps its own interval.
+// order of requests; each thread keeps its own last nodes (DragvalNodes) and transform.
 
 import org.hipparchus.CalculusFieldElement;
 import org.hipparchus.geometry.euclidean.threed.Rotation;
@@ -52,11 +52,8 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
         }
     }
 
-    /** Per thread: the nodes around the last interval and the last transform. */
-    private static final class State {
-        long index = Long.MIN_VALUE;
-        Node start;
-        Node end;
+    /** Per thread: the last transform. */
+    private static final class Last {
         AbsoluteDate date;
         KinematicTransform transform;
     }
@@ -66,7 +63,8 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
     private final Frame tirf;
     private final Frame itrf;
     private final double step;
-    private final transient ThreadLocal<State> state = ThreadLocal.withInitial(State::new);
+    private final transient DragvalNodes<Node> nodes = new DragvalNodes<>(this::node);
+    private final transient ThreadLocal<Last> last = ThreadLocal.withInitial(Last::new);
 
     private DragvalTabulatedEarthFrame(Frame inertial, Frame cirf, Frame tirf, Frame itrf, double step) {
         this.inertial = inertial;
@@ -104,14 +102,9 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
     private KinematicTransform interpolate(AbsoluteDate date) {
         final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
         final long index = (long) Math.floor(t);
-        final State st = state.get();
-        if (st.index != index) {
-            st.start = st.index == index - 1 ? st.end : node(index);
-            st.end = node(index + 1);
-            st.index = index;
-        }
-        final Node a = st.start;
-        final Node b = st.end;
+        final Object slots = nodes.slots();
+        final Node a = nodes.get(slots, index);
+        final Node b = nodes.get(slots, index + 1);
         final double s = t - index;
         // The angle grows by 0.044 rad in 600 s: unwrap, then linearly. Its curvature is that of
         // UT1-UTC, ~1e-14 rad over a step; a cubic with the node rates as slopes is worse, since
@@ -132,13 +125,13 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
 
     @Override
     public KinematicTransform getKinematicTransform(AbsoluteDate date) {
-        final State st = state.get();
-        if (st.date == date || date.equals(st.date)) {
-            return st.transform;
+        final Last memo = last.get();
+        if (memo.date == date || date.equals(memo.date)) {
+            return memo.transform;
         }
         final KinematicTransform t = interpolate(date);
-        st.date = date;
-        st.transform = t;
+        memo.date = date;
+        memo.transform = t;
         return t;
     }
 

@@ -7,7 +7,7 @@
 // to within (w h)^2 / 8 = 2e-7 of their amplitudes (w = 4e-7 rad/s for the semi-annual one),
 // i.e. ~1e-17 in a normalized coefficient whose time-variable part is ~1e-10. Snapshots are pure
 // functions of their date on a fixed grid, so the bits do not depend on the order of the
-// requests; each thread keeps its own current interval.
+// requests; each thread keeps its own last snapshots (DragvalNodes).
 
 import org.orekit.forces.gravity.potential.NormalizedSphericalHarmonicsProvider;
 import org.orekit.forces.gravity.potential.TideSystem;
@@ -15,16 +15,7 @@ import org.orekit.time.AbsoluteDate;
 
 public final class DragvalTabulatedField implements NormalizedSphericalHarmonicsProvider {
 
-    /** Coefficients at the two nodes around the last date asked for. */
-    private static final class Interval {
-        long index = Long.MIN_VALUE;
-        double[][] c0;
-        double[][] s0;
-        double[][] c1;
-        double[][] s1;
-    }
-
-    /** The coefficients at one date, between the nodes of an interval. */
+    /** The coefficients at one date, between two snapshots. */
     private static final class Harmonics implements NormalizedSphericalHarmonics {
         private final AbsoluteDate date;
         private final double[][] c0;
@@ -33,13 +24,12 @@ public final class DragvalTabulatedField implements NormalizedSphericalHarmonics
         private final double[][] s1;
         private final double w;
 
-        Harmonics(AbsoluteDate date, Interval in, double w) {
-            // The arrays, not the interval: it moves on when the thread asks for a later date.
+        Harmonics(AbsoluteDate date, double[][][] start, double[][][] end, double w) {
             this.date = date;
-            this.c0 = in.c0;
-            this.s0 = in.s0;
-            this.c1 = in.c1;
-            this.s1 = in.s1;
+            this.c0 = start[0];
+            this.s0 = start[1];
+            this.c1 = end[0];
+            this.s1 = end[1];
             this.w = w;
         }
 
@@ -61,11 +51,12 @@ public final class DragvalTabulatedField implements NormalizedSphericalHarmonics
 
     private final NormalizedSphericalHarmonicsProvider exact;
     private final double step;
-    private final transient ThreadLocal<Interval> current = ThreadLocal.withInitial(Interval::new);
+    private final transient DragvalNodes<double[][][]> snapshots;
 
     public DragvalTabulatedField(NormalizedSphericalHarmonicsProvider exact, double stepSeconds) {
         this.exact = exact;
         this.step = stepSeconds;
+        this.snapshots = new DragvalNodes<>(this::snapshot);
     }
 
     private double[][][] snapshot(long index) {
@@ -89,22 +80,8 @@ public final class DragvalTabulatedField implements NormalizedSphericalHarmonics
     public NormalizedSphericalHarmonics onDate(AbsoluteDate date) {
         final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
         final long index = (long) Math.floor(t);
-        final Interval in = current.get();
-        if (in.index != index) {
-            if (in.index == index - 1) {  // moving forward: the old end is the new start
-                in.c0 = in.c1;
-                in.s0 = in.s1;
-            } else {
-                final double[][][] start = snapshot(index);
-                in.c0 = start[0];
-                in.s0 = start[1];
-            }
-            final double[][][] end = snapshot(index + 1);
-            in.c1 = end[0];
-            in.s1 = end[1];
-            in.index = index;
-        }
-        return new Harmonics(date, in, t - index);
+        final Object slots = snapshots.slots();
+        return new Harmonics(date, snapshots.get(slots, index), snapshots.get(slots, index + 1), t - index);
     }
 
     @Override
