@@ -94,8 +94,11 @@ def pure_java(days: float, sats: int, threads: int, model: str) -> float | None:
 def throughput(quick: bool) -> dict:
     """ms per satellite-day (wall) of the default truth model: dragval at 1 and 2 threads, and
     the same propagation as a pure-Java program."""
-    days = 3 if quick else 10
-    sats = 4
+    # 8 satellites x 20 days a run: with 4 x 10 (the first version) the 2-thread runs lasted
+    # ~2 s and came out 10-20 % slower per satellite-day than long ones (1.6x instead of 1.9x
+    # in pure Java, measured): JIT and start-up costs are not what a fleet replay pays.
+    days = 3 if quick else 20
+    sats = 4 if quick else 8
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
         # JIT warm-up: the first propagations in a JVM run ~2x slower

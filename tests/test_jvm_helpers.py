@@ -292,3 +292,42 @@ def test_scheduled_drag_gives_time_span_drag_bits(helpers):
 
     sma = list(COLUMNS).index("sma_m")
     assert fast[-1, sma] < quiet[-1, sma] - 1.0
+
+
+def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers, monkeypatch):
+    """DragvalDormandPrince853 against Hipparchus's DormandPrince853Integrator over a day of
+    NRLMSISE-00 with eclipses, a weather grid, drag switches and 300 s samples: the same bits,
+    while the three dense-output stages are skipped on the steps nothing interpolates."""
+    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+    from validation import jvm_helpers, propagation
+    from validation.atmosphere import build_atmosphere
+    from validation.forces import environment
+    from validation.replay import propagate_satellite
+    from validation.schedule import resolve_profiles
+    from conftest import BASE_SCENARIO
+
+    intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T09:30:00Z"}]
+    doc = dict(BASE_SCENARIO, duration_days=1, sample_step_s=300.0,
+               truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
+               schedule={"kind": "intervals", "intervals": intervals})
+    sc = parse_scenario(doc)
+    profile = resolve_profiles(sc, Path("."))[0]
+    env = environment()
+    atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+    real = propagation.integrator
+    built = []
+
+    def keep(settings, orbit):
+        built.append(real(settings, orbit))
+        return built[-1]
+
+    monkeypatch.setattr(propagation, "integrator", keep)
+    lazy = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    monkeypatch.setattr(jvm_helpers, "dormand_prince_853",
+                        lambda *args: DormandPrince853Integrator(*map(float, args[:2]), *args[2:]))
+    eager = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    assert [b.getClass().getSimpleName() for b in built] == ["DragvalDormandPrince853",
+                                                              "DormandPrince853Integrator"]
+    np.testing.assert_array_equal(lazy, eager)
+    n_lazy, n_eager = (b.getEvaluations() for b in built)
+    assert n_lazy < 0.95 * n_eager

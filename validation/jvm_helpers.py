@@ -46,6 +46,16 @@ def tabulated_field(provider, step_s: float = 3600.0):
     return provider if cls is None else cls(provider, float(step_s))
 
 
+def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
+    """Hipparchus's DormandPrince853Integrator; with javac, the same integrator computing its
+    three dense-output stages only for steps that are interpolated (same bits, ~15 % fewer
+    force evaluations: jvm_src/DragvalDormandPrince853.java, tests/test_jvm_helpers.py)."""
+    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+
+    cls = _java("DragvalDormandPrince853") or DormandPrince853Integrator
+    return cls(float(min_step_s), float(max_step_s), abs_tol, rel_tol)
+
+
 def constant_atmosphere(body_frame, rho_kg_m3: float):
     """A density that is the same everywhere, co-rotating with `body_frame`; None without javac."""
     cls = _java("DragvalConstantAtmosphere")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from . import jvm_helpers
 from .forces import Environment, force_models
 from .scenario import InitialOrbit, Integrator, OrbitOffsets, Spacecraft, Truth
 from .schedule import AreaProfile
@@ -38,8 +39,7 @@ def _orbit_type(settings: Integrator):
 
 
 def integrator(settings: Integrator, orbit):
-    from org.hipparchus.ode.nonstiff import (AdamsMoultonIntegrator, DormandPrince853Integrator,
-                                             GraggBulirschStoerIntegrator)
+    from org.hipparchus.ode.nonstiff import AdamsMoultonIntegrator, GraggBulirschStoerIntegrator
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import ToleranceProvider
 
@@ -50,7 +50,7 @@ def integrator(settings: Integrator, orbit):
         return AdamsMoultonIntegrator(settings.adams_steps, *steps)
     if settings.type == "gragg_bulirsch_stoer":
         return GraggBulirschStoerIntegrator(*steps)
-    return DormandPrince853Integrator(*steps)
+    return jvm_helpers.dormand_prince_853(*steps)
 
 
 @dataclass

@@ -1,5 +1,5 @@
 // The replay's default truth model as a plain Java program, for the dragval / pure-Java ratio.
-// Same Orekit jars, data, forces, integrator and 60 s sampling (DragvalSampler) as dragval's
+// Same Orekit jars, data, forces, integrator (DragvalDormandPrince853) and 60 s sampling (DragvalSampler) as dragval's
 // defaults, and the same helpers (tabulated Earth frame, Sun, Moon and gravity field, constant
 // atmosphere, tabulated space weather, scheduled drag, inertial attitude); one satellite per task, tasks on a
 // fixed thread pool.
@@ -7,8 +7,9 @@
 // usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00 [REPEATS]
 // prints the best of REPEATS timed passes (default 1), after a 2-day JIT warm-up pass.
 // For experiments: -Ddragval.exactBodies=true uses Orekit's exact ITRF, JPL Sun and Moon and
-// time-variable gravity field instead of the tabulated ones; -Ddragval.sampleStep=S samples
-// every S seconds (default 60).
+// time-variable gravity field instead of the tabulated ones; -Ddragval.eagerDenseOutput=true
+// Hipparchus's DormandPrince853Integrator instead of dragval's lazy one; -Ddragval.sampleStep=S
+// samples every S seconds (default 60).
 import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
@@ -65,6 +66,7 @@ public class PureJavaReplay {
         final TimeScale utc = TimeScalesFactory.getUTC();
         final Frame gcrf = FramesFactory.getGCRF();
         final boolean exactBodies = Boolean.getBoolean("dragval.exactBodies");
+        final boolean eagerDenseOutput = Boolean.getBoolean("dragval.eagerDenseOutput");
         final OneAxisEllipsoid earth = new OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
                 Constants.WGS84_EARTH_FLATTENING,
                 exactBodies ? FramesFactory.getITRF(IERSConventions.IERS_2010, true)
@@ -94,8 +96,9 @@ public class PureJavaReplay {
                             PositionAngleType.TRUE, gcrf, epoch, mu);
                     final double[][] tol = ToleranceProvider.getDefaultToleranceProvider(1e-4)
                             .getTolerances(orbit, OrbitType.EQUINOCTIAL, PositionAngleType.TRUE);
-                    final NumericalPropagator prop = new NumericalPropagator(
-                            new DormandPrince853Integrator(1e-3, 3000.0, tol[0], tol[1]));
+                    final NumericalPropagator prop = new NumericalPropagator(eagerDenseOutput
+                            ? new DormandPrince853Integrator(1e-3, 3000.0, tol[0], tol[1])
+                            : new DragvalDormandPrince853(1e-3, 3000.0, tol[0], tol[1]));
                     prop.setOrbitType(OrbitType.EQUINOCTIAL);
                     prop.setPositionAngleType(PositionAngleType.TRUE);
                     prop.setAttitudeProvider(new FrameAlignedProvider(gcrf));

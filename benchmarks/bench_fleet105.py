@@ -1,0 +1,95 @@
+"""The issue's headline number: a real 105-satellite, 71-day plan replayed with the default truth
+model, wall time per density case.
+
+    .venv/bin/python benchmarks/bench_fleet105.py [--density constant|nrlmsise00|both] [--threads 2]
+
+Plans the Sin 2017 / Andenmatten 2018 NLP for N = 105 (CasADi + IPOPT, ~10 s), then replays its
+schedule with the truth model of scenarios/sin_2017_n5_lp.yaml (10 x 10, SRP, Sun, Moon, drag;
+DP853 equinoctial 1e-4 m; 600 s sampling), each density case as its own run, timed from start
+to the written run folder. Writes reports/benchmarks/fleet105.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from validation.planners.sin2017 import plan_to_schedule  # noqa: E402
+from validation.planners.sin2017.tables import nlp_case  # noqa: E402
+from validation.planning_sin2017 import sin2017_params  # noqa: E402
+from validation.replay import load_run, replay  # noqa: E402
+from validation.scenario import NominalSchedule, load_scenario  # noqa: E402
+from validation.schedule import intervals_from_frame  # noqa: E402
+from validation.tables import SIN_TEMPLATE  # noqa: E402
+
+OUT_JSON = ROOT / "reports" / "benchmarks" / "fleet105.json"
+
+
+def nlp_schedule(template):
+    params, _ = sin2017_params(template)
+    q = params.with_edges(n_sat=105)
+    t0 = time.perf_counter()
+    case = nlp_case(q)
+    plan_s = time.perf_counter() - t0
+    schedule = plan_to_schedule(case.u_m2, template.epoch, q.dt_s)
+    return schedule, plan_s
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--density", choices=["constant", "nrlmsise00", "both"], default="both")
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args()
+    template, base = load_scenario(ROOT / "scenarios" / SIN_TEMPLATE)
+    schedule, plan_s = nlp_schedule(template)
+    intervals = intervals_from_frame(schedule)
+    print(f"NLP N=105 planned in {plan_s:.1f} s: {len(intervals)} high-drag intervals", flush=True)
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    dirty = bool(subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--", "validation"],
+                                capture_output=True, text=True).stdout.strip())
+    result = {"command": "python benchmarks/bench_fleet105.py " + " ".join(sys.argv[1:]),
+              "commit": commit + ("+dirty" if dirty else ""), "threads": args.threads,
+              "plan": "Sin 2017 NLP, N = 105, 71 days", "high_drag_intervals": len(intervals),
+              "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "cases": {}}
+    labels = ["constant", "nrlmsise00"] if args.density == "both" else [args.density]
+    with tempfile.TemporaryDirectory() as tmp:
+        for label in labels:
+            truth = template.truth.model_copy(update={
+                "density": [d for d in template.truth.density if d.label == label]})
+            scenario = template.model_copy(update={
+                "name": f"fleet105_{label}", "fleet": template.fleet.model_copy(update={"count": 105}),
+                "planner": None, "truth": truth, "schedule": NominalSchedule(kind="nominal")})
+            t0 = time.perf_counter()
+            last = [0.0]
+
+            def progress(done, total):
+                now = time.perf_counter()
+                if now - last[0] > 30:
+                    last[0] = now
+                    print(f"  {label}: {done:.0f}/{total:.0f} satellite-days, {now - t0:.0f} s", flush=True)
+
+            out = replay(scenario, base, Path(tmp) / scenario.name, progress=progress,
+                         threads=args.threads, intervals=intervals)
+            wall = time.perf_counter() - t0
+            manifest = load_run(out).manifest
+            result["cases"][label] = {"wall_s": wall, "wall_min": wall / 60.0,
+                                      "sat_days": manifest["sat_days_total"],
+                                      "ms_per_sat_day_wall": 1e3 * wall / manifest["sat_days_total"]}
+            print(f"{label}: {wall / 60:.2f} min ({result['cases'][label]['ms_per_sat_day_wall']:.1f} ms "
+                  "per satellite-day)", flush=True)
+    OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
+    OUT_JSON.write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,145 @@
+// Hipparchus's DormandPrince853Integrator, with the three dense-output stages computed only for
+// the steps that are interpolated.
+//
+// Hipparchus evaluates 16 stages per step attempt: 12 for the 8th-order solution and its error
+// estimate, the first-same-as-last derivative at the step end, and 3 (c = 0.1, 0.2, 7/9) used
+// only by the 7th-order continuous output. Rejected attempts and accepted steps in which no
+// sample falls and no event is located never interpolate, so those 3 of every 15 new
+// evaluations are wasted there. Here the integrator runs the first 13 stages; the interpolator
+// computes the other 3 the first time it is asked for a state, with the same arithmetic in the
+// same order as Hipparchus's `applyInternalButcherWeights`, from the step's own start, size and
+// stages: the same bits (tested), fewer evaluations. The Butcher arrays are Hipparchus's own.
+
+import java.util.Arrays;
+
+import org.hipparchus.ode.EquationsMapper;
+import org.hipparchus.ode.ExpandableODE;
+import org.hipparchus.ode.ODEStateAndDerivative;
+import org.hipparchus.ode.nonstiff.DormandPrince853Integrator;
+import org.hipparchus.ode.nonstiff.interpolators.DormandPrince853StateInterpolator;
+
+public class DragvalDormandPrince853 extends DormandPrince853Integrator {
+
+    /** Stages of the solution and of the first-same-as-last derivative. */
+    private static final int SOLUTION_STAGES = 13;
+
+    /** Hipparchus's full arrays, for the dense-output stages. */
+    private static final DormandPrince853Integrator FULL = new DormandPrince853Integrator(1, 1, 1, 1);
+    private static final double[][] A_FULL = FULL.getA();
+    private static final double[] C_FULL = FULL.getC();
+
+    public DragvalDormandPrince853(double minStep, double maxStep, double[] absTol, double[] relTol) {
+        super(minStep, maxStep, absTol, relTol);
+    }
+
+    @Override
+    public double[] getC() {
+        return Arrays.copyOf(super.getC(), SOLUTION_STAGES - 1);
+    }
+
+    @Override
+    public double[][] getA() {
+        return Arrays.copyOf(super.getA(), SOLUTION_STAGES - 1);
+    }
+
+    @Override
+    public double[] getB() {
+        return Arrays.copyOf(super.getB(), SOLUTION_STAGES);
+    }
+
+    @Override
+    protected DormandPrince853StateInterpolator createInterpolator(boolean forward, double[][] yDotK,
+            ODEStateAndDerivative globalPreviousState, ODEStateAndDerivative globalCurrentState,
+            EquationsMapper mapper) {
+        final double[][] all = Arrays.copyOf(yDotK, C_FULL.length + 1);
+        for (int k = SOLUTION_STAGES; k < all.length; k++) {
+            all[k] = new double[yDotK[0].length];  // filled on the first interpolation
+        }
+        final DenseStages dense = new DenseStages(this, getEquations(), globalPreviousState.getTime(),
+                                                  globalPreviousState.getCompleteState(), getStepSize(), yDotK);
+        return new Lazy(forward, all, globalPreviousState, globalCurrentState, globalPreviousState,
+                        globalCurrentState, mapper, dense);
+    }
+
+    void countEvaluations(int n) {
+        incrementEvaluations(n);
+    }
+
+    /** The dense-output stages of one step, computed once for it and its restricted copies. */
+    private static final class DenseStages {
+        private final DragvalDormandPrince853 integrator;
+        private final ExpandableODE equations;
+        private final double t0;
+        private final double[] y0;
+        private final double h;
+        private final double[][] yDotK;
+        private boolean done;
+
+        DenseStages(DragvalDormandPrince853 integrator, ExpandableODE equations, double t0, double[] y0,
+                    double h, double[][] solutionStages) {
+            this.integrator = integrator;
+            this.equations = equations;
+            this.t0 = t0;
+            this.y0 = y0;
+            this.h = h;
+            this.yDotK = Arrays.copyOf(solutionStages, C_FULL.length + 1);
+        }
+
+        /** Stages 13..15 into `target`, computed on the first call. */
+        void fill(double[][] target) {
+            if (!done) {
+                final double[] yTmp = y0.clone();
+                for (int k = SOLUTION_STAGES; k < yDotK.length; k++) {
+                    final double[] a = A_FULL[k - 1];
+                    for (int j = 0; j < y0.length; j++) {
+                        double sum = yDotK[0][j] * a[0];
+                        for (int l = 1; l < k; l++) {
+                            sum += yDotK[l][j] * a[l];
+                        }
+                        yTmp[j] = y0[j] + h * sum;
+                    }
+                    yDotK[k] = equations.computeDerivatives(t0 + h * C_FULL[k - 1], yTmp);
+                }
+                integrator.countEvaluations(yDotK.length - SOLUTION_STAGES);
+                done = true;
+            }
+            for (int k = SOLUTION_STAGES; k < yDotK.length; k++) {
+                System.arraycopy(yDotK[k], 0, target[k], 0, yDotK[k].length);
+            }
+        }
+    }
+
+    /** Hipparchus's interpolator, completing its stages before the first state it gives. */
+    private static final class Lazy extends DormandPrince853StateInterpolator {
+        private static final long serialVersionUID = 1L;
+        private final transient DenseStages dense;
+        private boolean filled;
+
+        Lazy(boolean forward, double[][] yDotK, ODEStateAndDerivative globalPreviousState,
+             ODEStateAndDerivative globalCurrentState, ODEStateAndDerivative softPreviousState,
+             ODEStateAndDerivative softCurrentState, EquationsMapper mapper, DenseStages dense) {
+            super(forward, yDotK, globalPreviousState, globalCurrentState, softPreviousState, softCurrentState,
+                  mapper);
+            this.dense = dense;
+        }
+
+        @Override
+        protected DormandPrince853StateInterpolator create(boolean newForward, double[][] newYDotK,
+                ODEStateAndDerivative newGlobalPreviousState, ODEStateAndDerivative newGlobalCurrentState,
+                ODEStateAndDerivative newSoftPreviousState, ODEStateAndDerivative newSoftCurrentState,
+                EquationsMapper newMapper) {
+            return new Lazy(newForward, newYDotK, newGlobalPreviousState, newGlobalCurrentState,
+                            newSoftPreviousState, newSoftCurrentState, newMapper, dense);
+        }
+
+        @Override
+        protected ODEStateAndDerivative computeInterpolatedStateAndDerivatives(EquationsMapper mapper, double time,
+                double theta, double thetaH, double oneMinusThetaH) {
+            if (!filled) {
+                dense.fill(yDotK);
+                filled = true;
+            }
+            return super.computeInterpolatedStateAndDerivatives(mapper, time, theta, thetaH, oneMinusThetaH);
+        }
+    }
+}
