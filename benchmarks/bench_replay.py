@@ -101,21 +101,29 @@ def throughput(quick: bool) -> dict:
     sats = 4 if quick else 8
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
-        # JIT warm-up: the first propagations in a JVM run ~2x slower
-        timed_run(fleet_doc("warm", 2, 3, {"mode": "constant"}), tmp)
         for label, density in [("constant", {"mode": "constant"}),
                                ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+            # JIT warm-up on this density's code paths, as the pure-Java program does: the first
+            # propagations run ~2x slower, and the first NRLMSISE-00 repeats after a constant-only
+            # warm-up still came out 10-25 % slower than later ones (measured)
+            timed_run(fleet_doc(f"warm-{label}", 2, 3, density), tmp)
             row = {}
             for threads in (1, 2):
-                walls = []
+                walls, propagation = [], []
                 for rep in range(REPEATS):
-                    wall, _ = timed_run(fleet_doc(f"tp-{label}-{threads}-{rep}", sats, days, density,
-                                                  threads=threads, step_s=60.0,
-                                                  intervals=_same_day_interval(sats)), tmp)
+                    wall, run = timed_run(fleet_doc(f"tp-{label}-{threads}-{rep}", sats, days, density,
+                                                    threads=threads, step_s=60.0,
+                                                    intervals=_same_day_interval(sats)), tmp)
                     walls.append(wall)
+                    propagation.append(run.manifest["wall_s"])
                 row[f"ms_per_sat_day_{threads}t"] = [1e3 * w / (sats * days) for w in walls]
+                # the manifest's wall time: propagation and per-satellite pieces, without the
+                # run's final table, metrics and manifest (serial Python work)
+                row[f"propagation_ms_per_sat_day_{threads}t"] = [1e3 * w / (sats * days) for w in propagation]
                 row[f"java_ms_per_sat_day_{threads}t"] = pure_java(days, sats, threads, label)
             row["speedup_2t"] = min(row["ms_per_sat_day_1t"]) / min(row["ms_per_sat_day_2t"])
+            row["propagation_speedup_2t"] = (min(row["propagation_ms_per_sat_day_1t"])
+                                             / min(row["propagation_ms_per_sat_day_2t"]))
             if row["java_ms_per_sat_day_1t"]:
                 row["dragval_over_java_1t"] = min(row["ms_per_sat_day_1t"]) / row["java_ms_per_sat_day_1t"]
                 row["java_speedup_2t"] = row["java_ms_per_sat_day_1t"] / row["java_ms_per_sat_day_2t"]
