@@ -6,7 +6,7 @@ model, wall time per density case.
 Plans the Sin 2017 / Andenmatten 2018 NLP for N = 105 (CasADi + IPOPT, ~10 s), then replays its
 schedule with the truth model of scenarios/sin_2017_n5_lp.yaml (10 x 10, SRP, Sun, Moon, drag;
 DP853 equinoctial 1e-4 m; 600 s sampling), each density case as its own run, timed from start
-to the written run folder. Writes reports/benchmarks/fleet105.json.
+to the written run folder. Appends the run to reports/benchmarks/fleet105.json ("runs").
 """
 
 from __future__ import annotations
@@ -87,7 +87,9 @@ def main() -> None:
             print(f"{label}: {wall / 60:.2f} min ({result['cases'][label]['ms_per_sat_day_wall']:.1f} ms "
                   "per satellite-day)", flush=True)
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
-    OUT_JSON.write_text(json.dumps(result, indent=2) + "\n")
+    old = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else {}
+    runs = old.get("runs", []) + [result]  # keep every run: one run on this VM is +-10-30 %
+    OUT_JSON.write_text(json.dumps({"latest": result, "runs": runs}, indent=2) + "\n")
     print(json.dumps(result, indent=2))
 
 
