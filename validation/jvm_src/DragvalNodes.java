@@ -12,7 +12,9 @@
 
 import java.util.Arrays;
 import java.util.concurrent.ConcurrentHashMap;
-import java.util.function.LongFunction;
+import java.util.function.Function;
+
+import org.orekit.time.AbsoluteDate;
 
 final class DragvalNodes<T> {
 
@@ -27,29 +29,50 @@ final class DragvalNodes<T> {
         }
     }
 
-    private final LongFunction<T> exact;
+    /** The nodes on either side of a date, and how far the date is from the first to the second. */
+    static final class Bracket<T> {
+        final T start;
+        final T end;
+        final double fraction;
+
+        Bracket(T start, T end, double fraction) {
+            this.start = start;
+            this.end = end;
+            this.fraction = fraction;
+        }
+    }
+
+    private final double step;
+    private final Function<AbsoluteDate, T> exact;
     private final ConcurrentHashMap<Long, T> shared = new ConcurrentHashMap<>();
     private final ThreadLocal<Slots> slots = ThreadLocal.withInitial(Slots::new);
 
-    DragvalNodes(LongFunction<T> exact) {
+    /** Nodes every `stepSeconds` from J2000, `exact` computing the value at a node's date. */
+    DragvalNodes(double stepSeconds, Function<AbsoluteDate, T> exact) {
+        this.step = stepSeconds;
         this.exact = exact;
     }
 
-    /** This thread's slots, to ask for several nodes with one thread-local lookup. */
-    Object slots() {
-        return slots.get();
+    double step() {
+        return step;
+    }
+
+    Bracket<T> around(AbsoluteDate date) {
+        final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
+        final long index = (long) Math.floor(t);
+        final Slots s = slots.get();
+        return new Bracket<>(get(s, index), get(s, index + 1), t - index);
     }
 
     @SuppressWarnings("unchecked")
-    T get(Object threadSlots, long index) {
-        final Slots s = (Slots) threadSlots;
+    private T get(Slots s, long index) {
         final int slot = (int) Math.floorMod(index, (long) SLOTS);
         if (s.keys[slot] != index) {
             T value = shared.get(index);
             if (value == null) {
                 // computed outside any lock (Orekit takes its own inside); two threads may both
                 // compute a node, and keep the first: the same value
-                value = exact.apply(index);
+                value = exact.apply(AbsoluteDate.J2000_EPOCH.shiftedBy(index * step));
                 final T first = shared.putIfAbsent(index, value);
                 if (first != null) {
                     value = first;

@@ -43,15 +43,12 @@ public final class DragvalTabulatedBody implements CelestialBody {
 
     private final CelestialBody body;
     private final Frame frame;
-    private final double step;
     private final transient DragvalNodes<Node> nodes;
 
     public DragvalTabulatedBody(CelestialBody body, Frame frame, double stepSeconds) {
         this.body = body;
         this.frame = frame;
-        this.step = stepSeconds;
-        this.nodes = new DragvalNodes<>(k -> new Node(body.getPVCoordinates(
-                AbsoluteDate.J2000_EPOCH.shiftedBy(k * stepSeconds), frame)));
+        this.nodes = new DragvalNodes<>(stepSeconds, date -> new Node(body.getPVCoordinates(date, frame)));
     }
 
     @Override
@@ -61,12 +58,11 @@ public final class DragvalTabulatedBody implements CelestialBody {
     }
 
     private Vector3D interpolate(AbsoluteDate date) {
-        final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
-        final long index = (long) Math.floor(t);
-        final Object slots = nodes.slots();
-        final Node n0 = nodes.get(slots, index);
-        final Node n1 = nodes.get(slots, index + 1);
-        final double s = t - index;
+        final DragvalNodes.Bracket<Node> around = nodes.around(date);
+        final Node n0 = around.start;
+        final Node n1 = around.end;
+        final double s = around.fraction;
+        final double step = nodes.step();
         final double s2 = s * s;
         final double s3 = s2 * s;
         final double s4 = s3 * s;

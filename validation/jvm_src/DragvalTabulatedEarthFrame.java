@@ -62,8 +62,7 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
     private final Frame cirf;
     private final Frame tirf;
     private final Frame itrf;
-    private final double step;
-    private final transient DragvalNodes<Node> nodes = new DragvalNodes<>(this::node);
+    private final transient DragvalNodes<Node> nodes;
     private final transient ThreadLocal<Last> last = ThreadLocal.withInitial(Last::new);
 
     private DragvalTabulatedEarthFrame(Frame inertial, Frame cirf, Frame tirf, Frame itrf, double step) {
@@ -71,7 +70,7 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
         this.cirf = cirf;
         this.tirf = tirf;
         this.itrf = itrf;
-        this.step = step;
+        this.nodes = new DragvalNodes<>(step, this::node);
     }
 
     /** A frame with the orientation of `itrf` (whose parents are `tirf`, `cirf`), under `inertial`. */
@@ -80,8 +79,7 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
                          itrf.getName() + "/tabulated", false);
     }
 
-    private Node node(long index) {
-        final AbsoluteDate date = AbsoluteDate.J2000_EPOCH.shiftedBy(index * step);
+    private Node node(AbsoluteDate date) {
         return new Node(inertial.getKinematicTransformTo(cirf, date), cirf.getKinematicTransformTo(tirf, date),
                         tirf.getKinematicTransformTo(itrf, date));
     }
@@ -100,12 +98,10 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
     }
 
     private KinematicTransform interpolate(AbsoluteDate date) {
-        final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
-        final long index = (long) Math.floor(t);
-        final Object slots = nodes.slots();
-        final Node a = nodes.get(slots, index);
-        final Node b = nodes.get(slots, index + 1);
-        final double s = t - index;
+        final DragvalNodes.Bracket<Node> around = nodes.around(date);
+        final Node a = around.start;
+        final Node b = around.end;
+        final double s = around.fraction;
         // The angle grows by 0.044 rad in 600 s: unwrap, then linearly. Its curvature is that of
         // UT1-UTC, ~1e-14 rad over a step; a cubic with the node rates as slopes is worse, since
         // Orekit's rate comes from the interpolated LOD, which is not the derivative of the

@@ -24,13 +24,13 @@ public final class DragvalTabulatedField implements NormalizedSphericalHarmonics
         private final double[][] s1;
         private final double w;
 
-        Harmonics(AbsoluteDate date, double[][][] start, double[][][] end, double w) {
+        Harmonics(AbsoluteDate date, DragvalNodes.Bracket<double[][][]> around) {
             this.date = date;
-            this.c0 = start[0];
-            this.s0 = start[1];
-            this.c1 = end[0];
-            this.s1 = end[1];
-            this.w = w;
+            this.c0 = around.start[0];
+            this.s0 = around.start[1];
+            this.c1 = around.end[0];
+            this.s1 = around.end[1];
+            this.w = around.fraction;
         }
 
         @Override
@@ -50,17 +50,15 @@ public final class DragvalTabulatedField implements NormalizedSphericalHarmonics
     }
 
     private final NormalizedSphericalHarmonicsProvider exact;
-    private final double step;
     private final transient DragvalNodes<double[][][]> snapshots;
 
     public DragvalTabulatedField(NormalizedSphericalHarmonicsProvider exact, double stepSeconds) {
         this.exact = exact;
-        this.step = stepSeconds;
-        this.snapshots = new DragvalNodes<>(this::snapshot);
+        this.snapshots = new DragvalNodes<>(stepSeconds, this::snapshot);
     }
 
-    private double[][][] snapshot(long index) {
-        final NormalizedSphericalHarmonics h = exact.onDate(AbsoluteDate.J2000_EPOCH.shiftedBy(index * step));
+    private double[][][] snapshot(AbsoluteDate node) {
+        final NormalizedSphericalHarmonics h = exact.onDate(node);
         final int degree = exact.getMaxDegree();
         final double[][] c = new double[degree + 1][];
         final double[][] s = new double[degree + 1][];
@@ -78,10 +76,7 @@ public final class DragvalTabulatedField implements NormalizedSphericalHarmonics
 
     @Override
     public NormalizedSphericalHarmonics onDate(AbsoluteDate date) {
-        final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
-        final long index = (long) Math.floor(t);
-        final Object slots = snapshots.slots();
-        return new Harmonics(date, snapshots.get(slots, index), snapshots.get(slots, index + 1), t - index);
+        return new Harmonics(date, snapshots.around(date));
     }
 
     @Override
