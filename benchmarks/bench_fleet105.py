@@ -47,10 +47,12 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--density", choices=["constant", "nrlmsise00", "both"], default="both")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--satellites", type=int, default=105,
+                    help="replay only the first N satellites of the plan (thread-scaling checks)")
     args = ap.parse_args()
     template, base = load_scenario(ROOT / "scenarios" / SIN_TEMPLATE)
     schedule, plan_s = nlp_schedule(template)
-    intervals = intervals_from_frame(schedule)
+    intervals = [i for i in intervals_from_frame(schedule) if i.satellite < args.satellites]
     print(f"NLP N=105 planned in {plan_s:.1f} s: {len(intervals)} high-drag intervals", flush=True)
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
                             capture_output=True, text=True).stdout.strip()
@@ -58,6 +60,7 @@ def main() -> None:
                                 capture_output=True, text=True).stdout.strip())
     result = {"command": "python benchmarks/bench_fleet105.py " + " ".join(sys.argv[1:]),
               "commit": commit + ("+dirty" if dirty else ""), "threads": args.threads,
+              "satellites": args.satellites,
               "plan": "Sin 2017 NLP, N = 105, 71 days", "high_drag_intervals": len(intervals),
               "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "cases": {}}
     labels = ["constant", "nrlmsise00"] if args.density == "both" else [args.density]
@@ -66,7 +69,7 @@ def main() -> None:
             truth = template.truth.model_copy(update={
                 "density": [d for d in template.truth.density if d.label == label]})
             scenario = template.model_copy(update={
-                "name": f"fleet105_{label}", "fleet": template.fleet.model_copy(update={"count": 105}),
+                "name": f"fleet105_{label}", "fleet": template.fleet.model_copy(update={"count": args.satellites}),
                 "planner": None, "truth": truth, "schedule": NominalSchedule(kind="nominal")})
             t0 = time.perf_counter()
             last = [0.0]
@@ -86,11 +89,13 @@ def main() -> None:
                                       "ms_per_sat_day_wall": 1e3 * wall / manifest["sat_days_total"]}
             print(f"{label}: {wall / 60:.2f} min ({result['cases'][label]['ms_per_sat_day_wall']:.1f} ms "
                   "per satellite-day)", flush=True)
+    print(json.dumps(result, indent=2))
+    if args.satellites != 105:
+        return  # a scaling check, not the headline number: printed only
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
     old = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else {}
     runs = old.get("runs", []) + [result]  # keep every run: one run on this VM is +-10-30 %
     OUT_JSON.write_text(json.dumps({"latest": result, "runs": runs}, indent=2) + "\n")
-    print(json.dumps(result, indent=2))
 
 
 if __name__ == "__main__":
