@@ -26,9 +26,9 @@ from validation.planners.sin2017 import plan_to_schedule  # noqa: E402
 from validation.planners.sin2017.tables import nlp_case  # noqa: E402
 from validation.planning_sin2017 import sin2017_params  # noqa: E402
 from validation.replay import load_run, replay  # noqa: E402
-from validation.scenario import NominalSchedule, load_scenario  # noqa: E402
+from validation.scenario import load_scenario  # noqa: E402
 from validation.schedule import intervals_from_frame  # noqa: E402
-from validation.tables import SIN_TEMPLATE  # noqa: E402
+from validation.tables import SIN_TEMPLATE, plan_replay_scenario  # noqa: E402
 
 OUT_JSON = ROOT / "reports" / "benchmarks" / "fleet105.json"
 
@@ -66,11 +66,7 @@ def main() -> None:
     labels = ["constant", "nrlmsise00"] if args.density == "both" else [args.density]
     with tempfile.TemporaryDirectory() as tmp:
         for label in labels:
-            truth = template.truth.model_copy(update={
-                "density": [d for d in template.truth.density if d.label == label]})
-            scenario = template.model_copy(update={
-                "name": f"fleet105_{label}", "fleet": template.fleet.model_copy(update={"count": args.satellites}),
-                "planner": None, "truth": truth, "schedule": NominalSchedule(kind="nominal")})
+            scenario = plan_replay_scenario(template, f"fleet105_{label}", args.satellites, [label])
             t0 = time.perf_counter()
             last = [0.0]
 

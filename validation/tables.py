@@ -15,7 +15,7 @@ from . import metrics
 from .pipeline import run_scenario
 from .planning import li_mason_lifetime, li_mason_problem, li_mason_utility, plan_scenario
 from .replay import Run, load_run
-from .scenario import load_scenario
+from .scenario import NominalSchedule, load_scenario
 
 LI_MASON_ROWS = {"optimal": "li_mason_2014_optimal_hbt.yaml", "sbb": "li_mason_2014_sbb_hbt.yaml"}
 LI_MASON_PLANNED_ONLY = {"linear": "li_mason_2014_optimal_linear.yaml",
@@ -121,6 +121,18 @@ def _orekit_cells(run: Run) -> dict:
     return cells
 
 
+def plan_replay_scenario(template, name: str, count: int, densities: list[str] | None = None):
+    """`template` for replaying a planner's schedule (passed to `replay` as intervals): `count`
+    satellites, no planner, a nominal schedule underneath, and only the density cases whose
+    labels are in `densities` (all by default)."""
+    truth = template.truth
+    if densities is not None:
+        truth = truth.model_copy(update={"density": [d for d in truth.density if d.label in densities]})
+    return template.model_copy(update={
+        "name": name, "fleet": template.fleet.model_copy(update={"count": count}), "planner": None,
+        "truth": truth, "schedule": NominalSchedule(kind="nominal")})
+
+
 def sin_2017(scenarios: Path, out: Path, runs: Path, *,
              progress: Callable[[float, float], None] | None = None,
              threads: int | None = None, full: bool = False,
@@ -135,7 +147,6 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
     from .planners.sin2017 import tables as st
     from .planning_sin2017 import sin2017_params
     from .replay import replay
-    from .scenario import NominalSchedule
     from .schedule import intervals_from_frame
 
     template, base = load_scenario(scenarios / SIN_TEMPLATE)
@@ -150,13 +161,8 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
         wanted = SIN_REPLAYED | (SIN_REPLAYED_N105 if full else set())
         if not (only_constant or meta["case_id"] in wanted):
             return {}
-        fleet = template.fleet.model_copy(update={"count": n})
-        truth = template.truth
-        if only_constant:
-            truth = truth.model_copy(update={"density": [d for d in truth.density if d.label == "constant"]})
-        scenario = template.model_copy(update={
-            "name": f"sin_2017_{meta['case_id']}", "fleet": fleet, "planner": None, "truth": truth,
-            "schedule": NominalSchedule(kind="nominal")})
+        scenario = plan_replay_scenario(template, f"sin_2017_{meta['case_id']}", n,
+                                        ["constant"] if only_constant else None)
         run = load_run(replay(scenario, base, runs / scenario.name, progress=progress, threads=threads,
                               intervals=intervals_from_frame(schedule_df)))
         runs_used[meta["case_id"]] = run
