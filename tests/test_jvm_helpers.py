@@ -39,6 +39,15 @@ def _dates(n, seed=7):
     return start, end, dates
 
 
+def _span_dates(days, n, seed):
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    start = AbsoluteDate(2014, 2, 11, 0, 0, 0.0, TimeScalesFactory.getUTC())
+    rng = random.Random(seed)
+    return sorted((start.shiftedBy(rng.uniform(0.0, days * 86400.0)) for _ in range(n)),
+                  key=lambda d: d.durationFrom(start))
+
+
 def test_weather_table_reproduces_cssi_exactly(helpers):
     from org.orekit.time import TimeScalesFactory
     from validation.atmosphere import space_weather
@@ -121,15 +130,6 @@ def test_tabulated_earth_frame_follows_orekit_itrf(helpers):
     assert velocity < 1e-6
 
 
-def _span_dates(days, n, seed):
-    from org.orekit.time import AbsoluteDate, TimeScalesFactory
-
-    start = AbsoluteDate(2014, 2, 11, 0, 0, 0.0, TimeScalesFactory.getUTC())
-    rng = random.Random(seed)
-    return sorted((start.shiftedBy(rng.uniform(0.0, days * 86400.0)) for _ in range(n)),
-                  key=lambda d: d.durationFrom(start))
-
-
 @pytest.mark.parametrize("name, tolerance_m", [("Sun", 0.01), ("Moon", 1e-3)])
 def test_tabulated_body_follows_the_ephemeris(helpers, name, tolerance_m):
     """Quintic Hermite between hourly JPL nodes, over 71 days in GCRF and in ITRF (where
@@ -176,7 +176,8 @@ def test_tabulated_field_follows_eigen6s(helpers):
 
 
 def test_tables_are_per_thread(helpers):
-    """Two threads walking interleaved dates get what one thread gets: each has its interval."""
+    """Two threads walking interleaved dates get what one thread gets: each has its own slots
+    over the one shared table of nodes."""
     from org.orekit.bodies import CelestialBodyFactory
     from org.orekit.frames import FramesFactory
     from validation.jvm_helpers import tabulated_body

@@ -48,8 +48,9 @@ def tabulated_field(provider, step_s: float = 3600.0):
 
 def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
     """Hipparchus's DormandPrince853Integrator; with javac, the same integrator computing its
-    three dense-output stages only for steps that are interpolated (same bits, ~15 % fewer
-    force evaluations: jvm_src/DragvalDormandPrince853.java, tests/test_jvm_helpers.py)."""
+    three dense-output stages only for steps that are interpolated (same bits; 7 % fewer force
+    evaluations at 600 s sampling, 9 % at daily sampling: jvm_src/DragvalDormandPrince853.java,
+    tests/test_jvm_helpers.py, reports/benchmarks.md)."""
     from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
 
     cls = _java("DragvalDormandPrince853") or DormandPrince853Integrator

@@ -55,8 +55,7 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
         for (int k = SOLUTION_STAGES; k < all.length; k++) {
             all[k] = new double[yDotK[0].length];  // filled on the first interpolation
         }
-        final DenseStages dense = new DenseStages(this, getEquations(), globalPreviousState.getTime(),
-                                                  globalPreviousState.getCompleteState(), getStepSize(), yDotK);
+        final DenseStages dense = new DenseStages(this, getEquations(), globalPreviousState, getStepSize(), yDotK);
         return new Lazy(forward, all, globalPreviousState, globalCurrentState, globalPreviousState,
                         globalCurrentState, mapper, dense);
     }
@@ -69,18 +68,16 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
     private static final class DenseStages {
         private final DragvalDormandPrince853 integrator;
         private final ExpandableODE equations;
-        private final double t0;
-        private final double[] y0;
+        private final ODEStateAndDerivative start;
         private final double h;
         private final double[][] yDotK;
         private boolean done;
 
-        DenseStages(DragvalDormandPrince853 integrator, ExpandableODE equations, double t0, double[] y0,
+        DenseStages(DragvalDormandPrince853 integrator, ExpandableODE equations, ODEStateAndDerivative start,
                     double h, double[][] solutionStages) {
             this.integrator = integrator;
             this.equations = equations;
-            this.t0 = t0;
-            this.y0 = y0;
+            this.start = start;  // its state is copied out only if the step is interpolated
             this.h = h;
             this.yDotK = Arrays.copyOf(solutionStages, C_FULL.length + 1);
         }
@@ -88,6 +85,8 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
         /** Stages 13..15 into `target`, computed on the first call. */
         void fill(double[][] target) {
             if (!done) {
+                final double t0 = start.getTime();
+                final double[] y0 = start.getCompleteState();
                 final double[] yTmp = y0.clone();
                 for (int k = SOLUTION_STAGES; k < yDotK.length; k++) {
                     final double[] a = A_FULL[k - 1];
