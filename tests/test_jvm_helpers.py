@@ -220,6 +220,61 @@ def test_constant_atmosphere_matches_flat_exponential(helpers):
                 _xyz(plain.getVelocity(date, p, env.inertial))
 
 
+def _nrlmsise_pair():
+    from validation.atmosphere import build_atmosphere
+    from validation.forces import environment
+
+    env = environment()
+    fast = build_atmosphere(VariableDensity(mode="variable", model="nrlmsise00"), env.earth, sun=env.sun)
+    assert fast.getClass().getSimpleName() == "DragvalNRLMSISE00"
+    return env, fast, fast.getExact()
+
+
+def _inertial_point(env, date, lat_deg, lon_deg, alt_m):
+    import math
+
+    from org.orekit.bodies import GeodeticPoint
+
+    body = env.earth.transform(GeodeticPoint(math.radians(lat_deg), math.radians(lon_deg), alt_m))
+    return env.earth.getBodyFrame().getStaticTransformTo(env.inertial, date).transformPosition(body)
+
+
+def test_fast_nrlmsise_follows_orekit_nrlmsise(helpers):
+    """Our NRLMSISE-00 against Orekit's on the same inputs, over solar maximum (2001-2003) and
+    minimum (2008-2009) and the Flock epoch, every season, latitude, local time and altitude from
+    the spline's top node to 1000 km, and the branches at 160/200/240/250/300/320/450 km: the
+    same density to rounding (the angle identities and java.lang.Math differ from Orekit's
+    FastMath in the last bits, measured 4e-15); below 123.435 km it is Orekit's model itself."""
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    env, fast, exact = _nrlmsise_pair()
+    utc = TimeScalesFactory.getUTC()
+    rng = random.Random(11)
+    starts = [AbsoluteDate(y, 1, 1, 0, 0, 0.0, utc) for y in (2001, 2003, 2008, 2014)]
+    branches = [h + d for h in (160.0, 200.0, 240.0, 250.0, 300.0, 320.0, 450.0) for d in (-1e-6, 1e-6)]
+    worst = 0.0
+    for k in range(1500):
+        date = rng.choice(starts).shiftedBy(rng.uniform(0.0, 366 * 86400.0))
+        alt_km = branches[k] if k < len(branches) else rng.uniform(123.5, 1000.0)
+        p = _inertial_point(env, date, rng.uniform(-90.0, 90.0), rng.uniform(-180.0, 180.0), alt_km * 1e3)
+        want = exact.getDensity(date, p, env.inertial)
+        worst = max(worst, abs(fast.getDensity(date, p, env.inertial) - want) / want)
+    assert worst < 1e-13
+    for alt_km in (90.0, 110.0, 123.0):  # below the fast path: Orekit's own numbers
+        p = _inertial_point(env, starts[3], 30.0, 10.0, alt_km * 1e3)
+        assert fast.getDensity(starts[3], p, env.inertial) == exact.getDensity(starts[3], p, env.inertial)
+
+
+def test_fast_nrlmsise_refuses_dates_outside_the_space_weather(helpers):
+    import jpype
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    env, fast, _ = _nrlmsise_pair()
+    date = AbsoluteDate(1900, 1, 1, 0, 0, 0.0, TimeScalesFactory.getUTC())
+    with pytest.raises(jpype.JException, match="solar activity"):
+        fast.getDensity(date, _inertial_point(env, date, 0.0, 0.0, 4e5), env.inertial)
+
+
 def test_nrlmsise_replay_with_and_without_helpers(helpers):
     """End to end, half a day of NRLMSISE-00: the tabulated frame, Sun, Moon and field change bits
     and with them the integrator's step sequence, so the replay moves at the level of the

@@ -73,7 +73,7 @@ def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None)
     `sun` defaults to Orekit's; `span` (start, end, utc) lets NRLMSISE-00 read its space weather
     from a table of that span (jvm_helpers.tabulated_weather: same numbers, ~20 % faster)."""
     from org.orekit.bodies import CelestialBodyFactory
-    from org.orekit.models.earth.atmosphere import (DTM2000, JB2008, NRLMSISE00, HarrisPriester,
+    from org.orekit.models.earth.atmosphere import (DTM2000, JB2008, HarrisPriester,
                                                     SimpleExponentialAtmosphere)
 
     if isinstance(density, ConstantDensity):
@@ -88,7 +88,9 @@ def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None)
     weather = weather if weather is not None else space_weather(density)
     if span is not None and density.model == "nrlmsise00":
         weather = jvm_helpers.tabulated_weather(weather, *span)
-    cls = {"nrlmsise00": NRLMSISE00, "dtm2000": DTM2000, "jb2008": JB2008}[density.model]
+    if density.model == "nrlmsise00":
+        return jvm_helpers.nrlmsise00(weather, sun, earth)
+    cls = {"dtm2000": DTM2000, "jb2008": JB2008}[density.model]
     return cls(weather, sun, earth)
 
 

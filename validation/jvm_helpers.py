@@ -80,6 +80,23 @@ def tabulated_weather(weather, start, end, utc):
         return weather
 
 
+def nrlmsise00(weather, sun, earth):
+    """NRLMSISE-00 (Orekit's model, all switches on, apparent local solar time, UT1) evaluated
+    ~5x faster and within 1e-14 relative of Orekit's NRLMSISE00 above 123 km, that model
+    itself below (jvm_src/DragvalNRLMSISE00.java, tests/test_jvm_helpers.py); Orekit's
+    NRLMSISE00 without javac."""
+    from org.orekit.models.earth.atmosphere import NRLMSISE00
+
+    cls = _java("DragvalNRLMSISE00")
+    if cls is None:
+        return NRLMSISE00(weather, sun, earth)
+    from org.orekit.time import TimeScalesFactory
+    from org.orekit.utils import IERSConventions
+
+    # Orekit's three-argument constructor reads UT1 (IERS 2010, simple EOP) the same way.
+    return cls(weather, sun, earth, TimeScalesFactory.getUT1(IERSConventions.IERS_2010, True))
+
+
 def scheduled_drag(atmosphere, spacecraft: list, starts: list):
     """Drag following `spacecraft[0]` before `starts[0]` and `spacecraft[k + 1]` from
     `starts[k]`, at a cost that does not grow with the number of switches; None without javac."""

@@ -1,7 +1,7 @@
 // The replay's default truth model as a plain Java program, for the dragval / pure-Java ratio.
 // Same Orekit jars, data, forces, integrator (DragvalDormandPrince853) and 60 s sampling (DragvalSampler) as dragval's
 // defaults, and the same helpers (tabulated Earth frame, Sun, Moon and gravity field, constant
-// atmosphere, tabulated space weather, scheduled drag, inertial attitude); one satellite per task, tasks on a
+// atmosphere, dragval's NRLMSISE-00, tabulated space weather, scheduled drag, inertial attitude); one satellite per task, tasks on a
 // fixed thread pool.
 //
 // usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00 [REPEATS]
@@ -9,7 +9,7 @@
 // For experiments: -Ddragval.exactBodies=true uses Orekit's exact ITRF, JPL Sun and Moon and
 // time-variable gravity field instead of the tabulated ones; -Ddragval.eagerDenseOutput=true
 // Hipparchus's DormandPrince853Integrator instead of dragval's lazy one; -Ddragval.sampleStep=S
-// samples every S seconds (default 60).
+// samples every S seconds (default 60); -Ddragval.exactNrlmsise=true Orekit's NRLMSISE00 class.
 import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
@@ -56,6 +56,12 @@ import org.orekit.utils.IERSConventions;
 
 public class PureJavaReplay {
 
+    static Atmosphere msisModel(DragvalWeather weather, CelestialBody sun, OneAxisEllipsoid earth) {
+        return Boolean.getBoolean("dragval.exactNrlmsise")
+                ? new NRLMSISE00(weather, sun, earth)
+                : new DragvalNRLMSISE00(weather, sun, earth, TimeScalesFactory.getUT1(IERSConventions.IERS_2010, true));
+    }
+
     public static void main(String[] args) throws Exception {
         DataContext.getDefault().getDataProvidersManager().addProvider(new DirectoryCrawler(new File(args[0])));
         final double days = Double.parseDouble(args[1]);
@@ -81,8 +87,8 @@ public class PureJavaReplay {
         final AbsoluteDate epoch = new AbsoluteDate(2014, 2, 11, 0, 0, 0.0, utc);
         final double mu = GravityFieldFactory.getNormalizedProvider(2, 0).getMu();
         final Atmosphere atm = msis
-                ? new NRLMSISE00(new DragvalWeather(new CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES),
-                                                    epoch, epoch.shiftedBy(days * 86400.0), utc), sun, earth)
+                ? msisModel(new DragvalWeather(new CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES),
+                                               epoch, epoch.shiftedBy(days * 86400.0), utc), sun, earth)
                 : new DragvalConstantAtmosphere(earth.getBodyFrame(), 2.5e-12);
         double best = Double.POSITIVE_INFINITY;
         for (int pass = 0; pass <= repeats; pass++) {  // pass 0 warms the JIT up
