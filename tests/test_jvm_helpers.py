@@ -387,3 +387,76 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
     np.testing.assert_array_equal(lazy, eager)
     n_lazy, n_eager = (b.getEvaluations() for b in built)
     assert n_lazy < 0.95 * n_eager
+
+
+def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
+    """Forces reading their drivers once (DragvalFixedParameters) against the plain models over
+    half a day with SRP eclipses and NRLMSISE-00: the same bits; and a driver changed after
+    wrapping is followed, not frozen."""
+    from validation import forces, jvm_helpers
+    from validation.atmosphere import build_atmosphere
+    from validation.forces import environment
+    from validation.replay import propagate_satellite
+    from validation.schedule import resolve_profiles
+    from conftest import BASE_SCENARIO
+
+    doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
+    sc = parse_scenario(doc)
+    profile = resolve_profiles(sc, Path("."))[0]
+    env = environment()
+    atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+    wrapped = []
+    real = jvm_helpers.fixed_parameters
+
+    def keep(force):
+        wrapped.append(real(force))
+        return wrapped[-1]
+
+    monkeypatch.setattr(jvm_helpers, "fixed_parameters", keep)
+    fixed = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    assert {f.getClass().getSimpleName() for f in wrapped} == {"DragvalFixedParameters"}
+    assert len(wrapped) == 4  # 10 x 10 field, Sun, Moon, SRP
+    monkeypatch.setattr(jvm_helpers, "fixed_parameters", lambda force: force)
+    plain = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    np.testing.assert_array_equal(fixed, plain)
+
+    import jpype
+    from org.orekit.orbits import KeplerianOrbit, PositionAngleType
+    from org.orekit.propagation import SpacecraftState
+    from org.orekit.propagation.numerical import TimeDerivativesEquations
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+    from org.orekit.utils import Constants
+
+    @jpype.JImplements(TimeDerivativesEquations)
+    class Adder:
+        def __init__(self):
+            self.acc = None
+
+        @jpype.JOverride
+        def addKeplerContribution(self, mu):
+            pass
+
+        @jpype.JOverride
+        def addNonKeplerianAcceleration(self, gamma):
+            self.acc = _xyz(gamma)
+
+        @jpype.JOverride
+        def addMassDerivative(self, q):
+            pass
+
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+    state = SpacecraftState(KeplerianOrbit(6.778e6, 0.001, 0.9, 0.0, 0.0, 0.3, PositionAngleType.TRUE,
+                                           env.inertial, date, Constants.EIGEN5C_EARTH_MU)).withMass(4.0)
+
+    def contribution(force):
+        adder = Adder()
+        force.addContribution(state, adder)
+        return adder.acc
+
+    srp = wrapped[3]
+    model = srp.getUnderlyingModel()
+    before = contribution(srp)
+    assert before == contribution(model)
+    driver = srp.getParametersDrivers()[0]
+    driver.setValue(driver.getValue() * 1.5)
+    assert contribution(srp) == contribution(model) != before

@@ -148,6 +148,7 @@ def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atm
         forces.append(ThirdBodyAttraction(env.moon))
     if truth.srp.enabled and spacecraft.srp_area_m2 > 0:
         forces.append(srp_force(spacecraft, env))
+    forces = [jvm_helpers.fixed_parameters(f) for f in forces]
     if atmosphere is not None:
         forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s, extendable_drag))
     return forces

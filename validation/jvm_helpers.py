@@ -80,6 +80,14 @@ def tabulated_weather(weather, start, end, utc):
         return weather
 
 
+def fixed_parameters(force):
+    """`force` reading its parameter drivers once instead of twice per evaluation (same bits,
+    ~3 % of a replay; re-read if a driver changes); `force` itself without javac or when a driver
+    varies in time."""
+    cls = _java("DragvalFixedParameters")
+    return force if cls is None else cls.wrap(force)
+
+
 def nrlmsise00(weather, sun, earth):
     """NRLMSISE-00 (Orekit's model, all switches on, apparent local solar time, UT1) evaluated
     ~5x faster and within 1e-14 relative of Orekit's NRLMSISE00 above 123 km, that model

@@ -1,7 +1,8 @@
 // The replay's default truth model as a plain Java program, for the dragval / pure-Java ratio.
 // Same Orekit jars, data, forces, integrator (DragvalDormandPrince853) and 60 s sampling (DragvalSampler) as dragval's
 // defaults, and the same helpers (tabulated Earth frame, Sun, Moon and gravity field, constant
-// atmosphere, dragval's NRLMSISE-00, tabulated space weather, scheduled drag, inertial attitude); one satellite per task, tasks on a
+// atmosphere, dragval's NRLMSISE-00, tabulated space weather, scheduled drag, fixed force parameters,
+// inertial attitude); one satellite per task, tasks on a
 // fixed thread pool.
 //
 // usage: PureJavaReplay DATA_DIR DAYS SATS THREADS constant|nrlmsise00 [REPEATS]
@@ -9,7 +10,8 @@
 // For experiments: -Ddragval.exactBodies=true uses Orekit's exact ITRF, JPL Sun and Moon and
 // time-variable gravity field instead of the tabulated ones; -Ddragval.eagerDenseOutput=true
 // Hipparchus's DormandPrince853Integrator instead of dragval's lazy one; -Ddragval.sampleStep=S
-// samples every S seconds (default 60); -Ddragval.exactNrlmsise=true Orekit's NRLMSISE00 class.
+// samples every S seconds (default 60); -Ddragval.exactNrlmsise=true Orekit's NRLMSISE00 class;
+// -Ddragval.plainParameters=true the force models without DragvalFixedParameters.
 import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
@@ -26,6 +28,7 @@ import org.orekit.data.DataContext;
 import org.orekit.data.DirectoryCrawler;
 import org.orekit.forces.drag.IsotropicDrag;
 import org.orekit.forces.drag.DragSensitive;
+import org.orekit.forces.ForceModel;
 import org.orekit.forces.gravity.HolmesFeatherstoneAttractionModel;
 import org.orekit.forces.gravity.ThirdBodyAttraction;
 import org.orekit.forces.gravity.potential.GravityFieldFactory;
@@ -60,6 +63,10 @@ public class PureJavaReplay {
         return Boolean.getBoolean("dragval.exactNrlmsise")
                 ? new NRLMSISE00(weather, sun, earth)
                 : new DragvalNRLMSISE00(weather, sun, earth, TimeScalesFactory.getUT1(IERSConventions.IERS_2010, true));
+    }
+
+    static ForceModel fixed(ForceModel force) {
+        return Boolean.getBoolean("dragval.plainParameters") ? force : DragvalFixedParameters.wrap(force);
     }
 
     public static void main(String[] args) throws Exception {
@@ -109,16 +116,16 @@ public class PureJavaReplay {
                     prop.setPositionAngleType(PositionAngleType.TRUE);
                     prop.setAttitudeProvider(new FrameAlignedProvider(gcrf));
                     prop.setInitialState(new SpacecraftState(orbit).withMass(4.9));
-                    prop.addForceModel(new HolmesFeatherstoneAttractionModel(earth.getBodyFrame(), exactBodies
+                    prop.addForceModel(fixed(new HolmesFeatherstoneAttractionModel(earth.getBodyFrame(), exactBodies
                             ? GravityFieldFactory.getNormalizedProvider(10, 10)
-                            : new DragvalTabulatedField(GravityFieldFactory.getNormalizedProvider(10, 10), 3600.0)));
-                    prop.addForceModel(new ThirdBodyAttraction(sun));
-                    prop.addForceModel(new ThirdBodyAttraction(moon));
-                    prop.addForceModel(new RadiationPressureModel(
+                            : new DragvalTabulatedField(GravityFieldFactory.getNormalizedProvider(10, 10), 3600.0))));
+                    prop.addForceModel(fixed(new ThirdBodyAttraction(sun)));
+                    prop.addForceModel(fixed(new ThirdBodyAttraction(moon)));
+                    prop.addForceModel(fixed(new RadiationPressureModel(
                             new ConicallyShadowedLightFluxModel(4.56e-6 * 149597870000.0 * 149597870000.0,
                                     Constants.SUN_RADIUS, sun, Constants.WGS84_EARTH_EQUATORIAL_RADIUS,
                                     new EventDetectionSettings(300.0, 1e-3, 100)),
-                            new IsotropicRadiationSingleCoefficient(0.0371, 1.3)));
+                            new IsotropicRadiationSingleCoefficient(0.0371, 1.3))));
                     prop.addForceModel(new DragvalScheduledDrag(atm,
                             new DragSensitive[] {new IsotropicDrag(0.0371, 2.2), new IsotropicDrag(0.225, 2.2),
                                                  new IsotropicDrag(0.0371, 2.2)},

@@ -1,5 +1,5 @@
 // NRLMSISE-00 total mass density for drag (Orekit's gtd7d, all 23 switches at 1), evaluated
-// about four times faster than Orekit's NRLMSISE00 and equal to it within 1e-13 relative
+// about five times faster than Orekit's NRLMSISE00 and equal to it within 1e-13 relative
 // (tests/test_jvm_helpers.py, over altitudes 125-1000 km, all latitudes, local times, seasons and
 // solar activity).
 //
@@ -14,6 +14,10 @@
 // * Hipparchus FastMath exp/pow/log where java.lang.Math's are JIT intrinsics, 1.5-5x faster.
 // * the 5-node temperature spline below 123 km (needed at the turbopause heights whatever the
 //   satellite's altitude), solved once per call instead of once per species.
+//
+// Around the model: UT1 seconds of day from UT1 - TAI tabulated every 60 s (linear, 2e-11 s)
+// instead of Orekit's EOP interpolation at every call, and one inertial-to-body transform per
+// date shared with getVelocity, which DragForce calls next.
 //
 // The coefficients are read from Orekit's NRLMSISE00 class itself, so both models use one table.
 // Below 123.435 km (the spline's top node, re-entry) and for field arguments the call goes to
@@ -30,14 +34,18 @@ import org.orekit.bodies.BodyShape;
 import org.orekit.errors.OrekitException;
 import org.orekit.errors.OrekitMessages;
 import org.orekit.frames.Frame;
+import org.orekit.frames.KinematicTransform;
+import org.orekit.frames.StaticTransform;
 import org.orekit.models.earth.atmosphere.Atmosphere;
 import org.orekit.models.earth.atmosphere.NRLMSISE00;
 import org.orekit.models.earth.atmosphere.NRLMSISE00InputParameters;
 import org.orekit.time.AbsoluteDate;
-import org.orekit.time.DateTimeComponents;
+import org.orekit.time.DateComponents;
 import org.orekit.time.FieldAbsoluteDate;
+import org.orekit.time.TimeComponents;
 import org.orekit.time.TimeScale;
 import org.orekit.utils.ExtendedPositionProvider;
+import org.orekit.utils.PVCoordinates;
 
 public final class DragvalNRLMSISE00 implements Atmosphere {
 
@@ -90,6 +98,9 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     private final BodyShape earth;
     private final TimeScale ut;
     private final NRLMSISE00 exact;
+    private final DragvalNodes<Double> ut1Nodes;
+    private final transient ThreadLocal<UtDay> lastDay = new ThreadLocal<>();
+    private final transient ThreadLocal<LastTransform> lastTransform = ThreadLocal.withInitial(LastTransform::new);
 
     public DragvalNRLMSISE00(NRLMSISE00InputParameters weather, ExtendedPositionProvider sun,
                              BodyShape earth, TimeScale ut) {
@@ -98,6 +109,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         this.earth = earth;
         this.ut = ut;
         this.exact = new NRLMSISE00(weather, sun, earth, ut);
+        this.ut1Nodes = new DragvalNodes<>(60.0, d -> ut.offsetFromTAI(d).toDouble());
     }
 
     /** Orekit's model on the same inputs (the fallback, and the reference in tests). */
@@ -117,20 +129,81 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                                       date, weather.getMinDate(), weather.getMaxDate());
         }
         final Frame body = earth.getBodyFrame();
-        final Vector3D p = frame.getStaticTransformTo(body, date).transformPosition(position);
+        final KinematicTransform bodyToFrame = bodyToFrame(date, frame);
+        final StaticTransform frameToBody = bodyToFrame.getStaticInverse();
+        final Vector3D p = frameToBody.transformPosition(position);
         final GeodeticPoint gp = earth.transform(p, body, date);
         final double alt = gp.getAltitude() / 1000.;
         if (!(alt > ZA)) {
             return exact.getDensity(date, position, frame);
         }
-        final DateTimeComponents dtc = date.getComponents(ut);
+        final UtDay day = utDay(date);
+        final double sec = date.durationFrom(day.start) + (ut1MinusTai(date) - day.startOffset);
         // Apparent local solar time, as Orekit's default mode: the Sun's hour angle in the body frame.
-        final Vector3D s = sun.getPosition(date, body);
+        final Vector3D s = frameToBody.transformPosition(sun.getPosition(date, frame));
         final double hl = (FastMath.PI + FastMath.atan2(s.getX() * p.getY() - s.getY() * p.getX(),
                                                         s.getX() * p.getX() + s.getY() * p.getY())) * 12. / FastMath.PI;
-        return new Point(dtc.getDate().getDayOfYear(), dtc.getTime().getSecondsInLocalDay(),
-                         FastMath.toDegrees(gp.getLatitude()), FastMath.toDegrees(gp.getLongitude()), hl,
+        return new Point(day.doy, sec, FastMath.toDegrees(gp.getLatitude()), FastMath.toDegrees(gp.getLongitude()), hl,
                          weather.getAverageFlux(date), weather.getDailyFlux(date), weather.getAp(date)).density(alt);
+    }
+
+    /** The co-rotating air's velocity, as Atmosphere's default, from the transform getDensity
+     *  just used for the same date and frame (DragForce asks for both in turn). */
+    @Override
+    public Vector3D getVelocity(AbsoluteDate date, Vector3D position, Frame frame) {
+        final KinematicTransform bodyToFrame = bodyToFrame(date, frame);
+        final Vector3D inBody = bodyToFrame.getStaticInverse().transformPosition(position);
+        return bodyToFrame.transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
+    }
+
+    private KinematicTransform bodyToFrame(AbsoluteDate date, Frame frame) {
+        final LastTransform last = lastTransform.get();
+        if (last.date != date || last.frame != frame) {
+            last.transform = earth.getBodyFrame().getKinematicTransformTo(frame, date);
+            last.date = date;
+            last.frame = frame;
+        }
+        return last.transform;
+    }
+
+    /** UT1 - TAI (s), linear between exact values 60 s apart (within 2.3e-11 s over 1200 random dates; with
+     *  600 s nodes 5e-9 s, which the UT terms turn into 7e-13 of density). */
+    private double ut1MinusTai(AbsoluteDate date) {
+        final DragvalNodes.Bracket<Double> b = ut1Nodes.around(date);
+        return b.start + (b.end - b.start) * b.fraction;
+    }
+
+    /** The UT1 day holding `date` (Orekit's own components, once per day and thread). */
+    private UtDay utDay(AbsoluteDate date) {
+        UtDay day = lastDay.get();
+        if (day == null || date.compareTo(day.start) < 0 || date.compareTo(day.end) >= 0) {
+            final DateComponents d = date.getComponents(ut).getDate();
+            final AbsoluteDate start = new AbsoluteDate(d, TimeComponents.H00, ut);
+            day = new UtDay(d.getDayOfYear(), start, new AbsoluteDate(new DateComponents(d, 1), TimeComponents.H00, ut),
+                            ut1MinusTai(start));
+            lastDay.set(day);
+        }
+        return day;
+    }
+
+    private static final class UtDay {
+        final int doy;
+        final AbsoluteDate start;
+        final AbsoluteDate end;
+        final double startOffset;
+
+        UtDay(int doy, AbsoluteDate start, AbsoluteDate end, double startOffset) {
+            this.doy = doy;
+            this.start = start;
+            this.end = end;
+            this.startOffset = startOffset;
+        }
+    }
+
+    private static final class LastTransform {
+        AbsoluteDate date;
+        Frame frame;
+        KinematicTransform transform;
     }
 
     @Override

@@ -25,6 +25,7 @@ public final class DragvalWeather implements NRLMSISE00InputParameters {
     private final NRLMSISE00InputParameters source;
     private final TimeScale utc;
     private final AbsoluteDate[] dayStart;
+    private final boolean[] leapDay;
     private final int days;
     private final double[][] ap;
     private final double[] dailyFlux;
@@ -39,6 +40,10 @@ public final class DragvalWeather implements NRLMSISE00InputParameters {
         this.dayStart = new AbsoluteDate[days + 1];
         for (int d = 0; d <= days; d++) {
             dayStart[d] = new AbsoluteDate(new DateComponents(first, d), TimeComponents.H00, utc);
+        }
+        this.leapDay = new boolean[days];
+        for (int d = 0; d < days; d++) {
+            leapDay[d] = dayStart[d + 1].durationFrom(dayStart[d]) != 86400.0;
         }
         this.ap = new double[days * CELLS_PER_DAY][];
         this.dailyFlux = new double[days];
@@ -90,7 +95,9 @@ public final class DragvalWeather implements NRLMSISE00InputParameters {
         while (date.compareTo(dayStart[d + 1]) >= 0) {
             d++;
         }
-        final double hourOfDay = date.offsetFrom(dayStart[d], utc) / 3600;
+        // UTC clock time since the day's start: elapsed time unless the day holds a leap second
+        // (UTCScale's offset lookup is most of this method's cost otherwise)
+        final double hourOfDay = (leapDay[d] ? date.offsetFrom(dayStart[d], utc) : date.durationFrom(dayStart[d])) / 3600;
         final int c = Math.min(CELLS_PER_DAY - 1, (int) (hourOfDay / 3));
         return d * CELLS_PER_DAY + c;
     }
