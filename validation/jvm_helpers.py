@@ -1,9 +1,10 @@
 """Java helpers from `jvm_src/` that make a replay cheaper, each with its plain-Orekit fallback.
 
 They are compiled at JVM start when a `javac` is on the PATH (runtime.compiled_helpers). The
-weather table and scheduled drag give the same numbers as the plain Orekit objects they stand in
-for (tested); the tabulated Earth frame, Sun, Moon and gravity field differ from the exact ones
-by 1e-11 rad, 6 mm at the Sun's distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by
+weather table, scheduled drag and fixed force parameters give the same numbers as the plain
+Orekit objects they stand in for (tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the
+tabulated Earth frame, Sun, Moon and gravity field differ from the exact ones by 1e-11 rad,
+6 mm at the Sun's distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by
 the integrator's own noise (0.15 mm in half a day, tested) and the 71-day accuracy benchmark is
 unchanged; the constant atmosphere differs from its exponential stand-in by 2e-10 in density.
 Which set was used is recorded in every run manifest ("sampler").
@@ -90,7 +91,7 @@ def fixed_parameters(force):
 
 def nrlmsise00(weather, sun, earth):
     """NRLMSISE-00 (Orekit's model, all switches on, apparent local solar time, UT1) evaluated
-    ~5x faster and within 1e-14 relative of Orekit's NRLMSISE00 above 123 km, that model
+    ~5x faster and within 1e-13 relative of Orekit's NRLMSISE00 above 123 km, that model
     itself below (jvm_src/DragvalNRLMSISE00.java, tests/test_jvm_helpers.py); Orekit's
     NRLMSISE00 without javac."""
     from org.orekit.models.earth.atmosphere import NRLMSISE00

@@ -280,6 +280,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         final double ctloc, stloc, c2tloc, s2tloc, c3tloc, s3tloc;
         final double cLon, sLon, cSec, sSec, cUt2Lon, sUt2Lon;
         double apdf;
+        double mixedAtTurbopause;
 
         // Profile shared by all species: exospheric and lower-boundary temperatures, slope.
         double tinf, tlb, s, glbZlb;
@@ -457,16 +458,14 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double db04 = PDM[0][0] * Math.exp(globe7(T_HE)) * PD[0][0];
             double dHe = atAlt(db04, 4., -0.38);
             if (alt < 200.0) {
-                final double b04 = at(PDM[0][2], db04, 4. - XMM, -0.38 - 1.);
-                dHe = dnet(dHe, atAlt(b04, XMM, 0.), zhm, 4.);
-                dHe *= ccor(alt, Math.log(b28 * PDM[0][1] / b04), PDM[0][5] * PDL[1][1], PDM[0][4] * PDL[1][0]);
+                dHe = turbopause(dHe, db04, PDM[0][2], 4., -0.38, zhm);
+                dHe *= ccor(alt, Math.log(b28 * PDM[0][1] / mixedAtTurbopause), PDM[0][5] * PDL[1][1], PDM[0][4] * PDL[1][0]);
             }
 
             final double db16 = PDM[1][0] * Math.exp(globe7(T_O)) * PD[1][0];
             double dO = atAlt(db16, 16., 0.0);
             if (alt < 300.0) {
-                final double b16 = at(PDM[1][2], db16, 16. - XMM, 0.0 - 1.0);
-                dO = dnet(dO, atAlt(b16, XMM, 0.), zhm, 16.);
+                dO = turbopause(dO, db16, PDM[1][2], 16., 0.0, zhm);
                 final double rl = PDM[1][1] * PDL[1][16] * (1.0 + PDL[0][23] * (f107a - FLUX_REF));
                 dO *= ccor2(alt, rl, PDM[1][5] * PDL[1][3], PDM[1][4] * PDL[1][2], PDM[1][5] * PDL[1][4]);
                 dO *= ccor(alt, PDM[1][3] * PDL[1][14], PDM[1][7] * PDL[1][13], PDM[1][6] * PDL[1][12]);
@@ -475,9 +474,8 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double db32 = PDM[3][0] * Math.exp(globe7(T_O2)) * PD[4][0];
             double dO2 = atAlt(db32, 32., 0.0);
             if (alt <= 250.0) {
-                final double b32 = at(PDM[3][2], db32, 32. - XMM, 0.0 - 1.);
-                dO2 = dnet(dO2, atAlt(b32, XMM, 0.), zhm, 32.);
-                dO2 *= ccor(alt, Math.log(b28 * PDM[3][1] / b32), PDM[3][5] * PDL[1][7], PDM[3][4] * PDL[1][6]);
+                dO2 = turbopause(dO2, db32, PDM[3][2], 32., 0.0, zhm);
+                dO2 *= ccor(alt, Math.log(b28 * PDM[3][1] / mixedAtTurbopause), PDM[3][5] * PDL[1][7], PDM[3][4] * PDL[1][6]);
             }
             final double rc32 = PDM[3][3] * PDL[1][23] * (1. + PDL[0][23] * (f107a - FLUX_REF));
             dO2 *= ccor2(alt, rc32, PDM[3][7] * PDL[1][22], PDM[3][6] * PDL[1][21], PDM[3][7] * PDL[0][22]);
@@ -485,17 +483,15 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double db40 = PDM[4][0] * Math.exp(globe7(T_AR)) * PD[5][0];
             double dAr = atAlt(db40, 40., 0.17);
             if (alt <= 240.0) {
-                final double b40 = at(PDM[4][2], db40, 40. - XMM, 0.17 - 1.);
-                dAr = dnet(dAr, atAlt(b40, XMM, 0.), zhm, 40.);
-                dAr *= ccor(alt, Math.log(b28 * PDM[4][1] / b40), PDM[4][5] * PDL[1][9], PDM[4][4] * PDL[1][8]);
+                dAr = turbopause(dAr, db40, PDM[4][2], 40., 0.17, zhm);
+                dAr *= ccor(alt, Math.log(b28 * PDM[4][1] / mixedAtTurbopause), PDM[4][5] * PDL[1][9], PDM[4][4] * PDL[1][8]);
             }
 
             final double db01 = PDM[5][0] * Math.exp(globe7(T_H)) * PD[6][0];
             double dH = atAlt(db01, 1., -0.38);
             if (alt <= 320.0) {
-                final double b01 = at(PDM[5][2], db01, 1. - XMM, -0.38 - 1.);
-                dH = dnet(dH, atAlt(b01, XMM, 0.), zhm, 1.);
-                final double rl = Math.log(b28 * PDM[5][1] * Math.sqrt(PDL[1][17] * PDL[1][17]) / b01);
+                dH = turbopause(dH, db01, PDM[5][2], 1., -0.38, zhm);
+                final double rl = Math.log(b28 * PDM[5][1] * Math.sqrt(PDL[1][17] * PDL[1][17]) / mixedAtTurbopause);
                 dH *= ccor(alt, rl, PDM[5][5] * PDL[1][11], PDM[5][4] * PDL[1][10]);
                 dH *= ccor(alt, PDM[5][3] * PDL[1][20], PDM[5][7] * PDL[1][19], PDM[5][6] * PDL[1][18]);
             }
@@ -503,9 +499,8 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double db14 = PDM[6][0] * Math.exp(globe7(T_N)) * PD[7][0];
             double dN = atAlt(db14, 14., 0.0);
             if (alt <= 450.0) {
-                final double b14 = at(PDM[6][2], db14, 14. - XMM, 0.0 - 1.);
-                dN = dnet(dN, atAlt(b14, XMM, 0.), zhm, 14.);
-                dN *= ccor(alt, Math.log(b28 * PDM[6][1] * PDL[0][2] / b14), PDM[6][5] * PDL[0][1], PDM[6][4] * PDL[0][0]);
+                dN = turbopause(dN, db14, PDM[6][2], 14., 0.0, zhm);
+                dN *= ccor(alt, Math.log(b28 * PDM[6][1] * PDL[0][2] / mixedAtTurbopause), PDM[6][5] * PDL[0][1], PDM[6][4] * PDL[0][0]);
                 dN *= ccor(alt, PDM[6][3] * PDL[0][5], PDM[6][7] * PDL[0][4], PDM[6][6] * PDL[0][3]);
             }
 
@@ -523,6 +518,14 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                                       32. * (dO2 * 1.0e6) + 40. * (dAr * 1.0e6) + 1. * (dH * 1.0e6) +
                                       14. * (dN * 1.0e6));
             return tmd + AMU * 16. * (dAO * 1.0e6);
+        }
+
+        /** A species below its mixing limit: the mixed density at turbopause height zh (kept in
+         *  mixedAtTurbopause for the mixing-ratio corrections), and the diffusive density dd at
+         *  the satellite joined to the mixed profile through it (dnet). */
+        double turbopause(double dd, double db, double zh, double xm, double alpha, double zhm) {
+            mixedAtTurbopause = at(zh, db, xm - XMM, alpha - 1.0);
+            return dnet(dd, atAlt(mixedAtTurbopause, XMM, 0.), zhm, xm);
         }
 
         /** Diffusive density at the satellite (densu above ZA) from dlb at ZLB. */
