@@ -80,7 +80,9 @@ def main() -> None:
                          threads=args.threads, intervals=intervals)
             wall = time.perf_counter() - t0
             manifest = load_run(out).manifest
+            # the manifest's wall time covers the propagation, not the final table and metrics
             result["cases"][label] = {"wall_s": wall, "wall_min": wall / 60.0,
+                                      "propagation_s": manifest["wall_s"],
                                       "sat_days": manifest["sat_days_total"],
                                       "ms_per_sat_day_wall": 1e3 * wall / manifest["sat_days_total"]}
             print(f"{label}: {wall / 60:.2f} min ({result['cases'][label]['ms_per_sat_day_wall']:.1f} ms "
@@ -91,7 +93,9 @@ def main() -> None:
     OUT_JSON.parent.mkdir(parents=True, exist_ok=True)
     old = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else {}
     runs = old.get("runs", []) + [result]  # keep every run: one run on this VM is +-10-30 %
-    OUT_JSON.write_text(json.dumps({"latest": result, "runs": runs}, indent=2) + "\n")
+    # "latest" is the headline (2 threads); other thread counts are kept as scaling runs
+    latest = result if args.threads == 2 else old.get("latest", result)
+    OUT_JSON.write_text(json.dumps({"latest": latest, "runs": runs}, indent=2) + "\n")
 
 
 if __name__ == "__main__":
