@@ -225,13 +225,27 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
 
     // ----------------------------------------------------------------------------------------
 
+    /** A fitted phase b, for cos(x - b) from the point's cos x and sin x without a cosine. */
+    private static final class Phase {
+        final double cos;
+        final double sin;
+
+        Phase(double angle) {
+            cos = Math.cos(angle);
+            sin = Math.sin(angle);
+        }
+
+        double cosOfDifference(double cosX, double sinX) {
+            return cosX * cos + sinX * sin;
+        }
+    }
+
     /** One coefficient set with what does not depend on the point: day-of-year cosines for
      *  every day, and the sines and cosines of its phase coefficients. */
     private static final class Terms {
         final double[] p;
         final double[] day = new double[8 * 367];
-        final double cHour124, sHour124, cSec71, sSec71, cSec79, sSec79, cSec75, sSec75;
-        final double cLon63, sLon63, cLon118, sLon118;
+        final Phase hour124, sec71, sec79, sec75, lon63, lon118;
         final double apdfP44, apdfP45;
 
         Terms(double[] coefficients) {
@@ -249,18 +263,12 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                 day[8 * doy + 6] = FastMath.cos(DAY * (doy - p[84]));
                 day[8 * doy + 7] = FastMath.cos(2.0 * DAY * (doy - p[88]));
             }
-            cHour124 = Math.cos(HOUR * p[124]);
-            sHour124 = Math.sin(HOUR * p[124]);
-            cSec71 = Math.cos(SEC * p[71]);
-            sSec71 = Math.sin(SEC * p[71]);
-            cSec79 = Math.cos(SEC * p[79]);
-            sSec79 = Math.sin(SEC * p[79]);
-            cSec75 = Math.cos(SEC * p[75]);
-            sSec75 = Math.sin(SEC * p[75]);
-            cLon63 = Math.cos(DEG * p[63]);
-            sLon63 = Math.sin(DEG * p[63]);
-            cLon118 = Math.cos(DEG * p[118]);
-            sLon118 = Math.sin(DEG * p[118]);
+            hour124 = new Phase(HOUR * p[124]);
+            sec71 = new Phase(SEC * p[71]);
+            sec79 = new Phase(SEC * p[79]);
+            sec75 = new Phase(SEC * p[75]);
+            lon63 = new Phase(DEG * p[63]);
+            lon118 = new Phase(DEG * p[118]);
             apdfP44 = p[43] < 0. ? 1.0E-5 : p[43];
             apdfP45 = p[44];
         }
@@ -365,7 +373,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                                      (p[40] * p33 + (p[94] * p34 + p[48] * p36) * cd14) * c3tloc);
             // Daily Ap (switch 9 at 1); glob7s reuses the last value, as Orekit's model does.
             apdf = apd + (c.apdfP45 - 1.0) * (apd + (Math.exp(-c.apdfP44 * apd) - 1.0) / c.apdfP44);
-            final double cHour = ctloc * c.cHour124 + stloc * c.sHour124;
+            final double cHour = c.hour124.cosOfDifference(ctloc, stloc);
             final double t8 = apdf * (p[32] + p[45] * p02 + p[34] * p04 +
                                       (p[100] * p01 + p[101] * p03 + p[102] * p05) * cd14 +
                                       (p[121] * p11 + p[122] * p13 + p[123] * p15) * cHour);
@@ -374,14 +382,14 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                       (p[109] * p11 + p[110] * p13 + p[111] * p15) * cd14) * cLon +
                      (p[90] * p12 + p[91] * p14 + p[92] * p16 + p[106] * p11 + p[107] * p13 + p[108] * p15 +
                       (p[112] * p11 + p[113] * p13 + p[114] * p15) * cd14) * sLon);
-            final double cSec71 = cSec * c.cSec71 + sSec * c.sSec71;
-            final double cUt79 = cUt2Lon * c.cSec79 + sUt2Lon * c.sSec79;
+            final double cSec71 = c.sec71.cosOfDifference(cSec, sSec);
+            final double cUt79 = c.sec79.cosOfDifference(cUt2Lon, sUt2Lon);
             final double t11 = (1.0 + p[95] * p01) * (1.0 + p[81] * dfa) * (1.0 + p[119] * p01 * cd14) *
                                (p[68] * p01 + p[69] * p03 + p[70] * p05) * cSec71 +
                                (1.0 + p[137] * dfa) * (p[76] * p23 + p[77] * p25 + p[78] * p27) * cUt79;
-            final double cLon63 = cLon * c.cLon63 + sLon * c.sLon63;
-            final double cLon118 = cLon * c.cLon118 + sLon * c.sLon118;
-            final double cSec75 = cSec * c.cSec75 + sSec * c.sSec75;
+            final double cLon63 = c.lon63.cosOfDifference(cLon, sLon);
+            final double cLon118 = c.lon118.cosOfDifference(cLon, sLon);
+            final double cSec75 = c.sec75.cosOfDifference(cSec, sSec);
             final double t12 = apdf * (1.0 + p[120] * p01) * ((p[60] * p12 + p[61] * p14 + p[62] * p16) * cLon63) +
                                apdf * cd14 * (p[115] * p11 + p[116] * p13 + p[117] * p15) * cLon118 +
                                apdf * (p[83] * p01 + p[84] * p03 + p[85] * p05) * cSec75;
