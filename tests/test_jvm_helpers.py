@@ -25,16 +25,20 @@ def _xyz(v):
     return (v.getX(), v.getY(), v.getZ())
 
 
-def _dates(n, seed=7):
-    """Random dates in SPAN, every 3-hour cell boundary, and points a hair either side of it."""
+def _dates(n, seed=7, span=SPAN):
+    """Random dates in `span`, every UTC 3-hour cell boundary, and points a hair either side of it."""
+    from org.orekit.time import AbsoluteDate, DateComponents, TimeComponents, TimeScalesFactory
     from validation.timeutil import parse_utc, to_absolute_date
 
-    start, end = (to_absolute_date(parse_utc(s)) for s in SPAN)
+    utc = TimeScalesFactory.getUTC()
+    start, end = (to_absolute_date(parse_utc(s)) for s in span)
     span_s = end.durationFrom(start)
     rng = random.Random(seed)
     dates = [start.shiftedBy(rng.uniform(0.0, span_s)) for _ in range(n)]
+    first = start.getComponents(utc).getDate()
     for k in range(int(span_s // 10800)):
-        edge = start.shiftedBy(k * 10800.0)
+        day, cell = divmod(k, 8)
+        edge = AbsoluteDate(DateComponents(first, day), TimeComponents(cell * 3, 0, 0.0), utc)
         dates += [edge, edge.shiftedBy(-1e-9), edge.shiftedBy(1e-9)]
     return start, end, dates
 
@@ -48,13 +52,27 @@ def _span_dates(days, n, seed):
                   key=lambda d: d.durationFrom(start))
 
 
-def test_weather_table_reproduces_cssi_exactly(helpers):
-    from org.orekit.time import TimeScalesFactory
+# The table covers 2015-06-29 and 06-30, whose last cell holds the leap second 23:59:60. It cannot
+# cover 07-01: CSSI's 24-hour Ap means there are not constant over a UTC cell after the leap, so the
+# table refuses that day (measured) and the source answers it.
+LEAP_SPAN = ("2015-06-28T00:00:00Z", "2015-07-01T12:00:00Z")
+
+
+@pytest.mark.parametrize("span", [SPAN, LEAP_SPAN], ids=["2014-02", "leap-second"])
+def test_weather_table_reproduces_cssi_exactly(helpers, span):
+    """Also across a leap second, where the table counts UTC clock time (the other days use
+    elapsed time, the same numbers)."""
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
     from validation.atmosphere import space_weather
     from validation.jvm_helpers import tabulated_weather
 
     cssi = space_weather(VariableDensity(mode="variable", model="nrlmsise00"))
-    start, end, dates = _dates(400)
+    start, end, dates = _dates(400, span=span)
+    if span == LEAP_SPAN:
+        utc = TimeScalesFactory.getUTC()
+        leap = AbsoluteDate(2015, 6, 30, 23, 59, 60.5, utc)
+        dates += [leap, AbsoluteDate(2015, 6, 30, 21, 0, 0.0, utc).shiftedBy(10800.0),  # = 23:59:60
+                  AbsoluteDate(2015, 7, 1, 0, 0, 0.0, utc).shiftedBy(-1e-9)]
     table = tabulated_weather(cssi, start.shiftedBy(86400.0), end.shiftedBy(-86400.0),
                               TimeScalesFactory.getUTC())
     assert table is not cssi

@@ -212,17 +212,6 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         return exact.getDensity(date, position, frame);
     }
 
-    /** Density (kg/m³) for the model's own inputs: day of year, UT seconds, geodetic latitude and
-     *  longitude (°), local solar time (h), F10.7 81-day mean and daily, the 7-element Ap array;
-     *  altitude above 123.435 km. */
-    public static double density(int doy, double sec, double latDeg, double lonDeg, double lstHours,
-                                 double f107a, double f107, double[] ap, double altKm) {
-        if (!(altKm > ZA)) {
-            throw new IllegalArgumentException("the fast path covers altitudes above " + ZA + " km");
-        }
-        return new Point(doy, sec, latDeg, lonDeg, lstHours, f107a, f107, ap).density(altKm);
-    }
-
     // ----------------------------------------------------------------------------------------
 
     /** A fitted phase b, for cos(x - b) from the point's cos x and sin x without a cosine. */

@@ -6,7 +6,9 @@
 // and daily-predicted data every input is constant on a UTC 3-hour cell (Ap) or UTC day (F10.7,
 // 81-day mean), so one value per cell read from the source reproduces it exactly. The table
 // checks that constancy at both ends of every cell and refuses to build where it does not hold
-// (monthly predictions are interpolated); dates outside the table go to the source.
+// (monthly predictions are interpolated); dates outside the table, and the 3-hour cell that holds
+// a leap second (where CSSI's Ap history changes at 23:59:60 although both ends agree), go to the
+// source.
 
 import java.util.Arrays;
 
@@ -99,6 +101,11 @@ public final class DragvalWeather implements NRLMSISE00InputParameters {
         // (UTCScale's offset lookup is most of this method's cost otherwise)
         final double hourOfDay = (leapDay[d] ? date.offsetFrom(dayStart[d], utc) : date.durationFrom(dayStart[d])) / 3600;
         final int c = Math.min(CELLS_PER_DAY - 1, (int) (hourOfDay / 3));
+        if (leapDay[d] && c == CELLS_PER_DAY - 1) {
+            // the cell holding a leap second: CSSI's Ap history changes inside it (at 23:59:60,
+            // its 3-hour look-backs move to the next cell; tested), so the source answers
+            return -1;
+        }
         return d * CELLS_PER_DAY + c;
     }
 
