@@ -53,6 +53,9 @@ def _same_day_interval(count):
             for k in range(count)]
 
 
+# The two density modes every part measures, by label: the papers' constant density and NRLMSISE-00.
+DENSITY_CASES = [("constant", {"mode": "constant"}), ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]
+
 # Best of this many timed runs per setting: on the shared 2-core VM single runs vary by 10-30 %.
 REPEATS = 3
 
@@ -106,8 +109,7 @@ def per_core(quick: bool, pairs: int = 5) -> dict:
         cp = compile_pure_java(tmp)
         if cp is None:
             return {"skipped": "no javac"}
-        for label, density in [("constant", {"mode": "constant"}),
-                               ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+        for label, density in DENSITY_CASES:
             timed_run(fleet_doc(f"warm-pc-{label}", 2, 3, density, threads=1), tmp)
             rows = []
             for rep in range(pairs):
@@ -137,8 +139,7 @@ def throughput(quick: bool) -> dict:
     sats = 4 if quick else 8
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for label, density in [("constant", {"mode": "constant"}),
-                               ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+        for label, density in DENSITY_CASES:
             # JIT warm-up on this density's code paths, as the pure-Java program does: the first
             # propagations run ~2x slower, and the first NRLMSISE-00 repeats after a constant-only
             # warm-up still came out 10-25 % slower than later ones (measured)
@@ -224,8 +225,7 @@ def switches(quick: bool) -> dict:
     env = environment()
     helper = jvm_helpers.scheduled_drag
     out = {"days": days, "rows": []}
-    for label, density in [("constant", {"mode": "constant"}),
-                           ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+    for label, density in DENSITY_CASES:
         for n in (1, 10, 40):
             span = days * 86400.0 / n
             intervals = [{"satellite": 0,
@@ -287,8 +287,7 @@ def accuracy(quick: bool, candidate: dict | None = None) -> dict:
     tight = REFERENCE
     out = {"days": days, "reference": tight, "candidate": candidate or "scenario defaults", "cases": {}}
     with tempfile.TemporaryDirectory() as tmp:
-        for label, density in [("constant", {"mode": "constant"}),
-                               ("nrlmsise00", {"mode": "variable", "model": "nrlmsise00"})]:
+        for label, density in DENSITY_CASES:
             seps = {}
             for name, integ in [("default", candidate), ("reference", tight)]:
                 _, run = timed_run(fleet_doc(f"acc-{label}-{name}", 2, days, density, integ,

@@ -411,7 +411,7 @@ def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
     """Forces reading their drivers once (DragvalFixedParameters) against the plain models over
     half a day with SRP eclipses and NRLMSISE-00: the same bits; and a driver changed after
     wrapping is followed, not frozen."""
-    from validation import forces, jvm_helpers
+    from validation import jvm_helpers
     from validation.atmosphere import build_atmosphere
     from validation.forces import environment
     from validation.replay import propagate_satellite

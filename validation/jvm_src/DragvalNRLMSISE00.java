@@ -129,8 +129,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                                       date, weather.getMinDate(), weather.getMaxDate());
         }
         final Frame body = earth.getBodyFrame();
-        final KinematicTransform bodyToFrame = bodyToFrame(date, frame);
-        final StaticTransform frameToBody = bodyToFrame.getStaticInverse();
+        final StaticTransform frameToBody = transforms(date, frame).frameToBody;
         final Vector3D p = frameToBody.transformPosition(position);
         final GeodeticPoint gp = earth.transform(p, body, date);
         final double alt = gp.getAltitude() / 1000.;
@@ -151,19 +150,21 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
      *  just used for the same date and frame (DragForce asks for both in turn). */
     @Override
     public Vector3D getVelocity(AbsoluteDate date, Vector3D position, Frame frame) {
-        final KinematicTransform bodyToFrame = bodyToFrame(date, frame);
-        final Vector3D inBody = bodyToFrame.getStaticInverse().transformPosition(position);
-        return bodyToFrame.transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
+        final LastTransform t = transforms(date, frame);
+        final Vector3D inBody = t.frameToBody.transformPosition(position);
+        return t.bodyToFrame.transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
     }
 
-    private KinematicTransform bodyToFrame(AbsoluteDate date, Frame frame) {
+    /** Body-to-`frame` at `date` and its static inverse, computed once per date and thread. */
+    private LastTransform transforms(AbsoluteDate date, Frame frame) {
         final LastTransform last = lastTransform.get();
         if (last.date != date || last.frame != frame) {
-            last.transform = earth.getBodyFrame().getKinematicTransformTo(frame, date);
+            last.bodyToFrame = earth.getBodyFrame().getKinematicTransformTo(frame, date);
+            last.frameToBody = last.bodyToFrame.getStaticInverse();
             last.date = date;
             last.frame = frame;
         }
-        return last.transform;
+        return last;
     }
 
     /** UT1 - TAI (s), linear between exact values 60 s apart (within 2.3e-11 s over 1200 random dates; with
@@ -203,7 +204,8 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     private static final class LastTransform {
         AbsoluteDate date;
         Frame frame;
-        KinematicTransform transform;
+        KinematicTransform bodyToFrame;
+        StaticTransform frameToBody;
     }
 
     @Override
@@ -287,7 +289,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         final double[] tn1 = new double[5];
         double tgn1Top, tgn1Bottom;
         double[] xs, ys, y2;
-        double zgdif, taLn, glbZa;
+        double zgdif, zgA, glbZa;
 
         Point(int doy, double sec, double lat, double lon, double hl, double f107a, double f107, double[] ap) {
             this.d8 = 8 * doy;
@@ -438,7 +440,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                 tgn1Bottom *= tn1[4] * tn1[4] / (r * r);
             }
             zgAlt = zeta(alt, ZLB);
-            ttAlt = tinf - (tinf - tlb) * Math.exp(-s * zgAlt);
+            ttAlt = bates(zgAlt);
             lnAlt = Math.log(tlb / ttAlt);
 
             // N2, whose mixed profile sets the others' mixing-ratio corrections.
@@ -540,14 +542,12 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double gamma = xm * glbZlb / (R_GAS * s * tinf);
             if (z >= ZA) {
                 final double zg = zeta(z, ZLB);
-                final double tt = tinf - (tinf - tlb) * Math.exp(-s * zg);
-                return literalBates(dlb, tt, gamma, zg, alpha);
+                return literalBates(dlb, bates(zg), gamma, zg, alpha);
             }
             if (xs == null) {
                 spline();
             }
             final double ta = tn1[0];
-            final double zgA = zeta(ZA, ZLB);
             double d = literalBates(dlb, ta, gamma, zgA, alpha);
             final double x = zeta(Math.max(z, ZN1[4]), ZA) / zgdif;
             final double tz = 1.0 / splint(x);
@@ -555,6 +555,11 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double expl = tz <= 0 ? MIN_TEMP : Math.min(MIN_TEMP, gamma2 * splini(x));
             d *= Math.exp((1.0 + alpha) * Math.log(ta / tz) - expl);
             return d;
+        }
+
+        /** Bates temperature (K) at geopotential height zg above ZLB. */
+        double bates(double zg) {
+            return tinf - (tinf - tlb) * Math.exp(-s * zg);
         }
 
         double literalBates(double dlb, double tt, double gamma, double zg, double alpha) {
@@ -576,8 +581,8 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         /** The lower-thermosphere temperature profile: 1/T as a cubic spline in geopotential height
          *  through the ZN1 nodes, with the Bates profile's temperature and gradient at the top. */
         void spline() {
-            final double zgA = zeta(ZA, ZLB);
-            final double ta = tinf - (tinf - tlb) * Math.exp(-s * zgA);
+            zgA = zeta(ZA, ZLB);
+            final double ta = bates(zgA);
             final double q0 = (rlat + ZLB) / (rlat + ZA);
             tn1[0] = ta;
             tgn1Top = (tinf - ta) * s * q0 * q0;
