@@ -1,6 +1,7 @@
 """Nightly runs: baselines and their verdicts, cache hits, resume after SIGKILL, Dask, determinism."""
 
 import copy
+import dataclasses
 import json
 import os
 import shutil
@@ -17,7 +18,9 @@ import pytest
 import yaml
 
 from validation import load_run, nightly
-from validation.nightly import SUMMARY_JSON, SUMMARY_MD, SUMMARY_XML, main_for_tests
+from validation.folder import RunKey
+from validation.cli import main as dragval
+from validation.nightly import SUMMARY_JSON, SUMMARY_MD, SUMMARY_XML
 
 from conftest import BASE_SCENARIO
 
@@ -41,7 +44,7 @@ def _write(folder: Path, doc: dict, file: str | None = None) -> Path:
 
 
 def _nightly(scen: Path, out: Path, baselines: Path, *extra: str) -> int:
-    return main_for_tests(["nightly", str(scen), "--out", str(out), "--baselines", str(baselines),
+    return dragval(["nightly", str(scen), "--out", str(out), "--baselines", str(baselines),
                            *extra])
 
 
@@ -71,7 +74,7 @@ def first(tmp_path_factory):
 def accepted(first, tmp_path):
     """A baseline folder holding nA's baseline, accepted from the first run (tolerance 1e-3)."""
     folder = tmp_path / "baselines"
-    assert main_for_tests(["baseline", "accept", str(first.out / "nA"), "--baselines", str(folder),
+    assert dragval(["baseline", "accept", str(first.out / "nA"), "--baselines", str(folder),
                            "--tolerance-default", "1e-3"]) == 0
     return folder
 
@@ -124,26 +127,33 @@ def test_unchanged_scenario_is_a_cache_hit(first, capsys):
     assert (first.out / "nA" / "manifest.json").read_text() == manifest
 
 
-def test_run_folder_with_another_key_is_recomputed(first, tmp_path):
+@pytest.mark.parametrize("field, value", [("scenario_digest", "0" * 64),
+                                          ("helpers", "other-helper-set")],
+                         ids=["scenario changed", "other Java helper set"])
+def test_run_folder_with_another_key_is_recomputed(first, tmp_path, field, value):
     out = tmp_path / "out"
     shutil.copytree(first.out / "nA", out / "nA")
     manifest_path = out / "nA" / "manifest.json"
     manifest = json.loads(manifest_path.read_text())
-    manifest["cache_key"] = "0" * 64 + manifest["cache_key"][64:]  # as if the scenario changed
+    manifest["run_key"][field] = value
     manifest_path.write_text(json.dumps(manifest))
     assert _nightly(first.scen, out, tmp_path / "bl", "--tag", "nightly") == 0
     (entry,) = _summary(out)["scenarios"]
     assert entry["run"] == "computed" and entry["sat_days_computed"] == pytest.approx(0.5)
     assert json.loads(manifest_path.read_text())["cache_key"] == entry["cache_key"]
+    assert json.loads(manifest_path.read_text())["run_key"][field] != value
 
 
-def test_cache_key_match():
-    key = "digest|0.1.0|code|13.1.9|data"
-    assert nightly.same_run(key, key)
-    assert nightly.same_run(key + "|plan", key)  # a planned run of the same scenario
-    assert not nightly.same_run(key + "x|plan", key)
-    assert not nightly.same_run("other|0.1.0|code|13.1.9|data", key)
-    assert not nightly.same_run(None, key)
+def test_run_keys_are_compared_as_fields():
+    key = RunKey("digest", "0.1.0", "code", "13.1.9", "data", "java")
+    assert key.same_scenario_run(key)
+    assert key.same_scenario_run(dataclasses.replace(key, schedule_digest="plan"))  # planned run
+    for field in ("scenario_digest", "dragval_version", "code_digest", "orekit_version",
+                  "data_fingerprint", "helpers"):
+        assert not key.same_scenario_run(dataclasses.replace(key, **{field: "other"})), field
+    assert not key.same_scenario_run(None)
+    assert RunKey.from_manifest({"run_key": key.as_dict()}) == key
+    assert RunKey.from_manifest({"cache_key": "digest|0.1.0|code"}) is None  # dragval 0.1 folder
 
 
 def _shift_baseline(accepted, metric, delta):
@@ -212,7 +222,7 @@ def test_accept_again_keeps_chosen_tolerance_and_reason(first, accepted, capsys)
 
     _edit_baseline(accepted, choose)
     capsys.readouterr()
-    assert main_for_tests(["baseline", "accept", str(first.out / "nA"), "--baselines",
+    assert dragval(["baseline", "accept", str(first.out / "nA"), "--baselines",
                            str(accepted)]) == 0
     assert f"changed: {metric}" in capsys.readouterr().out
     entry = next(e for e in yaml.safe_load((accepted / "nA.yaml").read_text())
@@ -223,7 +233,7 @@ def test_accept_again_keeps_chosen_tolerance_and_reason(first, accepted, capsys)
 
 def test_accept_refuses_a_folder_that_is_not_a_finished_run(first, tmp_path, capsys):
     (tmp_path / "half").mkdir()
-    code = main_for_tests(["baseline", "accept", str(tmp_path / "half"), "--baselines",
+    code = dragval(["baseline", "accept", str(tmp_path / "half"), "--baselines",
                            str(tmp_path / "bl")])
     assert code == 2
     assert "RUN_DIR" in capsys.readouterr().err

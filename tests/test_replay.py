@@ -238,7 +238,7 @@ def test_n105_table_is_built_from_finished_run_folders(tiny_run, tmp_path):
     assert row["orekit_const_drop_km"] == m["max_altitude_drop_km"]
     assert row["orekit_var_drop_km"] == run.metrics["harris-priester"]["max_altitude_drop_km"]
     assert row["orekit_const_spacing_err_deg"] == ring_spacing_error_deg(m["final_successive_separation_deg"].values())
-    assert row["code_digest"] == run.manifest["cache_key"].split("|")[2]
+    assert row["code_digest"] == run.manifest["run_key"]["code_digest"]
     assert {p.name for p in out.iterdir()} >= {"n105_orekit.md", "n105_orekit.csv", "n105_orekit.tex", "runs_n105.json"}
     with pytest.raises(InputError, match="no finished N = 105 run folder"):
         sin_2017_n105_from_runs(tmp_path / "empty", tmp_path / "none")

@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
+from . import cliargs
 from .errors import InputError
 
 
@@ -22,19 +24,27 @@ def _cmd_schema(args) -> int:
 
 
 def _cmd_validate(args) -> int:
-    from .replay import check_scenario
+    from .folder import check_out
+    from .planning import check_planner
+    from .replay import check_scenario, estimate
     from .scenario import load_scenario
 
-    from .planning import check_planner
-
     scenario, base = load_scenario(args.scenario)
+    check_out(_out(args, scenario), scenario.name)
     check_planner(scenario)
-    profiles = check_scenario(scenario, base)
+    profiles = check_scenario(scenario, base, allow_large=args.yes_large)
     what = (f"schedule from planner {scenario.planner.method}" if scenario.planner else
             f"{sum(len(p.switch_s) for p in profiles)} area switches")
     print(f"{args.scenario}: ok ({len(profiles)} satellites, {len(scenario.truth.density)} density "
           f"case(s), {what}, {scenario.duration_days:g} days)")
+    print(f"  will produce {estimate(scenario).line()}")
     return 0
+
+
+def _out(args, scenario) -> Path:
+    from .folder import default_out
+
+    return Path(args.out) if args.out else default_out(scenario.name)
 
 
 def _progress_bar(description: str):
@@ -53,19 +63,23 @@ def _progress_bar(description: str):
 
 
 def _cmd_run(args) -> int:
+    from .folder import check_out, load_run
     from .pipeline import run_scenario
-    from .replay import load_run
+    from .replay import check_resources
     from .scenario import load_scenario
-
-    scenario, base = load_scenario(args.scenario)
-    out = Path(args.out) if args.out else Path("runs") / scenario.name
     from .view import streamer_from_args
 
+    scenario, base = load_scenario(args.scenario)
+    out = _out(args, scenario)
+    check_out(out, scenario.name)
+    print(f"{scenario.name}: {check_resources(scenario, args.yes_large).line()} -> {out}",
+          flush=True)
     streamer = streamer_from_args(args, scenario, out)  # None without --rerun
     bar, update = _progress_bar(scenario.name)
     try:
         run_dir = run_scenario(scenario, base, out, progress=update, threads=args.threads,
-                               on_piece=streamer.on_piece if streamer else None)
+                               on_piece=streamer.on_piece if streamer else None,
+                               allow_large=args.yes_large)
     except BaseException:
         if streamer:
             streamer.close()
@@ -151,15 +165,20 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="replay a scenario in Orekit and write a run folder")
     p.add_argument("scenario", help="scenario YAML file")
-    p.add_argument("--out", help="run folder (default: runs/<scenario name>)")
-    p.add_argument("--threads", type=int, help="propagation threads (default: execution.threads)")
+    p.add_argument("--out", help="run folder (default: runs/<scenario name>); an existing one must "
+                                 "be a run folder of the same scenario")
+    p.add_argument("--threads", type=cliargs.threads,
+                   help="propagation threads (default: execution.threads)")
+    cliargs.add_yes_large(p)
     from .view import add_run_options, register as register_view
 
     add_run_options(p)
     p.set_defaults(func=_cmd_run)
 
-    p = sub.add_parser("validate", help="check a scenario file without running it")
-    p.add_argument("scenario")
+    p = sub.add_parser("validate", help="make every check `run` makes, without propagating")
+    p.add_argument("scenario", help="scenario YAML file")
+    p.add_argument("--out", help="the run folder `run --out` would write (default: runs/<name>)")
+    cliargs.add_yes_large(p)
     p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("tables", help="regenerate a paper's tables and figures (plan, replay, compare)")
@@ -167,7 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scenarios", default="scenarios", help="folder of the paper's scenario files")
     p.add_argument("--out", help="report folder (default reports/<paper>)")
     p.add_argument("--runs", default="runs", help="where the replay run folders go (reused when unchanged)")
-    p.add_argument("--threads", type=int)
+    p.add_argument("--threads", type=cliargs.threads, help="propagation threads")
     p.add_argument("--full", action="store_true",
                    help="sin-2017: also replay the N = 105 LP (relaxed), MPC and NLP plans in both densities "
                         "(3 × 14,910 satellite-days, ~1 h on 2 cores: 17.6 min measured per plan)")
@@ -187,7 +206,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--model", default="nrlmsise00", choices=["nrlmsise00", "dtm2000", "jb2008", "harris-priester"])
     p.add_argument("--rho-kg-m3", type=float, help="constant density instead of a model")
     p.add_argument("--epoch", default="2014-02-11T00:00:00Z")
-    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--threads", type=cliargs.threads, default=2, help="propagation threads")
     p.add_argument("--out", default="reports/li_mason_2014")
     p.set_defaults(func=_cmd_lifetime_fit)
 
@@ -211,7 +230,17 @@ def main(argv: list[str] | None = None) -> int:
         return exc.exit_code
     except KeyboardInterrupt:
         print("dragval: interrupted; finished pieces are kept and the next run resumes them",
-              file=sys.stderr)
+              file=sys.stderr, flush=True)
+        if argv is None:  # the real command, not a caller in this process
+            # Propagation threads are inside the JVM and cannot be interrupted; a normal exit
+            # would wait for them and then shut the JVM down under them (and under the progress
+            # thread), which printed a JVMNotRunning traceback. Every finished piece is already
+            # on disk, atomically, and the run-folder lock dies with the process.
+            from .folder import RunLock
+
+            RunLock.release_all()
+            sys.stdout.flush()
+            os._exit(130)
         return 130
 
 

@@ -11,7 +11,6 @@ so a summary on disk always describes one whole nightly.
 
 from __future__ import annotations
 
-import argparse
 import logging
 import math
 import sys
@@ -24,11 +23,12 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
-from . import baseline, runtime
+from . import baseline, cliargs, runtime
 from .errors import InputError
 from .pipeline import run_scenario
 from .planning import check_planner
-from .replay import check_scenario, load_run, run_key
+from .folder import DamagedRun, check_plain_name, load_run, warn
+from .replay import check_scenario, run_key
 from .scenario import Scenario, load_scenario
 from .storage import write_bytes_atomic, write_json_atomic, write_text_atomic
 from .timeutil import iso_utc
@@ -56,7 +56,8 @@ def _in_file(path: Path, exc: InputError) -> InputError:
     return InputError(where, exc.problem, exc.fix)
 
 
-def select(directory: Path, tags: list[str] | None = None) -> list[Selected]:
+def select(directory: Path, tags: list[str] | None = None, *,
+           allow_large: bool = False) -> list[Selected]:
     """Every scenario YAML in `directory` (not recursive), checked as `dragval validate` would,
     keeping those with one of `tags` (all when None). Any bad file stops the nightly before
     anything is computed: a half-run nightly would hide it among the results."""
@@ -69,8 +70,9 @@ def select(directory: Path, tags: list[str] | None = None) -> list[Selected]:
         try:
             scenario, base = load_scenario(path)
             if tags is None or set(tags) & set(scenario.tags):
+                check_plain_name(scenario.name, "name")
                 check_planner(scenario)
-                check_scenario(scenario, base)
+                check_scenario(scenario, base, allow_large=allow_large)
                 chosen.append(Selected(path, scenario, base))
         except InputError as exc:
             raise _in_file(path, exc) from None
@@ -141,35 +143,28 @@ class _Progress:
         self.bar.close()
 
 
-def same_run(manifest_key: str | None, scenario_key: str) -> bool:
-    """Whether a run folder's cache key is that of `scenario_key` (`replay.run_key(scenario)`).
-
-    A planned run's key is the scenario's key extended with a digest of the planned schedule.
-    The scenario and the code, both in the scenario's key, determine that schedule, so the
-    prefix is enough: a cache hit need not plan again to prove itself.
-    """
-    return manifest_key == scenario_key or str(manifest_key).startswith(scenario_key + "|")
-
-
 def _finished_run(out: Path):
     try:
         return load_run(out)
+    except DamagedRun as exc:
+        warn(f"{exc.problem}: recomputing it")
+        return None
     except InputError:
         return None  # nothing there yet: only a whole result can be a cache hit
 
 
 def _run_one(item: Selected, out: Path, entries: dict[str, baseline.Entry], threads: int | None,
-             executor, progress: _Progress) -> Result:
+             executor, progress: _Progress, allow_large: bool) -> Result:
     scenario = item.scenario
-    run_dir = out / scenario.name
+    run_dir = out / scenario.name  # a plain name: select() checked it
     key = run_key(scenario)
-    result = Result(scenario.name, str(item.path), str(run_dir), "cached", key)
+    result = Result(scenario.name, str(item.path), str(run_dir), "cached", key.text())
     wall0 = time.perf_counter()
     try:
         run = _finished_run(run_dir)
-        if run is None or not same_run(run.manifest.get("cache_key"), key):
+        if run is None or not key.same_scenario_run(run.key):
             run_scenario(scenario, item.base, run_dir, progress=progress.within, threads=threads,
-                         executor=executor)
+                         executor=executor, allow_large=allow_large)
             run = load_run(run_dir)
             result.sat_days_computed = run.manifest["sat_days_computed"]
             result.sat_days_resumed = run.manifest["sat_days_resumed"]
@@ -228,11 +223,11 @@ def dask_client(address: str | None):
 
 def run_nightly(directory: Path, out: Path, *, tags: list[str] | None = None,
                 baselines: Path = baseline.DEFAULT_DIR, dask: str | None = None,
-                threads: int | None = None) -> dict:
+                threads: int | None = None, allow_large: bool = False) -> dict:
     """Run the selected scenarios into `out/<name>/`, compare them with their baselines and
     write the summary files into `out`; returns the summary (what summary.json holds)."""
     started = datetime.now(timezone.utc)
-    items = select(directory, tags)
+    items = select(directory, tags, allow_large=allow_large)
     # read before computing anything: a malformed baseline should not cost a night's runs
     entries = {i.scenario.name: baseline.load(baseline.path_for(baselines, i.scenario.name))
                for i in items}
@@ -243,7 +238,7 @@ def run_nightly(directory: Path, out: Path, *, tags: list[str] | None = None,
         try:
             for item in items:
                 results.append(_run_one(item, out, entries[item.scenario.name], threads,
-                                        executor, progress))
+                                        executor, progress, allow_large))
                 progress.finished(item)
         finally:
             progress.close()
@@ -376,23 +371,10 @@ def junit_xml(summary: dict) -> bytes:
 
 # --- command line ---
 
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError("must be at least 1")
-    return value
-
-
-def _tolerance(text: str) -> float:
-    value = float(text)
-    if not (math.isfinite(value) and value >= 0):
-        raise argparse.ArgumentTypeError("must be a finite number >= 0")
-    return value
-
-
 def _cmd_nightly(args) -> int:
     summary = run_nightly(Path(args.scenario_dir), Path(args.out), tags=args.tag,
-                          baselines=Path(args.baselines), dask=args.dask, threads=args.threads)
+                          baselines=Path(args.baselines), dask=args.dask, threads=args.threads,
+                          allow_large=args.yes_large)
     for s in summary["scenarios"]:
         n = s["counts"]
         print(f"{s['name']}: {s['run']}, {s['verdict']} ({n['ok']} ok, {n['new']} new, "
@@ -431,15 +413,16 @@ def register(subparsers) -> None:
                    help=f"baseline folder (default: {baseline.DEFAULT_DIR})")
     p.add_argument("--dask", metavar="ADDRESS|local",
                    help="run satellites on a Dask scheduler, or on a local 2-worker cluster")
-    p.add_argument("--threads", type=_positive_int,
+    p.add_argument("--threads", type=cliargs.threads,
                    help="propagation threads (default: each scenario's execution.threads)")
+    cliargs.add_yes_large(p)
     p.set_defaults(func=_cmd_nightly)
 
     p = subparsers.add_parser("baseline", help="manage the baselines nightly runs compare with")
     sub = p.add_subparsers(dest="baseline_command", required=True)
     p = sub.add_parser("accept", help="make a finished run the baseline of its scenario")
     p.add_argument("run_dir", help="a run folder, e.g. runs/nightly/demo")
-    p.add_argument("--tolerance-default", type=_tolerance, default=baseline.DEFAULT_TOLERANCE,
+    p.add_argument("--tolerance-default", type=cliargs.tolerance, default=baseline.DEFAULT_TOLERANCE,
                    help="tolerance of metrics new to the baseline (default: "
                         f"{baseline.DEFAULT_TOLERANCE:g}); existing tolerances are kept")
     p.add_argument("--baselines", default=str(baseline.DEFAULT_DIR),
@@ -447,28 +430,3 @@ def register(subparsers) -> None:
     p.add_argument("--why", help="reason recorded on every entry (default: keep existing "
                    "reasons; new entries name the run)")
     p.set_defaults(func=_cmd_accept)
-
-
-def main_for_tests(argv: list[str]) -> int:
-    """`dragval ARGV` with these subcommands whether or not cli.py registers them yet: the
-    real `cli.main` (its exit codes and one-line errors) over a parser that has them."""
-    from unittest import mock
-
-    from . import cli
-
-    build = cli.build_parser
-
-    def with_nightly():
-        parser = build()
-        subparsers = next(a for a in parser._actions
-                          if isinstance(a, argparse._SubParsersAction))
-        if "nightly" not in subparsers.choices:
-            register(subparsers)
-        return parser
-
-    with mock.patch.object(cli, "build_parser", with_nightly):
-        return cli.main(argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main_for_tests(sys.argv[1:]))

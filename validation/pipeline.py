@@ -8,27 +8,29 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
+from .folder import PLANNED_SCHEDULE, PLANNED_TRAJECTORY, check_out
 from .planning import PlanResult, plan_scenario, sat_name_schedule
-from .replay import replay
+from .replay import check_resources, replay
 from .scenario import PlannerSchedule, Scenario
 from .schedule import intervals_from_frame
-
-PLANNED_SCHEDULE = "planned_schedule"
-PLANNED_TRAJECTORY = "planned_trajectory"
 
 
 def run_scenario(scenario: Scenario, base: Path, out: Path, *,
                  progress: Callable[[float, float], None] | None = None,
                  on_piece=None, threads: int | None = None, executor=None,
-                 plan: PlanResult | None = None) -> Path:
+                 plan: PlanResult | None = None, allow_large: bool = False) -> Path:
     """Plan (if asked, or use `plan`) and replay `scenario` into the run folder `out`.
 
-    A planned run folder also holds planned_schedule.parquet and planned_trajectory.parquet."""
+    A planned run folder also holds planned_schedule.parquet and planned_trajectory.parquet.
+    `out` and the run's size are checked before planning (replay checks them again)."""
     intervals = extra = None
     if isinstance(scenario.schedule, PlannerSchedule):
+        check_out(Path(out), scenario.name)
+        check_resources(scenario, allow_large)
         plan = plan or plan_scenario(scenario)
         intervals = intervals_from_frame(plan.schedule)
         extra = {PLANNED_SCHEDULE: sat_name_schedule(plan, scenario),
                  PLANNED_TRAJECTORY: plan.planned.reset_index(drop=True)}
     return replay(scenario, base, out, progress=progress, on_piece=on_piece, threads=threads,
-                  executor=executor, intervals=intervals, extra_tables=extra)
+                  executor=executor, intervals=intervals, extra_tables=extra,
+                  allow_large=allow_large)

@@ -32,17 +32,70 @@ from .propagation import build_propagator, initial_orbit
 from .sampling import COLUMNS, make_sampler, sampler_values
 from .scenario import Scenario
 from .schedule import AreaProfile, resolve_profiles
-from .storage import (MANIFEST, PartialRun, write_json_atomic, write_parquet_atomic,
-                      write_yaml_atomic)
+from .folder import (MANIFEST, METRICS, RESOLVED, RUN_FILES, TRAJECTORIES, PartialRun, Run, RunKey, RunLock,
+                     check_out, load_run, warn)
+from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
 from .timeutil import iso_utc, to_absolute_date, utc_timestamps
 
-TRAJECTORIES = "trajectories.parquet"
-METRICS = "metrics.json"
-RESOLVED = "scenario.resolved.yaml"
+# What one trajectory row costs, measured on the demo run (benchmarks/…; reports/benchmarks.md):
+# on disk in trajectories.parquet, and in memory while the run folder is assembled.
+BYTES_PER_ROW_DISK = 150
+BYTES_PER_ROW_MEMORY = 400
+MAX_ROWS = 30_000_000  # ~12 GB in memory while assembling; beyond it only with allow_large
 
 
-def check_scenario(scenario: Scenario, base: Path, intervals=None) -> list[AreaProfile]:
+@dataclass(frozen=True)
+class Estimate:
+    """What a run will produce, known before it starts."""
+
+    rows: int
+    sat_days: float
+
+    @property
+    def disk_bytes(self) -> int:
+        return self.rows * BYTES_PER_ROW_DISK
+
+    @property
+    def memory_bytes(self) -> int:
+        return self.rows * BYTES_PER_ROW_MEMORY
+
+    def line(self) -> str:
+        return (f"{self.rows:,} rows (~{_size(self.disk_bytes)} on disk, "
+                f"~{_size(self.memory_bytes)} in memory), {self.sat_days:,.6g} satellite-days")
+
+
+def _size(n: float) -> str:
+    for unit in ("B", "kB", "MB", "GB", "TB"):
+        if n < 1000 or unit == "TB":
+            return f"{n:.0f} {unit}" if unit == "B" else f"{n:.3g} {unit}"
+        n /= 1000
+    return ""
+
+
+def samples_per_satellite(scenario: Scenario) -> int:
+    return int(np.floor(scenario.duration_days * 86400.0 / scenario.sample_step_s + 1e-9)) + 1
+
+
+def estimate(scenario: Scenario) -> Estimate:
+    cases, sats = len(scenario.truth.density), len(scenario.fleet.members())
+    return Estimate(cases * sats * samples_per_satellite(scenario),
+                    cases * sats * scenario.duration_days)
+
+
+def check_resources(scenario: Scenario, allow_large: bool = False) -> Estimate:
+    """The run's size; beyond MAX_ROWS an InputError unless `allow_large`."""
+    est = estimate(scenario)
+    if est.rows > MAX_ROWS and not allow_large:
+        raise InputError("scenario", f"would produce {est.line()}, above the limit of "
+                         f"{MAX_ROWS:,} rows", "raise sample_step_s, shorten duration_days or "
+                         "fly fewer satellites, or pass --yes-large")
+    return est
+
+
+def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
+                   allow_large: bool = False) -> list[AreaProfile]:
     """Every check a run makes before propagating, including those that need Orekit data."""
+    check_resources(scenario, allow_large)
     profiles = resolve_profiles(scenario, base, intervals)
     runtime.start()
     for k, density in enumerate(scenario.truth.density):
@@ -66,18 +119,20 @@ def code_digest() -> str:
     return h.hexdigest()[:16]
 
 
-def run_key(scenario: Scenario, intervals=None) -> str:
+def run_key(scenario: Scenario, intervals=None) -> RunKey:
     """What a result depends on: the resolved scenario (and a schedule that replaces its own),
-    the code and the Orekit data."""
+    the code, the Orekit data and which Java helpers propagate."""
     import hashlib
 
     rt = runtime.start()
-    parts = [scenario.digest(), metadata.version("dragval"), code_digest(), rt.orekit_version,
-             rt.data_fingerprint]
+    schedule = None
     if intervals is not None:
         text = json.dumps([iv.model_dump(mode="json") for iv in intervals], sort_keys=True)
-        parts.append(hashlib.sha256(text.encode()).hexdigest()[:16])
-    return "|".join(parts)
+        schedule = hashlib.sha256(text.encode()).hexdigest()[:16]
+    return RunKey(scenario_digest=scenario.digest(), dragval_version=metadata.version("dragval"),
+                  code_digest=code_digest(), orekit_version=rt.orekit_version,
+                  data_fingerprint=rt.data_fingerprint,
+                  helpers="java" if rt.compiled_helpers else "none", schedule_digest=schedule)
 
 
 def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, name: str,
@@ -121,7 +176,7 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
     duration_s = scenario.duration_days * 86400.0
-    n_rows = int(np.floor(duration_s / scenario.sample_step_s + 1e-9)) + 1
+    n_rows = samples_per_satellite(scenario)
     member = scenario.fleet.members()[sat_index]
     orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
     prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profile, atmosphere, env,
@@ -219,7 +274,8 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
            progress: Callable[[float, float], None] | None = None,
            on_piece: Callable[[pd.DataFrame], None] | None = None,
            threads: int | None = None, executor=None, intervals=None,
-           extra_tables: dict[str, pd.DataFrame] | None = None) -> Path:
+           extra_tables: dict[str, pd.DataFrame] | None = None,
+           allow_large: bool = False) -> Path:
     """Propagate every satellite in every density case and write the run folder `out`.
 
     `progress(done_sat_days, total_sat_days)` is called about twice a second; `on_piece(frame)`
@@ -229,25 +285,62 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     `executor`: anything with `submit(fn, *args)` returning futures (a Dask `Client`, a
     `ProcessPoolExecutor`); satellites then run there via `compute_piece` instead of in local
     threads, and progress advances per finished satellite.
+
+    `out` must be new, empty or this scenario's run folder (folder.check_out); it is locked
+    while this process writes it. A run beyond MAX_ROWS needs `allow_large`.
     """
-    profiles = check_scenario(scenario, base, intervals)
-    rt = runtime.start()
+    out = Path(out)
+    check_out(out, scenario.name)
+    profiles = check_scenario(scenario, base, intervals, allow_large=allow_large)
+    with RunLock(out):
+        staging = PartialRun(out, run_key(scenario, intervals), scenario.name)
+        tasks = [_Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
+                 for d in scenario.truth.density for k, m in enumerate(scenario.fleet.members())]
+        todo = _unfinished(staging, tasks, samples_per_satellite(scenario))
+        started = datetime.now(timezone.utc)
+        wall0 = time.perf_counter()
+        workers = threads or scenario.execution.threads
+        _propagate(scenario, base, staging, tasks, todo, profiles, progress=progress,
+                   on_piece=on_piece, workers=workers, executor=executor, intervals=intervals)
+        timing = {"started_utc": iso_utc(started), "wall_s": time.perf_counter() - wall0,
+                  "threads": workers}
+        _assemble(scenario, staging, tasks, len(todo), timing, extra_tables or {})
+        return staging.commit()
+
+
+def _unfinished(staging: PartialRun, tasks: list[_Task], rows: int) -> list[_Task]:
+    """The tasks without a sound finished piece. A piece that does not load or is not the
+    satellite its name says (truncated, garbage, copied) is deleted and recomputed."""
+    done = staging.finished_pieces()
+    damaged = [t for t in tasks if t.piece in done and not _sound_piece(staging.piece(t.piece), t, rows)]
+    for t in damaged:
+        staging.piece(t.piece).unlink()
+    if damaged:
+        warn(f"{len(damaged)} damaged piece(s) in '{staging.dir}' (e.g. {damaged[0].piece}) "
+             "are recomputed")
+    return [t for t in tasks if t.piece not in done or t in damaged]
+
+
+def _sound_piece(path: Path, task: _Task, rows: int) -> bool:
+    try:
+        frame = pd.read_parquet(path)
+        return (len(frame) == rows and bool((frame["case"] == task.case).all())
+                and bool((frame["sat_index"] == task.sat_index).all())
+                and bool((frame["satellite"] == task.name).all()))
+    except Exception:  # pyarrow raises several kinds for a damaged file
+        return False
+
+
+def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[_Task],
+               todo: list[_Task], profiles: list[AreaProfile], *, progress, on_piece, workers: int,
+               executor, intervals) -> None:
+    """Run the unfinished tasks, locally on `workers` threads or on `executor`; each finished
+    satellite is written to its piece at once."""
     # One frame tree per epoch (forces.environment): its interpolation grid is anchored at the
     # epoch whatever ran before in this process, the same as on a fresh Dask worker.
     env = _shared(("env", scenario.epoch_utc), environment)
-    members = scenario.fleet.members()
-    step_s = scenario.sample_step_s
-
-    staging = PartialRun(Path(out), run_key(scenario, intervals))
-    done = staging.finished_pieces()
-    tasks = [
-        _Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
-        for d in scenario.truth.density for k, m in enumerate(members)
-    ]
-    todo = [t for t in tasks if t.piece not in done]
-    tracker = _Progress(len(tasks) * scenario.duration_days, step_s, progress)
+    tracker = _Progress(len(tasks) * scenario.duration_days, scenario.sample_step_s, progress)
     tracker.done_days = (len(tasks) - len(todo)) * scenario.duration_days
-
     atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in scenario.truth.density}
 
     def finish(task: _Task, frame: pd.DataFrame) -> None:
@@ -269,9 +362,6 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
         finish(task, _table(values, scenario, task.case, task.sat_index, task.name,
                             profiles[task.sat_index]))
 
-    started = datetime.now(timezone.utc)
-    wall0 = time.perf_counter()
-    workers = threads or scenario.execution.threads
     stop = threading.Event()
 
     def poll():
@@ -282,13 +372,23 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     poller.start()
     try:
         if executor is None:
-            with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop") as pool:
+            pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop")
+            try:
                 for future in [pool.submit(work, t) for t in todo]:
                     future.result()
+            except KeyboardInterrupt:
+                # Running propagations cannot be interrupted: do not wait for them (the CLI
+                # exits at once); finished pieces are on disk.
+                pool.shutdown(wait=False, cancel_futures=True)
+                raise
+            except BaseException:
+                pool.shutdown(wait=True, cancel_futures=True)  # no writer outlives the lock
+                raise
+            pool.shutdown()
         else:
             doc = scenario.resolved_dict()
             futures = [(t, executor.submit(compute_piece, doc, str(base), t.case, t.sat_index,
-                                                   intervals))
+                                           intervals))
                        for t in todo]
             for task, future in futures:
                 finish(task, future.result())
@@ -296,67 +396,43 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
         stop.set()
         poller.join()
     tracker.report()
-    wall_s = time.perf_counter() - wall0
 
+
+def _assemble(scenario: Scenario, staging: PartialRun, tasks: list[_Task], computed: int,
+              timing: dict, extra_tables: dict[str, pd.DataFrame]) -> None:
+    """Write the run folder's files into the staging result folder from the finished pieces."""
+    rt = runtime.start()
+    result = staging.start_result()
     traj = pd.concat([pd.read_parquet(staging.piece(t.piece)) for t in tasks], ignore_index=True)
-    write_parquet_atomic(staging.dir / TRAJECTORIES, traj)
+    write_parquet_atomic(result / TRAJECTORIES, traj)
     case_metrics = {case: metrics.summary(group) for case, group in traj.groupby("case", sort=False)}
-    write_json_atomic(staging.dir / METRICS, case_metrics)
-    write_yaml_atomic(staging.dir / RESOLVED, scenario.resolved_dict())
-    for name, table in (extra_tables or {}).items():
-        write_parquet_atomic(staging.dir / f"{name}.parquet", table)
-    computed_sat_days = len(todo) * scenario.duration_days
-    write_json_atomic(staging.dir / MANIFEST, {
+    write_json_atomic(result / METRICS, case_metrics)
+    write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
+    for name, table in extra_tables.items():
+        if name not in RUN_FILES:  # the next run would take the folder for a user's
+            raise ValueError(f"{name} is not a run-folder file name (folder.RUN_FILES)")
+        write_parquet_atomic(result / name, table)
+    days = scenario.duration_days
+    wall_s = timing["wall_s"]
+    write_json_atomic(result / MANIFEST, {
         "dragval_version": metadata.version("dragval"),
         "scenario": scenario.name,
         "scenario_digest": scenario.digest(),
-        "cache_key": staging.key,
+        "cache_key": staging.key.text(),
+        "run_key": staging.key.as_dict(),
         "runtime": rt.as_dict(),
         "python": platform.python_version(),
         "host": {"machine": platform.machine(), "cpus": __import__("os").cpu_count()},
-        "started_utc": iso_utc(started),
+        **timing,
         "finished_utc": iso_utc(datetime.now(timezone.utc)),
-        "threads": workers,
         "cases": [d.label for d in scenario.truth.density],
-        "satellites": [m.name for m in members],
-        "sample_step_s": step_s,
+        "satellites": [m.name for m in scenario.fleet.members()],
+        "sample_step_s": scenario.sample_step_s,
         "rows": int(len(traj)),
-        "sat_days_total": len(tasks) * scenario.duration_days,
-        "sat_days_computed": computed_sat_days,
-        "sat_days_resumed": (len(tasks) - len(todo)) * scenario.duration_days,
-        "wall_s": wall_s,
-        "ms_per_sat_day_wall": 1e3 * wall_s / computed_sat_days if computed_sat_days else None,
+        "sat_days_total": len(tasks) * days,
+        "sat_days_computed": computed * days,
+        "sat_days_resumed": (len(tasks) - computed) * days,
+        "ms_per_sat_day_wall": 1e3 * wall_s / (computed * days) if computed else None,
         "sampler": "java" if rt.compiled_helpers else "python",
         "jvm_helpers": bool(rt.compiled_helpers),
     })
-    return staging.commit()
-
-
-@dataclass
-class Run:
-    path: Path
-    trajectories: pd.DataFrame
-    manifest: dict
-    metrics: dict
-    scenario: dict
-
-    def case(self, label: str) -> pd.DataFrame:
-        return self.trajectories[self.trajectories["case"] == label]
-
-
-def load_run(path: str | Path) -> Run:
-    """A finished run folder; an incomplete or missing one is an InputError."""
-    import json
-
-    import yaml
-
-    path = Path(path)
-    needed = [TRAJECTORIES, METRICS, RESOLVED, MANIFEST]
-    if not path.is_dir():
-        raise InputError("RUN_DIR", f"'{path}' is not a folder", "give a folder written by `dragval run`")
-    missing = [n for n in needed if not (path / n).is_file()]
-    if missing:
-        raise InputError("RUN_DIR", f"'{path}' is incomplete (missing {', '.join(missing)})",
-                         "rerun `dragval run` on the scenario; it resumes unfinished work")
-    return Run(path, pd.read_parquet(path / TRAJECTORIES), json.loads((path / MANIFEST).read_text()),
-               json.loads((path / METRICS).read_text()), yaml.safe_load((path / RESOLVED).read_text()))

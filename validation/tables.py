@@ -14,7 +14,7 @@ import pandas as pd
 from . import metrics
 from .pipeline import run_scenario
 from .planning import li_mason_lifetime, li_mason_problem, li_mason_utility, plan_scenario
-from .replay import Run, load_run
+from .folder import Run, load_run
 from .scenario import NominalSchedule, load_scenario
 
 LI_MASON_ROWS = {"optimal": "li_mason_2014_optimal_hbt.yaml", "sbb": "li_mason_2014_sbb_hbt.yaml"}
@@ -261,7 +261,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
         row = {"case_id": case_id, "predicted_drop_km": planned.get(case_id, np.nan), **_orekit_cells(run)}
         row["sat_days"] = run.manifest["sat_days_total"]
         row["wall_min"] = run.manifest["wall_s"] / 60.0
-        row["code_digest"] = run.manifest["cache_key"].split("|")[2]
+        row["code_digest"] = run.key.code_digest if run.key else "unknown"
         row["finished_utc"] = run.manifest["finished_utc"][:19] + "Z"
         rows.append(row)
     if not rows:

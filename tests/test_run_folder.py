@@ -1,0 +1,281 @@
+"""The run-folder contract: a run never touches what it did not create, one writer per folder,
+a damaged result is recomputed, and the size of a run is known (and bounded) before it starts."""
+
+import copy
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from validation import load_run, replay
+from validation.cli import main
+from validation.folder import RunLock
+from validation.scenario import parse_scenario
+
+from conftest import BASE_SCENARIO, ROOT
+
+
+def _doc(**changes) -> dict:
+    doc = copy.deepcopy(BASE_SCENARIO)
+    doc.update(duration_days=0.25, sample_step_s=600, execution={"threads": 1})
+    doc["schedule"]["intervals"][0].update(start_utc="2014-02-11T01:00:00Z",
+                                           end_utc="2014-02-11T03:00:00Z")
+    doc.update(changes)
+    return doc
+
+
+def _write(path: Path, doc: dict) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def _tree(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+def _one_error_line(capsys) -> str:
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    assert err[0].startswith("dragval: error: ") and "fix:" in err[0]
+    return err[0]
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    """One finished run of the small scenario, to copy from."""
+    root = tmp_path_factory.mktemp("finished")
+    scenario = _write(root / "tiny.yaml", _doc())
+    assert main(["run", str(scenario), "--out", str(root / "tiny")]) == 0
+    return root / "tiny", scenario
+
+
+def test_out_holding_a_users_files_is_refused_and_left_alone(tmp_path, capsys, orekit):
+    folder = tmp_path / "t"
+    folder.mkdir()
+    (folder / "ch1.tex").write_text("x")
+    scenario = _write(folder / "tiny.yaml", _doc())
+    before = _tree(tmp_path)
+    assert main(["run", str(scenario), "--out", str(folder)]) == 2
+    line = _one_error_line(capsys)
+    assert "not a dragval run folder" in line and "ch1.tex" in line
+    assert _tree(tmp_path) == before
+
+
+def test_out_that_is_a_file_is_refused_and_not_renamed(tmp_path, capsys, orekit):
+    scenario = _write(tmp_path / "tiny.yaml", _doc())
+    target = tmp_path / "results.txt"
+    target.write_text("mine")
+    before = _tree(tmp_path)
+    assert main(["run", str(scenario), "--out", str(target)]) == 2
+    assert "not a dragval run folder" in _one_error_line(capsys)
+    assert _tree(tmp_path) == before
+
+
+def test_run_folder_of_another_scenario_is_refused(finished, tmp_path, capsys):
+    run_dir, _ = finished
+    shutil.copytree(run_dir, tmp_path / "tiny")
+    other = _write(tmp_path / "other.yaml", _doc(name="other"))
+    before = _tree(tmp_path)
+    assert main(["validate", str(other), "--out", str(tmp_path / "tiny")]) == 2
+    assert "run folder of scenario 'tiny'" in _one_error_line(capsys)
+    assert main(["run", str(other), "--out", str(tmp_path / "tiny")]) == 2
+    assert _tree(tmp_path) == before
+
+
+@pytest.mark.parametrize("name", [".", "..", ".hidden", "a.partial"])
+def test_scenario_name_that_is_not_a_plain_file_name_is_refused(tmp_path, capsys, monkeypatch,
+                                                                orekit, name):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "runs" / "sibling").mkdir(parents=True)
+    (tmp_path / "runs" / "sibling" / "keep.txt").write_text("x")
+    scenario = _write(tmp_path / "s.yaml", _doc(name=name))
+    before = _tree(tmp_path)
+    assert main(["run", str(scenario)]) == 2
+    assert "name" in _one_error_line(capsys)
+    assert _tree(tmp_path) == before and sorted(os.listdir(tmp_path / "runs")) == ["sibling"]
+
+
+def test_nightly_refuses_a_scenario_named_dot(tmp_path, capsys, orekit):
+    _write(tmp_path / "scen" / "dot.yaml", _doc(name=".", tags=["nightly"]))
+    (tmp_path / "out" / "sibling").mkdir(parents=True)
+    before = _tree(tmp_path)
+    assert main(["nightly", str(tmp_path / "scen"), "--out", str(tmp_path / "out"),
+                 "--baselines", str(tmp_path / "bl")]) == 2
+    assert "name" in _one_error_line(capsys)
+    assert _tree(tmp_path) == before and (tmp_path / "out" / "sibling").is_dir()
+
+
+def test_second_writer_exits_2_naming_the_holder(tmp_path, capsys, orekit):
+    scenario = _write(tmp_path / "tiny.yaml", _doc())
+    out = tmp_path / "tiny"
+    with RunLock(out):
+        assert main(["run", str(scenario), "--out", str(out)]) == 2
+        assert f"being written by process {os.getpid()}" in _one_error_line(capsys)
+    assert not out.exists() and not (tmp_path / "tiny.partial").exists()
+    assert not (tmp_path / ".tiny.lock").exists()  # the holder removes its lock file
+
+
+def test_two_processes_into_one_folder_commit_one_whole_result(tmp_path):
+    scenario = _write(tmp_path / "tiny.yaml", _doc())
+    out = tmp_path / "tiny"
+    cmd = [sys.executable, "-m", "validation", "run", str(scenario), "--out", str(out)]
+    procs = [subprocess.Popen(cmd, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True) for _ in range(2)]
+    results = [(p.wait(timeout=600), p.stderr.read()) for p in procs]
+    codes = sorted(code for code, _ in results)
+    assert codes in ([0, 0], [0, 2]), results
+    for code, err in results:
+        assert "Traceback" not in err, err
+        if code == 2:
+            assert "is being written by process" in err
+    run = load_run(out)
+    assert len(run.trajectories) == 2 * 37
+    assert sorted(os.listdir(tmp_path)) == ["tiny", "tiny.yaml"]
+
+
+def test_rerun_into_its_own_folder_replaces_it_whole(finished, tmp_path, capsys):
+    run_dir, scenario = finished
+    shutil.copytree(run_dir, tmp_path / "tiny")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 0
+    assert load_run(tmp_path / "tiny").manifest["sat_days_computed"] == pytest.approx(0.5)
+    assert sorted(os.listdir(tmp_path)) == ["tiny"]
+
+
+def _interrupted_run(tmp_path: Path, monkeypatch) -> tuple[Path, Path]:
+    """A staging folder with every piece finished, as a run killed while assembling leaves it."""
+    replay_module = sys.modules["validation.replay"]  # `validation.replay` is also the function
+    scenario = _write(tmp_path / "tiny.yaml", _doc())
+    out = tmp_path / "tiny"
+
+    def killed(*args, **kwargs):
+        raise RuntimeError("killed while assembling")
+
+    with monkeypatch.context() as m:
+        m.setattr(replay_module, "_assemble", killed)
+        with pytest.raises(RuntimeError):
+            main(["run", str(scenario), "--out", str(out)])
+    staging = tmp_path / "tiny.partial"
+    assert len(list((staging / "pieces").glob("*.parquet"))) == 2
+    return scenario, staging
+
+
+def test_damaged_and_copied_pieces_are_recomputed_with_a_warning(finished, tmp_path, monkeypatch,
+                                                                 capsys):
+    scenario, staging = _interrupted_run(tmp_path, monkeypatch)
+    first, second = sorted((staging / "pieces").glob("*.parquet"))
+    shutil.copy(first, second)  # a copied piece: another satellite's rows under this name
+    first.write_bytes(first.read_bytes()[:300])  # a truncated piece
+    capsys.readouterr()
+    assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 0
+    err = capsys.readouterr().err
+    assert "2 damaged piece(s)" in err and "recomputed" in err
+    run = load_run(tmp_path / "tiny")
+    assert run.manifest["sat_days_computed"] == pytest.approx(0.5)
+    pd.testing.assert_frame_equal(run.trajectories, load_run(finished[0]).trajectories,
+                                  check_exact=True)
+
+
+def test_stray_temporary_files_in_staging_never_reach_the_result(tmp_path, monkeypatch):
+    scenario, staging = _interrupted_run(tmp_path, monkeypatch)
+    (staging / "result").mkdir()
+    (staging / "result" / ".trajectories.parquet.x1y2.tmp").write_bytes(b"half a file")
+    (staging / ".key.json.a1b2.tmp").write_text("{")
+    assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 0
+    assert sorted(os.listdir(tmp_path / "tiny")) == ["manifest.json", "metrics.json",
+                                                     "scenario.resolved.yaml",
+                                                     "trajectories.parquet"]
+    assert load_run(tmp_path / "tiny").manifest["sat_days_resumed"] == pytest.approx(0.5)
+    assert sorted(os.listdir(tmp_path)) == ["tiny", "tiny.yaml"]
+
+
+def test_a_users_file_in_the_staging_folder_stops_the_run_and_is_kept(tmp_path, monkeypatch,
+                                                                      capsys):
+    scenario, staging = _interrupted_run(tmp_path, monkeypatch)
+    (staging / "notes.txt").write_text("mine")
+    capsys.readouterr()
+    before = _tree(tmp_path)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 2
+    assert "notes.txt" in _one_error_line(capsys)
+    assert _tree(tmp_path) == before
+
+
+def test_truncated_result_in_a_nightly_folder_is_recomputed_with_a_warning(finished, tmp_path,
+                                                                         capsys):
+    run_dir, scenario = finished
+    doc = yaml.safe_load(scenario.read_text())
+    _write(tmp_path / "scen" / "tiny.yaml", {**doc, "tags": ["nightly"]})
+    out = tmp_path / "out"
+    shutil.copytree(run_dir, out / "tiny")
+    traj = out / "tiny" / "trajectories.parquet"
+    traj.write_bytes(traj.read_bytes()[:1000])
+    argv = ["nightly", str(tmp_path / "scen"), "--out", str(out), "--baselines", str(tmp_path / "bl")]
+    assert main(argv) == 0
+    assert "damaged" in capsys.readouterr().err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["scenarios"][0]["run"] == "computed"
+    assert len(load_run(out / "tiny").trajectories) == 2 * 37
+
+
+def test_validate_prints_the_size_and_refuses_a_run_beyond_the_limit(tmp_path, capsys, orekit):
+    small = _write(tmp_path / "small.yaml", _doc())
+    assert main(["validate", str(small)]) == 0
+    assert "74 rows" in capsys.readouterr().out
+    huge = _write(tmp_path / "huge.yaml", _doc(
+        name="huge", duration_days=3650, sample_step_s=1, schedule={"kind": "nominal"},
+        fleet={"satellites": [{"name": f"s{k}"} for k in range(1000)],
+               "orbit": {"altitude_km": 400}}))
+    for command in ("validate", "run"):
+        assert main([command, str(huge), "--out", str(tmp_path / "huge")]) == 2
+        line = _one_error_line(capsys)
+        assert "rows" in line and "--yes-large" in line
+    assert sorted(os.listdir(tmp_path)) == ["huge.yaml", "small.yaml"]
+
+
+@pytest.mark.parametrize("threads", ["-1", "0", "100000", "two"])
+def test_bad_thread_count_exits_2_before_anything_is_written(tmp_path, capsys, threads):
+    scenario = _write(tmp_path / "tiny.yaml", _doc())
+    with pytest.raises(SystemExit) as exc:
+        main(["run", str(scenario), "--out", str(tmp_path / "o"), "--threads", threads])
+    assert exc.value.code == 2
+    assert "--threads" in capsys.readouterr().err
+    assert sorted(os.listdir(tmp_path)) == ["tiny.yaml"]
+
+
+def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
+    doc = _doc(duration_days=20, sample_step_s=60)
+    scenario = _write(tmp_path / "long.yaml", doc)
+    proc = subprocess.Popen([sys.executable, "-m", "validation", "run", str(scenario), "--out",
+                             str(tmp_path / "long")], cwd=tmp_path, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    # the size line is printed once the scenario is checked, before propagation starts
+    assert "rows" in proc.stdout.readline()
+    time.sleep(8)  # JVM started, satellites propagating (the run takes ~30 s)
+    proc.send_signal(signal.SIGINT)
+    code = proc.wait(timeout=120)
+    err = proc.stderr.read()
+    assert code == 130, err
+    lines = [ln for ln in err.splitlines() if ln.strip() and "%|" not in ln]
+    assert lines == ["dragval: interrupted; finished pieces are kept and the next run resumes "
+                     "them"], err
+    assert not (tmp_path / "long").exists()
+    assert not (tmp_path / ".long.lock").exists()
+    assert (tmp_path / "long.partial" / "key.json").is_file()  # resumable
+
+
+def test_replay_library_call_checks_the_folder_too(tmp_path, orekit):
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "thesis.tex").write_text("x")
+    from validation.errors import InputError
+
+    with pytest.raises(InputError, match="not a dragval run folder"):
+        replay(parse_scenario(_doc()), ROOT, tmp_path / "mine")
+    assert (tmp_path / "mine" / "thesis.tex").read_text() == "x"

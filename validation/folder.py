@@ -1,0 +1,392 @@
+"""The run folder: its file names, its key, its owner, and loading it back.
+
+The contract every writer obeys (README, "Run folders"):
+
+* a run writes only inside folders it created: `<out>/`, its staging folder `<out>.partial/` and
+  the lock file `.<out>.lock` beside them;
+* an `--out` that exists is used only when it is a dragval run folder of the same scenario
+  (every file in it has a name dragval writes); anything else is refused before any work;
+* run names are plain file names; one process writes a run folder at a time (`RunLock`);
+* a result that fails to load is recomputed, with one warning line.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import errno
+import fcntl
+import json
+import os
+import re
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from .errors import InputError
+from .storage import write_json_atomic
+
+TRAJECTORIES = "trajectories.parquet"
+METRICS = "metrics.json"
+RESOLVED = "scenario.resolved.yaml"
+MANIFEST = "manifest.json"
+PLANNED_SCHEDULE = "planned_schedule.parquet"
+PLANNED_TRAJECTORY = "planned_trajectory.parquet"
+VIEW = "view.rrd"
+
+REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST)
+RUN_FILES = frozenset(REQUIRED + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
+
+# storage.write_*_atomic stages `<dir>/.<name>.<random>.tmp`; a SIGKILL can leave one behind.
+_TMP = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")
+_PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
+_RESERVED_SUFFIXES = (".partial", ".lock", ".tmp")
+
+
+def warn(message: str) -> None:
+    """One line on stderr: what dragval did on the user's behalf (recomputed, skipped, ...)."""
+    print(f"dragval: warning: {message}", file=sys.stderr, flush=True)
+
+
+def is_tmp_of(name: str, allowed: frozenset[str] | set[str]) -> bool:
+    """Whether `name` is an atomic writer's temporary file for one of the `allowed` names."""
+    m = _TMP.match(name)
+    return bool(m) and m.group("name") in allowed
+
+
+def check_plain_name(name: str, field: str) -> str:
+    """A run name is a plain file name: no path separators, not `.` or `..`, not hidden, and not
+    one of the names dragval gives its own staging files."""
+    if not _PLAIN.match(name) or name.endswith(_RESERVED_SUFFIXES):
+        raise InputError(field, f"{name!r:.60} is not a plain file name",
+                         "use letters, digits and ._- (not starting with '.' or '-', at most 100 "
+                         "characters, not ending in .partial/.lock/.tmp)")
+    return name
+
+
+def default_out(scenario_name: str) -> Path:
+    return Path("runs") / check_plain_name(scenario_name, "name")
+
+
+def check_out(out: Path, scenario_name: str) -> None:
+    """Refuse `out` unless it is new, empty, or a dragval run folder of scenario `scenario_name`;
+    its staging folder, when there, must hold only what dragval writes. Nothing is written."""
+    out = Path(out)
+    check_plain_name(scenario_name, "name")
+    check_plain_name(out.name, "--out")
+    fix = "give a new folder, or the run folder of this scenario"
+    if out.is_symlink() or (out.exists() and not out.is_dir()):
+        raise InputError("--out", f"not a dragval run folder: '{out}' is "
+                         f"{'a symbolic link' if out.is_symlink() else 'a file'}", fix)
+    if out.is_dir():
+        names = {p.name for p in out.iterdir()}
+        foreign = sorted(n for n in names if n not in RUN_FILES and not is_tmp_of(n, RUN_FILES))
+        if foreign or (names and MANIFEST not in names):
+            raise InputError("--out", f"not a dragval run folder: '{out}' holds "
+                             f"{', '.join(repr(n)[1:-1] for n in foreign[:3]) or 'no manifest.json'}"
+                             f"{' …' if len(foreign) > 3 else ''}", fix)
+        if names:
+            owner = _manifest_scenario(out)
+            if owner is not None and owner != scenario_name:
+                raise InputError("--out", f"'{out}' is the run folder of scenario {owner!r:.60}, "
+                                 f"not of {scenario_name!r}", fix)
+    staging = out.with_name(out.name + ".partial")
+    if staging.is_symlink() or (staging.exists() and not staging.is_dir()):
+        raise InputError("--out", f"'{staging}' is not dragval's staging folder", "move it away")
+    if staging.is_dir():
+        foreign = PartialRun.foreign_entries(staging)
+        if foreign:
+            raise InputError("--out", f"'{staging}' holds files dragval did not write "
+                             f"({', '.join(foreign[:3])}{' …' if len(foreign) > 3 else ''})",
+                             "move them away; dragval keeps only its own pieces there")
+
+
+def _manifest_scenario(out: Path) -> str | None:
+    """The scenario a run folder belongs to; None when its manifest is unreadable (a damaged
+    folder of ours, recomputed)."""
+    try:
+        return str(json.loads((out / MANIFEST).read_text())["scenario"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+# --- the key ------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RunKey:
+    """Everything a run's bits depend on. Stored in the manifest as its fields, compared as
+    fields: two runs are interchangeable exactly when their keys are equal."""
+
+    scenario_digest: str
+    dragval_version: str
+    code_digest: str
+    orekit_version: str
+    data_fingerprint: str
+    helpers: str  # which Java helper set propagated: they change the bits ("java" | "none")
+    schedule_digest: str | None = None  # a schedule replacing the scenario's own (a planner's)
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_manifest(cls, manifest: dict) -> "RunKey | None":
+        fields = manifest.get("run_key")
+        try:
+            return cls(**fields) if isinstance(fields, dict) else None
+        except TypeError:  # a manifest of another dragval version: not comparable
+            return None
+
+    def same_scenario_run(self, other: "RunKey | None") -> bool:
+        """`other` is a run of this key's scenario with the same code, data and helpers. A
+        planned run's key adds the planned schedule's digest; the scenario and code determine it,
+        so a cache hit need not plan again to prove itself."""
+        return other is not None and dataclasses.replace(other, schedule_digest=None) == \
+            dataclasses.replace(self, schedule_digest=None)
+
+    def text(self) -> str:
+        """A short, stable name for reports and summaries (not parsed back)."""
+        import hashlib
+
+        blob = json.dumps(self.as_dict(), sort_keys=True).encode()
+        return hashlib.sha256(blob).hexdigest()[:16]
+
+
+# --- one writer per folder ----------------------------------------------------------------------
+
+class RunLock:
+    """An exclusive lock on a run folder, held while a process writes it.
+
+    The lock is `flock` on `.<name>.lock` beside the folder, so it dies with its process (even
+    by SIGKILL). The holder removes the file before unlocking; a process that opened the old
+    file then finds the path gone or a new file there, and tries again.
+    """
+
+    _held: "set[RunLock]" = set()  # so an interrupted command can let go before os._exit
+
+    def __init__(self, out: Path):
+        out = Path(out)
+        self.path = out.with_name(f".{out.name}.lock")
+        self.out = out
+        self._fd: int | None = None
+
+    @classmethod
+    def release_all(cls) -> None:
+        for lock in list(cls._held):
+            lock.release()
+
+    def acquire(self) -> "RunLock":
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        while True:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as exc:
+                os.close(fd)
+                if exc.errno not in (errno.EWOULDBLOCK, errno.EAGAIN):
+                    raise
+                raise InputError("--out", f"'{self.out}' is being written by process "
+                                 f"{self._holder()}", "wait for that run to finish, or choose "
+                                 "another --out") from None
+            try:
+                same = os.fstat(fd).st_ino == os.stat(self.path).st_ino
+            except FileNotFoundError:
+                same = False
+            if same:
+                os.ftruncate(fd, 0)
+                os.write(fd, f"{os.getpid()}\n".encode())
+                self._fd = fd
+                self._held.add(self)
+                return self
+            os.close(fd)  # the holder removed it while we waited: lock the new file
+
+    def _holder(self) -> str:
+        try:
+            return self.path.read_text().strip() or "unknown"
+        except OSError:
+            return "unknown"
+
+    def release(self) -> None:
+        if self._fd is None:
+            return
+        try:
+            self.path.unlink()
+        except FileNotFoundError:
+            pass
+        os.close(self._fd)
+        self._fd = None
+        self._held.discard(self)
+
+    def __enter__(self) -> "RunLock":
+        return self.acquire()
+
+    def __exit__(self, *exc) -> None:
+        self.release()
+
+
+# --- reading a run back -------------------------------------------------------------------------
+
+class DamagedRun(InputError):
+    """A run folder whose files exist but do not load (truncated, garbage)."""
+
+
+@dataclass
+class Run:
+    path: Path
+    trajectories: pd.DataFrame
+    manifest: dict
+    metrics: dict
+    scenario: dict
+
+    def case(self, label: str) -> pd.DataFrame:
+        return self.trajectories[self.trajectories["case"] == label]
+
+    @property
+    def key(self) -> RunKey | None:
+        return RunKey.from_manifest(self.manifest)
+
+
+def load_run(path: str | Path) -> Run:
+    """A finished run folder. A missing or incomplete one is an InputError; one whose files do
+    not load is a DamagedRun (an InputError), which callers that own the folder recompute."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_dir():
+        raise InputError("RUN_DIR", f"'{path}' is not a folder", "give a folder written by `dragval run`")
+    missing = [n for n in REQUIRED if not (path / n).is_file()]
+    if missing:
+        raise InputError("RUN_DIR", f"'{path}' is incomplete (missing {', '.join(missing)})",
+                         "rerun `dragval run` on the scenario; it resumes unfinished work")
+    try:
+        manifest = json.loads((path / MANIFEST).read_text())
+        metrics = json.loads((path / METRICS).read_text())
+        scenario = yaml.safe_load((path / RESOLVED).read_text())
+        trajectories = pd.read_parquet(path / TRAJECTORIES)
+        if not all(isinstance(x, dict) for x in (manifest, metrics, scenario)):
+            raise ValueError("not a mapping")
+    except Exception as exc:  # pyarrow, json and yaml each raise their own kinds
+        raise DamagedRun("RUN_DIR", f"'{path}' is damaged ({type(exc).__name__})",
+                         "rerun `dragval run` on the scenario; it recomputes the folder") from None
+    return Run(path, trajectories, manifest, metrics, scenario)
+
+
+# --- staging ---------------------------------------------------------------------------------
+
+class PartialRun:
+    """The staging folder `<out>.partial/` of one run, keyed so that stale pieces are never reused.
+
+    `key.json` holds the RunKey; `pieces/` one finished satellite each (kept across
+    interruptions); `result/` the run folder being assembled, renamed to `<out>` by `commit`, so
+    nothing else that lies in the staging folder can end up in the result. Only files of these
+    names are ever deleted; anything else stops the run (folder.check_out).
+    """
+
+    KEY = "key.json"
+    _OLD_KEY = "key.txt"  # dragval 0.1 staging folders
+    PIECES = "pieces"
+    RESULT = "result"
+    REPLACED = "replaced"
+
+    def __init__(self, out: Path, key: RunKey, scenario_name: str):
+        self.out = Path(out)
+        self.dir = self.out.with_name(self.out.name + ".partial")
+        self.key = key
+        self.scenario_name = scenario_name
+        check_out(self.out, scenario_name)  # again, now that this process holds the lock
+        if self.dir.is_dir() and self._stored_key() != key.as_dict():
+            self._remove_ours()
+        (self.dir / self.PIECES).mkdir(parents=True, exist_ok=True)
+        if not (self.dir / self.KEY).exists():
+            write_json_atomic(self.dir / self.KEY, key.as_dict())
+
+    @classmethod
+    def foreign_entries(cls, folder: Path) -> list[str]:
+        """Entries of a staging folder that dragval did not write."""
+        foreign = []
+        for p in folder.iterdir():
+            if p.is_file() and not p.is_symlink() and (
+                    p.name in (cls.KEY, cls._OLD_KEY) or is_tmp_of(p.name, {cls.KEY})):
+                continue
+            if p.is_dir() and not p.is_symlink() and p.name in (cls.PIECES, cls.RESULT, cls.REPLACED):
+                ok = cls._is_piece if p.name == cls.PIECES else cls._is_run_file
+                foreign += [f"{p.name}/{q.name}" for q in p.iterdir()
+                            if q.is_symlink() or not q.is_file() or not ok(q.name)]
+                continue
+            foreign.append(p.name)
+        return sorted(repr(n)[1:-1] for n in foreign)
+
+    @staticmethod
+    def _is_piece(name: str) -> bool:
+        return name.endswith(".parquet") and not name.startswith(".") or (
+            name.startswith(".") and name.endswith(".tmp") and ".parquet." in name)
+
+    @staticmethod
+    def _is_run_file(name: str) -> bool:
+        return name in RUN_FILES or is_tmp_of(name, RUN_FILES)
+
+    def _stored_key(self) -> dict | None:
+        try:
+            return json.loads((self.dir / self.KEY).read_text())
+        except (OSError, ValueError):
+            return None
+
+    def _remove_ours(self) -> None:
+        """Delete what dragval wrote in the staging folder; leave (and name) anything else."""
+        for sub in (self.PIECES, self.RESULT, self.REPLACED):
+            _remove_files(self.dir / sub, self._is_piece if sub == self.PIECES else self._is_run_file)
+        for name in (self.KEY, self._OLD_KEY):
+            (self.dir / name).unlink(missing_ok=True)
+        for p in list(self.dir.iterdir()) if self.dir.is_dir() else []:
+            if is_tmp_of(p.name, {self.KEY}):
+                p.unlink()
+        try:
+            self.dir.rmdir()
+        except FileNotFoundError:
+            pass
+        except OSError:
+            warn(f"left '{self.dir}': it holds files dragval did not write")
+
+    @property
+    def result_dir(self) -> Path:
+        return self.dir / self.RESULT
+
+    def piece(self, name: str) -> Path:
+        return self.dir / self.PIECES / f"{name}.parquet"
+
+    def finished_pieces(self) -> set[str]:
+        folder = self.dir / self.PIECES
+        return {p.stem for p in folder.glob("*.parquet")} if folder.exists() else set()
+
+    def start_result(self) -> Path:
+        """An empty result folder (what an earlier, interrupted assembly left is dropped)."""
+        _remove_files(self.result_dir, self._is_run_file)
+        self.result_dir.mkdir(parents=True, exist_ok=True)
+        return self.result_dir
+
+    def commit(self) -> Path:
+        """Move the assembled run into place, replacing an older result of the same scenario."""
+        missing = [n for n in REQUIRED if not (self.result_dir / n).is_file()]
+        if missing:  # a bug in the writer, never a user's doing: keep everything for a look
+            raise RuntimeError(f"refusing to commit {self.out}: {', '.join(missing)} not written")
+        check_out(self.out, self.scenario_name)  # a user may have put files there meanwhile
+        replaced = self.dir / self.REPLACED
+        _remove_files(replaced, self._is_run_file)
+        if self.out.exists():
+            os.replace(self.out, replaced)
+        os.replace(self.result_dir, self.out)
+        self._remove_ours()
+        return self.out
+
+
+def _remove_files(folder: Path, ours) -> None:
+    """Remove the files `ours(name)` accepts from `folder`, then the folder if it is empty."""
+    if not folder.is_dir():
+        return
+    for p in folder.iterdir():
+        if p.is_file() and not p.is_symlink() and ours(p.name):
+            p.unlink()
+    try:
+        folder.rmdir()
+    except OSError:
+        pass  # not empty: foreign files stay where they are
