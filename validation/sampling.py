@@ -13,17 +13,48 @@ COLUMNS = ("elapsed_s", "utc_minus_tai_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_
            "arglat_mean_rad", "sma_mean_m", "density_kg_m3")
 
 
-def mean_converter():
-    """Eckstein-Hechler osculating-to-mean converter (J2…J6 zonals).
+# Eckstein-Hechler's theory has the zonals J2 ... J6; a truth with more terms keeps only these.
+EH_MAX_DEGREE = 6
+
+
+def mean_converter(gravity_degree: int = EH_MAX_DEGREE, date=None):
+    """Eckstein-Hechler osculating-to-mean converter removing the short-period terms of the
+    zonals the truth's gravity field has (J2 ... J_min(degree, 6)); None when it has none
+    (degree < 2), where the osculating elements are the mean ones.
 
     Brouwer-Lyddane failed to converge on ~20 % of near-circular samples in our measurements;
     Eckstein-Hechler converges in ~5 iterations and removes the J2 short-period terms that make
-    the osculating argument of latitude swing by ~0.1°.
+    the osculating argument of latitude swing by ~0.1°. Removing zonals the truth lacks is not
+    neutral: with point-mass gravity the J2 "correction" alone turned a 0.345 km drag decay
+    into a reported -4.98 km (issue #13).
+
+    Below degree 6 the zonals are EIGEN-6S's at `date` (the run epoch), frozen: its time-variable
+    terms move C20 by 5e-8 relative in a year (measured), ~1 mm in the 10 km short-period term.
     """
     from org.orekit.forces.gravity.potential import GravityFieldFactory
     from org.orekit.propagation.conversion.osc2mean import EcksteinHechlerTheory, FixedPointConverter
 
-    return FixedPointConverter(EcksteinHechlerTheory(GravityFieldFactory.getUnnormalizedProvider(6, 0)))
+    if gravity_degree < 2:
+        return None
+    if gravity_degree >= EH_MAX_DEGREE:
+        provider = GravityFieldFactory.getUnnormalizedProvider(EH_MAX_DEGREE, 0)
+    else:
+        if date is None:
+            raise ValueError("a gravity degree below 6 needs the date of its zonal coefficients")
+        truth = GravityFieldFactory.getUnnormalizedProvider(int(gravity_degree), 0)
+        harmonics = truth.onDate(date)
+        c = [[harmonics.getUnnormalizedCnm(n, 0) if 2 <= n <= gravity_degree else 0.0]
+             for n in range(EH_MAX_DEGREE + 1)]
+        provider = GravityFieldFactory.getUnnormalizedProvider(
+            truth.getAe(), truth.getMu(), truth.getTideSystem(), c, [[0.0]] * (EH_MAX_DEGREE + 1))
+    return FixedPointConverter(EcksteinHechlerTheory(provider))
+
+
+def mean_circular_orbit(converter, orbit):
+    """`orbit`'s mean elements as a CircularOrbit, from a `mean_converter` (None: osculating)."""
+    from org.orekit.orbits import OrbitType
+
+    return OrbitType.CIRCULAR.convertType(orbit if converter is None else converter.convertToMean(orbit))
 
 
 def _python_sampler_class():
@@ -51,7 +82,7 @@ def _python_sampler_class():
             kep = OrbitType.KEPLERIAN.convertType(orbit)
             circ = OrbitType.CIRCULAR.convertType(orbit)
             try:
-                mean = OrbitType.CIRCULAR.convertType(self.converter.convertToMean(orbit))
+                mean = mean_circular_orbit(self.converter, orbit)
                 alpha_m, mean_a = mean.getAlphaM(), mean.getA()
             except Exception:
                 alpha_m = mean_a = float("nan")
@@ -76,8 +107,11 @@ def _python_sampler_class():
     return PythonSampler
 
 
-def make_sampler(compiled: bool, epoch, frame, earth, atmosphere, utc, expected_rows: int):
-    converter = mean_converter()
+def make_sampler(compiled: bool, epoch, frame, earth, atmosphere, utc, expected_rows: int,
+                 gravity_degree: int = EH_MAX_DEGREE):
+    """A fixed-step handler filling `COLUMNS`; `gravity_degree` is the truth's, so that the mean
+    elements remove only the zonal terms the propagation has (mean_converter)."""
+    converter = mean_converter(gravity_degree, epoch)
     if compiled:
         import jpype
 

@@ -3,7 +3,8 @@
 // One row per sample, WIDTH doubles (order fixed by validation/sampling.py COLUMNS):
 // elapsed_s, utc_minus_tai_s, x, y, z, vx, vy, vz (m, m/s, output frame), geodetic altitude (m),
 // osculating a (m), e, i, raan, alpha_v (rad), Eckstein-Hechler mean alpha_m (rad), mean a (m),
-// density (kg/m^3).
+// density (kg/m^3). A null converter (point-mass truth: no zonal short-period terms to remove)
+// gives the osculating alpha_m and a as the mean ones.
 // Keeping this loop in Java avoids one Python round trip per sample; the Python fallback in
 // sampling.py makes the same Orekit calls in the same order, so both give identical numbers.
 
@@ -83,7 +84,8 @@ public class DragvalSampler implements OrekitFixedStepHandler {
         double alphaM = Double.NaN;
         double meanA = Double.NaN;
         try {
-            final CircularOrbit mean = (CircularOrbit) OrbitType.CIRCULAR.convertType(converter.convertToMean(orbit));
+            final CircularOrbit mean = converter == null ? circ
+                : (CircularOrbit) OrbitType.CIRCULAR.convertType(converter.convertToMean(orbit));
             alphaM = mean.getAlphaM();
             meanA = mean.getA();
         } catch (RuntimeException e) {
