@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from . import jvm_helpers
+from . import jvm_helpers, runtime
 from .errors import InputError
 from .scenario import ConstantDensity, Density, VariableDensity
 from .timeutil import iso_utc, to_absolute_date
@@ -13,6 +13,14 @@ from .timeutil import iso_utc, to_absolute_date
 # constant for every purpose, and it keeps Orekit's co-rotating atmosphere velocity.
 _FLAT_SCALE_HEIGHT_M = 1e15
 _REFERENCE_ALTITUDE_M = 400e3
+
+
+# What Orekit's default file names for each model's space weather stand for (orekit-data folders).
+_WEATHER_FILES = {
+    "nrlmsise00": "CSSI space weather (CSSI-Space-Weather-Data/SpaceWeather-All-v1.2.txt)",
+    "dtm2000": "CSSI space weather (CSSI-Space-Weather-Data/SpaceWeather-All-v1.2.txt)",
+    "jb2008": "JB2008 solar and geomagnetic indices (Space-Environment-Data/SOLFSMY.TXT and DTCFILE.TXT)",
+}
 
 
 def _cssi():
@@ -95,8 +103,16 @@ def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None)
 
 
 def check_coverage(density: Density, start: datetime, end: datetime, field: str) -> None:
-    """Fail before propagating when the run leaves the space-weather data the model needs."""
-    weather = space_weather(density)
+    """Fail before propagating when the data lack the space weather the model needs, or the
+    run leaves it."""
+    from jpype import JException
+
+    try:
+        weather = space_weather(density)
+    except JException:  # no file of that name, or none Orekit could parse: its message says neither
+        item = _WEATHER_FILES[density.model]
+        raise runtime.data_error(f"{item}, which {field} ({density.model}) needs",
+                                 fix=f"add it, or use another density model in {field}") from None
     if weather is None:
         return
     first, last = weather.getMinDate(), weather.getMaxDate()
