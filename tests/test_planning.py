@@ -6,8 +6,8 @@ import pytest
 import yaml
 
 from validation.cli import main
-from validation.errors import InputError
-from validation.planning import check_planner, plan_scenario
+from validation.errors import InfeasiblePlan, InputError
+from validation.planning import PlanResult, check_planner, plan_scenario
 from validation.scenario import load_scenario, parse_scenario
 from validation.schedule import intervals_from_frame, resolve_profiles
 from validation.tables import ring_spacing_error_deg
@@ -102,3 +102,101 @@ def test_mpc_closed_on_orekit_applies_its_commands(orekit):
     high_time = (res.u_m2 > sc.area_nominal_m2 * 1.5).sum(axis=1)
     if high_time.max() > high_time.min():
         assert drop[np.argmax(high_time)] > drop[np.argmin(high_time)]
+
+
+def _li_mason_doc(name="li_mason_2014_sbb_hbt", **planner):
+    doc = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())
+    doc["planner"].update(planner)
+    return doc
+
+
+@pytest.mark.parametrize("method, name, value", [
+    ("li-mason-optimal", "n_intervals", "many"),
+    ("li-mason-optimal", "n_intervals", 0),
+    ("li-mason-optimal", "n_intervals", 10**9),
+    ("li-mason-optimal", "n_intervals", True),
+    ("li-mason-sbb", "step_s", -5),
+    ("sin2017-lp", "eps_theta_deg", 0),
+    ("sin2017-lp", "eps_theta_deg", "many"),
+    ("sin2017-nlp", "eps_omega_rad_s", 1.0),
+    ("sin2017-mpc", "lp_method", "simplex"),
+])
+def test_planner_option_of_the_wrong_type_or_range_is_refused_by_check_planner(method, name, value):
+    doc = _li_mason_doc(method=method) if method.startswith("li-mason") else _sin_doc(method=method)
+    doc["planner"]["options"] = {name: value}
+    with pytest.raises(InputError, match=rf"^planner\.options\.{name}: .*not (a whole number|a number|one of)"):
+        check_planner(parse_scenario(doc))
+
+
+def test_infeasible_sin2017_target_is_found_by_check_planner():
+    doc = _sin_doc(horizon_days=2, options={"eps_theta_deg": 0.01})
+    doc["duration_days"] = 2
+    with pytest.raises(InfeasiblePlan, match="infeasible"):
+        check_planner(parse_scenario(doc))
+
+
+def test_too_short_li_mason_horizon_is_found_by_check_planner():
+    doc = _li_mason_doc(horizon_days=10)  # back-to-back SBB manoeuvres need 20.6 days
+    doc["duration_days"] = 10
+    with pytest.raises(InfeasiblePlan, match=r"^planner\.horizon_days: .*20\.6 days"):
+        check_planner(parse_scenario(doc))
+
+
+def test_check_planner_returns_the_sin2017_plan_it_had_to_compute_and_none_for_li_mason():
+    planned = check_planner(parse_scenario(_sin_doc()))
+    assert isinstance(planned, PlanResult)
+    assert planned.info["predicted_drop_km"] == pytest.approx(7.94, abs=0.01)
+    assert check_planner(parse_scenario(_li_mason_doc())) is None  # analytic bound, no solve
+
+
+def test_sin2017_orbit_below_the_models_range_is_refused_naming_the_range():
+    doc = _sin_doc()
+    doc["fleet"]["orbit"]["semi_major_axis_km"] = 6550  # gave linprog inf/nan, or a 7.7e22 km drop
+    with pytest.raises(InputError, match=r"^fleet\.orbit\.semi_major_axis_km: .*range 6709-7371 km"):
+        check_planner(parse_scenario(doc))
+
+
+def test_sin2017_model_range_holds_the_paper_orbit_and_not_179_km():
+    from validation.planners.sin2017.model import Sin2017Params, valid_altitude_range_m
+
+    low_m, high_m = valid_altitude_range_m(Sin2017Params(n_sat=5))
+    assert low_m < 475e3 < high_m == 1000e3
+    assert low_m > 179e3
+
+
+@pytest.mark.parametrize("orbit, field", [({"altitude_km": 120}, "altitude_km"),
+                                          ({"altitude_km": 2500}, "altitude_km"),
+                                          ({"eccentricity": 0.02}, "eccentricity")])
+def test_li_mason_orbit_outside_the_taylor_models_range_is_refused(orbit, field):
+    doc = _li_mason_doc()
+    doc["fleet"]["orbit"].update(orbit)
+    scenario = parse_scenario(doc)
+    with pytest.raises(InputError, match=rf"^fleet\.orbit\.{field}: .*(200-1000 km|circular)"):
+        check_planner(scenario)
+
+
+def test_planner_adapters_import_without_a_cycle_and_cover_every_method():
+    import subprocess
+    import sys
+
+    # planning_sin2017 imported planning (and planning imported it back) to register itself
+    code = ("import sys, validation.planning_sin2017, validation.planners.registry; "
+            "assert 'validation.planning' not in sys.modules, 'planning_sin2017 imports planning'")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+    from validation import scenario
+    from validation.planners.registry import PLANNER_METHODS
+    from validation.planning import ADAPTERS
+
+    assert tuple(ADAPTERS) == PLANNER_METHODS == scenario.PLANNER_METHODS
+
+
+def test_li_mason_optimal_plans_a_horizon_too_short_for_sbb_but_within_its_own_bound():
+    # SBB needs 20.6 days for 5 satellites 20 deg apart, optimal control's bound is 16.5 days;
+    # the optimal planner used to fail on its SBB initial guess instead of planning
+    doc = _li_mason_doc("li_mason_2014_optimal_hbt", horizon_days=19)
+    doc["duration_days"] = 19
+    scenario = parse_scenario(doc)
+    assert check_planner(scenario) is None
+    result = plan_scenario(scenario)
+    assert result.info["status"] == "Solve_Succeeded"
+    assert max(abs(e) for e in result.info["final_theta_error_deg"]) < 1e-6

@@ -3,45 +3,45 @@
 Each planner reads the fleet, spacecraft and orbit from the scenario, so the simplified model
 plans for the same satellites Orekit replays. `plan_scenario` returns the schedule table
 (satellite, start_utc, end_utc, area_m2) and the planned trajectory for planned-vs-achieved.
+
+`ADAPTERS` maps every method of `planners.registry.PLANNER_METHODS` to its plan and check
+functions; nothing registers itself on import.
 """
 
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from typing import Callable
 
 import pandas as pd
 
-from .errors import InputError
+from . import planning_sin2017
+from .errors import InfeasiblePlan, InputError
+from .planners.registry import (LI_MASON_METHODS, SIN2017_METHODS, PlanResult, check_circular,
+                                horizon_days, planner_options)
 from .propagation import WGS84_EQUATORIAL_RADIUS_M
 from .scenario import Scenario
 
 
-@dataclass
-class PlanResult:
-    method: str
-    schedule: pd.DataFrame  # satellite, start_utc, end_utc, area_m2
-    planned: pd.DataFrame  # planner's own trajectory (method-specific columns, time_s first)
-    plan: object = None  # the planner's native result, for tables and figures
-    info: dict = field(default_factory=dict)
-    detail: object = None  # e.g. the SBB search with its utility-versus-t1 curve
-
-
-def planner_options(scenario: Scenario, allowed: dict) -> dict:
-    """The planner options with defaults; an unknown option names itself."""
-    given = dict(scenario.planner.options)
-    for key in given:
-        if key not in allowed:
-            raise InputError(f"planner.options.{key}", f"is not an option of {scenario.planner.method}",
-                             f"use one of {sorted(allowed)}")
-    return {**allowed, **given}
-
-
 def _altitude_m(scenario: Scenario) -> float:
+    """The start altitude, refused outside the Taylor model's range (`taylor.VALID_ALTITUDE_M`)."""
+    from .planners.li_mason.taylor import VALID_ALTITUDE_M
+
     orbit = scenario.fleet.orbit
+    check_circular(orbit, "Li & Mason's Taylor model")
+    low_m, high_m = VALID_ALTITUDE_M
     if orbit.altitude_km is not None:
-        return orbit.altitude_km * 1e3
-    return orbit.semi_major_axis_km * 1e3 - WGS84_EQUATORIAL_RADIUS_M
+        altitude_m, name, given_km, offset_km = orbit.altitude_km * 1e3, "altitude_km", orbit.altitude_km, 0.0
+    else:
+        altitude_m = orbit.semi_major_axis_km * 1e3 - WGS84_EQUATORIAL_RADIUS_M
+        name, given_km, offset_km = "semi_major_axis_km", orbit.semi_major_axis_km, WGS84_EQUATORIAL_RADIUS_M / 1e3
+    if not low_m <= altitude_m <= high_m:
+        low_km, high_km = offset_km + low_m / 1e3, offset_km + high_m / 1e3
+        raise InputError(f"fleet.orbit.{name}", f"is {given_km:g} km, outside the range of Li & Mason's "
+                         f"Taylor model, {low_km:g}-{high_km:g} km (low circular orbits that drag "
+                         "phases within months)", f"use {name} between {low_km:g} and {high_km:g}")
+    return altitude_m
 
 
 def _build(cls, field_name: str, params: dict):
@@ -63,7 +63,7 @@ def li_mason_problem(scenario: Scenario):
                          "drop the per-satellite offsets or use an explicit schedule")
     sc = scenario.spacecraft
     p = scenario.planner
-    opts = planner_options(scenario, {"n_intervals": 150, "step_s": 5550.0})
+    opts = planner_options(p.method, dict(p.options))
     if len(scenario.fleet.members()) < 2:
         raise InputError("fleet.count", "phasing needs at least 2 satellites", "use fleet.count >= 2")
     return PhasingProblem(
@@ -73,9 +73,9 @@ def li_mason_problem(scenario: Scenario):
         theta_target_deg=p.theta_target_deg or 20.0,
         initial_altitude_m=_altitude_m(scenario),
         inclination_deg=scenario.fleet.orbit.inclination_deg,
-        horizon_days=p.horizon_days or scenario.duration_days,
+        horizon_days=horizon_days(scenario),
         density=ConstantDensity(p.density_kg_m3 or 2.5e-12),
-        step_s=float(opts["step_s"]),
+        step_s=opts["step_s"],
     ), opts
 
 
@@ -104,16 +104,19 @@ def _plan_li_mason(scenario: Scenario) -> PlanResult:
     from .planners.li_mason.schedule import planned_timeseries, schedule_dataframe
 
     problem, opts = li_mason_problem(scenario)
-    if problem.horizon_days > scenario.duration_days + 1e-9:
-        raise InputError("planner.horizon_days", "is longer than duration_days",
-                         "replay at least as long as the planning horizon")
     utility, lifetime = li_mason_utility(scenario), li_mason_lifetime(scenario)
-    sbb = plan_sbb(problem, utility, lifetime)
     if scenario.planner.method == "li-mason-sbb":
+        sbb = plan_sbb(problem, utility, lifetime)
         plan, info, detail = sbb.plan, {"concave": sbb.concave}, sbb
     else:
-        plan = solve_optimal_control(problem, utility, lifetime, n_intervals=int(opts["n_intervals"]),
-                                     initial_guess=sbb.plan)
+        try:
+            guess = plan_sbb(problem, utility, lifetime).plan
+        except InfeasiblePlan:
+            # optimal control reaches targets SBB cannot (its bound is 2 sqrt(n-1) against n
+            # back-to-back manoeuvres) and starts from its own guess then
+            guess = None
+        plan = solve_optimal_control(problem, utility, lifetime, n_intervals=opts["n_intervals"],
+                                     initial_guess=guess)
         info, detail = {}, None
     schedule = schedule_dataframe(plan, scenario.epoch, problem.horizon_s, problem.spacecraft.area_min_m2)
     planned = planned_timeseries(plan, problem, utility, scenario.epoch)
@@ -123,43 +126,59 @@ def _plan_li_mason(scenario: Scenario) -> PlanResult:
 
 
 def _check_li_mason(scenario: Scenario) -> None:
-    li_mason_problem(scenario)
+    """Input checks and the planner's own analytic reachability bound, without solving: the
+    plans take 23 s (SBB) to 28-42 s (optimal) on the paper's scenarios."""
+    from .planners.li_mason.optimal_control import check_horizon
+    from .planners.li_mason.sbb import t1_range
+
+    problem, _ = li_mason_problem(scenario)
     li_mason_utility(scenario)
     li_mason_lifetime(scenario)
+    if scenario.planner.method == "li-mason-sbb":
+        t1_range(problem)
+    else:
+        check_horizon(problem)
+    return None
 
 
-_PLANNERS = {"li-mason-optimal": _plan_li_mason, "li-mason-sbb": _plan_li_mason}
-_CHECKS = {"li-mason-optimal": _check_li_mason, "li-mason-sbb": _check_li_mason}
+@dataclass(frozen=True)
+class Adapter:
+    """A planner family behind scenario blocks: plan, and check without (or with) planning."""
+
+    plan: Callable[[Scenario], PlanResult]
+    check: Callable[[Scenario], PlanResult | None]
 
 
-def register_planner(method: str, fn, check=None) -> None:
-    _PLANNERS[method] = fn
-    if check is not None:
-        _CHECKS[method] = check
+_LI_MASON = Adapter(_plan_li_mason, _check_li_mason)
+_SIN2017 = Adapter(planning_sin2017.plan, planning_sin2017.check)
+ADAPTERS = {**dict.fromkeys(LI_MASON_METHODS, _LI_MASON), **dict.fromkeys(SIN2017_METHODS, _SIN2017)}
 
 
-def check_planner(scenario: Scenario) -> None:
-    """The planner's input checks, without solving (for `dragval validate`)."""
-    if scenario.planner is None:
-        return
-    _load(scenario.planner.method)
-    check = _CHECKS.get(scenario.planner.method)
-    if check is not None:
-        check(scenario)
-
-
-def _load(method: str) -> None:
-    if method not in _PLANNERS:
-        from . import planning_sin2017  # noqa: F401  (registers the Sin 2017 planners)
-    if method not in _PLANNERS:
+def _adapter(method: str) -> Adapter:
+    if method not in ADAPTERS:
         raise InputError("planner.method", f"'{method}' has no implementation here",
-                         f"use one of {sorted(_PLANNERS)}")
+                         f"use one of {sorted(ADAPTERS)}")
+    return ADAPTERS[method]
+
+
+def check_planner(scenario: Scenario) -> PlanResult | None:
+    """Every planner check `dragval validate` makes: options (type and range), the model's
+    orbit range, and feasibility of the target. Raises InputError (InfeasiblePlan for an
+    unreachable target).
+
+    Returns the plan when proving feasibility meant computing it (Sin 2017: only solving
+    proves it, and it takes seconds), so `run` can pass it on instead of planning twice;
+    None when a cheap test sufficed (Li & Mason's analytic reachability bounds) or there is
+    no planner.
+    """
+    if scenario.planner is None:
+        return None
+    return _adapter(scenario.planner.method).check(scenario)
 
 
 def plan_scenario(scenario: Scenario) -> PlanResult:
     """Run the scenario's planner. Infeasible targets raise InfeasiblePlan (an InputError)."""
-    _load(scenario.planner.method)
-    return _PLANNERS[scenario.planner.method](scenario)
+    return _adapter(scenario.planner.method).plan(scenario)
 
 
 def sat_name_schedule(result: PlanResult, scenario: Scenario) -> pd.DataFrame:
@@ -170,5 +189,5 @@ def sat_name_schedule(result: PlanResult, scenario: Scenario) -> pd.DataFrame:
     return table
 
 
-__all__ = ["PlanResult", "plan_scenario", "register_planner", "li_mason_problem",
+__all__ = ["ADAPTERS", "PlanResult", "check_planner", "plan_scenario", "li_mason_problem",
            "li_mason_utility", "li_mason_lifetime"]

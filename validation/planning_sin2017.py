@@ -7,18 +7,21 @@ The recreation's Earth is a 6371 km sphere, so a Sin 2017 scenario gives its orb
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-from .errors import InputError
-from .planning import PlanResult, planner_options, register_planner
-from .scenario import Scenario
+from .errors import InfeasiblePlan, InputError
+from .planners.registry import PlanResult, check_circular, horizon_days, planner_options
 
-_OPTIONS = {"eps_theta_deg": 0.1, "eps_omega_rad_s": 1e-18, "lp_method": "highs"}
+if TYPE_CHECKING:
+    from .scenario import Scenario
+
+ORBIT_FIELD = "fleet.orbit.semi_major_axis_km"
 
 
 def sin2017_params(scenario: Scenario):
     from .planners.sin2017.model import Sin2017Params
 
-    opts = planner_options(scenario, _OPTIONS)
+    opts = planner_options(scenario.planner.method, dict(scenario.planner.options))
     base = Sin2017Params()
     orbit = scenario.fleet.orbit
     if orbit.semi_major_axis_km is None:
@@ -30,27 +33,54 @@ def sin2017_params(scenario: Scenario):
     if scenario.planner.theta_target_deg is not None:
         raise InputError("planner.theta_target_deg", "is fixed by the ring (360/N) for Sin 2017",
                          "remove it")
+    check_circular(orbit, "the Sin 2017 model")
     sc = scenario.spacecraft
     try:
-        return base.with_edges(
+        p = base.with_edges(
             n_sat=scenario.fleet.count,
-            duration_days=scenario.planner.horizon_days or scenario.duration_days,
+            duration_days=horizon_days(scenario),
             eps_theta_deg=float(opts["eps_theta_deg"]),
             eps_omega_rad_s=float(opts["eps_omega_rad_s"]),
             altitude0_m=orbit.semi_major_axis_km * 1e3 - base.r_earth_m,
             inclination_rad=math.radians(orbit.inclination_deg),
             cd=sc.drag_coefficient, mass_kg=sc.mass_kg,
-            area_min_m2=sc.area_nominal_m2, area_max_m2=sc.area_max_m2), opts
+            area_min_m2=sc.area_nominal_m2, area_max_m2=sc.area_max_m2)
     except ValueError as exc:
         raise InputError("planner", str(exc), "use a whole number of days and valid tolerances") from None
+    _check_model_range(p)
+    return p, opts
 
 
-def _plan(scenario: Scenario) -> PlanResult:
+def _check_model_range(p) -> None:
+    """The daily model's altitude range for this spacecraft and horizon (see `model`)."""
+    from .planners.sin2017.model import MAX_DAY_DROP_SCALE_HEIGHTS, valid_altitude_range_m
+
+    low_m, high_m = valid_altitude_range_m(p)
+    if low_m <= p.altitude0_m <= high_m:
+        return
+    r_km = p.r_earth_m / 1e3
+    days = p.n_steps * p.dt_s / 86400.0
+    if low_m > high_m:
+        raise InputError(ORBIT_FIELD, f"no start altitude suits the Sin 2017 daily model over {days:g} "
+                         "days for this spacecraft (a day at minimum area descends more than "
+                         f"{MAX_DAY_DROP_SCALE_HEIGHTS:g} density scale heights even at "
+                         f"{high_m / 1e3:g} km)", "lower area_nominal_m2 or raise mass_kg")
+    low_km, high_km = r_km + low_m / 1e3, r_km + high_m / 1e3
+    raise InputError(ORBIT_FIELD, f"is {(p.r0_m / 1e3):g} km ({p.altitude0_m / 1e3:.0f} km above the planner's "
+                     f"{r_km:g} km sphere), outside the Sin 2017 model's range {low_km:.0f}-{high_km:.0f} km "
+                     f"for this spacecraft over {days:g} days (below it a day at minimum area descends "
+                     f"more than {MAX_DAY_DROP_SCALE_HEIGHTS:g} density scale heights; above it the "
+                     "density table ends)", f"use semi_major_axis_km between {low_km:.0f} and {high_km:.0f}")
+
+
+def plan(scenario: Scenario) -> PlanResult:
+    """Plan with the scenario's Sin 2017 method. Infeasible targets raise InfeasiblePlan."""
     import numpy as np
     import pandas as pd
 
     from .planners.sin2017.lp import plan_open_loop
-    from .planners.sin2017.model import initial_state, propagate
+    from .planners.sin2017.model import (MAX_DAY_DROP_SCALE_HEIGHTS, initial_state, propagate,
+                                         worst_day_drop_scale_heights)
     from .planners.sin2017.mpc import run_mpc
     from .planners.sin2017.nlp import solve_nlp
     from .planners.sin2017.schedule import plan_to_schedule
@@ -66,18 +96,20 @@ def _plan(scenario: Scenario) -> PlanResult:
         info = {"feasible": bool(res.feasible), "relaxed_days": [d.day for d in res.days if d.relaxed],
                 "predicted_drop_km": res.final_drop_m / 1e3}
         if not res.feasible:
-            from .errors import InfeasiblePlan
-
             raise InfeasiblePlan("planner", "the MPC closed loop misses the terminal constraints",
                                  "relax options.eps_theta_deg or lengthen horizon_days")
     else:
         res = solve_nlp(p)
         if not res.feasible:
-            from .errors import InfeasiblePlan
-
             raise InfeasiblePlan("planner", f"IPOPT found no feasible plan ({res.ipopt_status})",
                                  "relax options.eps_theta_deg or lengthen horizon_days")
         u, info = res.u_m2, {"ipopt_status": str(res.ipopt_status), "predicted_drop_km": res.drop_m / 1e3}
+    worst = worst_day_drop_scale_heights(p, u)
+    if worst > MAX_DAY_DROP_SCALE_HEIGHTS:
+        # the minimum-area range passed, but this plan's high-drag days take it lower
+        raise InputError(ORBIT_FIELD, f"the {method} plan lowers a satellite by {worst:.2g} density scale "
+                         f"heights in one day, beyond the daily model's {MAX_DAY_DROP_SCALE_HEIGHTS:g}",
+                         "start higher or shorten horizon_days")
     sim = propagate(initial_state(p), u, p)
     t_s = np.arange(sim.dtheta_rad.shape[1]) * p.dt_s
     planned = pd.DataFrame({"time_s": t_s,
@@ -88,9 +120,9 @@ def _plan(scenario: Scenario) -> PlanResult:
     return PlanResult(method, plan_to_schedule(u, scenario.epoch, p.dt_s), planned, u, info)
 
 
-def _check(scenario: Scenario) -> None:
-    sin2017_params(scenario)
-
-
-for _method in ("sin2017-lp", "sin2017-mpc", "sin2017-nlp"):
-    register_planner(_method, _plan, _check)
+def check(scenario: Scenario) -> PlanResult:
+    """Every input check, then the plan itself: only solving proves a Sin 2017 target feasible
+    (the LP's infeasibility does not bind the MPC or the NLP: at N = 105, eps_theta 0.98 deg the
+    LP is infeasible and both others plan), and solving is cheap (N = 5: LP 0.9 s, MPC 2.0 s,
+    NLP 0.5 s; N = 105: 2, 16 and 11 s), so the plan is returned for `run` to reuse."""
+    return plan(scenario)

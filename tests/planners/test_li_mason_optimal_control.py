@@ -45,5 +45,5 @@ def test_unreachable_target_raises_infeasible_plan():
     problem = PhasingProblem(horizon_days=12.0)
     with pytest.raises(InfeasiblePlan) as err:
         solve_optimal_control(problem, HyperbolicTangentUtility(), LifetimeModel())
-    assert err.value.field == "horizon_days"
+    assert err.value.field == "planner.horizon_days"
     assert "at least 16.5 days" in str(err.value)

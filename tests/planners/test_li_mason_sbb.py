@@ -70,5 +70,5 @@ def test_unreachable_target_raises_infeasible_plan():
     problem = PhasingProblem(horizon_days=15.0)
     with pytest.raises(InfeasiblePlan) as err:
         plan_sbb(problem, HyperbolicTangentUtility(), LifetimeModel())
-    assert err.value.field == "horizon_days"
+    assert err.value.field == "planner.horizon_days"
     assert "at least 20.6 days" in str(err.value)

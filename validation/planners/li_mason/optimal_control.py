@@ -50,6 +50,18 @@ def minimum_time_bound_s(problem: PhasingProblem) -> float:
     return 2 * math.sqrt((problem.n_sat - 1) * problem.theta_target_rad / differential_acceleration(problem))
 
 
+def check_horizon(problem: PhasingProblem) -> float:
+    """`minimum_time_bound_s`, after raising InfeasiblePlan when it exceeds the horizon."""
+    bound = minimum_time_bound_s(problem)
+    if bound > problem.horizon_s * 1.005:  # linearised bound, ~1e-3 accurate: keep a margin
+        raise InfeasiblePlan(
+            "planner.horizon_days",
+            f"any drag plan needs at least {bound / 86400:.1f} days to put {problem.n_sat} satellites "
+            f"{problem.theta_target_deg:g} deg apart, more than the {problem.horizon_days:g}-day horizon",
+            f"lengthen the horizon beyond {bound / 86400:.1f} days or lower theta_target_deg")
+    return bound
+
+
 def _dynamics(problem: PhasingProblem, utility):
     """CasADi function xdot(x, u) in Appendix units; x = [dw (n), Theta (n-1), q], u in [0, 1]."""
     sc = problem.spacecraft
@@ -129,13 +141,7 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     if not isinstance(problem.density, ConstantDensity):
         raise ValueError("the optimal-control planner assumes constant density (as the paper)")
     started = time.perf_counter()
-    bound = minimum_time_bound_s(problem)
-    if bound > problem.horizon_s * 1.005:  # linearised bound, ~1e-3 accurate: keep a margin
-        raise InfeasiblePlan(
-            "horizon_days",
-            f"any drag plan needs at least {bound / 86400:.1f} days to put {problem.n_sat} satellites "
-            f"{problem.theta_target_deg:g} deg apart, more than the {problem.horizon_days:g}-day horizon",
-            f"lengthen the horizon beyond {bound / 86400:.1f} days or lower theta_target_deg")
+    bound = check_horizon(problem)
     if initial_guess is None:
         try:
             initial_guess = plan_sbb(problem, utility, lifetime, n_curve=9).plan
@@ -186,7 +192,7 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     except RuntimeError as exc:
         status = opti.stats().get("return_status", "unknown")
         if status in ("Infeasible_Problem_Detected", "Restoration_Failed"):
-            raise InfeasiblePlan("horizon_days", f"IPOPT found no plan meeting Eq 11 within "
+            raise InfeasiblePlan("planner.horizon_days", f"IPOPT found no plan meeting Eq 11 within "
                                  f"{problem.horizon_days:g} days ({status})",
                                  "lengthen the horizon or lower theta_target_deg") from exc
         raise SolverFailure(f"IPOPT ended with {status}") from exc

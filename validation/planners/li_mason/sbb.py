@@ -120,7 +120,7 @@ def t1_range(problem: PhasingProblem) -> tuple[float, float]:
     fastest = n * t1_hi
     if fastest > problem.horizon_s:
         raise InfeasiblePlan(
-            "horizon_days",
+            "planner.horizon_days",
             f"the SBB plan needs at least {fastest / _DAY:.1f} days to put {n} satellites "
             f"{problem.theta_target_deg:g} deg apart (back-to-back maximum-drag manoeuvres), "
             f"more than the {problem.horizon_days:g}-day horizon",

@@ -63,6 +63,12 @@ def j2_nodal_rate(radius_m, inclination_rad):
     return -1.5 * n * J2_EARTH * np.square(EARTH_RADIUS_M / radius_m) * np.cos(inclination_rad)
 
 
+# Start altitudes the model is meant for: low circular orbits where drag phases a fleet in weeks
+# to months. Below 200 km a CubeSat re-enters within days (the lifetime fit ends at 150 km);
+# above 1000 km the air is ~1e-3 of its 400 km density and drag no longer phases anything, while
+# the planner's constant density would still pretend it does.
+VALID_ALTITUDE_M = (200e3, 1000e3)
+
 # --- drag dynamics (Eqs 4, 5, 7, 8) ----------------------------------------------------------
 
 def speed_rate(speed_m_s, area_m2, density_kg_m3, drag_coefficient, mass_kg):

@@ -46,14 +46,25 @@ def log_density_knots() -> tuple[np.ndarray, np.ndarray]:
     return altitude_m, log_rho
 
 
+def _segment(altitude_m):
+    """(i, h_i, rho_i, H_i): the table segment each altitude falls in and its scale height."""
+    h_tab, rho_tab = table()
+    h = np.asarray(altitude_m, dtype=float)
+    i = np.clip(np.searchsorted(h_tab, h, side="right") - 1, 0, len(h_tab) - 2)
+    scale_height_m = (h_tab[i + 1] - h_tab[i]) / np.log(rho_tab[i] / rho_tab[i + 1])
+    return h, h_tab[i], rho_tab[i], scale_height_m
+
+
 def density_kg_m3(altitude_m):
     """Density at geometric altitude(s) above the spherical Earth, kg/m^3.
 
     Segment i is the one whose lower row is the largest table altitude h_i <= h;
     rho = rho_i exp(-(h - h_i) / H_i) with H_i = (h_{i+1} - h_i) / ln(rho_i / rho_{i+1}).
     """
-    h_tab, rho_tab = table()
-    h = np.asarray(altitude_m, dtype=float)
-    i = np.clip(np.searchsorted(h_tab, h, side="right") - 1, 0, len(h_tab) - 2)
-    scale_height_m = (h_tab[i + 1] - h_tab[i]) / np.log(rho_tab[i] / rho_tab[i + 1])
-    return rho_tab[i] * np.exp(-(h - h_tab[i]) / scale_height_m)
+    h, h_i, rho_i, scale_height_m = _segment(altitude_m)
+    return rho_i * np.exp(-(h - h_i) / scale_height_m)
+
+
+def scale_height_m(altitude_m):
+    """Density scale height H_i of the segment holding each altitude (m)."""
+    return _segment(altitude_m)[3]

@@ -34,9 +34,9 @@ import scipy.sparse as sp
 from scipy.optimize import linprog
 
 from ...errors import InfeasiblePlan
-from .model import (FleetState, Sin2017Params, TerminalCoefficients, initial_state,
-                    min_area_reference, predict_terminal, relative_rate_rad_s, separation_matrix,
-                    spacing_error_rad, terminal_coefficients)
+from .model import (FleetState, Sin2017Params, TerminalCoefficients, bisect_boundary,  # noqa: F401
+                    initial_state, min_area_reference, predict_terminal, relative_rate_rad_s,
+                    separation_matrix, spacing_error_rad, terminal_coefficients)
 
 SPACING = "spacing"  # |D theta(T) - Delta_des|_inf <= eps_theta
 RATE = "rate"        # |D w(T)|_inf <= eps_omega
@@ -385,25 +385,6 @@ def plan_open_loop(p: Sin2017Params) -> LPPlan:
 def is_feasible(p: Sin2017Params) -> bool:
     """Whether the open-loop LP for these parameters has a solution (no diagnosis)."""
     return try_solve_lp(build_problem(initial_state(p), p)) is not None
-
-
-def bisect_boundary(feasible: Callable[[float], bool], good: float, bad: float, *,
-                    integer: bool = False, tol: float = 0.0) -> float:
-    """The feasible end of the boundary between `good` (feasible) and `bad` (infeasible).
-
-    Assumes feasibility is monotone between the two; both ends are checked.
-    """
-    if not feasible(good):
-        raise ValueError(f"the 'feasible' end {good} is infeasible")
-    if feasible(bad):
-        raise ValueError(f"the 'infeasible' end {bad} is feasible")
-    while abs(good - bad) > (1 if integer else tol):
-        mid = (good + bad) // 2 if integer else 0.5 * (good + bad)
-        if feasible(mid):
-            good = mid
-        else:
-            bad = mid
-    return good
 
 
 def smallest_feasible_eps_theta_deg(p: Sin2017Params, hi_deg: float = 10.0,

@@ -29,7 +29,7 @@ from typing import Callable
 import numpy as np
 import scipy.sparse as sp
 
-from .density import density_kg_m3
+from .density import density_kg_m3, scale_height_m, table
 
 
 @dataclass(frozen=True)
@@ -254,3 +254,63 @@ def spacing_error_rad(dtheta_rad: np.ndarray) -> np.ndarray:
 def relative_rate_rad_s(domega_rad_s: np.ndarray) -> np.ndarray:
     """D w: sequential rate differences."""
     return separation_matrix(len(domega_rad_s)) @ domega_rad_s
+
+
+def bisect_boundary(feasible: Callable[[float], bool], good: float, bad: float, *,
+                    integer: bool = False, tol: float = 0.0) -> float:
+    """The feasible end of the boundary between `good` (feasible) and `bad` (infeasible).
+
+    Assumes feasibility is monotone between the two; both ends are checked.
+    """
+    if not feasible(good):
+        raise ValueError(f"the 'feasible' end {good} is infeasible")
+    if feasible(bad):
+        raise ValueError(f"the 'infeasible' end {bad} is feasible")
+    while abs(good - bad) > (1 if integer else tol):
+        mid = (good + bad) // 2 if integer else 0.5 * (good + bad)
+        if feasible(mid):
+            good = mid
+        else:
+            bad = mid
+    return good
+
+
+# The daily step holds the density of the day's first altitude all day: a fair model while one
+# day lowers the orbit by at most this part of the density scale height (the paper's N = 5 LP
+# from 475 km: 0.007; its plan from 350 km: 0.098; from 6550 km, i.e. 179 km, already the
+# minimum area gives 1.5 and the LP's answer is inf and nan).
+MAX_DAY_DROP_SCALE_HEIGHTS = 0.1
+
+
+def worst_day_drop_scale_heights(p: Sin2017Params, u_m2=None) -> float:
+    """Largest one-day altitude loss, in density scale heights, of any satellite flying the
+    areas u_m2 (N x H) from altitude0; inf when the model runs away.
+
+    The default is one satellite at minimum area over the horizon: every plan descends at least
+    that fast, and it is the reference the LP's sensitivities are frozen on.
+    """
+    u = np.full((1, p.n_steps), p.area_min_m2) if u_m2 is None else np.asarray(u_m2, float)
+    zero = np.zeros(u.shape[0])
+    with np.errstate(all="ignore"):
+        traj = propagate(FleetState(p.r0_m, p.omega0_rad_s, zero, zero.copy(), zero.copy()), u, p)
+        altitude_m = p.altitude0_m + traj.dr_m
+        ratio = -np.diff(altitude_m, axis=1) / scale_height_m(altitude_m[:, :-1])
+    return float(np.max(ratio)) if np.all(np.isfinite(ratio)) else math.inf
+
+
+def valid_altitude_range_m(p: Sin2017Params) -> tuple[float, float]:
+    """Start altitudes (above the model's sphere) for which the daily model holds at minimum
+    area over p's horizon (worst day within MAX_DAY_DROP_SCALE_HEIGHTS), up to the top of the
+    density table (above it the density is extrapolated). Empty (low > high) when even the top
+    fails, e.g. for a feather-light spacecraft. A plan's own areas are judged after planning."""
+    h_tab = table()[0]
+    bottom, top = float(h_tab[0]), float(h_tab[-1])
+
+    def holds(altitude0_m: float) -> bool:
+        return worst_day_drop_scale_heights(replace(p, altitude0_m=altitude0_m)) <= MAX_DAY_DROP_SCALE_HEIGHTS
+
+    if not holds(top):
+        return math.inf, top
+    if holds(bottom):
+        return bottom, top
+    return bisect_boundary(holds, top, bottom, tol=100.0), top
