@@ -16,13 +16,13 @@ import hashlib
 import os
 import shutil
 import subprocess
-import sys
 import threading
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
 from .errors import OrekitDataError
+from .folder import warn
 
 _lock = threading.Lock()
 _runtime: "Runtime | None" = None
@@ -126,7 +126,7 @@ def _compile_helpers() -> Path | None:
         shutil.rmtree(tmp, ignore_errors=True)
         cause = next((line for line in (result.stderr + result.stdout).splitlines() if line.strip()),
                      f"exit status {result.returncode}")
-        _warn(f"the Java helpers did not compile ({_excerpt(cause)}); using plain Orekit and the "
+        warn(f"the Java helpers did not compile ({_excerpt(cause)}); using plain Orekit and the "
               "Python sampler instead (same numbers, slower)")
         return None
     (tmp / ".ok").write_text("ok")
@@ -135,10 +135,6 @@ def _compile_helpers() -> Path | None:
     except OSError:  # another process won the race; its copy is as good
         shutil.rmtree(tmp, ignore_errors=True)
     return cache
-
-
-def _warn(message: str) -> None:
-    print(f"dragval: warning: {message}", file=sys.stderr, flush=True)
 
 
 def _excerpt(text: str, limit: int = 160) -> str:
@@ -200,7 +196,7 @@ def _helpers_loadable(helpers: Path) -> bool:
         jpype.JClass("DragvalSampler")
         return True
     except Exception:  # a JVM started before us, without our class path
-        _warn(f"the Java helpers compiled in {helpers} are not on the running JVM's class path; "
+        warn(f"the Java helpers compiled in {helpers} are not on the running JVM's class path; "
               "using plain Orekit and the Python sampler instead (same numbers, slower)")
         return False
 
@@ -257,6 +253,6 @@ def _check_data(path: Path, kind: str) -> None:
             raise data_error(item, exc, fix=fix) from None
     eop = DataContext.getDefault().getTimeScales().getUT1(IERSConventions.IERS_2010, True).getEOPHistory()
     if eop.getEntries().isEmpty():
-        _warn(f"no EOP in {path} ({kind}): Earth orientation parameters taken as zero, positions "
+        warn(f"no EOP in {path} ({kind}): Earth orientation parameters taken as zero, positions "
               "in the Earth frame differ by metres (add Earth-Orientation-Parameters/IAU-2000 of "
               "orekit-data)")
