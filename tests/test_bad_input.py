@@ -1,6 +1,7 @@
 """Bad input: one line naming the field and the fix, exit status 2, no traceback, no output."""
 
 import copy
+import os
 import subprocess
 import sys
 
@@ -64,16 +65,110 @@ CASES = [
     ("bad integrator steps", _doc(truth={"integrator": {"min_step_s": 500, "max_step_s": 300}}), "truth.integrator"),
     ("epoch outside JB2008 data", _doc(epoch="2030-01-01T00:00:00Z", schedule={"kind": "nominal"},
                                        truth={"density": {"mode": "variable", "model": "jb2008"}}), "truth.density[0]"),
-    ("epoch before CSSI data", _doc(epoch="1950-01-01T00:00:00Z", schedule={"kind": "nominal"},
-                                    truth={"density": {"mode": "variable", "model": "nrlmsise00"}}), "truth.density[0]"),
+    # (CSSI's start, 1957, is now before the epochs the Sun ephemerides allow: its end is tested)
+    ("epoch after CSSI data", _doc(epoch="2100-01-01T00:00:00Z", schedule={"kind": "nominal"},
+                                   truth={"density": {"mode": "variable", "model": "nrlmsise00"}}), "truth.density[0]"),
     ("threads zero", _doc(execution={"threads": 0}), "execution.threads"),
 ]
 
 
-@pytest.mark.parametrize("label, text, field", CASES, ids=[c[0] for c in CASES])
-def test_malformed_scenario_exits_2_with_one_line(tmp_path, capsys, label, text, field, orekit):
-    path = tmp_path / "bad.yaml"
-    path.write_text(text)
+def _fleet(*offsets, orbit=None):
+    """A fleet listed satellite by satellite, with per-satellite offsets."""
+    return {"satellites": [{"name": f"s{k}", "offsets": o} for k, o in enumerate(offsets)],
+            "orbit": orbit or {"altitude_km": 400, "inclination_deg": 51.6}}
+
+
+def _csv(file):
+    return _doc(schedule={"kind": "csv", "file": file})
+
+
+_CSV_HEADER = b"satellite,start_utc,end_utc,area_m2\n"
+SECRET = "hunter2"
+# a file outside the scenario's folder that must be neither read nor quoted
+_OUTSIDE = {"../secret.csv": f"{SECRET}={SECRET}\n".encode()}
+# Found by a hostile user (issue 13). Files are {path relative to the scenario's folder: content},
+# content bytes, an int (a sparse file of that size) or ("symlink", target); '{tmp}' in the
+# scenario text is the test's temporary folder, whose subfolder 'scen' holds the scenario.
+HOSTILE = [
+    # 5: schedule CSVs are read only from the scenario's own folder tree, and within limits
+    ("csv path climbing out of the folder", _csv("../secret.csv"), "schedule.file", _OUTSIDE),
+    ("csv absolute path", _csv("{tmp}/secret.csv"), "schedule.file", _OUTSIDE),
+    ("csv symlink leaving the folder", _csv("sched.csv"), "schedule.file",
+     {**_OUTSIDE, "sched.csv": ("symlink", "../secret.csv")}),
+    ("csv symlinked folder leaving the folder", _csv("data/secret.csv"), "schedule.file",
+     {**_OUTSIDE, "data": ("symlink", "..")}),
+    ("csv path naming the environment", _csv("/proc/self/environ"), "schedule.file", {}),
+    ("csv not text", _csv("sched.csv"), "schedule.file", {"sched.csv": bytes(range(256)) * 8}),
+    ("csv above 20 MB", _csv("sched.csv"), "schedule.file", {"sched.csv": 21 * 2**20}),
+    ("csv row with a bad time", _csv("sched.csv"), "schedule.file line 2",
+     {"sched.csv": _CSV_HEADER + b"0,2014-02-11T01:00:00+02:00,2014-02-11T02:00:00Z,0.1\n"}),
+    # 7: validate ok, then run crashes or flies something else
+    ("sample step of a nanosecond", _doc(sample_step_s=1e-9), "sample_step_s", {}),
+    ("more samples than a Java int", _doc(duration_days=3650, sample_step_s=0.1), "sample_step_s", {}),
+    ("epoch in year 1", _doc(epoch="0001-01-02T00:00:00Z", schedule={"kind": "nominal"}), "epoch", {}),
+    ("epoch in year 9999", _doc(epoch="9999-12-31T00:00:00Z", duration_days=0.5,
+                                schedule={"kind": "nominal"}), "epoch", {}),
+    ("epoch before the Sun ephemerides", _doc(epoch="1975-01-01T00:00:00Z", schedule={"kind": "nominal"}),
+     "epoch", {}),
+    ("run ending after the Sun ephemerides", _doc(epoch="2149-12-31T00:00:00Z", duration_days=2,
+                                                  schedule={"kind": "nominal"}), "duration_days", {}),
+    ("altitude offset into the ground", _doc(fleet=_fleet({}, {"altitude_km": -500})),
+     "fleet.satellites[1].offsets.altitude_km", {}),
+    ("altitude offset of 1e9 km", _doc(fleet=_fleet({"altitude_km": 1e9}, {})),
+     "fleet.satellites[0].offsets.altitude_km", {}),
+    ("apogee above the ceiling", _doc(fleet=_fleet({"altitude_km": 4700}, {})),
+     "fleet.satellites[0].offsets.altitude_km", {}),
+    ("perigee below ground", _doc(**{"fleet.orbit.altitude_km": 200, "fleet.orbit.eccentricity": 0.09}),
+     "fleet.orbit", {}),
+    ("inclination offset of 1000 deg", _doc(fleet=_fleet({"inclination_deg": 1000}, {})),
+     "fleet.satellites[0].offsets.inclination_deg", {}),
+    ("inclination plus offset above 180 deg", _doc(fleet=_fleet({}, {"inclination_deg": 150})),
+     "fleet.satellites[1].offsets.inclination_deg", {}),
+    ("raan of 1e300 deg", _doc(**{"fleet.orbit.raan_deg": 1e300}), "fleet.orbit.raan_deg", {}),
+    ("drag coefficient 1e308", _doc(**{"spacecraft.drag_coefficient": 1e308}),
+     "spacecraft.drag_coefficient", {}),
+    ("mass 1e-300 kg", _doc(**{"spacecraft.mass_kg": 1e-300}), "spacecraft.mass_kg", {}),
+    ("area of a football pitch", _doc(**{"spacecraft.area_max_m2": 7000}), "spacecraft.area_max_m2", {}),
+    ("position tolerance 1e-300 m", _doc(truth={"integrator": {"position_tolerance_m": 1e-300}}),
+     "truth.integrator.position_tolerance_m", {}),
+    # 8: the satellite list obeys the limit the count does
+    ("10,000 listed satellites", _doc(fleet=_fleet(*[{}] * 10_000)), "fleet.satellites", {}),
+    # 9: nesting deeper than the YAML reader's recursion
+    ("deeply nested YAML", _doc() + "description: " + "[" * 1000 + "]" * 1000 + "\n", "bad.yaml", {}),
+    # 11: silent oddities
+    ("key given twice", _doc() + "spacecraft:\n  mass_kg: 4.9\n  mass_kg: 49\n",
+     "spacecraft.mass_kg", {}),
+    ("epoch with a +02:00 offset", _doc(epoch="2014-02-11T02:00:00+02:00"), "epoch", {}),
+    ("interval with a -05:00 offset", _doc(schedule={"kind": "intervals", "intervals": [
+        {"satellite": 0, "start_utc": "2014-02-10T22:00:00-05:00", "end_utc": "2014-02-11T09:00:00Z"}]}),
+     "schedule.intervals[0].start_utc", {}),
+    ("count true", _doc(**{"fleet.count": True}), "fleet.count", {}),
+    ("duration as a string", _doc(duration_days="1"), "duration_days", {}),
+    ("satellite index true", _doc(schedule={"kind": "intervals", "intervals": [
+        {"satellite": True, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T09:00:00Z"}]}),
+     "schedule.intervals[0].satellite", {}),
+]
+
+
+def _write_beside(folder, files):
+    folder.mkdir(exist_ok=True)
+    for name, content in files.items():
+        target = folder / name
+        if isinstance(content, tuple):
+            os.symlink(content[1], target)
+        elif isinstance(content, int):
+            with target.open("wb") as fh:
+                fh.truncate(content)
+        else:
+            target.write_bytes(content)
+
+
+@pytest.mark.parametrize("label, text, field, files", [(*c, {}) for c in CASES] + HOSTILE,
+                         ids=[c[0] for c in CASES + HOSTILE])
+def test_malformed_scenario_exits_2_with_one_line(tmp_path, capsys, label, text, field, files, orekit):
+    _write_beside(tmp_path / "scen", files)
+    path = tmp_path / "scen" / "bad.yaml"
+    path.write_text(text.replace("{tmp}", str(tmp_path)))
     out = tmp_path / "out"
     code = main(["run", str(path), "--out", str(out)])
     err = capsys.readouterr().err.strip().splitlines()
@@ -83,6 +178,7 @@ def test_malformed_scenario_exits_2_with_one_line(tmp_path, capsys, label, text,
     assert field in err[0], err[0]
     assert "fix:" in err[0]
     assert "Traceback" not in err[0]
+    assert SECRET not in err[0] and len(err[0]) < 500  # a short excerpt at most, never a file
     assert not out.exists() and not (tmp_path / "out.partial").exists()
 
 

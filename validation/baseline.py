@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
 from .errors import InputError
 from .replay import load_run
-from .scenario import _from_validation_error
+from .scenario import _from_validation_error, read_yaml
 from .storage import write_text_atomic
 
 DEFAULT_DIR = Path("reports/baselines")
@@ -57,18 +57,16 @@ def path_for(directory: Path, scenario: str) -> Path:
     return Path(directory) / f"{scenario}.yaml"
 
 
+_FIX = "fix it, or delete it and run `dragval baseline accept RUN_DIR`"
+
+
 def load(path: Path) -> dict[str, Entry]:
     """The baseline at `path` by metric; empty when there is none yet."""
-    if not path.is_file():
+    if not path.exists():  # a folder in its place is a mistake, not "no baseline yet"
         return {}
-    try:
-        document = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError):
-        raise InputError(str(path), "is not valid YAML",
-                         "fix it, or delete it and run `dragval baseline accept RUN_DIR`") from None
+    document = read_yaml(path, "baseline YAML", prefix=f"{path} ", syntax_fix=_FIX)
     if not isinstance(document, (list, type(None))):
-        raise InputError(str(path), "must be a YAML list of {metric, value, tolerance, why}",
-                         "fix it, or delete it and run `dragval baseline accept RUN_DIR`")
+        raise InputError(str(path), "must be a YAML list of {metric, value, tolerance, why}", _FIX)
     try:
         entries = _ENTRIES.validate_python(document or [])
     except ValidationError as exc:

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import csv
 import json
-from datetime import datetime, timedelta
+import re
+from collections import deque
+from datetime import datetime, timedelta, timezone
 from pathlib import Path
 from typing import Annotated, Literal, Union
 
@@ -21,19 +23,60 @@ from .errors import InputError
 from .timeutil import iso_utc, parse_utc
 
 
+# Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
+# computes nonsense, so they are refused before any propagation. Each is named in its field's
+# description, which `dragval schema` shows.
+R_E_KM = 6378.137  # WGS84 equatorial radius, the reference of every altitude here
+PERIGEE_FLOOR_KM = 120.0  # below it a CubeSat re-enters within about a revolution
+APOGEE_CEILING_KM = 5000.0  # a drag study far above the thermosphere is a typo
+MAX_SATELLITES = 1000
+MAX_INTERVALS = 100_000  # per schedule, inline or CSV
+MAX_FILE_BYTES = 20 * 1024 * 1024  # scenario YAML, schedule CSV, baseline YAML
+MIN_SAMPLE_STEP_S = 0.1
+# Orekit numbers a satellite's samples with a Java int.
+MAX_SAMPLES_PER_SATELLITE = 2**31 - 1
+# The Sun and Moon come from the packaged DE-440 excerpt (1989-12-28 ... 2150-01-22): SRP, third
+# bodies and every density model but the constant one need them, and a run outside them dies
+# mid-propagation.
+EPOCH_FIRST = datetime(1990, 1, 1, tzinfo=timezone.utc)
+RUN_END_LAST = datetime(2150, 1, 1, tzinfo=timezone.utc)
+_SPAN_TEXT = "1990-01-01T00:00:00Z ... 2150-01-01T00:00:00Z"
+
+
+class _FieldError(ValueError):
+    """A refusal that knows which field, relative to the model it validates ("" for the field
+    being validated), to name and what to do about it (pydantic would only name the model and
+    could only give a generic fix)."""
+
+    def __init__(self, field: str, problem: str, fix: str):
+        super().__init__(problem)
+        self.field = field
+        self.problem = problem
+        self.fix = fix
+
+
+def _excerpt(text: str, limit: int = 40) -> str:
+    """User text as a short, escaped quotation: it may come from any file or hold control bytes."""
+    return repr(text[:limit]) + ("..." if len(text) > limit else "")
+
+
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    # strict: `count: true` is not 1 satellite and `duration_days: "1"` is not a number (an int
+    # still passes where a float is expected)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
 
 
 class Spacecraft(_Strict):
     """Defaults are Planet's Flock 1 Dove (Li & Mason 2014, appendix)."""
 
-    mass_kg: float = Field(4.9, gt=0)
-    drag_coefficient: float = Field(2.2, gt=0, description="C_D")
-    reflectivity_coefficient: float = Field(1.3, ge=0, le=2, description="C_R")
-    area_nominal_m2: float = Field(0.0371, gt=0, description="minimum (low-drag) drag area")
-    area_max_m2: float = Field(0.225, gt=0, description="maximum (high-drag) drag area")
-    srp_area_m2: float = Field(0.0371, ge=0)
+    mass_kg: float = Field(4.9, ge=0.1, le=10_000, description="0.1 ... 10,000 kg")
+    drag_coefficient: float = Field(2.2, ge=0.5, le=10, description="C_D, 0.5 ... 10")
+    reflectivity_coefficient: float = Field(1.3, ge=0, le=2, description="C_R, 0 ... 2")
+    area_nominal_m2: float = Field(0.0371, gt=0, le=100,
+                                   description="minimum (low-drag) drag area, at most 100 m²")
+    area_max_m2: float = Field(0.225, gt=0, le=100,
+                               description="maximum (high-drag) drag area, at most 100 m²")
+    srp_area_m2: float = Field(0.0371, ge=0, le=100, description="cannonball SRP area, 0 ... 100 m²")
 
     @model_validator(mode="after")
     def _areas(self):
@@ -44,31 +87,43 @@ class Spacecraft(_Strict):
 
 
 class OrbitOffsets(_Strict):
-    """Per-satellite offsets added to the fleet orbit."""
+    """Per-satellite offsets added to the fleet orbit. The satellite's own orbit must still meet
+    the fleet orbit's bounds: perigee altitude >= 120 km, apogee altitude <=
+    5000 km, inclination within 0 ... 180 deg."""
 
-    altitude_km: float = 0.0
-    arg_latitude_deg: float = 0.0
-    raan_deg: float = 0.0
-    inclination_deg: float = 0.0
+    altitude_km: float = Field(0.0, ge=-APOGEE_CEILING_KM, le=APOGEE_CEILING_KM,
+                               description="added to the semi-major axis, ±5000 km")
+    arg_latitude_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
+    raan_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
+    inclination_deg: float = Field(0.0, ge=-180, le=180,
+                                   description="±180 deg; with the fleet's within 0 ... 180 deg")
 
 
 class InitialOrbit(_Strict):
     """Initial osculating orbit in GCRF. Give exactly one of altitude_km and semi_major_axis_km;
-    altitude is above the WGS84 equatorial radius (a = R_E + h)."""
+    altitude is above the WGS84 equatorial radius (a = R_E + h). Perigee altitude a(1 - e) - R_E
+    must be at least 120 km and apogee altitude a(1 + e) - R_E at most 5000 km, offsets included."""
 
-    altitude_km: float | None = Field(None, gt=100, lt=3000)
-    semi_major_axis_km: float | None = Field(None, gt=6478, lt=10000)
-    eccentricity: float = Field(0.0, ge=0, lt=0.1)
-    inclination_deg: float = Field(51.6, ge=0, le=180)
-    raan_deg: float = 0.0
-    arg_perigee_deg: float = 0.0
-    arg_latitude_deg: float = 0.0
+    altitude_km: float | None = Field(None, ge=PERIGEE_FLOOR_KM, lt=3000, description="120 ... 3000 km")
+    semi_major_axis_km: float | None = Field(None, ge=R_E_KM + PERIGEE_FLOOR_KM, lt=10000,
+                                             description="6498.137 ... 10000 km")
+    eccentricity: float = Field(0.0, ge=0, lt=0.1, description="0 ... 0.1")
+    inclination_deg: float = Field(51.6, ge=0, le=180, description="0 ... 180 deg")
+    raan_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
+    arg_perigee_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
+    arg_latitude_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
 
     @model_validator(mode="after")
     def _one_size(self):
         if (self.altitude_km is None) == (self.semi_major_axis_km is None):
             raise ValueError("give exactly one of altitude_km and semi_major_axis_km")
         return self
+
+    def semi_major_axis_km_with(self, offsets: OrbitOffsets) -> float:
+        """The semi-major axis of a satellite flying this orbit with `offsets`."""
+        if self.semi_major_axis_km is not None:
+            return self.semi_major_axis_km + offsets.altitude_km
+        return R_E_KM + self.altitude_km + offsets.altitude_km
 
 
 class Satellite(_Strict):
@@ -80,8 +135,9 @@ class Fleet(_Strict):
     """Either `count` identical, co-located satellites (as when deployed together) or an explicit
     `satellites` list with optional per-satellite offsets."""
 
-    count: int | None = Field(None, ge=1, le=1000)
-    satellites: list[Satellite] | None = None
+    count: int | None = Field(None, ge=1, le=MAX_SATELLITES, description="1 ... 1000")
+    satellites: list[Satellite] | None = Field(None, max_length=MAX_SATELLITES,
+                                               description="at most 1000")
     orbit: InitialOrbit = InitialOrbit(altitude_km=400.0)
 
     @model_validator(mode="after")
@@ -96,6 +152,36 @@ class Fleet(_Strict):
                 raise ValueError("satellites must list at least one satellite")
         return self
 
+    @model_validator(mode="after")
+    def _flyable(self):
+        """Every member's own orbit, offsets applied, within the fleet orbit's bounds: valid
+        offsets on a valid orbit can still put a perigee underground or flip the inclination."""
+        orbit = self.orbit
+        if self.satellites is None:
+            flown = [("orbit", "the fleet", OrbitOffsets())]
+        else:
+            flown = [(f"satellites[{k}].offsets", f"satellite '{s.name}'", s.offsets)
+                     for k, s in enumerate(self.satellites)]
+        for where, who, offsets in flown:
+            a_km = orbit.semi_major_axis_km_with(offsets)
+            perigee_km = a_km * (1 - orbit.eccentricity) - R_E_KM
+            apogee_km = a_km * (1 + orbit.eccentricity) - R_E_KM
+            size = f"{where}.altitude_km" if self.satellites is not None else "orbit"
+            if perigee_km < PERIGEE_FLOOR_KM:
+                raise _FieldError(size, f"gives {who} a perigee altitude of {perigee_km:.1f} km, "
+                                  f"below the {PERIGEE_FLOOR_KM:g} km floor",
+                                  "raise the altitude (or semi-major axis) or lower the eccentricity")
+            if apogee_km > APOGEE_CEILING_KM:
+                raise _FieldError(size, f"gives {who} an apogee altitude of {apogee_km:.1f} km, "
+                                  f"above the {APOGEE_CEILING_KM:g} km ceiling",
+                                  "lower the altitude (or semi-major axis) or the eccentricity")
+            inclination = orbit.inclination_deg + offsets.inclination_deg
+            if not 0 <= inclination <= 180:
+                raise _FieldError(f"{where}.inclination_deg", f"gives {who} an inclination of "
+                                  f"{inclination:g} deg, outside 0 ... 180 deg",
+                                  "keep fleet.orbit.inclination_deg plus the offset within 0 ... 180")
+        return self
+
     def members(self) -> list[Satellite]:
         if self.satellites is not None:
             return list(self.satellites)
@@ -107,9 +193,9 @@ class Interval(_Strict):
     """One interval of non-nominal area. `satellite` is a 0-based index or a satellite name."""
 
     satellite: int | str
-    start_utc: str
-    end_utc: str
-    area_m2: float | None = Field(None, gt=0, description="default: the spacecraft's area_max_m2")
+    start_utc: str = Field(..., description="UTC ISO-8601 with a trailing 'Z'")
+    end_utc: str = Field(..., description="UTC ISO-8601 with a trailing 'Z'")
+    area_m2: float | None = Field(None, gt=0, le=100, description="default: the spacecraft's area_max_m2")
 
     @field_validator("start_utc", "end_utc")
     @classmethod
@@ -123,14 +209,32 @@ class NominalSchedule(_Strict):
 
 class IntervalSchedule(_Strict):
     kind: Literal["intervals"]
-    intervals: list[Interval]
+    intervals: list[Interval] = Field(..., max_length=MAX_INTERVALS, description="at most 100,000")
+
+
+_CSV_INSIDE = ("put the CSV in the scenario's folder tree and give its path relative to the YAML "
+               "(symlinks must stay inside too)")
 
 
 class CsvSchedule(_Strict):
     """A CSV file with header `satellite,start_utc,end_utc,area_m2`, path relative to the YAML."""
 
     kind: Literal["csv"]
-    file: str
+    file: str = Field(..., min_length=1, max_length=1000,
+                      description="path relative to the scenario YAML that stays inside the YAML's "
+                                  "folder (symlinks resolved); at most 20 MB and 100,000 intervals")
+
+    @field_validator("file")
+    @classmethod
+    def _inside(cls, v: str) -> str:
+        # the rule is re-checked on the resolved path when the file is read (symlinks); refusing
+        # the obvious escapes here lets `parse_scenario` catch them without a folder
+        if any(ord(c) < 32 for c in v):
+            raise _FieldError("", "holds a control character", _CSV_INSIDE)
+        if Path(v).is_absolute() or ".." in Path(v).parts:
+            raise _FieldError("", "must be a path relative to the scenario YAML, inside its folder "
+                              "(no absolute path, no '..')", _CSV_INSIDE)
+        return v
 
 
 class PlannerSchedule(_Strict):
@@ -235,7 +339,7 @@ class Integrator(_Strict):
     orbit_type: Literal["cartesian", "equinoctial"] = Field(
         "equinoctial", description="state integrated: equinoctial elements make Kepler motion "
                                  "nearly linear, so the same accuracy needs fewer steps")
-    position_tolerance_m: float = Field(1e-4, gt=0, le=100)
+    position_tolerance_m: float = Field(1e-4, ge=1e-9, le=100, description="1e-9 ... 100 m")
     min_step_s: float = Field(1e-3, gt=0)
     max_step_s: float = Field(3000.0, gt=0, le=3000)
 
@@ -278,9 +382,12 @@ class Scenario(_Strict):
     name: str = Field(..., pattern=r"^[A-Za-z0-9_.-]+$", max_length=100)
     description: str = ""
     tags: list[str] = []
-    epoch: str = Field(..., description="UTC ISO-8601, e.g. 2014-02-11T00:00:00Z")
-    duration_days: float = Field(..., gt=0, le=3650)
-    sample_step_s: float = Field(60.0, gt=0, le=86400)
+    epoch: str = Field(..., description="UTC ISO-8601 with a trailing 'Z', e.g. 2014-02-11T00:00:00Z; "
+                                        "the run must lie within " + _SPAN_TEXT +
+                                        " (the packaged Sun and Moon ephemerides)")
+    duration_days: float = Field(..., gt=0, le=3650, description="replay span, at most 3650 days")
+    sample_step_s: float = Field(60.0, ge=MIN_SAMPLE_STEP_S, le=86400,
+                                 description="output cadence, 0.1 ... 86400 s")
     spacecraft: Spacecraft = Spacecraft()
     fleet: Fleet
     schedule: Schedule = NominalSchedule(kind="nominal")
@@ -292,10 +399,16 @@ class Scenario(_Strict):
 
     @model_validator(mode="after")
     def _span(self):
-        try:
-            self.end_utc
-        except OverflowError:
-            raise ValueError("epoch + duration_days is past the year 9999") from None
+        # duration_days <= 3650 and an epoch before 2150 cannot overflow a datetime
+        if self.end_utc > RUN_END_LAST:
+            raise _FieldError("duration_days", f"ends the run after {iso_utc(RUN_END_LAST)}, the "
+                              "end of the packaged Sun and Moon ephemerides",
+                              f"keep epoch ... epoch + duration_days within {_SPAN_TEXT}")
+        samples = self.duration_days * 86400.0 / self.sample_step_s + 1
+        if samples > MAX_SAMPLES_PER_SATELLITE:
+            raise _FieldError("sample_step_s", f"gives {samples:.3g} samples per satellite, more "
+                              f"than {MAX_SAMPLES_PER_SATELLITE}",
+                              "raise sample_step_s or shorten duration_days")
         return self
 
     @model_validator(mode="after")
@@ -309,7 +422,11 @@ class Scenario(_Strict):
     @field_validator("epoch")
     @classmethod
     def _epoch(cls, v: str) -> str:
-        return iso_utc(parse_utc(v))
+        value = parse_utc(v)
+        if not EPOCH_FIRST <= value < RUN_END_LAST:
+            raise _FieldError("", f"is outside {_SPAN_TEXT}, the span of the packaged Sun and "
+                              "Moon ephemerides", f"move the run within {_SPAN_TEXT}")
+        return iso_utc(value)
 
     @property
     def epoch_utc(self) -> datetime:
@@ -366,6 +483,11 @@ _FIXES = {
 def _from_validation_error(exc: ValidationError) -> InputError:
     err = exc.errors()[0]
     field = _field_path(err["loc"])
+    cause = err.get("ctx", {}).get("error")
+    if isinstance(cause, _FieldError):
+        if cause.field:
+            field = cause.field if field == "scenario" else f"{field}.{cause.field}"
+        return InputError(field, cause.problem, cause.fix)
     message = err["msg"].removeprefix("Value error, ")
     if err["type"] == "union_tag_not_found":
         message = f"needs a '{err['ctx']['discriminator'].strip(chr(39))}' key"
@@ -383,20 +505,85 @@ def parse_scenario(document: object) -> Scenario:
         raise _from_validation_error(exc) from None
 
 
+_KEY = re.compile(r"^[A-Za-z0-9_.-]{1,40}$")
+_MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+def _repeated_key(root: yaml.Node) -> tuple[str, int, int] | None:
+    """The first key given twice in one mapping, as (dotted path, first line, second line).
+
+    YAML keeps the last of two equal keys without a word, so a second `mass_kg` would silently
+    win. Breadth first without recursion, and each node once, so neither deep nesting nor an
+    alias bomb makes this walk the expensive part."""
+    seen: set[int] = set()
+    queue = deque([(root, "")])
+    while queue:
+        node, where = queue.popleft()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.SequenceNode):
+            queue.extend((item, f"{where}[{k}]") for k, item in enumerate(node.value))
+        elif isinstance(node, yaml.MappingNode):
+            first_line: dict[tuple[str, str], int] = {}
+            for key, value in node.value:
+                if not isinstance(key, yaml.ScalarNode) or key.tag == _MERGE_TAG:
+                    queue.append((value, where))  # merged keys may override: that is their use
+                    continue
+                name = key.value if _KEY.match(key.value) else _excerpt(key.value)
+                path = f"{where}.{name}" if where else name
+                line = key.start_mark.line + 1
+                if (key.tag, key.value) in first_line:
+                    return path, first_line[(key.tag, key.value)], line
+                first_line[(key.tag, key.value)] = line
+                queue.append((value, path))
+    return None
+
+
+def read_yaml(path: Path, what: str, prefix: str = "",
+              syntax_fix: str = "fix the YAML syntax") -> object:
+    """The document in a YAML file we are given (scenario, baseline), or one `InputError` naming
+    the file (`prefix` goes before the key path of a repeated key)."""
+    path = Path(path)
+    if not path.is_file():  # a folder, a missing file or a FIFO that would block the read
+        raise InputError(str(path), "is not a file", f"give the path of a {what}")
+    with path.open("rb") as fh:
+        data = fh.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
+        raise InputError(str(path), f"is larger than {MAX_FILE_BYTES // 2**20} MB, the limit for a "
+                         f"{what}", "split it up or trim it")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise InputError(str(path), "is not UTF-8 text", f"save it as a UTF-8 {what}") from None
+    loader = None
+    try:
+        loader = yaml.SafeLoader(text)  # already reads: refuses control characters
+        node = loader.get_single_node()
+        repeated = _repeated_key(node) if node is not None else None
+        if repeated:
+            key, first, second = repeated
+            raise InputError(f"{prefix}{key}", f"is given twice (lines {first} and {second}); YAML "
+                             "would silently keep the last", "keep only one of them")
+        return loader.construct_document(node) if node is not None else None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise InputError(str(path), f"is not valid YAML{where}", syntax_fix) from None
+    except RecursionError:
+        raise InputError(str(path), "nests too deeply for the YAML reader",
+                         f"write the {what} with far fewer levels of nesting") from None
+    finally:
+        if loader is not None:
+            loader.dispose()
+
+
 def load_scenario(path: str | Path) -> tuple[Scenario, Path]:
     """Read and validate a scenario YAML; returns it with the folder relative paths start from."""
     path = Path(path)
     if not path.is_file():
         raise InputError("SCENARIO", f"'{path}' is not a file", "give the path of a scenario YAML")
-    try:
-        document = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise InputError(str(path), f"is not valid YAML{where}", "fix the YAML syntax") from None
-    except UnicodeDecodeError:
-        raise InputError(str(path), "is not UTF-8 text", "save it as UTF-8 YAML") from None
-    scenario = parse_scenario(document)
+    scenario = parse_scenario(read_yaml(path, "scenario YAML"))
     return scenario, path.parent.resolve()
 
 
@@ -404,26 +591,69 @@ def json_schema() -> dict:
     return Scenario.model_json_schema()
 
 
-def read_schedule_csv(path: Path) -> list[Interval]:
-    """Intervals from a schedule CSV; errors name the file, line and column."""
+_CSV_HEADER = ["satellite", "start_utc", "end_utc", "area_m2"]
+
+
+def _csv_interval(row: list[str], line: int) -> Interval:
+    field, fix = f"schedule.file line {line}", ("write an index or name, two UTC ISO-8601 times "
+                                                "with a 'Z' and an area in m²")
+    try:
+        if len(row) != len(_CSV_HEADER):
+            raise ValueError
+        sat = row[0].strip()
+        return Interval(satellite=int(sat) if sat.isascii() and sat.isdigit() else sat,
+                        start_utc=row[1], end_utc=row[2], area_m2=float(row[3]))
+    except ValidationError as exc:  # pydantic's messages name the column, never quote the value
+        err = _from_validation_error(exc)
+        raise InputError(field, f"{err.field} {err.problem}", fix) from None
+    except ValueError:
+        raise InputError(field, "is not satellite,start_utc,end_utc,area_m2", fix) from None
+
+
+def read_schedule_csv(file: str, base: Path) -> list[Interval]:
+    """Intervals from the schedule CSV `file` (relative to the scenario folder `base`).
+
+    Only files inside `base` are read, whatever symlinks say, and errors name the line and say
+    what was expected but never quote the file: a schedule pointing at a secret must not put
+    the secret in a log. Rows are checked as they are read, so an oversized file stops at the
+    limit instead of first becoming a huge table."""
+    folder = Path(base).resolve()
+    shown = _excerpt(file)
+    try:
+        path = (folder / file).resolve()
+    except (OSError, RuntimeError, ValueError):  # symlink loop, name too long, NUL
+        raise InputError("schedule.file", f"{shown} cannot be resolved to a file",
+                         "give a CSV path relative to the scenario file") from None
+    if not path.is_relative_to(folder):
+        raise InputError("schedule.file", f"{shown} leads outside the scenario's folder",
+                         _CSV_INSIDE)
     if not path.is_file():
-        raise InputError("schedule.file", f"'{path}' does not exist",
+        raise InputError("schedule.file", f"{shown} does not exist or is not a regular file",
                          "give a CSV path relative to the scenario file")
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise InputError("schedule.file", f"{shown} is larger than {MAX_FILE_BYTES // 2**20} MB",
+                         f"keep a schedule CSV within {MAX_FILE_BYTES // 2**20} MB and "
+                         f"{MAX_INTERVALS} intervals")
     rows: list[Interval] = []
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        expected = ["satellite", "start_utc", "end_utc", "area_m2"]
-        if reader.fieldnames is None or [f.strip() for f in reader.fieldnames] != expected:
-            raise InputError("schedule.file", f"'{path.name}' header is {reader.fieldnames}",
-                             "use the header satellite,start_utc,end_utc,area_m2")
-        for line, row in enumerate(reader, start=2):
-            try:
-                sat = row["satellite"].strip()
-                rows.append(Interval(satellite=int(sat) if sat.isdigit() else sat,
-                                     start_utc=row["start_utc"], end_utc=row["end_utc"],
-                                     area_m2=float(row["area_m2"])))
-            except (ValidationError, ValueError, TypeError, AttributeError):
-                raise InputError(f"schedule.file {path.name} line {line}",
-                                 "is not satellite,start_utc,end_utc,area_m2",
-                                 "write an index or name, two UTC ISO-8601 times and an area in m²") from None
+    with path.open(newline="", encoding="utf-8-sig") as fh:
+        reader = csv.reader(fh)
+        try:
+            header = next(reader, None)
+            if header is None or [f.strip() for f in header] != _CSV_HEADER:
+                raise InputError("schedule.file", f"{shown} does not start with the header line "
+                                 "satellite,start_utc,end_utc,area_m2",
+                                 "make that header the first line")
+            for row in reader:
+                if not any(cell.strip() for cell in row):
+                    continue
+                if len(rows) == MAX_INTERVALS:
+                    raise InputError("schedule.file", f"{shown} has more than {MAX_INTERVALS} "
+                                     "intervals", "split the schedule into several runs")
+                rows.append(_csv_interval(row, reader.line_num))
+        except UnicodeDecodeError:
+            raise InputError("schedule.file", f"{shown} is not UTF-8 text",
+                             "save the schedule as a UTF-8 CSV") from None
+        except csv.Error:
+            raise InputError(f"schedule.file line {reader.line_num}", "is not valid CSV",
+                             "write comma-separated satellite,start_utc,end_utc,area_m2") from None
     return rows

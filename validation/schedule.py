@@ -35,7 +35,7 @@ def _intervals(scenario: Scenario, base: Path) -> list[Interval]:
     if isinstance(sched, IntervalSchedule):
         return list(sched.intervals)
     if isinstance(sched, CsvSchedule):
-        return read_schedule_csv((base / sched.file).resolve())
+        return read_schedule_csv(sched.file, base)
     return []
 
 

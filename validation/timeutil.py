@@ -2,16 +2,22 @@
 
 from __future__ import annotations
 
-from datetime import datetime, timezone
+from datetime import datetime, timedelta, timezone
 
 import numpy as np
 
 
 def parse_utc(text: str) -> datetime:
-    """An ISO-8601 instant as an aware UTC datetime; naive strings are rejected by the schema."""
+    """An ISO-8601 instant in UTC ('Z' or '+00:00') as an aware datetime.
+
+    Other offsets are refused rather than converted: the README promises UTC with a 'Z', and a
+    local time that is silently shifted would hide a mistake in the scenario."""
     value = datetime.fromisoformat(text.strip().replace("Z", "+00:00"))
     if value.tzinfo is None:
         raise ValueError("has no time zone; write it in UTC with a trailing 'Z'")
+    if value.utcoffset() != timedelta(0):
+        raise ValueError(f"has the UTC offset {value:%z}, not 'Z'; write it in UTC with a "
+                         "trailing 'Z'")
     try:
         return value.astimezone(timezone.utc)
     except OverflowError:
