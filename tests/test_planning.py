@@ -200,3 +200,15 @@ def test_li_mason_optimal_plans_a_horizon_too_short_for_sbb_but_within_its_own_b
     result = plan_scenario(scenario)
     assert result.info["status"] == "Solve_Succeeded"
     assert max(abs(e) for e in result.info["final_theta_error_deg"]) < 1e-6
+
+
+def test_a_solver_that_gives_up_is_one_line_naming_the_planner(tmp_path, capsys):
+    # HiGHS fails the MPC's daily LPs at this tolerance (a PlannerError, which was a traceback)
+    doc = _sin_doc(method="sin2017-mpc", options={"eps_theta_deg": 90.0})
+    path = tmp_path / "mpc.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("dragval: error: planner: sin2017-mpc could not "
+                                               "solve"), err
+    assert list(tmp_path.iterdir()) == [path]

@@ -26,11 +26,12 @@ def _cmd_schema(args) -> int:
 def _cmd_validate(args) -> int:
     from .folder import check_out
     from .planning import check_planner
-    from .replay import check_scenario, estimate
+    from .replay import check_resources, check_scenario, estimate
     from .scenario import load_scenario
 
     scenario, base = load_scenario(args.scenario)
     check_out(_out(args, scenario), scenario.name)
+    check_resources(scenario, args.yes_large)
     check_planner(scenario)
     profiles = check_scenario(scenario, base, allow_large=args.yes_large)
     what = (f"schedule from planner {scenario.planner.method}" if scenario.planner else
@@ -65,6 +66,7 @@ def _progress_bar(description: str):
 def _cmd_run(args) -> int:
     from .folder import check_out, load_run
     from .pipeline import run_scenario
+    from .planning import check_planner
     from .replay import check_resources
     from .scenario import load_scenario
     from .view import streamer_from_args
@@ -72,14 +74,15 @@ def _cmd_run(args) -> int:
     scenario, base = load_scenario(args.scenario)
     out = _out(args, scenario)
     check_out(out, scenario.name)
-    print(f"{scenario.name}: {check_resources(scenario, args.yes_large).line()} -> {out}",
-          flush=True)
+    size = check_resources(scenario, args.yes_large)
+    plan = check_planner(scenario)  # bad planner input, unreachable target: exit 2, nothing written
+    print(f"{scenario.name}: {size.line()} -> {out}", flush=True)
     streamer = streamer_from_args(args, scenario, out)  # None without --rerun
     bar, update = _progress_bar(scenario.name)
     try:
         run_dir = run_scenario(scenario, base, out, progress=update, threads=args.threads,
                                on_piece=streamer.on_piece if streamer else None,
-                               allow_large=args.yes_large)
+                               allow_large=args.yes_large, plan=plan)
     except BaseException:
         if streamer:
             streamer.close()

@@ -26,8 +26,8 @@ from pathlib import Path
 from . import baseline, cliargs, runtime
 from .errors import InputError
 from .pipeline import run_scenario
-from .planning import check_planner
 from .folder import DamagedRun, check_plain_name, load_run, warn
+from .planning import PlanResult, check_planner
 from .replay import check_scenario, run_key
 from .scenario import Scenario, load_scenario
 from .storage import write_bytes_atomic, write_json_atomic, write_text_atomic
@@ -43,6 +43,7 @@ class Selected:
     path: Path
     scenario: Scenario
     base: Path
+    plan: PlanResult | None = None  # when checking the planner meant solving it
 
     @property
     def sat_days(self) -> float:
@@ -71,9 +72,9 @@ def select(directory: Path, tags: list[str] | None = None, *,
             scenario, base = load_scenario(path)
             if tags is None or set(tags) & set(scenario.tags):
                 check_plain_name(scenario.name, "name")
-                check_planner(scenario)
+                plan = check_planner(scenario)
                 check_scenario(scenario, base, allow_large=allow_large)
-                chosen.append(Selected(path, scenario, base))
+                chosen.append(Selected(path, scenario, base, plan))
         except InputError as exc:
             raise _in_file(path, exc) from None
     names: dict[str, Path] = {}
@@ -164,7 +165,7 @@ def _run_one(item: Selected, out: Path, entries: dict[str, baseline.Entry], thre
         run = _finished_run(run_dir)
         if run is None or not key.same_scenario_run(run.key):
             run_scenario(scenario, item.base, run_dir, progress=progress.within, threads=threads,
-                         executor=executor, allow_large=allow_large)
+                         executor=executor, allow_large=allow_large, plan=item.plan)
             run = load_run(run_dir)
             result.sat_days_computed = run.manifest["sat_days_computed"]
             result.sat_days_resumed = run.manifest["sat_days_resumed"]

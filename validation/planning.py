@@ -11,6 +11,7 @@ functions; nothing registers itself on import.
 from __future__ import annotations
 
 import dataclasses
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable
 
@@ -173,12 +174,28 @@ def check_planner(scenario: Scenario) -> PlanResult | None:
     """
     if scenario.planner is None:
         return None
-    return _adapter(scenario.planner.method).check(scenario)
+    with _solver_failure_is_input(scenario):
+        return _adapter(scenario.planner.method).check(scenario)
 
 
 def plan_scenario(scenario: Scenario) -> PlanResult:
     """Run the scenario's planner. Infeasible targets raise InfeasiblePlan (an InputError)."""
-    return _adapter(scenario.planner.method).plan(scenario)
+    with _solver_failure_is_input(scenario):
+        return _adapter(scenario.planner.method).plan(scenario)
+
+
+@contextmanager
+def _solver_failure_is_input(scenario: Scenario):
+    """A solver that gives up (HiGHS status, a bound broken by an "optimal" answer) does so on
+    settings the user chose, e.g. eps_theta_deg: 90; say so in one line instead of a traceback."""
+    from .planners.sin2017.lp import PlannerError
+
+    try:
+        yield
+    except PlannerError as exc:
+        raise InputError("planner", f"{scenario.planner.method} could not solve this problem "
+                         f"({str(exc)[:160]})", "change planner.options (e.g. a smaller "
+                         "eps_theta_deg or a larger eps_omega_rad_s) or horizon_days") from None
 
 
 def sat_name_schedule(result: PlanResult, scenario: Scenario) -> pd.DataFrame:
