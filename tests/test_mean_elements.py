@@ -108,3 +108,12 @@ def test_java_and_python_samplers_agree_bit_for_bit_below_degree_6(orekit, monke
     python, _ = _propagate(scenario, True, monkeypatch, compiled=False)
     np.testing.assert_array_equal(java, python)
     assert not np.isnan(_column(java, "sma_mean_m")).any()
+
+
+def test_a_replay_hands_the_truths_degree_to_the_sampler(orekit, tmp_path):
+    """End to end, without injecting the degree: replay.py's call site passes it on, so a
+    point-mass run reports the drag decay (+0.345 km in two days), not -4.98 km."""
+    scenario = _scenario(0, days=2, step_s=600)
+    run = replay_module.load_run(replay_module.replay(scenario, Path("."), tmp_path / "pm"))
+    drop_km = run.metrics["constant"]["max_altitude_drop_km"]
+    assert drop_km == pytest.approx(0.345, abs=0.002)

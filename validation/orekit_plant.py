@@ -18,7 +18,7 @@ from . import runtime
 from .atmosphere import build_atmosphere, weather_grid_detector, weather_step_s
 from .forces import environment
 from .propagation import build_propagator, initial_orbit
-from .sampling import mean_converter
+from .sampling import mean_circular_orbit, mean_converter
 from .scenario import Density, Scenario
 from .schedule import AreaProfile
 from .timeutil import to_absolute_date
@@ -51,16 +51,14 @@ class OrekitPlant:
             self.props.append(prop)
             # the schedule is not known ahead: each day adds its span to the drag force
             self.drags.append(next(f for f in prop.getAllForceModels() if isinstance(f, TimeSpanDragForce)))
-            self.converters.append(mean_converter())
+            self.converters.append(mean_converter(scenario.truth.gravity.degree, self.epoch))
         first = [self._mean(k, prop.getInitialState().getOrbit()) for k, prop in enumerate(self.props)]
         self.a0_m = first[0][0]
         self.alpha0 = np.array([alpha for _, alpha in first])
         self.theta = np.zeros(len(self.props))
 
     def _mean(self, k: int, orbit) -> tuple[float, float]:
-        from org.orekit.orbits import OrbitType
-
-        mean = OrbitType.CIRCULAR.convertType(self.converters[k].convertToMean(orbit))
+        mean = mean_circular_orbit(self.converters[k], orbit)
         return float(mean.getA()), float(mean.getAlphaM())
 
     def __call__(self, state, u_m2, p, day: int):

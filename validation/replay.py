@@ -181,7 +181,8 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
     prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profile, atmosphere, env,
                             lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s)
-    sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atmosphere, env.utc, n_rows)
+    sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atmosphere, env.utc,
+                           n_rows, scenario.truth.gravity.degree)
     prop.getMultiplexer().add(float(scenario.sample_step_s), sampler)
     for handler in step_handlers:
         prop.getMultiplexer().add(handler)
