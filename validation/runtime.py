@@ -160,14 +160,16 @@ def start() -> Runtime:
             # JPype loads its native library itself; saying so up front silences Java 25's
             # restricted-method warning on every start. DRAGVAL_JVM_ARGS (comma-separated) adds
             # more, e.g. a garbage collector for benchmarking.
-            extra = os.environ.get("DRAGVAL_JVM_ARGS", "")
-            orekit_jpype.initVM(
-                vmargs=",".join(a for a in ["--enable-native-access=ALL-UNNAMED", extra] if a),
-                additional_classpaths=[str(helpers)] if helpers else None,
-                jvmpath=str(jvm) if jvm.exists() else None,
-            )
-        else:
-            orekit_jpype.initVM()
+            extra = os.environ.get("DRAGVAL_JVM_ARGS", "").split(",")
+            for path in [*_orekit_jars(), *([helpers] if helpers else [])]:
+                jpype.addClassPath(str(path))
+            # Started here rather than by orekit_jpype.initVM, which cannot pass interrupt=False:
+            # with JPype's default the JVM takes ^C and shuts itself down under the running
+            # threads (a JVMNotRunning traceback); now ^C is Python's KeyboardInterrupt.
+            jpype.startJVM(*[a.strip() for a in ["--enable-native-access=ALL-UNNAMED", *extra] if a.strip()],
+                           convertStrings=True, jvmpath=str(jvm) if jvm.exists() else None,
+                           interrupt=False)
+        orekit_jpype.initVM()  # on the running JVM: Orekit's converters and version checks
         _load_data(data_path)
         _check_data(data_path, data_kind)
 
