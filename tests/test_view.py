@@ -6,12 +6,16 @@ One small real run (2 satellites, 1 day, 300 s, two density cases; sat0 flies ma
 
 import argparse
 import copy
+import os
 import shutil
+import socket
+import threading
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from conftest import BASE_SCENARIO
 from validation import load_run, metrics, replay
@@ -19,7 +23,7 @@ from validation.errors import InputError
 from validation.scenario import parse_scenario
 from validation.view import (Streamer, add_run_options, log_run, open_stream, register,
                              streamer_from_args, view)
-from validation.view import earth, fleet as fleet_mod, paths, session, style
+from validation.view import earth, fleet as fleet_mod, paths, recording, session, style
 
 rr = pytest.importorskip("rerun")
 from rerun.chunk import RrdReader  # noqa: E402
@@ -454,3 +458,142 @@ def test_cli_without_display_saves_into_run_folder(tiny, monkeypatch, capsys):
     assert "cannot spawn a Rerun viewer" in capsys.readouterr().err
     assert _position_rows(_store(target), paths.sats("constant")) == len(range(0, N_SAMPLES, 20)) + 1
     target.unlink()
+
+
+def _closed_port() -> int:
+    """A local port nothing listens on: the OS hands out a free one, which is then released."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _one_stderr_line(capsys, *words) -> str:
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    assert all(w in err[0] for w in words), err[0]
+    return err[0]
+
+
+def _scenario_file(folder: Path) -> Path:
+    path = folder / "tiny.yaml"
+    path.write_text(yaml.safe_dump(BASE_SCENARIO))
+    return path
+
+
+def test_save_must_be_an_rrd_file_in_an_existing_folder(tiny, tmp_path, monkeypatch, capsys):
+    """A folder, a file in a missing folder, or a name not ending in .rrd: exit 2 on one line
+    naming --save, and nothing is created (not even the missing folder)."""
+    run, _ = tiny
+    before = sorted(os.listdir(run.path))
+    folder = tmp_path / "existing"
+    folder.mkdir()
+    for save, problem in [(folder, "is a folder"),
+                          (tmp_path / "missing" / "x.rrd", "does not exist"),
+                          (tmp_path / "x.txt", "does not end in .rrd")]:
+        assert _cli_main(monkeypatch, ["view", str(run.path), "--save", str(save)]) == 2
+        _one_stderr_line(capsys, "dragval: error: --save:", problem)
+    assert [p.name for p in tmp_path.iterdir()] == ["existing"] and not any(folder.iterdir())
+    assert sorted(os.listdir(run.path)) == before
+
+
+def test_connect_to_a_closed_port_or_a_bad_address_exits_2_naming_connect(tiny, tmp_path,
+                                                                        monkeypatch, capsys):
+    run, _ = tiny
+    before = sorted(os.listdir(run.path))
+    save = tmp_path / "x.rrd"
+    closed = f"127.0.0.1:{_closed_port()}"
+    argv = ["view", str(run.path), "--connect", closed, "--save", str(save)]
+    assert _cli_main(monkeypatch, argv) == 2
+    _one_stderr_line(capsys, "dragval: error: --connect:", closed, "rerun --serve-web")
+    assert _cli_main(monkeypatch, ["view", str(run.path), "--connect", "127.0.0.1:http"]) == 2
+    _one_stderr_line(capsys, "dragval: error: --connect:", "not a viewer address")
+    assert not any(tmp_path.iterdir()) and sorted(os.listdir(run.path)) == before
+
+
+def test_run_rerun_to_a_closed_port_exits_2_before_anything_is_written(tmp_path, monkeypatch,
+                                                                     capsys, orekit):
+    scenario = _scenario_file(tmp_path)
+    closed = f"127.0.0.1:{_closed_port()}"
+    argv = ["run", str(scenario), "--out", str(tmp_path / "tiny"), "--rerun", closed]
+    assert _cli_main(monkeypatch, argv) == 2
+    _one_stderr_line(capsys, "dragval: error: --rerun:", closed, "rerun --serve-web")
+    assert [p.name for p in tmp_path.iterdir()] == ["tiny.yaml"]
+
+
+def test_run_rerun_viewer_gone_during_the_run_warns_once_and_the_run_succeeds(tmp_path, monkeypatch,
+                                                                            capfd, orekit):
+    """The address answers when the run starts (the up-front check), then nobody listens: the run
+    commits, exits 0, and stderr holds one warning line (Rerun's own gRPC chatter silenced)."""
+    scenario = _scenario_file(tmp_path)
+    listener = socket.create_server(("127.0.0.1", 0))
+    listener.settimeout(60)
+    port = listener.getsockname()[1]
+
+    def answer_once_then_go_away():
+        try:
+            listener.accept()[0].close()
+        finally:
+            listener.close()
+
+    viewer = threading.Thread(target=answer_once_then_go_away)
+    viewer.start()
+    argv = ["run", str(scenario), "--out", str(tmp_path / "tiny"), "--rerun", f"127.0.0.1:{port}"]
+    try:
+        assert _cli_main(monkeypatch, argv) == 0
+    finally:
+        viewer.join()
+    err = capfd.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("dragval: warning: --rerun:"), err
+    assert "the run itself is complete" in err[0]
+    assert len(load_run(tmp_path / "tiny").trajectories) == 2 * N_SAMPLES
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["tiny", "tiny.yaml"]
+
+
+def test_unknown_case_exits_2_before_any_recording_is_made(tiny, monkeypatch, capsys):
+    run, _ = tiny
+    monkeypatch.setattr(session, "spawn_unavailable_reason", lambda: "no display (test)")
+    before = sorted(os.listdir(run.path))
+    argv = ["view", str(run.path), "--case", "constant", "--case", "nonexistent"]
+    assert _cli_main(monkeypatch, argv) == 2
+    _one_stderr_line(capsys, "dragval: error: --case:", "'nonexistent'", "constant, harris-priester")
+    assert sorted(os.listdir(run.path)) == before
+
+
+def test_interrupted_view_leaves_the_previous_view_rrd_whole(tiny, monkeypatch):
+    """The fallback RUN_DIR/view.rrd is written under a temporary name and renamed once complete:
+    while the recording is written, and after the view is interrupted, the old file is intact
+    and no temporary file is left."""
+    run, _ = tiny
+    monkeypatch.setattr(session, "spawn_unavailable_reason", lambda: "no display (test)")
+    target = run.path / session.VIEW_FILE
+    target.write_bytes(b"previous")
+    before = sorted(os.listdir(run.path))
+    seen = []
+    send_whole_run = recording.log_run
+
+    def send_then_interrupt(run_, rec, *args, **kwargs):
+        send_whole_run(run_, rec, *args, **kwargs)
+        rec.flush()
+        seen.append(target.read_bytes())
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(recording, "log_run", send_then_interrupt)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            view(run.path, spawn=True)
+        assert seen == [b"previous"] and target.read_bytes() == b"previous"
+        assert sorted(os.listdir(run.path)) == before
+    finally:
+        target.unlink()
+
+
+def test_run_rerun_failing_before_its_first_satellite_leaves_no_recording(tmp_path, monkeypatch):
+    """Bad input found inside the run (before any satellite finished) must not leave an empty
+    <out>.view.rrd beside the run folder."""
+    parser = argparse.ArgumentParser()
+    add_run_options(parser)
+    monkeypatch.setattr(session, "spawn_unavailable_reason", lambda: "no display (test)")
+    scenario = parse_scenario(copy.deepcopy(BASE_SCENARIO))
+    streamer = streamer_from_args(parser.parse_args(["--rerun"]), scenario, tmp_path / "tiny")
+    streamer.close()
+    assert not any(tmp_path.iterdir())

@@ -9,7 +9,13 @@ Names are loaded on first use: the CLI registers `dragval view` on every start, 
 Rerun costs most of a second that `dragval schema` should not pay.
 """
 
+import os
 from importlib import import_module
+
+# Rerun's gRPC client logs every failed (re)connection on stderr, several lines per lost viewer;
+# dragval reports a lost or unreachable viewer itself, in one line. Rerun reads RUST_LOG once, when
+# it is first imported, which in dragval is always after this package (its modules are lazy).
+os.environ.setdefault("RUST_LOG", "warn,re_grpc_client=off,re_sdk::recording_stream=off")
 
 _WHERE = {
     "add_run_options": "command", "register": "command", "streamer_from_args": "command",

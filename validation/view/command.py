@@ -64,9 +64,10 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 
 
 def streamer_from_args(args, scenario, out: Path):
-    """The streamer `--rerun` asks for, or None. Pass `on_piece` to replay, then call
-    `close(run_dir)`; after a failed or interrupted replay `close()` (the recording then stays
-    beside the run, as <out>.view.rrd, when it was saved rather than sent)."""
+    """The streamer `--rerun` asks for, or None; the viewer address is checked here, before the
+    run starts. Pass `on_piece` to replay, then call `close(run_dir)`; after a failed or
+    interrupted replay `close()` (the recording then stays beside the run, as <out>.view.rrd,
+    when it was saved rather than sent and holds at least one satellite)."""
     address = getattr(args, "rerun", None)
     if address is None:
         return None
@@ -77,8 +78,6 @@ def streamer_from_args(args, scenario, out: Path):
     # the run folder only exists once committed: save beside it, close() moves the file in
     fallback = out.parent / f"{out.name}.{VIEW_FILE}"
     rec, saved = open_stream(scenario.name, save=None, connect=None if address == SPAWN else address,
-                             spawn=address == SPAWN, fallback=fallback)
+                             spawn=address == SPAWN, fallback=fallback, viewer_field="--rerun")
     return Streamer.from_scenario(scenario, rec, decimate=getattr(args, "rerun_decimate", 1),
-                                  move_into_run=saved if saved == fallback else None)
-
-
+                                  into_run=saved == fallback)

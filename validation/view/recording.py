@@ -215,7 +215,7 @@ def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str]
     (chosen) case. `planned` and `utility` are the planners' hooks (see planned.py and
     `Utility`); `rotate_earth` False leaves the Earth fixed in GCRF."""
     facts = ViewFacts.from_run(run)
-    chosen = _chosen_cases(facts.cases, cases)
+    chosen = chosen_cases(facts.cases, cases)
     fleets = fleets_from_table(run.trajectories, chosen, velocities=planned is not None)
     if blueprint:
         rec.send_blueprint(default_blueprint(chosen, facts.period_s, utility=utility is not None))
@@ -226,7 +226,7 @@ def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str]
         log_case(rec, fleet, facts, decimate=decimate, planned=planned, utility=utility)
 
 
-def _chosen_cases(available: list[str], wanted: list[str] | None) -> list[str]:
+def chosen_cases(available: list[str], wanted: list[str] | None) -> list[str]:
     if not wanted:
         return list(available)
     unknown = [c for c in wanted if c not in available]

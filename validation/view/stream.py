@@ -13,20 +13,18 @@ also get a row at every preview time for the same reason.
 from __future__ import annotations
 
 import math
-import shutil
 import sys
 import threading
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import rerun as rr
 
 from .blueprint import default_blueprint
 from .facts import ViewFacts
 from .fleet import case_rows, decimation_rows, fleet_from_table
 from .recording import log_case, log_earth, log_sats, log_scene_frame
-from .session import VIEW_FILE, close_stream
+from .session import VIEW_FILE, Recording, ViewerLost
 
 PREVIEW_BUDGET = 400_000      # satellite-samples per preview
 
@@ -42,14 +40,14 @@ def _fleet_order(pieces: dict[int, pd.DataFrame]) -> pd.DataFrame:
 
 
 class Streamer:
-    def __init__(self, rec: rr.RecordingStream, facts: ViewFacts, *, decimate: int = 1,
-                 rotate_earth: bool = True, move_into_run: Path | None = None,
+    def __init__(self, rec: Recording, facts: ViewFacts, *, decimate: int = 1,
+                 rotate_earth: bool = True, into_run: bool = False,
                  preview_budget: int = PREVIEW_BUDGET):
         self.rec = rec
         self.facts = facts
         self.decimate = decimate
         self.rotate_earth = rotate_earth
-        self.move_into_run = move_into_run
+        self.into_run = into_run
         self.preview_budget = preview_budget
         self.pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
         self.preview_pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
@@ -61,7 +59,7 @@ class Streamer:
         log_scene_frame(rec)
 
     @classmethod
-    def from_scenario(cls, scenario, rec: rr.RecordingStream, **options) -> "Streamer":
+    def from_scenario(cls, scenario, rec: Recording, **options) -> "Streamer":
         return cls(rec, ViewFacts.from_scenario(scenario), **options)
 
     def on_piece(self, frame: pd.DataFrame) -> None:
@@ -102,11 +100,16 @@ class Streamer:
     def close(self, run_dir: Path | None = None) -> None:
         """Finish the recording. With the finished `run_dir`, cases whose satellites were resumed
         from an earlier run (and so never passed through on_piece) are logged from it, and a
-        recording saved beside the run (`move_into_run`: the run folder did not exist when
-        streaming began) is moved into it as view.rrd."""
+        recording saved beside the run (`into_run`: the run folder did not exist when streaming
+        began) goes into it as view.rrd. A viewer lost on the way is one warning: the run's
+        result does not depend on it."""
         from ..replay import load_run
 
         with self.lock:
+            if run_dir is None and not self.started:
+                # the run failed before its first satellite: an empty recording is no use to anyone
+                self.rec.discard()
+                return
             missing = [c for c in self.facts.cases if c not in self.logged]
             if run_dir is not None and missing:
                 run = load_run(run_dir)
@@ -114,9 +117,13 @@ class Streamer:
                     fleet = fleet_from_table(case_rows(run.trajectories, case))
                     self._ensure_earth(fleet)
                     self._log_complete(case, fleet)
-            close_stream(self.rec)
-        if run_dir is not None and self.move_into_run is not None:
-            target = Path(run_dir) / VIEW_FILE
-            shutil.move(str(self.move_into_run), target)
-            print(f"dragval: Rerun recording saved as {target}", file=sys.stderr)
-            self.move_into_run = None
+            into = Path(run_dir) / VIEW_FILE if run_dir is not None and self.into_run else None
+            try:
+                written = self.rec.close(into)
+            except ViewerLost as exc:
+                done = f"; the run itself is complete in {run_dir}" if run_dir is not None else ""
+                lost = ViewerLost(exc.field, exc.problem + done, exc.fix)
+                print(f"dragval: warning: {lost.one_line()}", file=sys.stderr)
+                return
+        if into is not None and written is not None:
+            print(f"dragval: Rerun recording saved as {written}", file=sys.stderr)
