@@ -26,7 +26,8 @@ from .timeutil import iso_utc, parse_utc
 # Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
 # computes nonsense, so they are refused before any propagation. Each is named in its field's
 # description, which `dragval schema` shows.
-R_E_KM = 6378.137  # WGS84 equatorial radius, the reference of every altitude here
+WGS84_EQUATORIAL_RADIUS_M = 6378137.0  # the reference of every altitude here
+R_E_KM = WGS84_EQUATORIAL_RADIUS_M / 1e3
 PERIGEE_FLOOR_KM = 120.0  # below it a CubeSat re-enters within about a revolution
 APOGEE_CEILING_KM = 5000.0  # a drag study far above the thermosphere is a typo
 MAX_SATELLITES = 1000
@@ -119,11 +120,12 @@ class InitialOrbit(_Strict):
             raise ValueError("give exactly one of altitude_km and semi_major_axis_km")
         return self
 
-    def semi_major_axis_km_with(self, offsets: OrbitOffsets) -> float:
-        """The semi-major axis of a satellite flying this orbit with `offsets`."""
+    def semi_major_axis_m_with(self, offsets: OrbitOffsets) -> float:
+        """The semi-major axis of a satellite flying this orbit with `offsets` (the arithmetic
+        the replays have always used, so that their bits stay the same)."""
         if self.semi_major_axis_km is not None:
-            return self.semi_major_axis_km + offsets.altitude_km
-        return R_E_KM + self.altitude_km + offsets.altitude_km
+            return (self.semi_major_axis_km + offsets.altitude_km) * 1e3
+        return WGS84_EQUATORIAL_RADIUS_M + (self.altitude_km + offsets.altitude_km) * 1e3
 
 
 class Satellite(_Strict):
@@ -163,7 +165,7 @@ class Fleet(_Strict):
             flown = [(f"satellites[{k}].offsets", f"satellite '{s.name}'", s.offsets)
                      for k, s in enumerate(self.satellites)]
         for where, who, offsets in flown:
-            a_km = orbit.semi_major_axis_km_with(offsets)
+            a_km = orbit.semi_major_axis_m_with(offsets) / 1e3
             perigee_km = a_km * (1 - orbit.eccentricity) - R_E_KM
             apogee_km = a_km * (1 + orbit.eccentricity) - R_E_KM
             size = f"{where}.altitude_km" if self.satellites is not None else "orbit"
