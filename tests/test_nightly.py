@@ -301,7 +301,7 @@ def test_killed_nightly_resumes_only_what_was_unfinished(tmp_path):
     for name in ("k1", "k2", "k3"):
         _write(scen, _tiny(name, duration_days=0.5))
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "validation.nightly", "nightly", str(scen), "--out", str(out),
+    cmd = [sys.executable, "-m", "validation", "nightly", str(scen), "--out", str(out),
            "--baselines", str(tmp_path / "bl"), "--threads", "1"]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     # Kill once k1 is whole and k2 has one finished satellite, so that the restart has to

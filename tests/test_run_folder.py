@@ -279,3 +279,12 @@ def test_replay_library_call_checks_the_folder_too(tmp_path, orekit):
     with pytest.raises(InputError, match="not a dragval run folder"):
         replay(parse_scenario(_doc()), ROOT, tmp_path / "mine")
     assert (tmp_path / "mine" / "thesis.tex").read_text() == "x"
+
+
+def test_out_below_a_file_is_refused_and_the_file_kept(tmp_path, capsys, orekit):
+    scenario = _write(tmp_path / "tiny.yaml", _doc())
+    (tmp_path / "file.txt").write_text("mine")
+    before = _tree(tmp_path)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "file.txt" / "o")]) == 2
+    assert "is not a folder" in _one_error_line(capsys)
+    assert _tree(tmp_path) == before

@@ -597,3 +597,20 @@ def test_run_rerun_failing_before_its_first_satellite_leaves_no_recording(tmp_pa
     streamer = streamer_from_args(parser.parse_args(["--rerun"]), scenario, tmp_path / "tiny")
     streamer.close()
     assert not any(tmp_path.iterdir())
+
+
+def test_run_rerun_failing_after_a_satellite_leaves_no_recording_beside_the_run(tiny, tmp_path,
+                                                                               monkeypatch):
+    """A run writes nothing outside its own folders: a recording meant for <out>/view.rrd has
+    nowhere to go when the run fails, so it is discarded, not left as <out>.view.rrd."""
+    run, _ = tiny
+    parser = argparse.ArgumentParser()
+    add_run_options(parser)
+    monkeypatch.setattr(session, "spawn_unavailable_reason", lambda: "no display (test)")
+    scenario = parse_scenario(copy.deepcopy(BASE_SCENARIO))
+    streamer = streamer_from_args(parser.parse_args(["--rerun"]), scenario, tmp_path / "tiny")
+    first = run.trajectories[(run.trajectories["case"] == "constant")
+                             & (run.trajectories["sat_index"] == 0)]
+    streamer.on_piece(first.reset_index(drop=True))
+    streamer.close()
+    assert not any(tmp_path.iterdir())

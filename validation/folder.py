@@ -76,6 +76,9 @@ def check_out(out: Path, scenario_name: str) -> None:
     check_plain_name(scenario_name, "name")
     check_plain_name(out.name, "--out")
     fix = "give a new folder, or the run folder of this scenario"
+    above = next((p for p in out.absolute().parents if p.exists() or p.is_symlink()), None)
+    if above is not None and not above.is_dir():
+        raise InputError("--out", f"'{out}' cannot be made: '{above}' is not a folder", fix)
     if out.is_symlink() or (out.exists() and not out.is_dir()):
         raise InputError("--out", f"not a dragval run folder: '{out}' is "
                          f"{'a symbolic link' if out.is_symlink() else 'a file'}", fix)

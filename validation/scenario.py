@@ -248,7 +248,7 @@ class PlannerSchedule(_Strict):
 Schedule = Annotated[Union[NominalSchedule, IntervalSchedule, CsvSchedule, PlannerSchedule],
                      Field(discriminator="kind")]
 
-PLANNER_METHODS = ("li-mason-optimal", "li-mason-sbb", "sin2017-lp", "sin2017-mpc", "sin2017-nlp")
+from .planners.registry import PLANNER_METHODS  # noqa: E402  (the one list; imports only errors)
 
 
 class Planner(_Strict):

@@ -66,8 +66,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 def streamer_from_args(args, scenario, out: Path):
     """The streamer `--rerun` asks for, or None; the viewer address is checked here, before the
     run starts. Pass `on_piece` to replay, then call `close(run_dir)`; after a failed or
-    interrupted replay `close()` (the recording then stays beside the run, as <out>.view.rrd,
-    when it was saved rather than sent and holds at least one satellite)."""
+    interrupted replay `close()` (a recording meant for <out>/view.rrd is then discarded)."""
     address = getattr(args, "rerun", None)
     if address is None:
         return None
@@ -75,7 +74,8 @@ def streamer_from_args(args, scenario, out: Path):
     from .stream import Streamer
 
     out = Path(out)
-    # the run folder only exists once committed: save beside it, close() moves the file in
+    # the run folder only exists once committed: the recording is written beside it under a
+    # hidden temporary name (Recording) and close() renames it into the folder
     fallback = out.parent / f"{out.name}.{VIEW_FILE}"
     rec, saved = open_stream(scenario.name, save=None, connect=None if address == SPAWN else address,
                              spawn=address == SPAWN, fallback=fallback, viewer_field="--rerun")

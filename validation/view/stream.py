@@ -106,8 +106,9 @@ class Streamer:
         from ..replay import load_run
 
         with self.lock:
-            if run_dir is None and not self.started:
-                # the run failed before its first satellite: an empty recording is no use to anyone
+            if run_dir is None and (self.into_run or not self.started):
+                # The run failed. A recording meant for the run folder has no folder to go to, and
+                # a run writes nothing outside its own folders; an empty one is no use to anyone.
                 self.rec.discard()
                 return
             missing = [c for c in self.facts.cases if c not in self.logged]
