@@ -45,7 +45,7 @@ def _cmd_validate(args) -> int:
 def _out(args, scenario) -> Path:
     from .folder import default_out
 
-    return Path(args.out) if args.out else default_out(scenario.name)
+    return Path(args.out) if args.out is not None else default_out(scenario.name)
 
 
 def _progress_bar(description: str):
