@@ -37,8 +37,9 @@ FAST = {  # a seed whose valid mutations fly in well under a second
 
 outs = st.one_of(st.none(), st.sampled_from([
     "o", "runs/x", "deep/er/o", "foreign", "file.txt", ".", "..", "", "o/", "./o", "foreign/o",
-    "file.txt/o", "-o", ".hidden", "o.partial", "runs", "scenario.yaml", "/"]),
-    st.text(alphabet="ab./-_ \n", min_size=1, max_size=8))
+    "file.txt/o", "-o", ".hidden", "o.partial", "runs", "scenario.yaml", "/", "//"]),
+    # relative only: an absolute --out is the user's choice of place, and would be the machine's
+    st.text(alphabet="ab./-_ \n", min_size=1, max_size=8).filter(lambda t: not t.startswith("/")))
 threads = st.one_of(st.none(), st.sampled_from(["1", "2", "0", "-1", "100000", "x", "", "1.5"]))
 
 
