@@ -23,6 +23,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -151,6 +152,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, help="summary file (default: <workdir>/stress_pairs.json)")
     parser.add_argument("--keep", action="store_true", help="keep the run folders")
     args = parser.parse_args(argv)
+    # Stopped by hand or by `kill` (a background job ignores SIGINT), the loop still reports
+    # the pairs it finished.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
 
     work = (args.workdir or Path(tempfile.mkdtemp(prefix="dragval-stress-"))).resolve()
     work.mkdir(parents=True, exist_ok=True)
@@ -172,7 +177,7 @@ def main(argv: list[str] | None = None) -> int:
     for k in range(args.pairs):
         try:
             pair = run_pair(k, cmd, work, args.same_out, crashes)
-        except KeyboardInterrupt:  # a long loop stopped by hand still reports the pairs it finished
+        except KeyboardInterrupt:
             interrupted = True
             break
         pairs.append(pair)
