@@ -22,13 +22,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from validation.config.scenario import load_scenario  # noqa: E402
+from validation.config.schedule import intervals_from_frame  # noqa: E402
 from validation.planners.sin2017 import plan_to_schedule  # noqa: E402
-from validation.planners.sin2017.tables import nlp_case  # noqa: E402
-from validation.planning_sin2017 import sin2017_params  # noqa: E402
-from validation.replay import load_run, replay  # noqa: E402
-from validation.scenario import load_scenario  # noqa: E402
-from validation.schedule import intervals_from_frame  # noqa: E402
-from validation.tables import SIN_TEMPLATE, plan_replay_scenario  # noqa: E402
+from validation.planners.sin2017.adapter import sin2017_params  # noqa: E402
+from validation.reports.sin_2017 import nlp_case  # noqa: E402
+from validation.reports.tables import SIN_TEMPLATE, plan_replay_scenario  # noqa: E402
+from validation.runs.folder import load_run  # noqa: E402
+from validation.runs.replay import replay  # noqa: E402
 
 OUT_JSON = ROOT / "reports" / "benchmarks" / "fleet105.json"
 

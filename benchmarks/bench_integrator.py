@@ -21,13 +21,16 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from validation import propagation, runtime  # noqa: E402
-from validation.atmosphere import build_atmosphere, weather_step_s  # noqa: E402
-from validation.forces import environment  # noqa: E402
-from validation.propagation import integrator as make_integrator  # noqa: E402
-from validation.replay import propagate_satellite  # noqa: E402
-from validation.scenario import parse_scenario  # noqa: E402
-from validation.schedule import resolve_profiles  # noqa: E402
+from validation.config.scenario import parse_scenario  # noqa: E402
+from validation.config.schedule import resolve_profiles  # noqa: E402
+from validation.orekit import (
+    propagation,  # noqa: E402
+    runtime,  # noqa: E402
+)
+from validation.orekit.atmosphere import build_atmosphere, weather_step_s  # noqa: E402
+from validation.orekit.forces import environment  # noqa: E402
+from validation.orekit.propagation import integrator as make_integrator  # noqa: E402
+from validation.runs.replay import propagate_satellite  # noqa: E402
 
 DP853 = "dormand_prince_853"
 SETTINGS = [

@@ -18,12 +18,13 @@ import tempfile
 import time
 from pathlib import Path
 
-
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from validation import load_run, metrics, replay, runtime  # noqa: E402
-from validation.scenario import parse_scenario  # noqa: E402
+from validation import load_run, metrics  # noqa: E402
+from validation.config.scenario import parse_scenario  # noqa: E402
+from validation.orekit import runtime  # noqa: E402
+from validation.runs.replay import replay  # noqa: E402
 
 OUT_JSON = ROOT / "reports" / "benchmarks" / "replay.json"
 
@@ -197,8 +198,8 @@ def sampling(quick: bool) -> dict:
 
 def _best_cpu(sc, profile, atm, env):
     """Satellite 0 of `sc` propagated REPEATS times: its rows and the least CPU seconds."""
-    from validation.atmosphere import weather_step_s
-    from validation.replay import propagate_satellite
+    from validation.orekit.atmosphere import weather_step_s
+    from validation.runs.replay import propagate_satellite
 
     cpus = []
     for _ in range(REPEATS):
@@ -210,14 +211,14 @@ def _best_cpu(sc, profile, atm, env):
 
 def switches(quick: bool) -> dict:
     """Cost of drag switching: one satellite, 1 thread, CPU ms per day with 2, 20 and 80 area
-    switches, with dragval's scheduled drag (jvm_src/DragvalScheduledDrag.java) and with
+    switches, with dragval's scheduled drag (jvm/DragvalScheduledDrag.java) and with
     Orekit's TimeSpanDragForce (the fallback), in constant density and NRLMSISE-00."""
     from datetime import datetime, timedelta
 
-    from validation import jvm_helpers
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.schedule import resolve_profiles
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
 
     days = 3 if quick else 10
     epoch = datetime(2014, 2, 11)
@@ -254,9 +255,9 @@ def eop(quick: bool) -> dict:
     end and CPU time per day (best of REPEATS)."""
     import numpy as np
 
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.schedule import resolve_profiles
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
 
     days = 3 if quick else 10
     density = {"mode": "variable", "model": "nrlmsise00"}

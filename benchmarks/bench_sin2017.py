@@ -28,8 +28,12 @@ import casadi  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy  # noqa: E402
 
-from validation.planners.sin2017.lp import (build_problem, min_spacing_error_rad,  # noqa: E402
-                                            plan_open_loop, try_solve_lp)
+from validation.planners.sin2017.lp import (  # noqa: E402
+    build_problem,
+    min_spacing_error_rad,
+    plan_open_loop,
+    try_solve_lp,
+)
 from validation.planners.sin2017.model import Sin2017Params, initial_state  # noqa: E402
 from validation.planners.sin2017.mpc import run_mpc  # noqa: E402
 from validation.planners.sin2017.nlp import solve_nlp  # noqa: E402

@@ -28,7 +28,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from validation.replay import Run  # noqa: E402
+from validation.runs.folder import Run  # noqa: E402
 from validation.view import log_run  # noqa: E402
 from validation.view.earth import MU_EARTH_KM3_S2, WGS84_A_KM  # noqa: E402
 from validation.view.session import close_stream, open_stream  # noqa: E402

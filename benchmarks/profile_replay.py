@@ -23,7 +23,8 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 sys.path.insert(0, str(ROOT))
 
 from bench_replay import compile_pure_java  # noqa: E402
-from validation import runtime  # noqa: E402
+
+from validation.orekit import runtime  # noqa: E402
 
 # What a force evaluation and a sample are made of, outermost first.
 METHODS = {

@@ -8,7 +8,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="session")
 def orekit():
-    from validation import runtime
+    from validation.orekit import runtime
 
     return runtime.start()
 

@@ -7,10 +7,9 @@ import sys
 
 import pytest
 import yaml
+from conftest import BASE_SCENARIO
 
 from validation.cli import main
-
-from conftest import BASE_SCENARIO
 
 
 def _doc(**changes):

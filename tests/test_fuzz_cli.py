@@ -16,13 +16,12 @@ from pathlib import Path
 import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from test_fuzz_scenarios import documents, mutated_documents
 
 from validation.cli import main
-from validation.folder import load_run
-from validation.replay import estimate
-from validation.scenario import parse_scenario
-
-from test_fuzz_scenarios import documents, mutated_documents
+from validation.config.scenario import parse_scenario
+from validation.runs.folder import load_run
+from validation.runs.replay import estimate
 
 FUZZ_EXAMPLES = int(os.environ.get("DRAGVAL_FUZZ_EXAMPLES", "200"))
 MAX_RUN_SAT_DAYS = 0.1  # valid scenarios bigger than this are validated, not flown

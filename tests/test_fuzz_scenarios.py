@@ -18,14 +18,13 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import BASE_SCENARIO
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from validation.cli import main
-from validation.errors import InputError
-from validation.scenario import json_schema, parse_scenario
-
-from conftest import BASE_SCENARIO
+from validation.config.errors import InputError
+from validation.config.scenario import json_schema, parse_scenario
 
 RICH = {
     "name": "rich.fleet-1",

@@ -7,13 +7,13 @@ import os
 
 import pytest
 import yaml
-
-from validation import baseline, scenario as scenario_module
-from validation.errors import InputError
-from validation.scenario import json_schema, load_scenario, parse_scenario
-from validation.schedule import resolve_profiles
-
 from conftest import BASE_SCENARIO
+
+from validation.config import scenario as scenario_module
+from validation.config.errors import InputError
+from validation.config.scenario import json_schema, load_scenario, parse_scenario
+from validation.config.schedule import resolve_profiles
+from validation.ops import baseline
 
 HEADER = "satellite,start_utc,end_utc,area_m2\n"
 ROW = "0,2014-02-11T01:00:00Z,2014-02-11T02:00:00Z,0.1\n"

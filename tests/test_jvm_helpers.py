@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from validation.scenario import ConstantDensity, VariableDensity, parse_scenario
+from validation.config.scenario import ConstantDensity, VariableDensity, parse_scenario
 
 SPAN = ("2014-02-09T00:00:00Z", "2014-02-14T00:00:00Z")
 
@@ -28,7 +28,8 @@ def _xyz(v):
 def _dates(n, seed=7, span=SPAN):
     """Random dates in `span`, every UTC 3-hour cell boundary, and points a hair either side of it."""
     from org.orekit.time import AbsoluteDate, DateComponents, TimeComponents, TimeScalesFactory
-    from validation.timeutil import parse_utc, to_absolute_date
+
+    from validation.config.timeutil import parse_utc, to_absolute_date
 
     utc = TimeScalesFactory.getUTC()
     start, end = (to_absolute_date(parse_utc(s)) for s in span)
@@ -63,8 +64,9 @@ def test_weather_table_reproduces_cssi_exactly(helpers, span):
     """Also across a leap second, where the table counts UTC clock time (the other days use
     elapsed time, the same numbers)."""
     from org.orekit.time import AbsoluteDate, TimeScalesFactory
-    from validation.atmosphere import space_weather
-    from validation.jvm_helpers import tabulated_weather
+
+    from validation.orekit.atmosphere import space_weather
+    from validation.orekit.helpers import tabulated_weather
 
     cssi = space_weather(VariableDensity(mode="variable", model="nrlmsise00"))
     start, end, dates = _dates(400, span=span)
@@ -90,7 +92,8 @@ def test_weather_table_refuses_inputs_that_vary_inside_a_cell(helpers):
     tabulated: a source whose flux drifts within the day falls back to itself."""
     from jpype import JImplements, JOverride
     from org.orekit.time import TimeScalesFactory
-    from validation.jvm_helpers import tabulated_weather
+
+    from validation.orekit.helpers import tabulated_weather
 
     start, end, _ = _dates(0)
 
@@ -128,7 +131,8 @@ def test_tabulated_earth_frame_follows_orekit_itrf(helpers):
     from org.hipparchus.geometry.euclidean.threed import Rotation, Vector3D
     from org.orekit.frames import FramesFactory
     from org.orekit.utils import IERSConventions, PVCoordinates
-    from validation.jvm_helpers import earth_frame
+
+    from validation.orekit.helpers import earth_frame
 
     c = IERSConventions.IERS_2010
     gcrf, itrf = FramesFactory.getGCRF(), FramesFactory.getITRF(c, True)
@@ -157,7 +161,8 @@ def test_tabulated_body_follows_the_ephemeris(helpers, name, tolerance_m):
     from org.orekit.frames import FramesFactory
     from org.orekit.time import AbsoluteDate
     from org.orekit.utils import IERSConventions
-    from validation.jvm_helpers import tabulated_body
+
+    from validation.orekit.helpers import tabulated_body
 
     gcrf = FramesFactory.getGCRF()
     itrf = FramesFactory.getITRF(IERSConventions.IERS_2010, True)
@@ -176,7 +181,8 @@ def test_tabulated_field_follows_eigen6s(helpers):
     """Linear interpolation between hourly snapshots of the time-variable 10 x 10 field: within
     1e-16 of every exact normalized coefficient, while C20 itself moves by 2.4e-11 in 71 days."""
     from org.orekit.forces.gravity.potential import GravityFieldFactory
-    from validation.jvm_helpers import tabulated_field
+
+    from validation.orekit.helpers import tabulated_field
 
     exact = GravityFieldFactory.getNormalizedProvider(10, 10)
     table = tabulated_field(exact)
@@ -198,7 +204,8 @@ def test_tables_are_per_thread(helpers):
     over the one shared table of nodes."""
     from org.orekit.bodies import CelestialBodyFactory
     from org.orekit.frames import FramesFactory
-    from validation.jvm_helpers import tabulated_body
+
+    from validation.orekit.helpers import tabulated_body
 
     gcrf = FramesFactory.getGCRF()
     moon = CelestialBodyFactory.getMoon()
@@ -222,8 +229,9 @@ def test_tables_are_per_thread(helpers):
 def test_constant_atmosphere_matches_flat_exponential(helpers):
     from org.hipparchus.geometry.euclidean.threed import Vector3D
     from org.orekit.models.earth.atmosphere import SimpleExponentialAtmosphere
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
+
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
 
     env = environment()
     fast = build_atmosphere(ConstantDensity(mode="constant", rho_kg_m3=3.1e-12), env.earth)
@@ -239,8 +247,8 @@ def test_constant_atmosphere_matches_flat_exponential(helpers):
 
 
 def _nrlmsise_pair():
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
 
     env = environment()
     fast = build_atmosphere(VariableDensity(mode="variable", model="nrlmsise00"), env.earth, sun=env.sun)
@@ -298,13 +306,14 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers):
     and with them the integrator's step sequence, so the replay moves at the level of the
     integrator's own 1e-4 m tolerance per step (measured 0.15 mm; 9.5e-6 m with the exact
     frame), not at the level of the tables' errors, which are far smaller."""
-    from validation import runtime
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.replay import propagate_satellite
-    from validation.schedule import resolve_profiles
-    from validation.timeutil import to_absolute_date
     from conftest import BASE_SCENARIO
+
+    from validation.config.schedule import resolve_profiles
+    from validation.config.timeutil import to_absolute_date
+    from validation.orekit import runtime
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
 
     doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
     sc = parse_scenario(doc)
@@ -325,7 +334,7 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers):
         runtime._runtime = helpers
     assert fast_env.sun.getClass().getSimpleName() == "DragvalTabulatedBody"
     assert plain_env.sun.getClass().getSimpleName() != "DragvalTabulatedBody"
-    from validation.sampling import COLUMNS
+    from validation.orekit.sampling import COLUMNS
 
     xyz = [list(COLUMNS).index(c) for c in ("x_m", "y_m", "z_m")]
     moved = np.linalg.norm(fast[:, xyz] - plain[:, xyz], axis=1)
@@ -335,12 +344,13 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers):
 def test_scheduled_drag_gives_time_span_drag_bits(helpers):
     """DragvalScheduledDrag against Orekit's TimeSpanDragForce on a schedule with 24 switches
     (one at the run's end, which both leave out): the same bits, NRLMSISE-00 included."""
-    from validation import jvm_helpers
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.replay import propagate_satellite
-    from validation.schedule import resolve_profiles
     from conftest import BASE_SCENARIO
+
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
 
     intervals = [{"satellite": 0, "start_utc": f"2014-02-11T{h:02d}:00:00Z", "end_utc": f"2014-02-11T{h + 1:02d}:00:00Z"}
                  for h in range(0, 24, 2)]
@@ -362,7 +372,7 @@ def test_scheduled_drag_gives_time_span_drag_bits(helpers):
     # the schedule shows in the result: satellite 0 decays faster than with no switching at all
     nominal = resolve_profiles(parse_scenario(dict(doc, schedule={"kind": "nominal"})), Path("."))[0]
     quiet = propagate_satellite(sc, 0, nominal, atm, env, weather_step_s=10800.0)
-    from validation.sampling import COLUMNS
+    from validation.orekit.sampling import COLUMNS
 
     sma = list(COLUMNS).index("sma_m")
     assert fast[-1, sma] < quiet[-1, sma] - 1.0
@@ -372,13 +382,15 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
     """DragvalDormandPrince853 against Hipparchus's DormandPrince853Integrator over a day of
     NRLMSISE-00 with eclipses, a weather grid, drag switches and 300 s samples: the same bits,
     while the three dense-output stages are skipped on the steps nothing interpolates."""
-    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
-    from validation import jvm_helpers, propagation
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.replay import propagate_satellite
-    from validation.schedule import resolve_profiles
     from conftest import BASE_SCENARIO
+    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit import propagation
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
 
     intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T09:30:00Z"}]
     doc = dict(BASE_SCENARIO, duration_days=1, sample_step_s=300.0,
@@ -411,12 +423,13 @@ def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
     """Forces reading their drivers once (DragvalFixedParameters) against the plain models over
     half a day with SRP eclipses and NRLMSISE-00: the same bits; and a driver changed after
     wrapping is followed, not frozen."""
-    from validation import jvm_helpers
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.replay import propagate_satellite
-    from validation.schedule import resolve_profiles
     from conftest import BASE_SCENARIO
+
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
 
     doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
     sc = parse_scenario(doc)

@@ -9,13 +9,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-
 from conftest import BASE_SCENARIO
-from validation import metrics
-from validation.sampling import COLUMNS, make_sampler
-from validation.scenario import parse_scenario
 
-replay_module = importlib.import_module("validation.replay")
+from validation import load_run, metrics
+from validation.config.scenario import parse_scenario
+from validation.orekit.sampling import COLUMNS, make_sampler
+
+replay_module = importlib.import_module("validation.runs.replay")
 
 
 def _scenario(degree: int, days: float, step_s: float):
@@ -31,9 +31,9 @@ def _scenario(degree: int, days: float, step_s: float):
 def _propagate(scenario, with_drag: bool, monkeypatch, *, compiled=None, mean_degree=None):
     """propagate_satellite's rows, its sampler told the truth's gravity degree (or `mean_degree`)
     as replay.py's call site passes it."""
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.schedule import resolve_profiles
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
 
     degree = scenario.truth.gravity.degree if mean_degree is None else mean_degree
 
@@ -114,6 +114,6 @@ def test_a_replay_hands_the_truths_degree_to_the_sampler(orekit, tmp_path):
     """End to end, without injecting the degree: replay.py's call site passes it on, so a
     point-mass run reports the drag decay (+0.345 km in two days), not -4.98 km."""
     scenario = _scenario(0, days=2, step_s=600)
-    run = replay_module.load_run(replay_module.replay(scenario, Path("."), tmp_path / "pm"))
+    run = load_run(replay_module.replay(scenario, Path("."), tmp_path / "pm"))
     drop_km = run.metrics["constant"]["max_altitude_drop_km"]
     assert drop_km == pytest.approx(0.345, abs=0.002)

@@ -16,13 +16,13 @@ from types import SimpleNamespace
 import pandas as pd
 import pytest
 import yaml
-
-from validation import load_run, nightly
-from validation.folder import RunKey
-from validation.cli import main as dragval
-from validation.nightly import SUMMARY_JSON, SUMMARY_MD, SUMMARY_XML
-
 from conftest import BASE_SCENARIO
+
+from validation import load_run
+from validation.cli import main as dragval
+from validation.ops import nightly
+from validation.ops.nightly import SUMMARY_JSON, SUMMARY_MD, SUMMARY_XML
+from validation.runs.folder import RunKey
 
 SUMMARIES = {SUMMARY_JSON, SUMMARY_MD, SUMMARY_XML}
 

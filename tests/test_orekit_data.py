@@ -13,7 +13,6 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import ROOT
 
 DEMO = ROOT / "scenarios" / "demo.yaml"
@@ -80,7 +79,7 @@ def test_data_without_eop_validates_with_one_warning_line(tmp_path):
 def test_a_failed_helper_compile_is_one_warning_line_naming_javac_s_error(tmp_path, monkeypatch, capsys):
     if shutil.which("javac") is None:
         pytest.skip("no javac here")
-    from validation import runtime
+    from validation.orekit import runtime
 
     sources = tmp_path / "jvm_src"
     sources.mkdir()

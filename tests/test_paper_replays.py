@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 
 from validation import load_run
-from validation.pipeline import run_scenario
-from validation.scenario import ConstantDensity, load_scenario
+from validation.config.scenario import ConstantDensity, load_scenario
+from validation.runs.pipeline import run_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 

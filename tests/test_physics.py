@@ -6,12 +6,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from validation.atmosphere import build_atmosphere
-from validation.forces import environment
-from validation.replay import propagate_satellite
-from validation.sampling import COLUMNS
-from validation.scenario import ConstantDensity, VariableDensity, parse_scenario
-from validation.schedule import resolve_profiles
+from validation.config.scenario import ConstantDensity, VariableDensity, parse_scenario
+from validation.config.schedule import resolve_profiles
+from validation.orekit.atmosphere import build_atmosphere
+from validation.orekit.forces import environment
+from validation.orekit.sampling import COLUMNS
+from validation.runs.replay import propagate_satellite
 
 C = {name: k for k, name in enumerate(COLUMNS)}
 
@@ -119,7 +119,7 @@ def test_switch_changes_decay_rate_by_area_ratio_and_steps_end_on_it(orekit):
     assert ratio == pytest.approx(expected, rel=0.02)
     assert rate(2.15, 2.9) / rate(0.1, 0.9) == pytest.approx(1.0, rel=0.02)
 
-    from validation.timeutil import to_absolute_date
+    from validation.config.timeutil import to_absolute_date
 
     epoch = to_absolute_date(sc.epoch_utc)
     step_ends = np.array([d.durationFrom(epoch) for d in ends.ends])
@@ -136,8 +136,9 @@ def test_switch_changes_decay_rate_by_area_ratio_and_steps_end_on_it(orekit):
     {"type": "gragg_bulirsch_stoer"},
 ], ids=["default", "cartesian-150s", "adams-moulton", "gbs"])
 def test_two_body_energy_is_conserved(orekit, integrator):
-    from validation.propagation import integrator as make_integrator, initial_orbit
-    from validation.timeutil import to_absolute_date
+    from validation.config.timeutil import to_absolute_date
+    from validation.orekit.propagation import initial_orbit
+    from validation.orekit.propagation import integrator as make_integrator
 
     doc = _scenario(integrator=integrator)
     doc["duration_days"] = 1
@@ -184,7 +185,8 @@ def test_j2_raan_drift(orekit):
 @pytest.mark.parametrize("altitude_km", [200, 400, 600])
 def test_constant_mode_density(orekit, altitude_km):
     from org.orekit.bodies import GeodeticPoint
-    from validation.timeutil import parse_utc, to_absolute_date
+
+    from validation.config.timeutil import parse_utc, to_absolute_date
 
     env = environment()
     atm = build_atmosphere(ConstantDensity(mode="constant", rho_kg_m3=3.1e-12), env.earth)
@@ -204,7 +206,8 @@ BAND_400KM = (2e-12, 2e-11)
 @pytest.mark.parametrize("model", ["nrlmsise00", "jb2008", "dtm2000", "harris-priester"])
 def test_variable_models_give_plausible_density_at_400km(orekit, model):
     from org.orekit.bodies import GeodeticPoint
-    from validation.timeutil import parse_utc, to_absolute_date
+
+    from validation.config.timeutil import parse_utc, to_absolute_date
 
     env = environment()
     atm = build_atmosphere(VariableDensity(mode="variable", model=model), env.earth)

@@ -6,11 +6,11 @@ import pytest
 import yaml
 
 from validation.cli import main
-from validation.errors import InfeasiblePlan, InputError
-from validation.planning import PlanResult, check_planner, plan_scenario
-from validation.scenario import load_scenario, parse_scenario
-from validation.schedule import intervals_from_frame, resolve_profiles
-from validation.tables import ring_spacing_error_deg
+from validation.config.errors import InfeasiblePlan, InputError
+from validation.config.scenario import load_scenario, parse_scenario
+from validation.config.schedule import intervals_from_frame, resolve_profiles
+from validation.planners.adapters import PlanResult, check_planner, plan_scenario
+from validation.reports.tables import ring_spacing_error_deg
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -79,9 +79,9 @@ def test_mpc_closed_on_orekit_applies_its_commands(orekit):
     """The Orekit plant flies the MPC's daily commands and feeds back a consistent state."""
     import numpy as np
 
-    from validation.orekit_plant import OrekitPlant
+    from validation.planners.sin2017.adapter import sin2017_params
     from validation.planners.sin2017.mpc import run_mpc
-    from validation.planning_sin2017 import sin2017_params
+    from validation.runs.plant import OrekitPlant
 
     doc = _sin_doc(horizon_days=2, options={"eps_theta_deg": 0.1, "eps_omega_rad_s": 1e-9})
     doc["duration_days"] = 2
@@ -175,17 +175,11 @@ def test_li_mason_orbit_outside_the_taylor_models_range_is_refused(orbit, field)
         check_planner(scenario)
 
 
-def test_planner_adapters_import_without_a_cycle_and_cover_every_method():
-    import subprocess
-    import sys
-
-    # planning_sin2017 imported planning (and planning imported it back) to register itself
-    code = ("import sys, validation.planning_sin2017, validation.planners.registry; "
-            "assert 'validation.planning' not in sys.modules, 'planning_sin2017 imports planning'")
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
-    from validation import scenario
+def test_planner_adapters_cover_every_method_the_schema_allows():
+    # (that the adapters import without a cycle is tests/test_layers.py's business)
+    from validation.config import scenario
+    from validation.planners.adapters import ADAPTERS
     from validation.planners.registry import PLANNER_METHODS
-    from validation.planning import ADAPTERS
 
     assert tuple(ADAPTERS) == PLANNER_METHODS == scenario.PLANNER_METHODS
 
@@ -212,3 +206,14 @@ def test_a_solver_that_gives_up_is_one_line_naming_the_planner(tmp_path, capsys)
     assert len(err) == 1 and err[0].startswith("dragval: error: planner: sin2017-mpc could not "
                                                "solve"), err
     assert list(tmp_path.iterdir()) == [path]
+
+
+def test_replay_of_a_planner_scenario_without_its_plan_is_refused(tmp_path):
+    """`replay` flies the scenario's own schedule, which for {kind: planner} is empty: it used to
+    fly every satellite at nominal area and report 0° separations."""
+    from validation import replay
+
+    scenario = parse_scenario(_sin_doc())
+    with pytest.raises(InputError, match="run_scenario"):
+        replay(scenario, ROOT, tmp_path / "lp")
+    assert not any(tmp_path.iterdir())

@@ -13,8 +13,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from validation import load_run, metrics, replay
-from validation.scenario import parse_scenario
+from validation import load_run, metrics
+from validation.config.scenario import parse_scenario
+from validation.runs.replay import replay
 
 EXPECTED_COLUMNS = {
     "time_utc", "elapsed_s", "case", "satellite", "sat_index", "x_m", "y_m", "z_m", "vx_m_s",
@@ -111,13 +112,14 @@ def test_java_and_python_samplers_agree_bit_for_bit(orekit, monkeypatch):
         pytest.skip("no javac: only the Python sampler exists here")
     import importlib
 
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.replay import propagate_satellite
-    from validation.schedule import resolve_profiles
     from conftest import BASE_SCENARIO
 
-    replay_module = importlib.import_module("validation.replay")
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
+
+    replay_module = importlib.import_module("validation.runs.replay")
     sc = parse_scenario(dict(BASE_SCENARIO, duration_days=0.4))
     env = environment()
     profile = resolve_profiles(sc, Path("."))[0]
@@ -165,7 +167,7 @@ def test_sigkill_then_resume_finishes_only_the_rest(tmp_path):
 
 
 def test_load_run_rejects_incomplete_folder(tmp_path):
-    from validation.errors import InputError
+    from validation.config.errors import InputError
 
     (tmp_path / "manifest.json").write_text(json.dumps({}))
     with pytest.raises(InputError, match="incomplete"):
@@ -175,7 +177,8 @@ def test_load_run_rejects_incomplete_folder(tmp_path):
 def test_schedule_override_is_what_gets_flown(tmp_path, orekit):
     """A planner's intervals replace the scenario's own schedule, in the physics and the table."""
     from conftest import BASE_SCENARIO
-    from validation.scenario import Interval
+
+    from validation.config.scenario import Interval
 
     doc = dict(BASE_SCENARIO, duration_days=0.5, schedule={"kind": "nominal"})
     override = [Interval(satellite=1, start_utc="2014-02-11T01:00:00Z", end_utc="2014-02-11T05:00:00Z",
@@ -192,15 +195,15 @@ def test_schedule_override_is_what_gets_flown(tmp_path, orekit):
 def test_replay_bits_do_not_depend_on_what_the_process_computed_before(orekit):
     """Orekit anchors its celestial-pole interpolation grid at the first date a frame tree is
     asked for; forces.environment() builds a tree per call so that earlier work cannot move it."""
+    from conftest import BASE_SCENARIO
     from org.orekit.frames import FramesFactory
     from org.orekit.utils import IERSConventions
 
-    from conftest import BASE_SCENARIO
-    from validation.atmosphere import build_atmosphere
-    from validation.forces import environment
-    from validation.replay import propagate_satellite
-    from validation.schedule import resolve_profiles
-    from validation.timeutil import to_absolute_date
+    from validation.config.schedule import resolve_profiles
+    from validation.config.timeutil import to_absolute_date
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
 
     sc = parse_scenario(dict(BASE_SCENARIO, duration_days=0.5))
     profile = resolve_profiles(sc, Path("."))[0]
@@ -222,8 +225,8 @@ def test_replay_bits_do_not_depend_on_what_the_process_computed_before(orekit):
 def test_n105_table_is_built_from_finished_run_folders(tiny_run, tmp_path):
     import shutil
 
-    from validation.errors import InputError
-    from validation.tables import ring_spacing_error_deg, sin_2017_n105_from_runs
+    from validation.config.errors import InputError
+    from validation.reports.tables import ring_spacing_error_deg, sin_2017_n105_from_runs
 
     run, _ = tiny_run
     runs = tmp_path / "runs"

@@ -14,13 +14,13 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-
-from validation import load_run, replay
-from validation.cli import main
-from validation.folder import RunLock
-from validation.scenario import parse_scenario
-
 from conftest import BASE_SCENARIO, ROOT
+
+from validation import load_run
+from validation.cli import main
+from validation.config.scenario import parse_scenario
+from validation.runs.folder import RunLock
+from validation.runs.replay import replay
 
 
 def _doc(**changes) -> dict:
@@ -152,7 +152,7 @@ def test_rerun_into_its_own_folder_replaces_it_whole(finished, tmp_path, capsys)
 
 def _interrupted_run(tmp_path: Path, monkeypatch) -> tuple[Path, Path]:
     """A staging folder with every piece finished, as a run killed while assembling leaves it."""
-    replay_module = sys.modules["validation.replay"]  # `validation.replay` is also the function
+    replay_module = sys.modules["validation.runs.replay"]  # `validation.runs.replay` is also the function
     scenario = _write(tmp_path / "tiny.yaml", _doc())
     out = tmp_path / "tiny"
 
@@ -274,7 +274,7 @@ def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
 def test_replay_library_call_checks_the_folder_too(tmp_path, orekit):
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "thesis.tex").write_text("x")
-    from validation.errors import InputError
+    from validation.config.errors import InputError
 
     with pytest.raises(InputError, match="not a dragval run folder"):
         replay(parse_scenario(_doc()), ROOT, tmp_path / "mine")

@@ -3,9 +3,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from validation.errors import InputError
-from validation.scenario import parse_scenario
-from validation.schedule import resolve_profiles
+from validation.config.errors import InputError
+from validation.config.scenario import parse_scenario
+from validation.config.schedule import resolve_profiles
 
 
 def _profiles(doc):

@@ -16,14 +16,27 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-
 from conftest import BASE_SCENARIO
-from validation import load_run, metrics, replay
-from validation.errors import InputError
-from validation.scenario import parse_scenario
-from validation.view import (Streamer, add_run_options, log_run, open_stream, register,
-                             streamer_from_args, view)
-from validation.view import earth, fleet as fleet_mod, paths, recording, session, style
+
+from validation import load_run, metrics
+from validation.config.errors import InputError
+from validation.config.scenario import parse_scenario
+from validation.runs.replay import replay
+from validation.view import (
+    Streamer,
+    add_run_options,
+    earth,
+    log_run,
+    open_stream,
+    paths,
+    recording,
+    register,
+    session,
+    streamer_from_args,
+    style,
+    view,
+)
+from validation.view import fleet as fleet_mod
 
 rr = pytest.importorskip("rerun")
 from rerun.chunk import RrdReader  # noqa: E402

@@ -13,21 +13,21 @@ import sys
 from pathlib import Path
 
 from . import cliargs
-from .errors import InputError
+from .config.errors import InputError
 
 
 def _cmd_schema(args) -> int:
-    from .scenario import json_schema
+    from .config.scenario import json_schema
 
     print(json.dumps(json_schema(), indent=2))
     return 0
 
 
 def _cmd_validate(args) -> int:
-    from .folder import check_out
-    from .planning import check_planner
-    from .replay import check_resources, check_scenario, estimate
-    from .scenario import load_scenario
+    from .config.scenario import load_scenario
+    from .planners.adapters import check_planner
+    from .runs.folder import check_out
+    from .runs.replay import check_resources, check_scenario, estimate
 
     scenario, base = load_scenario(args.scenario)
     check_out(_out(args, scenario), scenario.name)
@@ -43,7 +43,7 @@ def _cmd_validate(args) -> int:
 
 
 def _out(args, scenario) -> Path:
-    from .folder import default_out
+    from .runs.folder import default_out
 
     return Path(args.out) if args.out is not None else default_out(scenario.name)
 
@@ -64,11 +64,11 @@ def _progress_bar(description: str):
 
 
 def _cmd_run(args) -> int:
-    from .folder import check_out, load_run
-    from .pipeline import run_scenario
-    from .planning import check_planner
-    from .replay import check_resources
-    from .scenario import load_scenario
+    from .config.scenario import load_scenario
+    from .planners.adapters import check_planner
+    from .runs.folder import check_out, load_run
+    from .runs.pipeline import run_scenario
+    from .runs.replay import check_resources
     from .view import streamer_from_args
 
     scenario, base = load_scenario(args.scenario)
@@ -104,7 +104,7 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_tables(args) -> int:
-    from . import tables
+    from .reports import tables
 
     bar, update = _progress_bar(args.paper)
     try:
@@ -131,9 +131,10 @@ def _cmd_tables(args) -> int:
 
 
 def _cmd_lifetime_fit(args) -> int:
-    from .lifetime_runs import decay_lifetimes, fit_samples
-    from .planners.li_mason.lifetime import LifetimeModel, plot_lifetime_figure
-    from .storage import write_json_atomic
+    from .planners.li_mason.lifetime import LifetimeModel
+    from .reports.li_mason_2014 import plot_lifetime_figure
+    from .reports.lifetime_fit import decay_lifetimes, fit_samples
+    from .runs.storage import write_json_atomic
 
     density = ({"mode": "constant", "rho_kg_m3": args.rho_kg_m3} if args.rho_kg_m3
                else {"mode": "variable", "model": args.model})
@@ -173,7 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=cliargs.threads,
                    help="propagation threads (default: execution.threads)")
     cliargs.add_yes_large(p)
-    from .view import add_run_options, register as register_view
+    from .view import add_run_options
+    from .view import register as register_view
 
     add_run_options(p)
     p.set_defaults(func=_cmd_run)
@@ -216,7 +218,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")
     p.set_defaults(func=_cmd_schema)
 
-    from .nightly import register as register_nightly
+    from .ops.nightly import register as register_nightly
 
     register_nightly(sub)
     register_view(sub)
@@ -239,7 +241,7 @@ def main(argv: list[str] | None = None) -> int:
             # would wait for them and then shut the JVM down under them (and under the progress
             # thread), which printed a JVMNotRunning traceback. Every finished piece is already
             # on disk, atomically, and the run-folder lock dies with the process.
-            from .folder import RunLock
+            from .runs.folder import RunLock
 
             RunLock.release_all()
             sys.stdout.flush()

@@ -4,9 +4,13 @@
 import numpy as np
 import pytest
 
-from validation.planners.li_mason.lifetime import (LifetimeModel, analytic_lifetime_samples,
-                                                   fit_lifetime, plot_lifetime_figure)
+from validation.planners.li_mason.lifetime import (
+    LifetimeModel,
+    analytic_lifetime_samples,
+    fit_lifetime,
+)
 from validation.planners.li_mason.taylor import PhasingProblem, speed_rate
+from validation.reports.li_mason_2014 import plot_lifetime_figure
 
 
 def test_fit_recovers_synthetic_constants():

@@ -3,13 +3,16 @@
 import numpy as np
 import pytest
 
-from validation.errors import InfeasiblePlan
+from validation.config.errors import InfeasiblePlan
 from validation.planners.li_mason.lifetime import LifetimeModel
 from validation.planners.li_mason.optimal_control import minimum_time_bound_s, solve_optimal_control
 from validation.planners.li_mason.sbb import closed_form, plan_from_times
 from validation.planners.li_mason.taylor import PhasingProblem
-from validation.planners.li_mason.utility import (HyperbolicTangentUtility, InverseParabolicUtility,
-                                                  LinearUtility)
+from validation.planners.li_mason.utility import (
+    HyperbolicTangentUtility,
+    InverseParabolicUtility,
+    LinearUtility,
+)
 
 DAY = 86400.0
 

@@ -4,10 +4,16 @@
 import numpy as np
 import pytest
 
-from validation.errors import InfeasiblePlan
+from validation.config.errors import InfeasiblePlan
 from validation.planners.li_mason.lifetime import LifetimeModel
-from validation.planners.li_mason.sbb import (closed_form, differential_acceleration, plan_from_times,
-                                              plan_sbb, solve_times, t1_range)
+from validation.planners.li_mason.sbb import (
+    closed_form,
+    differential_acceleration,
+    plan_from_times,
+    plan_sbb,
+    solve_times,
+    t1_range,
+)
 from validation.planners.li_mason.taylor import ExponentialDensity, PhasingProblem
 from validation.planners.li_mason.utility import HyperbolicTangentUtility
 

@@ -4,11 +4,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from validation.planners.li_mason.schedule import Plan, planned_timeseries, schedule_dataframe
 from validation.planners.li_mason.sbb import closed_form, plan_from_times
-from validation.planners.li_mason.tables import build_table1, planned_series
+from validation.planners.li_mason.schedule import Plan, planned_timeseries, schedule_dataframe
 from validation.planners.li_mason.taylor import PhasingProblem
 from validation.planners.li_mason.utility import HyperbolicTangentUtility
+from validation.reports.li_mason_2014 import build_table1, planned_series
 
 DAY = 86400.0
 

@@ -4,10 +4,20 @@
 import numpy as np
 import pytest
 
-from validation.planners.li_mason.taylor import (MU_EARTH_M3_S2, ConstantDensity, ExponentialDensity,
-                                                 PhasingProblem, altitude_from_speed, circular_speed,
-                                                 eq4_speed, eq5_speed_step, mean_motion_rate, propagate,
-                                                 radius_from_speed, speed_from_altitude)
+from validation.planners.li_mason.taylor import (
+    MU_EARTH_M3_S2,
+    ConstantDensity,
+    ExponentialDensity,
+    PhasingProblem,
+    altitude_from_speed,
+    circular_speed,
+    eq4_speed,
+    eq5_speed_step,
+    mean_motion_rate,
+    propagate,
+    radius_from_speed,
+    speed_from_altitude,
+)
 
 SC = PhasingProblem().spacecraft
 RHO = 2.5e-12

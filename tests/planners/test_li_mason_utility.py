@@ -7,9 +7,14 @@ import numpy as np
 import pytest
 
 from validation.planners.li_mason.taylor import PhasingProblem, altitude_from_speed
-from validation.planners.li_mason.tables import score_series
-from validation.planners.li_mason.utility import (RAD_S_TO_DEG_DAYS, HyperbolicTangentUtility,
-                                                  InverseParabolicUtility, LinearUtility, total_utility)
+from validation.planners.li_mason.utility import (
+    RAD_S_TO_DEG_DAYS,
+    HyperbolicTangentUtility,
+    InverseParabolicUtility,
+    LinearUtility,
+    total_utility,
+)
+from validation.reports.li_mason_2014 import score_series
 
 T = math.radians(20.0)
 ALL = [HyperbolicTangentUtility(), LinearUtility(), InverseParabolicUtility()]

@@ -5,13 +5,26 @@ import math
 import numpy as np
 import pytest
 
-from validation.errors import InfeasiblePlan
-from validation.planners.sin2017.lp import (FEASIBILITY_RTOL, RATE, SPACING, InfeasibleLP,
-                                            bisect_boundary, build_problem,
-                                            min_spacing_error_rad, plan_open_loop,
-                                            smallest_feasible_eps_theta_deg, solve_soft_lp)
-from validation.planners.sin2017.model import (Sin2017Params, initial_state, min_area_reference,
-                                               predict_terminal, terminal_coefficients)
+from validation.config.errors import InfeasiblePlan
+from validation.planners.sin2017.lp import (
+    FEASIBILITY_RTOL,
+    RATE,
+    SPACING,
+    InfeasibleLP,
+    bisect_boundary,
+    build_problem,
+    min_spacing_error_rad,
+    plan_open_loop,
+    smallest_feasible_eps_theta_deg,
+    solve_soft_lp,
+)
+from validation.planners.sin2017.model import (
+    Sin2017Params,
+    initial_state,
+    min_area_reference,
+    predict_terminal,
+    terminal_coefficients,
+)
 
 P5 = Sin2017Params(n_sat=5)
 

@@ -6,11 +6,18 @@ import numpy as np
 import pytest
 
 from validation.planners.sin2017.density import density_kg_m3
-from validation.planners.sin2017.model import (Sin2017Params, desired_separation_rad,
-                                               drag_sensitivities, initial_state,
-                                               min_area_reference, plant_step, predict_terminal,
-                                               propagate, separation_matrix,
-                                               terminal_coefficients)
+from validation.planners.sin2017.model import (
+    Sin2017Params,
+    desired_separation_rad,
+    drag_sensitivities,
+    initial_state,
+    min_area_reference,
+    plant_step,
+    predict_terminal,
+    propagate,
+    separation_matrix,
+    terminal_coefficients,
+)
 
 P = Sin2017Params(n_sat=5)
 

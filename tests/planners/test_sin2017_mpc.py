@@ -6,8 +6,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from validation.planners.sin2017.model import (FleetState, Sin2017Params, initial_state,
-                                               plant_step, propagate)
+from validation.planners.sin2017.model import (
+    FleetState,
+    Sin2017Params,
+    initial_state,
+    plant_step,
+    propagate,
+)
 from validation.planners.sin2017.mpc import discrete_plant, run_mpc
 
 P5 = Sin2017Params(n_sat=5)

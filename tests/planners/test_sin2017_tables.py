@@ -3,7 +3,7 @@
 import pandas as pd
 
 from validation.planners.sin2017.model import Sin2017Params
-from validation.planners.sin2017.tables import NOT_RUN, REPLAY_COLUMNS, build_tables
+from validation.reports.sin_2017 import NOT_RUN, REPLAY_COLUMNS, build_tables
 
 FAST = dict(params=Sin2017Params(n_steps=55), fleet_sizes=(2,), nlp_sizes=(), figures=False,
             mpc_ipm=False)
@@ -47,7 +47,7 @@ def test_infeasible_lp_row_has_no_plan_and_a_relaxed_companion(tmp_path):
 
 
 def test_scaling_study_fits_a_power_law_and_draws_it(tmp_path):
-    from validation.planners.sin2017.tables import scaling_study, write_scaling_summary
+    from validation.reports.sin_2017 import scaling_study, write_scaling_summary
 
     df, fits = scaling_study(tmp_path, params=Sin2017Params(n_steps=55), fleet_sizes=(2, 3, 4),
                              fit_from=2, with_mpc=False)

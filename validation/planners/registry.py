@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from ..errors import InputError
+from ..config.errors import InputError
 
 if TYPE_CHECKING:
     import pandas as pd

@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-WGS84_A_KM = 6378.137
+from ..config.constants import EARTH_MU_M3_S2, WGS84_EQUATORIAL_RADIUS_M
+
+WGS84_A_KM = WGS84_EQUATORIAL_RADIUS_M / 1e3
 WGS84_F = 1.0 / 298.257223563
 WGS84_B_KM = WGS84_A_KM * (1.0 - WGS84_F)
-MU_EARTH_KM3_S2 = 398600.4418
+MU_EARTH_KM3_S2 = EARTH_MU_M3_S2 / 1e9
 
 _J2000_UTC = np.datetime64("2000-01-01T12:00:00", "ns")
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .. import metrics
+from ..runs import metrics
 
 # (T, N) columns taken from the table as they are; units are in the names
 _WIDE = ("sma_mean_km", "area_m2", "density_kg_m3", "arglat_mean_deg")

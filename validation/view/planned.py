@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .. import metrics
-from ..errors import InputError
+from ..config.errors import InputError
+from ..runs import metrics
 from .fleet import Fleet
 
 PLANNED_COLUMNS = ("elapsed_s", "satellite", "arglat_deg")

@@ -16,17 +16,27 @@ import pandas as pd
 import pyarrow as pa
 import rerun as rr
 
-from ..errors import InputError
+from ..config.errors import InputError
 from . import paths
 from .blueprint import default_blueprint
-from .earth import (WGS84_A_KM, WGS84_B_KM, gmst_rad, graticule_strips_km,
-                    z_rotation_quaternions_xyzw)
+from .earth import (
+    WGS84_A_KM,
+    WGS84_B_KM,
+    gmst_rad,
+    graticule_strips_km,
+    z_rotation_quaternions_xyzw,
+)
 from .facts import ViewFacts
-from .fleet import (Fleet, change_rows, decimation_rows, fleets_from_table, pair_names,
-                    successive_separations_deg)
+from .fleet import (
+    Fleet,
+    change_rows,
+    decimation_rows,
+    fleets_from_table,
+    pair_names,
+    successive_separations_deg,
+)
 from .planned import PlannedPhases, ghost_positions_km, planned_on_grid
-from .style import (EARTH_RGBA, GRATICULE_RGBA, PLANNED_RGBA, drag_colours,
-                    satellite_palette)
+from .style import EARTH_RGBA, GRATICULE_RGBA, PLANNED_RGBA, drag_colours, satellite_palette
 
 # (times_s (K,), successive separations (n_sat - 1, K) rad) -> accumulated utility (K,) rad·s;
 # validation.planners.li_mason.utility.accumulated_utility with utility and target bound fits
@@ -211,7 +221,7 @@ def _faded(rgba: np.ndarray) -> np.ndarray:
 def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str] | None = None,
             planned: pd.DataFrame | None = None, utility: Utility | None = None,
             rotate_earth: bool = True, blueprint: bool = True) -> None:
-    """A finished run (validation.replay.Run): the default blueprint, the Earth, then every
+    """A finished run (validation.runs.replay.Run): the default blueprint, the Earth, then every
     (chosen) case. `planned` and `utility` are the planners' hooks (see planned.py and
     `Utility`); `rotate_earth` False leaves the Earth fixed in GCRF."""
     facts = ViewFacts.from_run(run)

@@ -23,7 +23,7 @@ from urllib.parse import urlsplit
 
 import rerun as rr
 
-from ..errors import InputError
+from ..config.errors import InputError
 
 APPLICATION_ID = "dragval"
 VIEW_FILE = "view.rrd"
@@ -189,7 +189,7 @@ def view(run_dir: str | Path, *, save: Path | None = None, connect: str | None =
          rotate_earth: bool = True, planned=None, utility=None) -> Path | None:
     """Send the finished run in `run_dir` to a file, a viewer, or both; returns the file written.
     With nowhere to send it (or no viewer to spawn) the file is `<run_dir>/view.rrd`."""
-    from ..replay import load_run
+    from ..runs.folder import load_run
     from .facts import ViewFacts
     from .recording import chosen_cases, log_run
 

@@ -103,7 +103,7 @@ class Streamer:
         recording saved beside the run (`into_run`: the run folder did not exist when streaming
         began) goes into it as view.rrd. A viewer lost on the way is one warning: the run's
         result does not depend on it."""
-        from ..replay import load_run
+        from ..runs.folder import load_run
 
         with self.lock:
             if run_dir is None and (self.into_run or not self.started):

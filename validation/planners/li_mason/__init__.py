@@ -4,12 +4,10 @@ from .lifetime import LifetimeModel, fit_lifetime
 from .optimal_control import SolverFailure, solve_optimal_control
 from .sbb import plan_sbb
 from .schedule import Plan, planned_timeseries, schedule_dataframe
-from .tables import build_table1, score_series, write_report
 from .taylor import ConstantDensity, ExponentialDensity, PhasingProblem, Spacecraft, propagate
 from .utility import HyperbolicTangentUtility, InverseParabolicUtility, LinearUtility, total_utility
 
 __all__ = ["LifetimeModel", "fit_lifetime", "SolverFailure", "solve_optimal_control", "plan_sbb",
-           "Plan", "planned_timeseries", "schedule_dataframe", "build_table1", "score_series",
-           "write_report", "ConstantDensity", "ExponentialDensity", "PhasingProblem", "Spacecraft",
+           "Plan", "planned_timeseries", "schedule_dataframe", "ConstantDensity", "ExponentialDensity", "PhasingProblem", "Spacecraft",
            "propagate", "HyperbolicTangentUtility", "InverseParabolicUtility", "LinearUtility",
            "total_utility"]

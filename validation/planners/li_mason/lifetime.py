@@ -20,8 +20,14 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import quad
 
-from .taylor import (EARTH_RADIUS_M, MU_EARTH_M3_S2, ExponentialDensity, Spacecraft,
-                     fit_log_linear, speed_from_altitude)
+from .taylor import (
+    EARTH_RADIUS_M,
+    MU_EARTH_M3_S2,
+    ExponentialDensity,
+    Spacecraft,
+    fit_log_linear,
+    speed_from_altitude,
+)
 
 
 def fit_lifetime(velocities_m_s, lifetimes_s) -> tuple[float, float]:
@@ -73,26 +79,3 @@ class LifetimeModel:
     @classmethod
     def from_samples(cls, velocities_m_s, lifetimes_s) -> "LifetimeModel":
         return cls(*fit_lifetime(velocities_m_s, lifetimes_s))
-
-
-def plot_lifetime_figure(velocities_m_s, lifetimes_s, model: LifetimeModel, path, title=None):
-    """Figure 1 analogue: lifetime (days) against circular speed (km/s), samples and fit."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    v = np.asarray(velocities_m_s, dtype=float)
-    grid = np.linspace(v.min(), v.max(), 200)
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(v / 1e3, np.asarray(lifetimes_s) / 86400, "o", label="samples")
-    ax.plot(grid / 1e3, model(grid) / 86400, "-",
-            label=f"fit L = c1 exp(c2 v), c1 = {model.c1_s:.3e} s, c2 = {model.c2_s_per_m:.4g} s/m")
-    ax.set_xlabel("circular speed v (km/s)")
-    ax.set_ylabel("lifetime L (days)")
-    ax.set_title(title or "Lifetime against speed (Li & Mason Fig. 1 analogue)")
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path

@@ -26,7 +26,7 @@ import time
 import casadi as ca
 import numpy as np
 
-from ...errors import InfeasiblePlan
+from ...config.errors import InfeasiblePlan
 from .sbb import differential_acceleration, plan_sbb
 from .schedule import Plan
 from .taylor import MU_EARTH_M3_S2, ConstantDensity, PhasingProblem, eq4_speed

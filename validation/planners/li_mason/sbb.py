@@ -43,7 +43,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar, root
 
-from ...errors import InfeasiblePlan
+from ...config.errors import InfeasiblePlan
 from .schedule import Plan
 from .taylor import PhasingProblem, mean_motion, propagate
 from .utility import total_utility

@@ -9,7 +9,7 @@ from datetime import timedelta
 import numpy as np
 import pandas as pd
 
-from ...timeutil import iso_utc, parse_utc
+from ...config.timeutil import iso_utc, parse_utc
 from .taylor import PhasingProblem, TaylorTrajectory, altitude_from_speed, propagate
 from .utility import RAD_S_TO_DEG_DAYS, accumulated_utility
 

@@ -22,8 +22,9 @@ from typing import Callable, Protocol
 
 import numpy as np
 
-MU_EARTH_M3_S2 = 3.986004418e14
-EARTH_RADIUS_M = 6378137.0
+from ...config.constants import EARTH_MU_M3_S2 as MU_EARTH_M3_S2
+from ...config.constants import WGS84_EQUATORIAL_RADIUS_M as EARTH_RADIUS_M
+
 J2_EARTH = 1.08262668e-3  # unnormalised, EGM96
 
 

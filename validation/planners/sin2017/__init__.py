@@ -2,8 +2,8 @@
 
 Modules: `density` (simplified Harris-Priester), `model` (discrete drag model, parameters),
 `lp` (open-loop LP, HiGHS), `mpc` (shrinking-horizon MPC with a pluggable plant), `nlp`
-(CasADi + IPOPT), `schedule` (plan -> UTC schedule table), `tables` (report tables, figures,
-compute-time scaling).
+(CasADi + IPOPT), `schedule` (plan -> UTC schedule table), `adapter` (from a scenario's planner
+block). Report tables and figures are in `validation.reports.sin_2017`.
 """
 
 from .lp import InfeasibleLP, LPPlan, PlannerError, plan_open_loop, solve_lp

@@ -27,16 +27,25 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.optimize import linprog
 
-from ...errors import InfeasiblePlan
-from .model import (FleetState, Sin2017Params, TerminalCoefficients, bisect_boundary,  # noqa: F401
-                    initial_state, min_area_reference, predict_terminal, relative_rate_rad_s,
-                    separation_matrix, spacing_error_rad, terminal_coefficients)
+from ...config.errors import InfeasiblePlan
+from .model import (  # noqa: F401
+    FleetState,
+    Sin2017Params,
+    TerminalCoefficients,
+    bisect_boundary,
+    initial_state,
+    min_area_reference,
+    predict_terminal,
+    relative_rate_rad_s,
+    separation_matrix,
+    spacing_error_rad,
+    terminal_coefficients,
+)
 
 SPACING = "spacing"  # |D theta(T) - Delta_des|_inf <= eps_theta
 RATE = "rate"        # |D w(T)|_inf <= eps_omega

@@ -29,6 +29,7 @@ from typing import Callable
 import numpy as np
 import scipy.sparse as sp
 
+from ...config.constants import EARTH_MU_M3_S2
 from .density import density_kg_m3, scale_height_m, table
 
 
@@ -47,7 +48,7 @@ class Sin2017Params:
     mass_kg: float = 4.9
     area_min_m2: float = 0.0371
     area_max_m2: float = 0.225
-    mu_m3_s2: float = 3.986004418e14
+    mu_m3_s2: float = EARTH_MU_M3_S2
     r_earth_m: float = 6371e3
     omega_earth_rad_s: float = 7.2921150e-5
 

@@ -19,10 +19,15 @@ from typing import Callable
 
 import numpy as np
 
-from .lp import (PlannerError, build_problem, meets_terminal_constraints, solve_soft_lp,
-                 try_solve_lp)
-from .model import (FleetState, Sin2017Params, initial_state, plant_step, relative_rate_rad_s,
-                    spacing_error_rad)
+from .lp import PlannerError, build_problem, meets_terminal_constraints, solve_soft_lp, try_solve_lp
+from .model import (
+    FleetState,
+    Sin2017Params,
+    initial_state,
+    plant_step,
+    relative_rate_rad_s,
+    spacing_error_rad,
+)
 
 Plant = Callable[[FleetState, np.ndarray, Sin2017Params, int], FleetState]
 

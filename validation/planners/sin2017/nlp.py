@@ -22,10 +22,22 @@ import casadi as ca
 import numpy as np
 
 from .density import log_density_knots
-from .lp import (InfeasibleLP, build_problem, meets_terminal_constraints, plan_open_loop,
-                 solve_soft_lp)
-from .model import (Sin2017Params, desired_separation_rad, initial_state, propagate,
-                    relative_rate_rad_s, spacing_error_rad, step_deviations)
+from .lp import (
+    InfeasibleLP,
+    build_problem,
+    meets_terminal_constraints,
+    plan_open_loop,
+    solve_soft_lp,
+)
+from .model import (
+    Sin2017Params,
+    desired_separation_rad,
+    initial_state,
+    propagate,
+    relative_rate_rad_s,
+    spacing_error_rad,
+    step_deviations,
+)
 
 # Variable units: altitude change in km and rate change in urad/s keep every state O(1-10).
 DR_UNIT_M = 1e3

@@ -7,7 +7,7 @@ from datetime import timedelta
 import numpy as np
 import pandas as pd
 
-from ...timeutil import iso_utc, parse_utc
+from ...config.timeutil import iso_utc, parse_utc
 
 COLUMNS = ["satellite", "start_utc", "end_utc", "area_m2"]
 

@@ -11,11 +11,11 @@ from typing import Callable
 
 import pandas as pd
 
-from . import metrics
-from .pipeline import run_scenario
-from .planning import li_mason_lifetime, li_mason_problem, li_mason_utility, plan_scenario
-from .folder import Run, load_run
-from .scenario import NominalSchedule, load_scenario
+from ..config.scenario import NominalSchedule, load_scenario
+from ..planners.adapters import li_mason_lifetime, li_mason_problem, li_mason_utility, plan_scenario
+from ..runs import metrics
+from ..runs.folder import Run, load_run
+from ..runs.pipeline import run_scenario
 
 LI_MASON_ROWS = {"optimal": "li_mason_2014_optimal_hbt.yaml", "sbb": "li_mason_2014_sbb_hbt.yaml"}
 LI_MASON_PLANNED_ONLY = {"linear": "li_mason_2014_optimal_linear.yaml",
@@ -25,7 +25,7 @@ LI_MASON_PLANNED_ONLY = {"linear": "li_mason_2014_optimal_linear.yaml",
 def achieved_series(traj: pd.DataFrame) -> dict:
     """One density case of a run in the planners' series layout: time_s (K,), successive
     separations (n−1, K) in degrees, mean altitude (n, K) in m, RAAN (n, K) in degrees."""
-    from .propagation import WGS84_EQUATORIAL_RADIUS_M
+    from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 
     seps = metrics.successive_separations_deg(traj)
     sma = metrics.wide(traj, "sma_mean_km")
@@ -59,7 +59,7 @@ def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
                   progress: Callable[[float, float], None] | None = None,
                   threads: int | None = None) -> pd.DataFrame:
     """Table 1 and Figures 1, 2, 4, 5, 8, 9, 10 into `out` (Markdown, CSV, LaTeX, PNG)."""
-    from .planners.li_mason import tables as lm
+    from . import li_mason_2014 as lm
 
     done = {m: _plan_and_replay(scenarios / f, runs, progress, threads) for m, f in LI_MASON_ROWS.items()}
     scenario = done["optimal"][0]
@@ -144,10 +144,10 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
     per plan) run only with `full`; `n105_mpc_constant` replays just the N = 105 MPC plan, in
     constant density only. Planner variants (interior-point MPC, NLP without the rate bound)
     are planner studies and are not replayed."""
-    from .planners.sin2017 import tables as st
-    from .planning_sin2017 import sin2017_params
-    from .replay import replay
-    from .schedule import intervals_from_frame
+    from ..config.schedule import intervals_from_frame
+    from ..planners.sin2017.adapter import sin2017_params
+    from ..runs.replay import replay
+    from . import sin_2017 as st
 
     template, base = load_scenario(scenarios / SIN_TEMPLATE)
     params, _ = sin2017_params(template)
@@ -186,9 +186,9 @@ def sin_2017_mpc_orekit(scenarios: Path, out: Path, *, eps_omega_rad_s: float = 
 
     import numpy as np
 
-    from .orekit_plant import OrekitPlant
-    from .planners.sin2017.mpc import run_mpc
-    from .planning_sin2017 import sin2017_params
+    from ..planners.sin2017.adapter import sin2017_params
+    from ..planners.sin2017.mpc import run_mpc
+    from ..runs.plant import OrekitPlant
 
     template, _ = load_scenario(scenarios / SIN_TEMPLATE)
     p, _ = sin2017_params(template)
@@ -211,7 +211,7 @@ def sin_2017_mpc_orekit(scenarios: Path, out: Path, *, eps_omega_rad_s: float = 
     table = pd.DataFrame(rows)
     out.mkdir(parents=True, exist_ok=True)
     table.to_csv(out / "mpc_orekit.csv", index=False)
-    from .planners.sin2017.tables import to_markdown
+    from .sin_2017 import to_markdown
 
     (out / "mpc_orekit.md").write_text(to_markdown(table))
     _plot_spacings(out / "fig_mpc_orekit.png", series, 360.0 / p.n_sat)
@@ -245,7 +245,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
     Orekit data) and wall time, so a row from older code is visible as such."""
     import numpy as np
 
-    from .planners.sin2017.tables import write_table
+    from .sin_2017 import write_table
 
     planned = {}
     planner_csv = out / "planner_table.csv"
@@ -265,7 +265,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
         row["finished_utc"] = run.manifest["finished_utc"][:19] + "Z"
         rows.append(row)
     if not rows:
-        from .errors import InputError
+        from ..config.errors import InputError
 
         raise InputError(str(runs), "no finished N = 105 run folder (sin_2017_*_n105) there",
                          "run `dragval tables sin-2017 --full` first, or pass --runs")
@@ -277,7 +277,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
 
 def _replay_manifest(out: Path, runs: dict[str, Run], name: str = "runs.json") -> None:
     """Which run folders (and cache keys) a report was built from."""
-    from .storage import write_json_atomic
+    from ..runs.storage import write_json_atomic
 
     write_json_atomic(out / name, {
         m: {"run": str(r.path), "cache_key": r.manifest["cache_key"], "cases": r.manifest["cases"],

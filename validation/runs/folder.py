@@ -18,13 +18,12 @@ import fcntl
 import json
 import os
 import re
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
-from .errors import InputError
+from ..config.errors import InputError, warn
 from .storage import write_json_atomic
 
 TRAJECTORIES = "trajectories.parquet"
@@ -42,11 +41,6 @@ RUN_FILES = frozenset(REQUIRED + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
 _TMP = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")
 _PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
 _RESERVED_SUFFIXES = (".partial", ".lock", ".tmp")
-
-
-def warn(message: str) -> None:
-    """One line on stderr: what dragval did on the user's behalf (recomputed, skipped, ...)."""
-    print(f"dragval: warning: {message}", file=sys.stderr, flush=True)
 
 
 def is_tmp_of(name: str, allowed: frozenset[str] | set[str]) -> bool:

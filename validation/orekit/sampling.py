@@ -1,6 +1,6 @@
 """Fixed-step sampling of a propagation into a numpy table.
 
-The compiled `DragvalSampler` (jvm_src/) does the per-sample work in Java. `PythonSampler` is the
+The compiled `DragvalSampler` (jvm/) does the per-sample work in Java. `PythonSampler` is the
 fallback when no `javac` was found: the same Orekit calls in the same order, so the same bits.
 """
 
@@ -32,7 +32,10 @@ def mean_converter(gravity_degree: int = EH_MAX_DEGREE, date=None):
     terms move C20 by 5e-8 relative in a year (measured), ~1 mm in the 10 km short-period term.
     """
     from org.orekit.forces.gravity.potential import GravityFieldFactory
-    from org.orekit.propagation.conversion.osc2mean import EcksteinHechlerTheory, FixedPointConverter
+    from org.orekit.propagation.conversion.osc2mean import (
+        EcksteinHechlerTheory,
+        FixedPointConverter,
+    )
 
     if gravity_degree < 2:
         return None

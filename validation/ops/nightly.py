@@ -23,15 +23,17 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
-from . import baseline, cliargs, runtime
-from .errors import InputError
-from .pipeline import run_scenario
-from .folder import DamagedRun, check_plain_name, load_run, warn
-from .planning import PlanResult, check_planner
-from .replay import check_scenario, run_key
-from .scenario import Scenario, load_scenario
-from .storage import write_bytes_atomic, write_json_atomic, write_text_atomic
-from .timeutil import iso_utc
+from .. import cliargs
+from ..config.errors import InputError, warn
+from ..config.scenario import Scenario, load_scenario
+from ..config.timeutil import iso_utc
+from ..orekit import runtime
+from ..planners.adapters import PlanResult, check_planner
+from ..runs.folder import DamagedRun, check_plain_name, load_run
+from ..runs.pipeline import run_scenario
+from ..runs.replay import check_scenario, run_key
+from ..runs.storage import write_bytes_atomic, write_json_atomic, write_text_atomic
+from . import baseline
 
 SUMMARY_MD = "summary.md"
 SUMMARY_XML = "summary.junit.xml"

@@ -15,7 +15,6 @@ import pandas as pd
 import yaml
 
 
-
 def _umask_mode() -> int:
     # mkstemp creates 0600 files; results should get the mode any other file would.
     mask = os.umask(0)

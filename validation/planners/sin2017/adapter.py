@@ -9,17 +9,17 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from .errors import InfeasiblePlan, InputError
-from .planners.registry import PlanResult, check_circular, horizon_days, planner_options
+from ...config.errors import InfeasiblePlan, InputError
+from ..registry import PlanResult, check_circular, horizon_days, planner_options
 
 if TYPE_CHECKING:
-    from .scenario import Scenario
+    from ...config.scenario import Scenario
 
 ORBIT_FIELD = "fleet.orbit.semi_major_axis_km"
 
 
 def sin2017_params(scenario: Scenario):
-    from .planners.sin2017.model import Sin2017Params
+    from .model import Sin2017Params
 
     opts = planner_options(scenario.planner.method, dict(scenario.planner.options))
     base = Sin2017Params()
@@ -53,7 +53,7 @@ def sin2017_params(scenario: Scenario):
 
 def _check_model_range(p) -> None:
     """The daily model's altitude range for this spacecraft and horizon (see `model`)."""
-    from .planners.sin2017.model import MAX_DAY_DROP_SCALE_HEIGHTS, valid_altitude_range_m
+    from .model import MAX_DAY_DROP_SCALE_HEIGHTS, valid_altitude_range_m
 
     low_m, high_m = valid_altitude_range_m(p)
     if low_m <= p.altitude0_m <= high_m:
@@ -78,12 +78,16 @@ def plan(scenario: Scenario) -> PlanResult:
     import numpy as np
     import pandas as pd
 
-    from .planners.sin2017.lp import plan_open_loop
-    from .planners.sin2017.model import (MAX_DAY_DROP_SCALE_HEIGHTS, initial_state, propagate,
-                                         worst_day_drop_scale_heights)
-    from .planners.sin2017.mpc import run_mpc
-    from .planners.sin2017.nlp import solve_nlp
-    from .planners.sin2017.schedule import plan_to_schedule
+    from .lp import plan_open_loop
+    from .model import (
+        MAX_DAY_DROP_SCALE_HEIGHTS,
+        initial_state,
+        propagate,
+        worst_day_drop_scale_heights,
+    )
+    from .mpc import run_mpc
+    from .nlp import solve_nlp
+    from .schedule import plan_to_schedule
 
     p, opts = sin2017_params(scenario)
     method = scenario.planner.method

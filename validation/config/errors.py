@@ -6,6 +6,8 @@ prints it on one line and exits with status 2.
 
 from __future__ import annotations
 
+import sys
+
 
 class InputError(Exception):
     """Bad input: names the offending field and how to fix it."""
@@ -32,3 +34,8 @@ class OrekitDataError(InputError):
 
 class InfeasiblePlan(InputError):
     """A planner proved that the requested target cannot be met."""
+
+
+def warn(message: str) -> None:
+    """One line on stderr: what dragval did on the user's behalf (recomputed, skipped, ...)."""
+    print(f"dragval: warning: {message}", file=sys.stderr, flush=True)

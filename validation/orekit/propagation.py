@@ -5,12 +5,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from . import jvm_helpers
+from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
+from ..config.scenario import InitialOrbit, Integrator, OrbitOffsets, Spacecraft, Truth
+from ..config.schedule import AreaProfile
+from . import helpers as jvm_helpers
 from .forces import Environment, force_models
-from .scenario import InitialOrbit, Integrator, OrbitOffsets, Spacecraft, Truth
-from .schedule import AreaProfile
-
-WGS84_EQUATORIAL_RADIUS_M = 6378137.0
 
 
 def semi_major_axis_m(orbit: InitialOrbit, offsets: OrbitOffsets) -> float:

@@ -22,13 +22,23 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from .lp import (InfeasibleLP, build_problem, meets_terminal_constraints, plan_open_loop,
-                 try_solve_lp)
-from .model import (Sin2017Params, initial_state, propagate, relative_rate_rad_s,
-                    spacing_error_rad)
-from .mpc import run_mpc
-from .nlp import solve_nlp
-from .schedule import plan_to_schedule
+from ..planners.sin2017.lp import (
+    InfeasibleLP,
+    build_problem,
+    meets_terminal_constraints,
+    plan_open_loop,
+    try_solve_lp,
+)
+from ..planners.sin2017.model import (
+    Sin2017Params,
+    initial_state,
+    propagate,
+    relative_rate_rad_s,
+    spacing_error_rad,
+)
+from ..planners.sin2017.mpc import run_mpc
+from ..planners.sin2017.nlp import solve_nlp
+from ..planners.sin2017.schedule import plan_to_schedule
 
 # The planner model has no epoch dependence; the Orekit replay's variable-density runs do, so
 # the epoch is a parameter and is written into every plan_meta.
@@ -375,7 +385,7 @@ def write_scaling_summary(out_dir, scaling: pd.DataFrame, fits: dict,
     lines = ["# Compute time against N (T = 71 days)", "",
              "Measured wall and process-CPU times (s); LP includes the reference propagation and "
              "assembly, and at N where the LP is infeasible it is the time to HiGHS's proof of "
-             "infeasibility. Written by `python -m validation.planners.sin2017.tables "
+             "infeasibility. Written by `python -m validation.reports.sin_2017 "
              f"{out}`; {os.cpu_count()} CPUs, load average at the end {load[0]:.2f} / "
              f"{load[1]:.2f} / {load[2]:.2f} (shared machine).", "",
              to_markdown(scaling), ""]
@@ -392,10 +402,10 @@ def write_scaling_summary(out_dir, scaling: pd.DataFrame, fits: dict,
 
 
 def main(argv=None) -> None:
-    """python -m validation.planners.sin2017.tables OUT_DIR [--no-scaling]"""
+    """python -m validation.reports.sin_2017 OUT_DIR [--no-scaling]"""
     import argparse
 
-    from .nlp import nlp_scaling
+    from ..planners.sin2017.nlp import nlp_scaling
 
     ap = argparse.ArgumentParser(description="Sin 2017 planner tables, figures and scaling")
     ap.add_argument("out_dir", type=Path)

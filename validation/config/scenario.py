@@ -16,17 +16,15 @@ from pathlib import Path
 from typing import Annotated, Literal, Union
 
 import yaml
-from pydantic import (BaseModel, ConfigDict, Field, ValidationError, field_validator,
-                      model_validator)
-
-from .errors import InputError
-from .timeutil import iso_utc, parse_utc
-
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 # Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
 # computes nonsense, so they are refused before any propagation. Each is named in its field's
 # description, which `dragval schema` shows.
-WGS84_EQUATORIAL_RADIUS_M = 6378137.0  # the reference of every altitude here
+from .constants import WGS84_EQUATORIAL_RADIUS_M  # the reference of every altitude here
+from .errors import InputError
+from .timeutil import iso_utc, parse_utc
+
 R_E_KM = WGS84_EQUATORIAL_RADIUS_M / 1e3
 PERIGEE_FLOOR_KM = 120.0  # below it a CubeSat re-enters within about a revolution
 APOGEE_CEILING_KM = 5000.0  # a drag study far above the thermosphere is a typo
@@ -248,7 +246,7 @@ class PlannerSchedule(_Strict):
 Schedule = Annotated[Union[NominalSchedule, IntervalSchedule, CsvSchedule, PlannerSchedule],
                      Field(discriminator="kind")]
 
-from .planners.registry import PLANNER_METHODS  # noqa: E402  (the one list; imports only errors)
+from ..planners.registry import PLANNER_METHODS  # noqa: E402  (the one list; imports only errors)
 
 
 class Planner(_Strict):

@@ -16,13 +16,14 @@ from pathlib import Path
 
 import numpy as np
 
-from . import runtime
-from .atmosphere import build_atmosphere, weather_step_s
-from .forces import environment
-from .replay import propagate_satellite
-from .sampling import COLUMNS
-from .scenario import parse_scenario
-from .schedule import resolve_profiles
+from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
+from ..config.scenario import parse_scenario
+from ..config.schedule import resolve_profiles
+from ..orekit import runtime
+from ..orekit.atmosphere import build_atmosphere, weather_step_s
+from ..orekit.forces import environment
+from ..orekit.sampling import COLUMNS
+from ..runs.replay import propagate_satellite
 
 
 @dataclass(frozen=True)
@@ -60,7 +61,7 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
         rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]),
                                    stop_altitude_m=floor_km * 1e3)
         reached = rows[-1, t_col] < max_days * 86400.0 - 1.0
-        a0 = 6378137.0 + altitude_km * 1e3
+        a0 = WGS84_EQUATORIAL_RADIUS_M + altitude_km * 1e3
         return LifetimeSample(altitude_km, math.sqrt(env.mu_m3_s2 / a0),
                               float(rows[-1, t_col] / 86400.0) if reached else math.nan, bool(reached))
 
@@ -70,7 +71,7 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
 
 def fit_samples(samples: list[LifetimeSample]):
     """(c1_s, c2_s_per_m) from the samples that reached the floor."""
-    from .planners.li_mason.lifetime import fit_lifetime
+    from ..planners.li_mason.lifetime import fit_lifetime
 
     ok = [s for s in samples if s.reached_floor]
     if len(ok) < 2:

@@ -8,11 +8,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
+from ..config.scenario import PlannerSchedule, Scenario
+from ..config.schedule import intervals_from_frame
+from ..planners.adapters import PlanResult, plan_scenario, sat_name_schedule
 from .folder import PLANNED_SCHEDULE, PLANNED_TRAJECTORY, check_out
-from .planning import PlanResult, plan_scenario, sat_name_schedule
 from .replay import check_resources, replay
-from .scenario import PlannerSchedule, Scenario
-from .schedule import intervals_from_frame
 
 
 def run_scenario(scenario: Scenario, base: Path, out: Path, *,

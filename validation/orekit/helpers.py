@@ -1,4 +1,4 @@
-"""Java helpers from `jvm_src/` that make a replay cheaper, each with its plain-Orekit fallback.
+"""Java helpers from `jvm/` that make a replay cheaper, each with its plain-Orekit fallback.
 
 They are compiled at JVM start when a `javac` is on the PATH (runtime.compiled_helpers). The
 weather table, scheduled drag and fixed force parameters give the same numbers as the plain
@@ -50,7 +50,7 @@ def tabulated_field(provider, step_s: float = 3600.0):
 def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
     """Hipparchus's DormandPrince853Integrator; with javac, the same integrator computing its
     three dense-output stages only for steps that are interpolated (same bits; 7 % fewer force
-    evaluations at 600 s sampling, 9 % at daily sampling: jvm_src/DragvalDormandPrince853.java,
+    evaluations at 600 s sampling, 9 % at daily sampling: jvm/DragvalDormandPrince853.java,
     tests/test_jvm_helpers.py, reports/benchmarks.md)."""
     from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
 
@@ -92,7 +92,7 @@ def fixed_parameters(force):
 def nrlmsise00(weather, sun, earth):
     """NRLMSISE-00 (Orekit's model, all switches on, apparent local solar time, UT1) evaluated
     ~5x faster and within 1e-13 relative of Orekit's NRLMSISE00 above 123 km, that model
-    itself below (jvm_src/DragvalNRLMSISE00.java, tests/test_jvm_helpers.py); Orekit's
+    itself below (jvm/DragvalNRLMSISE00.java, tests/test_jvm_helpers.py); Orekit's
     NRLMSISE00 without javac."""
     from org.orekit.models.earth.atmosphere import NRLMSISE00
 

@@ -24,18 +24,33 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from . import metrics, runtime
-from .atmosphere import build_atmosphere, check_coverage, weather_grid_detector, weather_step_s
-from .errors import InputError
-from .forces import Environment, environment
-from .propagation import build_propagator, initial_orbit
-from .sampling import COLUMNS, make_sampler, sampler_values
-from .scenario import Scenario
-from .schedule import AreaProfile, resolve_profiles
-from .folder import (MANIFEST, METRICS, RESOLVED, RUN_FILES, TRAJECTORIES, PartialRun, Run, RunKey, RunLock,
-                     check_out, load_run, warn)
+from ..config.errors import InputError, warn
+from ..config.scenario import PlannerSchedule, Scenario
+from ..config.schedule import AreaProfile, resolve_profiles
+from ..config.timeutil import iso_utc, to_absolute_date, utc_timestamps
+from ..orekit import runtime
+from ..orekit.atmosphere import (
+    build_atmosphere,
+    check_coverage,
+    weather_grid_detector,
+    weather_step_s,
+)
+from ..orekit.forces import Environment, environment
+from ..orekit.propagation import build_propagator, initial_orbit
+from ..orekit.sampling import COLUMNS, make_sampler, sampler_values
+from . import metrics
+from .folder import (
+    MANIFEST,
+    METRICS,
+    RESOLVED,
+    RUN_FILES,
+    TRAJECTORIES,
+    PartialRun,
+    RunKey,
+    RunLock,
+    check_out,
+)
 from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
-from .timeutil import iso_utc, to_absolute_date, utc_timestamps
 
 # What one trajectory row costs, measured on the demo run (benchmarks/…; reports/benchmarks.md):
 # on disk in trajectories.parquet, and in memory while the run folder is assembled.
@@ -111,7 +126,7 @@ def code_digest() -> str:
     import hashlib
 
     h = hashlib.sha256()
-    root = Path(__file__).parent
+    root = Path(__file__).parents[1]  # the package: every layer
     for p in sorted(root.rglob("*")):
         if p.suffix in (".py", ".java", ".csv") and "__pycache__" not in p.parts:
             h.update(str(p.relative_to(root)).encode())
@@ -291,6 +306,10 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     while this process writes it. A run beyond MAX_ROWS needs `allow_large`.
     """
     out = Path(out)
+    if isinstance(scenario.schedule, PlannerSchedule) and intervals is None:
+        # its own schedule is empty: flown as it is, every satellite would stay at nominal area
+        raise InputError("schedule", "is {kind: planner}: replay needs the planned intervals",
+                         "call run_scenario (it plans, then replays) or pass intervals=")
     check_out(out, scenario.name)
     profiles = check_scenario(scenario, base, intervals, allow_large=allow_large)
     with RunLock(out):

@@ -14,10 +14,10 @@ from pathlib import Path
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
-from .errors import InputError
-from .replay import load_run
-from .scenario import _from_validation_error, read_yaml
-from .storage import write_text_atomic
+from ..config.errors import InputError
+from ..config.scenario import _from_validation_error, read_yaml
+from ..runs.folder import load_run
+from ..runs.storage import write_text_atomic
 
 DEFAULT_DIR = Path("reports/baselines")
 # The same scenario, code and data give the same bits, so the default only absorbs platform

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import jvm_helpers
-from .scenario import Density, Spacecraft, Truth
-from .schedule import AreaProfile
+from ..config.scenario import Density, Spacecraft, Truth
+from ..config.schedule import AreaProfile
+from . import helpers as jvm_helpers
 
 
 @dataclass(frozen=True)
@@ -79,7 +79,7 @@ def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date
     `end_s` (seconds from the epoch) are left out: they change nothing, and an event on the
     final date makes Adams-Moulton restart on an empty interval and fail.
 
-    With the Java helpers this is `DragvalScheduledDrag` (jvm_src/), whose cost does not grow
+    With the Java helpers this is `DragvalScheduledDrag` (jvm/), whose cost does not grow
     with the number of switches; Orekit's TimeSpanDragForce, the fallback, walks every span's
     driver at every evaluation (~10x slower per day with 80 switches:
     `benchmarks/bench_replay.py --part switches`). `extendable`
@@ -121,8 +121,11 @@ def srp_force(spacecraft: Spacecraft, env: Environment):
     is back at the no-eclipse error level. See reports/benchmarks.md, "SRP accuracy floor".
     One instance per satellite: the flux model caches the last Sun position it computed.
     """
-    from org.orekit.forces.radiation import (ConicallyShadowedLightFluxModel,
-                                             IsotropicRadiationSingleCoefficient, RadiationPressureModel)
+    from org.orekit.forces.radiation import (
+        ConicallyShadowedLightFluxModel,
+        IsotropicRadiationSingleCoefficient,
+        RadiationPressureModel,
+    )
     from org.orekit.propagation.events import EventDetectionSettings
     from org.orekit.utils import Constants
 

@@ -23,14 +23,23 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from .lifetime import LifetimeModel
-from .optimal_control import solve_optimal_control
-from .sbb import SbbResult, plan_sbb
-from .schedule import Plan, planned_timeseries, schedule_dataframe
-from .taylor import (ConstantDensity, ExponentialDensity, PhasingProblem, altitude_from_speed,
-                     eq4_speed, j2_nodal_rate, propagate, radius_from_speed, separation_rate,
-                     speed_from_altitude)
-from .utility import HyperbolicTangentUtility, UtilityBreakdown, total_utility
+from ..planners.li_mason.lifetime import LifetimeModel
+from ..planners.li_mason.optimal_control import solve_optimal_control
+from ..planners.li_mason.sbb import SbbResult, plan_sbb
+from ..planners.li_mason.schedule import Plan, planned_timeseries, schedule_dataframe
+from ..planners.li_mason.taylor import (
+    ConstantDensity,
+    ExponentialDensity,
+    PhasingProblem,
+    altitude_from_speed,
+    eq4_speed,
+    j2_nodal_rate,
+    propagate,
+    radius_from_speed,
+    separation_rate,
+    speed_from_altitude,
+)
+from ..planners.li_mason.utility import HyperbolicTangentUtility, UtilityBreakdown, total_utility
 
 DEFAULT_EPOCH_UTC = "2014-02-11T00:00:00Z"  # Flock 1 deployment season; the replay notes' epoch
 RAAN_AT_DAYS = 60.0
@@ -325,7 +334,7 @@ def sensitivity_table(problem: PhasingProblem | None = None) -> pd.DataFrame:
     """Planned Eq 12 totals (SBB and optimal, HBT) when one unpublished constant moves."""
     from dataclasses import replace
 
-    from .lifetime import analytic_lifetime_samples
+    from ..planners.li_mason.lifetime import analytic_lifetime_samples
 
     base = problem or PhasingProblem()
     cases = [("default", {}, HyperbolicTangentUtility(), LifetimeModel())]
@@ -361,13 +370,13 @@ def write_report(out_dir, replay: Callable | None = None, with_sensitivity: bool
     (9, 10 with a replay), the sensitivity table, and a JSON of measured numbers."""
     import json
 
-    from .lifetime import analytic_lifetime_samples, plot_lifetime_figure
+    from ..planners.li_mason.lifetime import analytic_lifetime_samples
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     problem, lifetime = PhasingProblem(), LifetimeModel()
     hbt = HyperbolicTangentUtility()
-    from .utility import InverseParabolicUtility, LinearUtility
+    from ..planners.li_mason.utility import InverseParabolicUtility, LinearUtility
 
     sbb = plan_sbb(problem, hbt, lifetime)
     optimal = {}
@@ -394,3 +403,25 @@ def write_report(out_dir, replay: Callable | None = None, with_sensitivity: bool
         (out / "sensitivity.md").write_text(_markdown(sens.round(2)))
     return {"table": table, "sbb": sbb, "optimal": optimal}
 
+
+def plot_lifetime_figure(velocities_m_s, lifetimes_s, model, path, title=None):
+    """Figure 1 analogue: lifetime (days) against circular speed (km/s), samples and fit."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    v = np.asarray(velocities_m_s, dtype=float)
+    grid = np.linspace(v.min(), v.max(), 200)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(v / 1e3, np.asarray(lifetimes_s) / 86400, "o", label="samples")
+    ax.plot(grid / 1e3, model(grid) / 86400, "-",
+            label=f"fit L = c1 exp(c2 v), c1 = {model.c1_s:.3e} s, c2 = {model.c2_s_per_m:.4g} s/m")
+    ax.set_xlabel("circular speed v (km/s)")
+    ax.set_ylabel("lifetime L (days)")
+    ax.set_title(title or "Lifetime against speed (Li & Mason Fig. 1 analogue)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

@@ -14,14 +14,14 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from . import runtime
-from .atmosphere import build_atmosphere, weather_grid_detector, weather_step_s
-from .forces import environment
-from .propagation import build_propagator, initial_orbit
-from .sampling import mean_circular_orbit, mean_converter
-from .scenario import Density, Scenario
-from .schedule import AreaProfile
-from .timeutil import to_absolute_date
+from ..config.scenario import Density, Scenario
+from ..config.schedule import AreaProfile
+from ..config.timeutil import to_absolute_date
+from ..orekit import runtime
+from ..orekit.atmosphere import build_atmosphere, weather_grid_detector, weather_step_s
+from ..orekit.forces import environment
+from ..orekit.propagation import build_propagator, initial_orbit
+from ..orekit.sampling import mean_circular_orbit, mean_converter
 
 
 class OrekitPlant:
@@ -64,7 +64,7 @@ class OrekitPlant:
     def __call__(self, state, u_m2, p, day: int):
         from org.orekit.forces.drag import IsotropicDrag
 
-        from .planners.sin2017.model import FleetState
+        from ..planners.sin2017.model import FleetState
 
         start = self.epoch.shiftedBy(day * p.dt_s)
         stop = self.epoch.shiftedBy((day + 1) * p.dt_s)

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from . import jvm_helpers, runtime
-from .errors import InputError
-from .scenario import ConstantDensity, Density, VariableDensity
-from .timeutil import iso_utc, to_absolute_date
+from ..config.errors import InputError
+from ..config.scenario import ConstantDensity, Density, VariableDensity
+from ..config.timeutil import iso_utc, to_absolute_date
+from . import helpers as jvm_helpers
+from . import runtime
 
 # SimpleExponentialAtmosphere with this scale height varies by 2e-10 relative over 200 km:
 # constant for every purpose, and it keeps Orekit's co-rotating atmosphere velocity.
@@ -81,8 +82,12 @@ def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None)
     `sun` defaults to Orekit's; `span` (start, end, utc) lets NRLMSISE-00 read its space weather
     from a table of that span (jvm_helpers.tabulated_weather: same numbers, ~20 % faster)."""
     from org.orekit.bodies import CelestialBodyFactory
-    from org.orekit.models.earth.atmosphere import (DTM2000, JB2008, HarrisPriester,
-                                                    SimpleExponentialAtmosphere)
+    from org.orekit.models.earth.atmosphere import (
+        DTM2000,
+        JB2008,
+        HarrisPriester,
+        SimpleExponentialAtmosphere,
+    )
 
     if isinstance(density, ConstantDensity):
         fast = jvm_helpers.constant_atmosphere(earth.getBodyFrame(), density.rho_kg_m3)

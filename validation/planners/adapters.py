@@ -17,17 +17,23 @@ from typing import Callable
 
 import pandas as pd
 
-from . import planning_sin2017
-from .errors import InfeasiblePlan, InputError
-from .planners.registry import (LI_MASON_METHODS, SIN2017_METHODS, PlanResult, check_circular,
-                                horizon_days, planner_options)
-from .propagation import WGS84_EQUATORIAL_RADIUS_M
-from .scenario import Scenario
+from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
+from ..config.errors import InfeasiblePlan, InputError
+from ..config.scenario import Scenario
+from .registry import (
+    LI_MASON_METHODS,
+    SIN2017_METHODS,
+    PlanResult,
+    check_circular,
+    horizon_days,
+    planner_options,
+)
+from .sin2017 import adapter as planning_sin2017
 
 
 def _altitude_m(scenario: Scenario) -> float:
     """The start altitude, refused outside the Taylor model's range (`taylor.VALID_ALTITUDE_M`)."""
-    from .planners.li_mason.taylor import VALID_ALTITUDE_M
+    from .li_mason.taylor import VALID_ALTITUDE_M
 
     orbit = scenario.fleet.orbit
     check_circular(orbit, "Li & Mason's Taylor model")
@@ -56,7 +62,7 @@ def _build(cls, field_name: str, params: dict):
 # --- Li & Mason 2014 ----------------------------------------------------------------------------
 
 def li_mason_problem(scenario: Scenario):
-    from .planners.li_mason.taylor import ConstantDensity, PhasingProblem, Spacecraft
+    from .li_mason.taylor import ConstantDensity, PhasingProblem, Spacecraft
 
     if scenario.fleet.count is None and any(
             s.offsets != type(s.offsets)() for s in scenario.fleet.members()):
@@ -81,8 +87,7 @@ def li_mason_problem(scenario: Scenario):
 
 
 def li_mason_utility(scenario: Scenario):
-    from .planners.li_mason.utility import (HyperbolicTangentUtility, InverseParabolicUtility,
-                                            LinearUtility)
+    from .li_mason.utility import HyperbolicTangentUtility, InverseParabolicUtility, LinearUtility
 
     spec = scenario.utility
     kind = spec.kind if spec else "hbt"
@@ -92,7 +97,7 @@ def li_mason_utility(scenario: Scenario):
 
 
 def li_mason_lifetime(scenario: Scenario):
-    from .planners.li_mason.lifetime import LifetimeModel
+    from .li_mason.lifetime import LifetimeModel
 
     if scenario.lifetime is None:
         return LifetimeModel()
@@ -100,9 +105,9 @@ def li_mason_lifetime(scenario: Scenario):
 
 
 def _plan_li_mason(scenario: Scenario) -> PlanResult:
-    from .planners.li_mason.optimal_control import solve_optimal_control
-    from .planners.li_mason.sbb import plan_sbb
-    from .planners.li_mason.schedule import planned_timeseries, schedule_dataframe
+    from .li_mason.optimal_control import solve_optimal_control
+    from .li_mason.sbb import plan_sbb
+    from .li_mason.schedule import planned_timeseries, schedule_dataframe
 
     problem, opts = li_mason_problem(scenario)
     utility, lifetime = li_mason_utility(scenario), li_mason_lifetime(scenario)
@@ -129,8 +134,8 @@ def _plan_li_mason(scenario: Scenario) -> PlanResult:
 def _check_li_mason(scenario: Scenario) -> None:
     """Input checks and the planner's own analytic reachability bound, without solving: the
     plans take 23 s (SBB) to 28-42 s (optimal) on the paper's scenarios."""
-    from .planners.li_mason.optimal_control import check_horizon
-    from .planners.li_mason.sbb import t1_range
+    from .li_mason.optimal_control import check_horizon
+    from .li_mason.sbb import t1_range
 
     problem, _ = li_mason_problem(scenario)
     li_mason_utility(scenario)
@@ -188,7 +193,7 @@ def plan_scenario(scenario: Scenario) -> PlanResult:
 def _solver_failure_is_input(scenario: Scenario):
     """A solver that gives up (HiGHS status, a bound broken by an "optimal" answer) does so on
     settings the user chose, e.g. eps_theta_deg: 90; say so in one line instead of a traceback."""
-    from .planners.sin2017.lp import PlannerError
+    from .sin2017.lp import PlannerError
 
     try:
         yield

@@ -1,0 +1,2 @@
+"""Layer 4: operating dragval: nightly runs against baselines.
+"""

@@ -1,0 +1,2 @@
+"""Layer 3: a run from scenario to run folder (replay, pipeline, metrics, the run-folder contract).
+"""
