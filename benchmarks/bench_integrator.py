@@ -31,6 +31,7 @@ from validation.orekit.atmosphere import build_atmosphere, weather_step_s  # noq
 from validation.orekit.forces import environment  # noqa: E402
 from validation.orekit.propagation import integrator as make_integrator  # noqa: E402
 from validation.runs.replay import propagate_satellite  # noqa: E402
+from validation.runs.specs import density_spec  # noqa: E402
 
 DP853 = "dormand_prince_853"
 SETTINGS = [
@@ -83,7 +84,7 @@ def run(days, model, setting, env):
 
     sc = parse_scenario(doc(days, model, *setting))
     (profile,) = resolve_profiles(sc, ROOT)
-    atm = build_atmosphere(sc.truth.density[0], env.earth)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth)
     count = Count()
     built = []
 
@@ -95,7 +96,7 @@ def run(days, model, setting, env):
     try:
         t0 = time.process_time()
         rows = propagate_satellite(sc, 0, profile, atm, env, step_handlers=[count],
-                                   weather_step_s=weather_step_s(sc.truth.density[0]))
+                                   weather_step_s=weather_step_s(density_spec(sc.truth.density[0])))
         cpu = time.process_time() - t0
     finally:
         propagation.integrator = make_integrator

@@ -25,6 +25,7 @@ from validation import load_run, metrics  # noqa: E402
 from validation.config.scenario import parse_scenario  # noqa: E402
 from validation.orekit import runtime  # noqa: E402
 from validation.runs.replay import replay  # noqa: E402
+from validation.runs.specs import density_spec  # noqa: E402
 
 OUT_JSON = ROOT / "reports" / "benchmarks" / "replay.json"
 
@@ -204,7 +205,7 @@ def _best_cpu(sc, profile, atm, env):
     cpus = []
     for _ in range(REPEATS):
         t0 = time.process_time()
-        rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]))
+        rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(density_spec(sc.truth.density[0])))
         cpus.append(time.process_time() - t0)
     return rows, min(cpus)
 
@@ -235,7 +236,7 @@ def switches(quick: bool) -> dict:
                          for k in range(n)]
             sc = parse_scenario(fleet_doc("sw", 1, days, density, step_s=600.0, intervals=intervals))
             (profile,) = resolve_profiles(sc, ROOT)
-            atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+            atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
             row = {"density": label, "switches": len(profile.switch_s)}
             for name, fn in (("scheduled_drag", helper), ("time_span_drag_force", lambda *a: None)):
                 jvm_helpers.scheduled_drag = fn
@@ -268,7 +269,7 @@ def eop(quick: bool) -> dict:
     final = {}
     for simple in (True, False, True):  # the first pass also warms the JIT
         env = environment(simple_eop=simple)
-        atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+        atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
         rows, cpu_s = _best_cpu(sc, profile, atm, env)
         final[simple] = rows[-1, 2:5]
         out["cpu_ms_per_day_simple_eop" if simple else "cpu_ms_per_day_tidal_eop"] = 1e3 * cpu_s / days

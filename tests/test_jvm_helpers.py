@@ -9,7 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from validation.config.scenario import ConstantDensity, VariableDensity, parse_scenario
+from validation.config.scenario import parse_scenario
+from validation.orekit.spec import DensitySpec
+from validation.runs.specs import density_spec
 
 SPAN = ("2014-02-09T00:00:00Z", "2014-02-14T00:00:00Z")
 
@@ -68,7 +70,7 @@ def test_weather_table_reproduces_cssi_exactly(helpers, span):
     from validation.orekit.atmosphere import space_weather
     from validation.orekit.helpers import tabulated_weather
 
-    cssi = space_weather(VariableDensity(mode="variable", model="nrlmsise00"))
+    cssi = space_weather(DensitySpec("nrlmsise00"))
     start, end, dates = _dates(400, span=span)
     if span == LEAP_SPAN:
         utc = TimeScalesFactory.getUTC()
@@ -234,7 +236,7 @@ def test_constant_atmosphere_matches_flat_exponential(helpers):
     from validation.orekit.forces import environment
 
     env = environment()
-    fast = build_atmosphere(ConstantDensity(mode="constant", rho_kg_m3=3.1e-12), env.earth)
+    fast = build_atmosphere(DensitySpec("constant", 3.1e-12), env.earth)
     plain = SimpleExponentialAtmosphere(env.earth, 3.1e-12, 400e3, 1e15)
     assert fast.getClass().getSimpleName() == "DragvalConstantAtmosphere"
     _, _, dates = _dates(20)
@@ -251,7 +253,7 @@ def _nrlmsise_pair():
     from validation.orekit.forces import environment
 
     env = environment()
-    fast = build_atmosphere(VariableDensity(mode="variable", model="nrlmsise00"), env.earth, sun=env.sun)
+    fast = build_atmosphere(DensitySpec("nrlmsise00"), env.earth, sun=env.sun)
     assert fast.getClass().getSimpleName() == "DragvalNRLMSISE00"
     return env, fast, fast.getExact()
 
@@ -323,7 +325,7 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers):
 
     def run():
         env = environment()
-        atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun, span=(start, end, env.utc))
+        atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun, span=(start, end, env.utc))
         return env, propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
 
     fast_env, fast = run()
@@ -360,7 +362,7 @@ def test_scheduled_drag_gives_time_span_drag_bits(helpers):
     profile = resolve_profiles(sc, Path("."))[0]
     assert len(profile.switch_s) == 24
     env = environment()
-    atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
     fast = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
     real = jvm_helpers.scheduled_drag
     jvm_helpers.scheduled_drag = lambda *args: None
@@ -399,7 +401,7 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
     sc = parse_scenario(doc)
     profile = resolve_profiles(sc, Path("."))[0]
     env = environment()
-    atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
     real = propagation.integrator
     built = []
 
@@ -435,7 +437,7 @@ def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
     sc = parse_scenario(doc)
     profile = resolve_profiles(sc, Path("."))[0]
     env = environment()
-    atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
     wrapped = []
     real = jvm_helpers.fixed_parameters
 

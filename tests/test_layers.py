@@ -117,3 +117,14 @@ def test_planners_are_pure():
         assert not any(t.startswith(("validation.orekit", "validation.runs", "validation.reports"))
                        for t in GRAPH[module]), module
     assert not offences
+
+
+def test_the_orekit_layer_takes_plain_values_not_the_schema():
+    """orekit/ is built from orekit.spec values; runs.specs is the one place that makes them."""
+    schema = "validation.config.scenario"
+    assert not sorted(m for m in GRAPH if m.startswith("validation.orekit") and schema in GRAPH[m])
+    specs = {"DensitySpec", "SpacecraftSpec", "IntegratorSpec", "ForceModelSpec", "OrbitSpec"}
+    makers = sorted({m for m, path in MODULES.items() for node in ast.walk(ast.parse(path.read_text()))
+                     if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                     and node.func.id in specs})
+    assert makers == ["validation.runs.specs"]

@@ -14,6 +14,7 @@ from conftest import BASE_SCENARIO
 from validation import load_run, metrics
 from validation.config.scenario import parse_scenario
 from validation.orekit.sampling import COLUMNS, make_sampler
+from validation.runs.specs import density_spec
 
 replay_module = importlib.import_module("validation.runs.replay")
 
@@ -43,7 +44,7 @@ def _propagate(scenario, with_drag: bool, monkeypatch, *, compiled=None, mean_de
 
     monkeypatch.setattr(replay_module, "make_sampler", sampler)
     env = environment()
-    atmosphere = build_atmosphere(scenario.truth.density[0], env.earth) if with_drag else None
+    atmosphere = build_atmosphere(density_spec(scenario.truth.density[0]), env.earth) if with_drag else None
     profile = resolve_profiles(scenario, Path("."))[0]
     return replay_module.propagate_satellite(scenario, 0, profile, atmosphere, env), env
 

@@ -6,12 +6,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from validation.config.scenario import ConstantDensity, VariableDensity, parse_scenario
+from validation.config.scenario import parse_scenario
 from validation.config.schedule import resolve_profiles
 from validation.orekit.atmosphere import build_atmosphere
 from validation.orekit.forces import environment
 from validation.orekit.sampling import COLUMNS
+from validation.orekit.spec import DensitySpec
 from validation.runs.replay import propagate_satellite
+from validation.runs.specs import force_model_spec, member_orbit
 
 C = {name: k for k, name in enumerate(COLUMNS)}
 
@@ -34,7 +36,7 @@ def _still_atmosphere(rho, env):
 
     still = OneAxisEllipsoid(Constants.WGS84_EARTH_EQUATORIAL_RADIUS, Constants.WGS84_EARTH_FLATTENING,
                              env.inertial)
-    return build_atmosphere(ConstantDensity(mode="constant", rho_kg_m3=rho), still)
+    return build_atmosphere(DensitySpec("constant", rho), still)
 
 
 def _orbit_mean(t, y, period):
@@ -144,8 +146,8 @@ def test_two_body_energy_is_conserved(orekit, integrator):
     doc["duration_days"] = 1
     sc = parse_scenario(doc)
     env = environment()
-    built = make_integrator(sc.truth.integrator, initial_orbit(
-        sc.fleet.orbit, sc.fleet.members()[0].offsets, to_absolute_date(sc.epoch_utc), env))
+    built = make_integrator(force_model_spec(sc.truth).integrator, initial_orbit(
+        member_orbit(sc, 0), to_absolute_date(sc.epoch_utc), env))
     expected = {"dormand_prince_853": "Dormand-Prince 8 (5, 3)", "adams_moulton": "Adams-Moulton",
                 "gragg_bulirsch_stoer": "Gragg-Bulirsch-Stoer"}[sc.truth.integrator.type]
     assert built.getName() == expected
@@ -189,7 +191,7 @@ def test_constant_mode_density(orekit, altitude_km):
     from validation.config.timeutil import parse_utc, to_absolute_date
 
     env = environment()
-    atm = build_atmosphere(ConstantDensity(mode="constant", rho_kg_m3=3.1e-12), env.earth)
+    atm = build_atmosphere(DensitySpec("constant", 3.1e-12), env.earth)
     date = to_absolute_date(parse_utc("2014-02-11T00:00:00Z"))
     point = env.earth.transform(GeodeticPoint(math.radians(30.0), math.radians(45.0), altitude_km * 1e3))
     rho = atm.getDensity(date, env.earth.getBodyFrame().getStaticTransformTo(env.inertial, date)
@@ -210,7 +212,7 @@ def test_variable_models_give_plausible_density_at_400km(orekit, model):
     from validation.config.timeutil import parse_utc, to_absolute_date
 
     env = environment()
-    atm = build_atmosphere(VariableDensity(mode="variable", model=model), env.earth)
+    atm = build_atmosphere(DensitySpec(model), env.earth)
     date = to_absolute_date(parse_utc("2014-02-11T12:00:00Z"))
     values = []
     for lat, lon in [(0.0, 0.0), (51.6, 0.0), (0.0, 180.0)]:

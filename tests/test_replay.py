@@ -16,6 +16,7 @@ import yaml
 from validation import load_run, metrics
 from validation.config.scenario import parse_scenario
 from validation.runs.replay import replay
+from validation.runs.specs import density_spec
 
 EXPECTED_COLUMNS = {
     "time_utc", "elapsed_s", "case", "satellite", "sat_index", "x_m", "y_m", "z_m", "vx_m_s",
@@ -123,7 +124,7 @@ def test_java_and_python_samplers_agree_bit_for_bit(orekit, monkeypatch):
     sc = parse_scenario(dict(BASE_SCENARIO, duration_days=0.4))
     env = environment()
     profile = resolve_profiles(sc, Path("."))[0]
-    atm = build_atmosphere(sc.truth.density[0], env.earth)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth)
     java = propagate_satellite(sc, 0, profile, atm, env)
     real = replay_module.make_sampler
     monkeypatch.setattr(replay_module, "make_sampler", lambda compiled, *args: real(False, *args))
@@ -210,7 +211,7 @@ def test_replay_bits_do_not_depend_on_what_the_process_computed_before(orekit):
     elsewhere = to_absolute_date(sc.epoch_utc).shiftedBy(-0.37 * 86400.0)
 
     def run(env):
-        return propagate_satellite(sc, 0, profile, build_atmosphere(sc.truth.density[0], env.earth), env)
+        return propagate_satellite(sc, 0, profile, build_atmosphere(density_spec(sc.truth.density[0]), env.earth), env)
 
     clean = run(environment())
     polluted = environment()

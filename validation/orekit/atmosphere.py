@@ -5,10 +5,10 @@ from __future__ import annotations
 from datetime import datetime
 
 from ..config.errors import InputError
-from ..config.scenario import ConstantDensity, Density, VariableDensity
 from ..config.timeutil import iso_utc, to_absolute_date
 from . import helpers as jvm_helpers
 from . import runtime
+from .spec import DensitySpec
 
 # SimpleExponentialAtmosphere with this scale height varies by 2e-10 relative over 200 km:
 # constant for every purpose, and it keeps Orekit's co-rotating atmosphere velocity.
@@ -36,26 +36,23 @@ def _jb2008_data():
     return J(J.DEFAULT_SUPPORTED_NAMES_SOLFSMY, J.DEFAULT_SUPPORTED_NAMES_DTC)
 
 
-def space_weather(density: Density):
+def space_weather(density: DensitySpec):
     """The space-weather provider a variable model reads, or None when it needs none."""
-    if isinstance(density, VariableDensity):
-        if density.model in ("nrlmsise00", "dtm2000"):
-            return _cssi()
-        if density.model == "jb2008":
-            return _jb2008_data()
+    if density.model in ("nrlmsise00", "dtm2000"):
+        return _cssi()
+    if density.model == "jb2008":
+        return _jb2008_data()
     return None
 
 
-def weather_step_s(density: Density) -> float | None:
+def weather_step_s(density: DensitySpec) -> float | None:
     """Cadence at which a model's space-weather inputs jump (None: they do not).
 
     CSSI Ap is 3-hourly (F10.7 daily, on the same grid); JB2008's DTC is hourly. A jump inside an
     integration step costs accuracy the error control cannot see: ending steps on the grid
     halved the 10-day position error at the default tolerance (measured, reports/benchmarks.md).
     """
-    if isinstance(density, VariableDensity):
-        return {"nrlmsise00": 10800.0, "dtm2000": 10800.0, "jb2008": 3600.0}.get(density.model)
-    return None
+    return {"nrlmsise00": 10800.0, "dtm2000": 10800.0, "jb2008": 3600.0}.get(density.model)
 
 
 def weather_grid_detector(step_s: float, start, end, utc):
@@ -76,7 +73,7 @@ def weather_grid_detector(step_s: float, start, end, utc):
     return detector
 
 
-def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None):
+def build_atmosphere(density: DensitySpec, earth, weather=None, sun=None, span=None):
     """An Orekit Atmosphere for one density case. `earth` is the body whose frame the
     atmosphere rotates with (ITRF for the truth model; an inertial frame gives a still one).
     `sun` defaults to Orekit's; `span` (start, end, utc) lets NRLMSISE-00 read its space weather
@@ -89,7 +86,7 @@ def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None)
         SimpleExponentialAtmosphere,
     )
 
-    if isinstance(density, ConstantDensity):
+    if density.constant:
         fast = jvm_helpers.constant_atmosphere(earth.getBodyFrame(), density.rho_kg_m3)
         if fast is not None:
             return fast
@@ -107,7 +104,7 @@ def build_atmosphere(density: Density, earth, weather=None, sun=None, span=None)
     return cls(weather, sun, earth)
 
 
-def check_coverage(density: Density, start: datetime, end: datetime, field: str) -> None:
+def check_coverage(density: DensitySpec, start: datetime, end: datetime, field: str) -> None:
     """Fail before propagating when the data lack the space weather the model needs, or the
     run leaves it."""
     from jpype import JException

@@ -1,12 +1,12 @@
-"""The truth model's forces, built from a scenario's `truth` block."""
+"""The truth model's forces, built from plain values (orekit.spec)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..config.scenario import Density, Spacecraft, Truth
 from ..config.schedule import AreaProfile
 from . import helpers as jvm_helpers
+from .spec import ForceModelSpec, SpacecraftSpec
 
 
 @dataclass(frozen=True)
@@ -61,18 +61,18 @@ def environment(simple_eop: bool = True) -> Environment:
     )
 
 
-def gravity_force(truth: Truth, env: Environment):
+def gravity_force(forces: ForceModelSpec, env: Environment):
     """Holmes-Featherstone field beyond the central term, or None for point-mass gravity."""
     from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
     from org.orekit.forces.gravity.potential import GravityFieldFactory
 
-    if truth.gravity.degree < 2:
+    if forces.gravity_degree < 2:
         return None
-    provider = GravityFieldFactory.getNormalizedProvider(truth.gravity.degree, truth.gravity.order)
+    provider = GravityFieldFactory.getNormalizedProvider(forces.gravity_degree, forces.gravity_order)
     return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), jvm_helpers.tabulated_field(provider))
 
 
-def drag_force(atmosphere, spacecraft: Spacecraft, profile: AreaProfile, to_date, end_s=None,
+def drag_force(atmosphere, spacecraft: SpacecraftSpec, profile: AreaProfile, to_date, end_s=None,
                extendable: bool = False):
     """Drag whose area follows the schedule, with a date detector on every switch, so integrator
     steps end exactly there instead of smearing the change over a step. Switches at or after
@@ -112,7 +112,7 @@ _ECLIPSE_MAX_CHECK_S = 300.0
 _ECLIPSE_THRESHOLD_S = 1e-3
 
 
-def srp_force(spacecraft: Spacecraft, env: Environment):
+def srp_force(spacecraft: SpacecraftSpec, env: Environment):
     """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth.
 
     Not `SolarRadiationPressure(sun, ellipsoid, ...)`: with the oblate Earth it set an accuracy
@@ -136,20 +136,20 @@ def srp_force(spacecraft: Spacecraft, env: Environment):
     return RadiationPressureModel(flux, sensitive)
 
 
-def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atmosphere,
+def force_models(spec: ForceModelSpec, spacecraft: SpacecraftSpec, profile: AreaProfile, atmosphere,
                  env: Environment, to_date, end_s=None, extendable_drag: bool = False) -> list:
     """All forces for one satellite, in a fixed order (the order changes summation, so bits)."""
     from org.orekit.forces.gravity import ThirdBodyAttraction
 
     forces = []
-    gravity = gravity_force(truth, env)
+    gravity = gravity_force(spec, env)
     if gravity is not None:
         forces.append(gravity)
-    if truth.third_bodies.sun:
+    if spec.sun:
         forces.append(ThirdBodyAttraction(env.sun))
-    if truth.third_bodies.moon:
+    if spec.moon:
         forces.append(ThirdBodyAttraction(env.moon))
-    if truth.srp.enabled and spacecraft.srp_area_m2 > 0:
+    if spec.srp and spacecraft.srp_area_m2 > 0:
         forces.append(srp_force(spacecraft, env))
     forces = [jvm_helpers.fixed_parameters(f) for f in forces]
     if atmosphere is not None:
@@ -157,4 +157,4 @@ def force_models(truth: Truth, spacecraft: Spacecraft, profile: AreaProfile, atm
     return forces
 
 
-__all__ = ["Environment", "environment", "force_models", "Density"]
+__all__ = ["Environment", "environment", "force_models"]

@@ -2,42 +2,31 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
-from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
-from ..config.scenario import InitialOrbit, Integrator, OrbitOffsets, Spacecraft, Truth
 from ..config.schedule import AreaProfile
 from . import helpers as jvm_helpers
 from .forces import Environment, force_models
+from .spec import ForceModelSpec, IntegratorSpec, OrbitSpec, SpacecraftSpec
 
 
-def semi_major_axis_m(orbit: InitialOrbit, offsets: OrbitOffsets) -> float:
-    if orbit.semi_major_axis_km is not None:
-        return (orbit.semi_major_axis_km + offsets.altitude_km) * 1e3
-    return WGS84_EQUATORIAL_RADIUS_M + (orbit.altitude_km + offsets.altitude_km) * 1e3
-
-
-def initial_orbit(orbit: InitialOrbit, offsets: OrbitOffsets, date, env: Environment):
-    """Osculating Keplerian elements in GCRF at the epoch."""
+def initial_orbit(orbit: OrbitSpec, date, env: Environment):
+    """The Orekit orbit of `orbit` (GCRF, true anomaly) at `date`."""
     from org.orekit.orbits import KeplerianOrbit, PositionAngleType
 
-    u = math.radians(orbit.arg_latitude_deg + offsets.arg_latitude_deg)
-    w = math.radians(orbit.arg_perigee_deg)
+    w = orbit.arg_perigee_rad
     return KeplerianOrbit(
-        semi_major_axis_m(orbit, offsets), orbit.eccentricity,
-        math.radians(orbit.inclination_deg + offsets.inclination_deg), w,
-        math.radians(orbit.raan_deg + offsets.raan_deg), u - w,
-        PositionAngleType.TRUE, env.inertial, date, env.mu_m3_s2)
+        orbit.sma_m, orbit.eccentricity, orbit.inclination_rad, w, orbit.raan_rad,
+        orbit.arg_latitude_rad - w, PositionAngleType.TRUE, env.inertial, date, env.mu_m3_s2)
 
 
-def _orbit_type(settings: Integrator):
+def _orbit_type(settings: IntegratorSpec):
     from org.orekit.orbits import OrbitType
 
     return {"cartesian": OrbitType.CARTESIAN, "equinoctial": OrbitType.EQUINOCTIAL}[settings.orbit_type]
 
 
-def integrator(settings: Integrator, orbit):
+def integrator(settings: IntegratorSpec, orbit):
     from org.hipparchus.ode.nonstiff import AdamsMoultonIntegrator, GraggBulirschStoerIntegrator
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import ToleranceProvider
@@ -67,21 +56,21 @@ class SatelliteJob:
         return self.sampler
 
 
-def build_propagator(truth: Truth, spacecraft: Spacecraft, orbit, profile: AreaProfile,
+def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, profile: AreaProfile,
                      atmosphere, env: Environment, to_date, end_s=None, extendable_drag: bool = False):
     from org.orekit.attitudes import FrameAlignedProvider
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
     from org.orekit.propagation.numerical import NumericalPropagator
 
-    prop = NumericalPropagator(integrator(truth.integrator, orbit))
-    prop.setOrbitType(_orbit_type(truth.integrator))
+    prop = NumericalPropagator(integrator(spec.integrator, orbit))
+    prop.setOrbitType(_orbit_type(spec.integrator))
     prop.setPositionAngleType(PositionAngleType.TRUE)
     # Every force here is attitude-independent (isotropic drag and SRP); aligning the attitude
     # with the propagation frame spares Orekit's default (EME2000) a frame transform per
     # evaluation (~3 % of a replay, JFR profile).
     prop.setAttitudeProvider(FrameAlignedProvider(env.inertial))
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
-    for force in force_models(truth, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag):
+    for force in force_models(spec, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag):
         prop.addForceModel(force)
     return prop

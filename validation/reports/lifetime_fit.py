@@ -24,6 +24,7 @@ from ..orekit.atmosphere import build_atmosphere, weather_step_s
 from ..orekit.forces import environment
 from ..orekit.sampling import COLUMNS
 from ..runs.replay import propagate_satellite
+from ..runs.specs import density_specs
 
 
 @dataclass(frozen=True)
@@ -56,9 +57,10 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
 
     def one(altitude_km: float) -> LifetimeSample:
         sc = decay_scenario(altitude_km, epoch, max_days, density, spacecraft)
-        atm = build_atmosphere(sc.truth.density[0], env.earth, sun=env.sun)
+        (case,) = density_specs(sc)
+        atm = build_atmosphere(case, env.earth, sun=env.sun)
         (profile,) = resolve_profiles(sc, Path("."))
-        rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(sc.truth.density[0]),
+        rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(case),
                                    stop_altitude_m=floor_km * 1e3)
         reached = rows[-1, t_col] < max_days * 86400.0 - 1.0
         a0 = WGS84_EQUATORIAL_RADIUS_M + altitude_km * 1e3

@@ -22,12 +22,14 @@ from ..orekit.atmosphere import build_atmosphere, weather_grid_detector, weather
 from ..orekit.forces import environment
 from ..orekit.propagation import build_propagator, initial_orbit
 from ..orekit.sampling import mean_circular_orbit, mean_converter
+from .specs import density_spec, force_model_spec, member_orbit, spacecraft_spec
 
 
 class OrekitPlant:
     """Callable `plant(state, u_m2, p, day) -> FleetState` for `planners.sin2017.mpc.run_mpc`."""
 
     def __init__(self, scenario: Scenario, density: Density, threads: int = 2):
+        """`density`: one of the scenario's `truth.density` cases (a schema object)."""
         runtime.start()
         from org.orekit.forces.drag import TimeSpanDragForce
 
@@ -36,14 +38,16 @@ class OrekitPlant:
         self.epoch = to_absolute_date(scenario.epoch_utc)
         sc = scenario.spacecraft
         nominal = AreaProfile(sc.area_nominal_m2, (), ())
+        density = density_spec(density)
         step = weather_step_s(density)
         end = self.epoch.shiftedBy(scenario.duration_days * 86400.0)
         atm = build_atmosphere(density, env.earth, sun=env.sun, span=(self.epoch, end, env.utc))
+        forces, spacecraft = force_model_spec(scenario.truth), spacecraft_spec(sc)
         self.props, self.drags, self.converters = [], [], []
         self.area = np.full(len(scenario.fleet.members()), sc.area_nominal_m2)
-        for member in scenario.fleet.members():
-            orbit = initial_orbit(scenario.fleet.orbit, member.offsets, self.epoch, env)
-            prop = build_propagator(scenario.truth, sc, orbit, nominal, atm, env, None, extendable_drag=True)
+        for k in range(len(scenario.fleet.members())):
+            orbit = initial_orbit(member_orbit(scenario, k), self.epoch, env)
+            prop = build_propagator(forces, spacecraft, orbit, nominal, atm, env, None, extendable_drag=True)
             if step:
                 detector = weather_grid_detector(step, self.epoch, end, env.utc)
                 if detector is not None:

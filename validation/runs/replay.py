@@ -38,6 +38,7 @@ from ..orekit.atmosphere import (
 from ..orekit.forces import Environment, environment
 from ..orekit.propagation import build_propagator, initial_orbit
 from ..orekit.sampling import COLUMNS, make_sampler, sampler_values
+from ..orekit.spec import DensitySpec
 from . import metrics
 from .folder import (
     MANIFEST,
@@ -50,6 +51,7 @@ from .folder import (
     RunLock,
     check_out,
 )
+from .specs import density_specs, force_model_spec, member_orbit, spacecraft_spec
 from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
 
 # What one trajectory row costs, measured on the demo run (benchmarks/…; reports/benchmarks.md):
@@ -113,7 +115,7 @@ def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
     check_resources(scenario, allow_large)
     profiles = resolve_profiles(scenario, base, intervals)
     runtime.start()
-    for k, density in enumerate(scenario.truth.density):
+    for k, density in enumerate(density_specs(scenario)):
         check_coverage(density, scenario.epoch_utc, scenario.end_utc, f"truth.density[{k}]")
     return profiles
 
@@ -192,9 +194,9 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     epoch = to_absolute_date(scenario.epoch_utc)
     duration_s = scenario.duration_days * 86400.0
     n_rows = samples_per_satellite(scenario)
-    member = scenario.fleet.members()[sat_index]
-    orbit = initial_orbit(scenario.fleet.orbit, member.offsets, epoch, env)
-    prop = build_propagator(scenario.truth, scenario.spacecraft, orbit, profile, atmosphere, env,
+    orbit = initial_orbit(member_orbit(scenario, sat_index), epoch, env)
+    prop = build_propagator(force_model_spec(scenario.truth), spacecraft_spec(scenario.spacecraft),
+                            orbit, profile, atmosphere, env,
                             lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s)
     sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atmosphere, env.utc,
                            n_rows, scenario.truth.gravity.degree)
@@ -229,12 +231,12 @@ def _shared(key, make):
         return _process_env[key]
 
 
-def _case_atmosphere(scenario: Scenario, density, env: Environment):
+def _case_atmosphere(scenario: Scenario, density: DensitySpec, env: Environment):
     """One atmosphere per density case and run span, shared by the case's satellites: the
     space-weather caches are thread-safe, and the weather table covers the span."""
     start = to_absolute_date(scenario.epoch_utc)
     end = start.shiftedBy(scenario.duration_days * 86400.0)
-    key = ("atm", density.model_dump_json(), scenario.epoch_utc, scenario.duration_days)
+    key = ("atm", density, scenario.epoch_utc, scenario.duration_days)
     return _shared(key, lambda: build_atmosphere(density, env.earth, sun=env.sun,
                                                  span=(start, end, env.utc)))
 
@@ -250,7 +252,7 @@ def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
     profiles = resolve_profiles(scenario, Path(base), intervals)
     runtime.start()
     env = _shared(("env", scenario.epoch_utc), environment)
-    density = next(d for d in scenario.truth.density if d.label == case)
+    density = next(d for d in density_specs(scenario) if d.label == case)
     atm = _case_atmosphere(scenario, density, env)
     values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
                                  weather_step_s=weather_step_s(density))
@@ -261,7 +263,7 @@ def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
 @dataclass
 class _Task:
     case: str
-    density: object
+    density: DensitySpec
     sat_index: int
     name: str
     piece: str
@@ -315,7 +317,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     with RunLock(out):
         staging = PartialRun(out, run_key(scenario, intervals), scenario.name)
         tasks = [_Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
-                 for d in scenario.truth.density for k, m in enumerate(scenario.fleet.members())]
+                 for d in density_specs(scenario) for k, m in enumerate(scenario.fleet.members())]
         todo = _unfinished(staging, tasks, samples_per_satellite(scenario))
         started = datetime.now(timezone.utc)
         wall0 = time.perf_counter()
@@ -361,7 +363,7 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
     env = _shared(("env", scenario.epoch_utc), environment)
     tracker = _Progress(len(tasks) * scenario.duration_days, scenario.sample_step_s, progress)
     tracker.done_days = (len(tasks) - len(todo)) * scenario.duration_days
-    atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in scenario.truth.density}
+    atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in density_specs(scenario)}
 
     def finish(task: _Task, frame: pd.DataFrame) -> None:
         write_parquet_atomic(staging.piece(task.piece), frame)

@@ -1,0 +1,70 @@
+"""Plain values the truth model is built from: no schema objects below this line.
+
+`runs.specs` converts a scenario into these, in one place; the Orekit layer reads only them (as
+hapsira's kernels take floats under its object layer). SI units and radians throughout.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+VARIABLE_MODELS = ("nrlmsise00", "jb2008", "dtm2000", "harris-priester")
+
+
+@dataclass(frozen=True)
+class DensitySpec:
+    """One density case: `model` "constant" (`rho_kg_m3` everywhere, co-rotating with the
+    Earth) or one of VARIABLE_MODELS driven by the data's space weather."""
+
+    model: str
+    rho_kg_m3: float | None = None
+
+    @property
+    def label(self) -> str:
+        return self.model
+
+    @property
+    def constant(self) -> bool:
+        return self.model == "constant"
+
+
+@dataclass(frozen=True)
+class SpacecraftSpec:
+    mass_kg: float
+    drag_coefficient: float
+    reflectivity_coefficient: float
+    srp_area_m2: float
+
+
+@dataclass(frozen=True)
+class IntegratorSpec:
+    type: str  # dormand_prince_853 | adams_moulton | gragg_bulirsch_stoer
+    orbit_type: str  # equinoctial | cartesian
+    position_tolerance_m: float
+    min_step_s: float
+    max_step_s: float
+    adams_steps: int = 5
+
+
+@dataclass(frozen=True)
+class ForceModelSpec:
+    """Which forces act (besides drag, which comes with an atmosphere) and how to integrate."""
+
+    gravity_degree: int  # < 2: point mass
+    gravity_order: int
+    sun: bool
+    moon: bool
+    srp: bool
+    integrator: IntegratorSpec
+
+
+@dataclass(frozen=True)
+class OrbitSpec:
+    """Osculating Keplerian elements in GCRF at the epoch (true argument of latitude)."""
+
+    sma_m: float
+    eccentricity: float
+    inclination_rad: float
+    raan_rad: float
+    arg_perigee_rad: float
+    arg_latitude_rad: float
