@@ -1,8 +1,10 @@
 """From a scenario's `planner` block to a drag schedule: the bridge between planners and replay.
 
 Each planner reads the fleet, spacecraft and orbit from the scenario, so the simplified model
-plans for the same satellites Orekit replays. `plan_scenario` returns the schedule table
-(satellite, start_utc, end_utc, area_m2) and the planned trajectory for planned-vs-achieved.
+plans for the same satellites Orekit replays. `plan_scenario` returns a `PlanResult` (`plan.py`): the
+schedule table replay reads (satellite, start_utc, end_utc, area_m2), the planner's own frame,
+and the tidy planned trajectory (`PlanResult.trajectory`, `plan.check_planned_trajectory`) and
+schedule (`PlanResult.schedule_table`) for planned-vs-achieved (`runs.comparison`).
 
 `ADAPTERS` maps every method of `planners.registry.PLANNER_METHODS` to its plan and check
 functions; nothing registers itself on import.
@@ -20,10 +22,10 @@ import pandas as pd
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 from ..config.errors import InfeasiblePlan, InputError
 from ..config.scenario import Scenario
+from .plan import PlanResult
 from .registry import (
     LI_MASON_METHODS,
     SIN2017_METHODS,
-    PlanResult,
     check_circular,
     horizon_days,
     planner_options,
@@ -107,7 +109,7 @@ def li_mason_lifetime(scenario: Scenario):
 def _plan_li_mason(scenario: Scenario) -> PlanResult:
     from .li_mason.optimal_control import solve_optimal_control
     from .li_mason.sbb import plan_sbb
-    from .li_mason.schedule import planned_timeseries, schedule_dataframe
+    from .li_mason.schedule import planned_timeseries, planned_trajectory, schedule_dataframe
 
     problem, opts = li_mason_problem(scenario)
     utility, lifetime = li_mason_utility(scenario), li_mason_lifetime(scenario)
@@ -126,9 +128,12 @@ def _plan_li_mason(scenario: Scenario) -> PlanResult:
         info, detail = {}, None
     schedule = schedule_dataframe(plan, scenario.epoch, problem.horizon_s, problem.spacecraft.area_min_m2)
     planned = planned_timeseries(plan, problem, utility, scenario.epoch)
+    trajectory = planned_trajectory(plan, problem, scenario.epoch,
+                                    [m.name for m in scenario.fleet.members()],
+                                    scenario.fleet.orbit.arg_latitude_deg)
     return PlanResult(scenario.planner.method, schedule, planned, plan,
                       {**info, **{k: v for k, v in plan.info.items() if not str(k).startswith("node_")}},
-                      detail)
+                      detail, trajectory)
 
 
 def _check_li_mason(scenario: Scenario) -> None:
@@ -204,7 +209,8 @@ def _solver_failure_is_input(scenario: Scenario):
 
 
 def sat_name_schedule(result: PlanResult, scenario: Scenario) -> pd.DataFrame:
-    """The schedule with satellite names beside indices, as written into run folders."""
+    """The schedule with satellite names beside indices, as written into run folders today
+    (`PlanResult.schedule_table` is the tidy one)."""
     names = [m.name for m in scenario.fleet.members()]
     table = result.schedule.copy()
     table.insert(1, "satellite_name", [names[int(k)] for k in table["satellite"]])

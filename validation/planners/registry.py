@@ -1,8 +1,9 @@
-"""The planner methods a scenario may name, the options each accepts, and what a plan returns.
+"""The planner methods a scenario may name and the options each accepts.
 
-This module imports no planner and no scenario, so `scenario.py` (the method names), the
-adapters in `planning.py` / `planning_sin2017.py` and `planning.ADAPTERS` (method -> plan and
+This module imports no planner and no scenario, so `config/scenario.py` (the method names), the
+adapters in `adapters.py` / `sin2017/adapter.py` and `adapters.ADAPTERS` (method -> plan and
 check functions) can all import it without an import cycle; nothing registers itself on import.
+What a plan returns, `PlanResult`, lives in `plan.py` (re-exported here for old imports).
 
 Every option has a type and a range. The ranges are generous but keep each planner inside what
 it was measured to handle (reasons beside each), so `dragval validate` refuses what would crash
@@ -12,27 +13,14 @@ or exhaust `dragval run`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
 
 from ..config.errors import InputError
-
-if TYPE_CHECKING:
-    import pandas as pd
+from .plan import PlanResult  # noqa: F401  (its old home)
 
 LI_MASON_METHODS = ("li-mason-optimal", "li-mason-sbb")
 SIN2017_METHODS = ("sin2017-lp", "sin2017-mpc", "sin2017-nlp")
 PLANNER_METHODS = LI_MASON_METHODS + SIN2017_METHODS
-
-
-@dataclass
-class PlanResult:
-    method: str
-    schedule: "pd.DataFrame"  # satellite, start_utc, end_utc, area_m2
-    planned: "pd.DataFrame"  # planner's own trajectory (method-specific columns, time_s first)
-    plan: object = None  # the planner's native result, for tables and figures
-    info: dict = field(default_factory=dict)
-    detail: object = None  # e.g. the SBB search with its utility-versus-t1 curve
 
 
 @dataclass(frozen=True)

@@ -36,7 +36,7 @@ import pandas as pd
 
 from ..config.constants import EARTH_MU_M3_S2
 from ..planners.li_mason.lifetime import LifetimeModel
-from ..planners.li_mason.utility import RAD_S_TO_DEG_DAYS, HyperbolicTangentUtility, total_utility
+from ..planners.li_mason.utility import HyperbolicTangentUtility, total_utility
 from ..planners.plan import check_planned_trajectory
 from ..planners.registry import SIN2017_METHODS
 from . import metrics
@@ -209,21 +209,19 @@ def separation_series(trajectories: pd.DataFrame, planned: pd.DataFrame | None =
             planned_seps = successive_separations_deg(_planned_wide(plan, "arglat_deg"))
             tp = planned_seps.index.to_numpy(dtype=float)
             inside = (t >= tp[0] - 1e-9) & (t <= tp[-1] + 1e-9)
-        times = traj.drop_duplicates("elapsed_s").set_index("elapsed_s")["time_utc"].reindex(achieved.index)
+        times = (traj.drop_duplicates("elapsed_s").set_index("elapsed_s")["time_utc"]
+                 .reindex(achieved.index).reset_index(drop=True))
         for pair in achieved.columns:
             a = achieved[pair].to_numpy()
             p = np.full_like(a, np.nan)
             if plan is not None:
                 p[inside] = np.interp(t[inside], tp, planned_seps[pair].to_numpy())
-            frames.append(pd.DataFrame({"case": case, "elapsed_s": t, "time_utc": times.to_numpy(),
+            frames.append(pd.DataFrame({"case": case, "elapsed_s": t, "time_utc": times,
                                         "pair": pair, "planned_sep_deg": p,
                                         "achieved_sep_deg": a, "error_deg": a - p}))
     if not frames:
         return pd.DataFrame(columns=list(SERIES_COLUMNS))
-    out = pd.concat(frames, ignore_index=True)
-    if "time_utc" in trajectories.columns:
-        out["time_utc"] = out["time_utc"].astype(trajectories["time_utc"].dtype)
-    return out[list(SERIES_COLUMNS)]
+    return pd.concat(frames, ignore_index=True)[list(SERIES_COLUMNS)]
 
 
 def _window(traj_t: np.ndarray, planned: pd.DataFrame | None, window_s: float | None) -> float:
@@ -352,6 +350,40 @@ def compare_scenario(trajectories: pd.DataFrame, scenario, plan=None,
     return compare(trajectories, planned, scoring_for(scenario, tolerance_deg))
 
 
+def _pair(planned: float, achieved: float, fmt: str) -> str:
+    return f"{achieved:{fmt}}" if math.isnan(planned) else f"{planned:{fmt}} -> {achieved:{fmt}}"
+
+
+def summary_lines(table: pd.DataFrame) -> list[str]:
+    """The summary as text, one line per case ("planned -> achieved" where there is a plan),
+    e.g. for `dragval run` to print.
+
+    >>> row = dict.fromkeys(SUMMARY_COLUMNS, float("nan"))
+    >>> row.update(case="constant", has_plan=False, window_days=10.0, target_deg=72.0,
+    ...            achieved_utility_deg_days=1234.5, achieved_final_error_max_deg=1.25,
+    ...            achieved_final_error_rms_deg=0.75, achieved_altitude_spent_km=2.5,
+    ...            final_raan_spread_deg=0.01)
+    >>> print(summary_lines(pd.DataFrame([row]))[0])
+    constant (no plan, 10 d, target 72 deg): utility 1234.5 deg*d; final error max 1.25, rms 0.75 deg; on target after - d; altitude spent 2.50 km; RAAN spread 0.010 deg
+    """
+    lines = []
+    for r in table.itertuples(index=False):
+        head = (f"{r.case} ({'planned -> achieved' if r.has_plan else 'no plan'}, "
+                f"{r.window_days:g} d, target {r.target_deg:g} deg)")
+        ratio = "" if math.isnan(r.utility_ratio) else f" ({100 * r.utility_ratio:.2f} %)"
+        ttt = [("-" if math.isnan(v) else f"{v:.2f}") for v in
+               (r.planned_time_to_target_days, r.achieved_time_to_target_days)]
+        lines.append(
+            f"{head}: utility {_pair(r.planned_utility_deg_days, r.achieved_utility_deg_days, '.1f')} "
+            f"deg*d{ratio}; final error max "
+            f"{_pair(r.planned_final_error_max_deg, r.achieved_final_error_max_deg, '.2f')}, rms "
+            f"{_pair(r.planned_final_error_rms_deg, r.achieved_final_error_rms_deg, '.2f')} deg; "
+            f"on target after {ttt[1] if not r.has_plan else ' -> '.join(ttt)} d; altitude spent "
+            f"{_pair(r.planned_altitude_spent_km, r.achieved_altitude_spent_km, '.2f')} km; "
+            f"RAAN spread {r.final_raan_spread_deg:.3f} deg")
+    return lines
+
+
 __all__ = ["Scoring", "Comparison", "scoring_for", "compare", "compare_scenario",
-           "separation_series", "altitude_spent", "summary", "planned_utility",
+           "separation_series", "altitude_spent", "summary", "summary_lines", "planned_utility",
            "successive_separations_deg", "time_to_target_s"]

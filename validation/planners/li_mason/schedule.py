@@ -1,5 +1,6 @@
-"""Plans as data: the piecewise-constant area schedule handed to the Orekit replay, and the
-planned time series (Taylor model, Eqs 5-7) to plot beside the achieved one."""
+"""Plans as data: the piecewise-constant area schedule handed to the Orekit replay, the
+planned time series (Taylor model, Eqs 5-7) to plot beside the achieved one, and the planned
+states at the planner's own nodes behind the tidy planned trajectory (`planners.plan`)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,17 @@ import numpy as np
 import pandas as pd
 
 from ...config.timeutil import iso_utc, parse_utc
-from .taylor import PhasingProblem, TaylorTrajectory, altitude_from_speed, propagate
+from ..plan import trajectory_frame
+from .taylor import (
+    PhasingProblem,
+    TaylorTrajectory,
+    altitude_from_speed,
+    eq4_speed,
+    mean_motion,
+    propagate,
+    radius_from_speed,
+    time_grid,
+)
 from .utility import RAD_S_TO_DEG_DAYS, accumulated_utility
 
 # Two areas closer than this (relative) are one command: IPOPT returns bounds to ~1e-9.
@@ -102,3 +113,65 @@ def planned_timeseries(plan: Plan, problem: PhasingProblem, utility, epoch_utc: 
     """`trajectory_dataframe` of the plan propagated through the Taylor model."""
     return trajectory_dataframe(plan.trajectory(problem, until_s), problem, utility, epoch_utc)
 
+
+
+@dataclass(frozen=True)
+class PlannedStates:
+    """A plan's prediction at the planner's own nodes, over [0, horizon].
+
+    `phase_rad[k]` is satellite k's along-track angle about a common inertial reference, mean
+    motion included (phase_rad[:, 0] = 0); `speed_m_s` the circular speed; `areas_m2[:, j]` the
+    area in force from node j on (nominal at the last node).
+    """
+
+    times_s: np.ndarray  # (K,)
+    phase_rad: np.ndarray  # (n_sat, K)
+    speed_m_s: np.ndarray  # (n_sat, K)
+    areas_m2: np.ndarray  # (n_sat, K)
+
+
+def planned_states(plan: Plan, problem: PhasingProblem) -> PlannedStates:
+    """The states each Li & Mason planner scores its plan on, so that Eq 12 by the trapezoid
+    rule on them (`utility.total_utility`, final speed of satellite 0) is the planner's own
+    objective.
+
+    SBB (and any plan without optimal-control nodes): the Taylor trajectory (Eqs 5-7) to the
+    horizon, as `sbb.score_times`. Optimal control: IPOPT's multiple-shooting nodes on [0, t_f]
+    (speeds, successive separations theta_i = phi_i - phi_{i+1}), then the coast its objective
+    assumes: nominal area, speeds by Eq 4 (exact), separations held, on the Taylor step to the
+    horizon. Satellite 0's phase integrates its mean motion v^3 / mu by the trapezoid rule
+    (the others follow from the separations); only differences of phases enter any score.
+    """
+    sc = problem.spacecraft
+    if not (plan.method == "optimal" and "node_times_s" in plan.info):
+        traj = plan.trajectory(problem)
+        areas = np.hstack([traj.areas_m2, np.full((plan.n_sat, 1), sc.area_min_m2)])
+        return PlannedStates(traj.times_s, traj.phase_rad, traj.speed_m_s, areas)
+    nodes = np.asarray(plan.info["node_times_s"], dtype=float)
+    speeds = np.atleast_2d(np.asarray(plan.info["node_speeds_m_s"], dtype=float))
+    thetas = np.radians(np.atleast_2d(np.asarray(plan.info["node_theta_deg"], dtype=float)))
+    t_f = float(nodes[-1])
+    coast = time_grid([], problem.horizon_s, problem.step_s)
+    coast = coast[coast > t_f + 1e-6]
+    rho = float(problem.density(np.array([problem.initial_altitude_m]), t_f)[0])
+    coast_speeds = eq4_speed(speeds[:, -1:], coast[None, :] - t_f, sc.area_min_m2, rho,
+                             sc.drag_coefficient, sc.mass_kg)
+    times = np.concatenate([nodes, coast])
+    speeds = np.hstack([speeds, coast_speeds])
+    thetas = np.hstack([thetas, np.repeat(thetas[:, -1:], coast.size, axis=1)])
+    n0 = mean_motion(speeds[0])
+    phi0 = np.concatenate([[0.0], np.cumsum(0.5 * (n0[1:] + n0[:-1]) * np.diff(times))])
+    phase = phi0[None, :] - np.vstack([np.zeros((1, times.size)), np.cumsum(thetas, axis=0)])
+    areas = np.hstack([np.asarray(plan.areas_m2, dtype=float),
+                       np.full((plan.n_sat, 1 + coast.size), sc.area_min_m2)])
+    return PlannedStates(times, phase, speeds, areas)
+
+
+def planned_trajectory(plan: Plan, problem: PhasingProblem, epoch_utc: str, names,
+                       arg_latitude_deg: float = 0.0):
+    """The tidy planned trajectory (`planners.plan`) of `planned_states`: arglat_deg =
+    `arg_latitude_deg` (the fleet's common start) + phase; sma_km = the model's radius mu / v^2."""
+    states = planned_states(plan, problem)
+    return trajectory_frame(epoch_utc, names, states.times_s,
+                            arg_latitude_deg + np.degrees(states.phase_rad),
+                            radius_from_speed(states.speed_m_s) / 1e3, states.areas_m2)

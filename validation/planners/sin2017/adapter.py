@@ -2,6 +2,14 @@
 
 The recreation's Earth is a 6371 km sphere, so a Sin 2017 scenario gives its orbit as
 `semi_major_axis_km` (6846 km = 475 km above that sphere) and Orekit starts from the same radius.
+
+The tidy planned trajectory (`PlanResult.trajectory`, see `planners.plan`) is what each method
+predicts, one row per day and satellite: the LP its frozen-sensitivity model (the one it plans
+with, whose drop is `predicted_drop_km`); the MPC and the NLP the discrete nonlinear model they
+plan in (the MPC's plant). arglat_deg = the
+fleet's initial argument of latitude + omega_base t + dtheta_i (the model's absolute angle
+theta_i), sma_km = r_earth + altitude on the model's own sphere, i.e. (r0 + dr_i) / 1000 with r0
+the scenario's semi-major axis, so the planned drop is the model's.
 """
 
 from __future__ import annotations
@@ -10,7 +18,8 @@ import math
 from typing import TYPE_CHECKING
 
 from ...config.errors import InfeasiblePlan, InputError
-from ..registry import PlanResult, check_circular, horizon_days, planner_options
+from ..plan import PlanResult, trajectory_frame
+from ..registry import check_circular, horizon_days, planner_options
 
 if TYPE_CHECKING:
     from ...config.scenario import Scenario
@@ -82,7 +91,9 @@ def plan(scenario: Scenario) -> PlanResult:
     from .model import (
         MAX_DAY_DROP_SCALE_HEIGHTS,
         initial_state,
+        min_area_reference,
         propagate,
+        propagate_frozen,
         worst_day_drop_scale_heights,
     )
     from .mpc import run_mpc
@@ -121,7 +132,18 @@ def plan(scenario: Scenario) -> PlanResult:
                             **{f"dr_{i}_m": sim.dr_m[i] for i in range(p.n_sat)}})
     # the plan re-simulated in the discrete nonlinear model (the LP predicts with frozen sensitivities)
     info["model_drop_km"] = float(np.max(-sim.dr_m[:, -1]) / 1e3)
-    return PlanResult(method, plan_to_schedule(u, scenario.epoch, p.dt_s), planned, u, info)
+    u = np.asarray(u, dtype=float)
+    own = sim
+    if method == "sin2017-lp":  # the LP's own prediction: sensitivities frozen at minimum area
+        ref = min_area_reference(initial_state(p), p.n_steps, p)
+        own = propagate_frozen(initial_state(p), u, ref.s_r, ref.s_w, p)
+    areas = np.hstack([u, np.full((p.n_sat, 1), p.area_min_m2)])  # nominal once the plan ends
+    trajectory = trajectory_frame(
+        scenario.epoch, [m.name for m in scenario.fleet.members()], t_s,
+        scenario.fleet.orbit.arg_latitude_deg + np.degrees(p.omega0_rad_s * t_s + own.dtheta_rad),
+        (p.r0_m + own.dr_m) / 1e3, areas)
+    return PlanResult(method, plan_to_schedule(u, scenario.epoch, p.dt_s), planned, u, info,
+                      trajectory=trajectory)
 
 
 def check(scenario: Scenario) -> PlanResult:

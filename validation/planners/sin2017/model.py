@@ -195,6 +195,19 @@ def propagate(state: FleetState, u_m2: np.ndarray, p: Sin2017Params) -> Trajecto
     return Trajectory(out["dr"], out["dw"], out["dth"], s_r, s_w)
 
 
+def propagate_frozen(state: FleetState, u_m2: np.ndarray, s_r: np.ndarray, s_w: np.ndarray,
+                     p: Sin2017Params) -> Trajectory:
+    """The model with S^R, S^W frozen (N x H, e.g. on `min_area_reference`): the linear
+    time-varying prediction the LP plans with, at every step (its end is `predict_terminal`)."""
+    u = np.asarray(u_m2, float)
+    dr = state.dr_m[:, None] + np.hstack([np.zeros((u.shape[0], 1)), np.cumsum(p.dt_s * s_r * u, axis=1)])
+    dw = state.domega_rad_s[:, None] + np.hstack([np.zeros((u.shape[0], 1)),
+                                                  np.cumsum(p.dt_s * s_w * u, axis=1)])
+    steps = p.dt_s * dw[:, :-1] + 0.5 * p.dt_s**2 * s_w * u
+    dth = state.dtheta_rad[:, None] + np.hstack([np.zeros((u.shape[0], 1)), np.cumsum(steps, axis=1)])
+    return Trajectory(dr, dw, dth, np.asarray(s_r, float), np.asarray(s_w, float))
+
+
 def min_area_reference(state: FleetState, horizon: int, p: Sin2017Params) -> Trajectory:
     """Reference on which S^R, S^W are frozen: every satellite at minimum area to the horizon."""
     return propagate(state, np.full((state.n_sat, horizon), p.area_min_m2), p)
