@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import runtime
+
 COLUMNS = ("elapsed_s", "utc_minus_tai_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s",
            "altitude_m", "sma_m", "ecc", "inc_rad", "raan_rad", "arglat_osc_rad",
            "arglat_mean_rad", "sma_mean_m", "density_kg_m3")
@@ -78,24 +80,25 @@ def _python_sampler_class():
 
         @JOverride
         def handleStep(self, state):
-            date = state.getDate()
-            pv = state.getPVCoordinates(self.frame)
-            p, v = pv.getPosition(), pv.getVelocity()
-            orbit = state.getOrbit()
-            kep = OrbitType.KEPLERIAN.convertType(orbit)
-            circ = OrbitType.CIRCULAR.convertType(orbit)
-            try:
-                mean = mean_circular_orbit(self.converter, orbit)
-                alpha_m, mean_a = mean.getAlphaM(), mean.getA()
-            except Exception:
-                alpha_m = mean_a = float("nan")
-            rho = float("nan") if self.atmosphere is None else self.atmosphere.getDensity(date, p, self.frame)
-            self.rows.append((
-                date.durationFrom(self.epoch), self.utc.offsetFromTAI(date).toDouble(),
-                p.getX(), p.getY(), p.getZ(), v.getX(), v.getY(), v.getZ(),
-                self.earth.transform(p, self.frame, date).getAltitude(),
-                kep.getA(), kep.getE(), kep.getI(), kep.getRightAscensionOfAscendingNode(),
-                circ.getAlphaV(), alpha_m, mean_a, rho))
+            with runtime.jpype_lock:  # called back from every propagation thread
+                date = state.getDate()
+                pv = state.getPVCoordinates(self.frame)
+                p, v = pv.getPosition(), pv.getVelocity()
+                orbit = state.getOrbit()
+                kep = OrbitType.KEPLERIAN.convertType(orbit)
+                circ = OrbitType.CIRCULAR.convertType(orbit)
+                try:
+                    mean = mean_circular_orbit(self.converter, orbit)
+                    alpha_m, mean_a = mean.getAlphaM(), mean.getA()
+                except Exception:
+                    alpha_m = mean_a = float("nan")
+                rho = float("nan") if self.atmosphere is None else self.atmosphere.getDensity(date, p, self.frame)
+                self.rows.append((
+                    date.durationFrom(self.epoch), self.utc.offsetFromTAI(date).toDouble(),
+                    p.getX(), p.getY(), p.getZ(), v.getX(), v.getY(), v.getZ(),
+                    self.earth.transform(p, self.frame, date).getAltitude(),
+                    kep.getA(), kep.getE(), kep.getI(), kep.getRightAscensionOfAscendingNode(),
+                    circ.getAlphaV(), alpha_m, mean_a, rho))
 
         @JOverride
         def finish(self, state):

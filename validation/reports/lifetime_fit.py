@@ -58,7 +58,8 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
     def one(altitude_km: float) -> LifetimeSample:
         sc = decay_scenario(altitude_km, epoch, max_days, density, spacecraft)
         (case,) = density_specs(sc)
-        atm = build_atmosphere(case, env.earth, sun=env.sun)
+        with runtime.jpype_lock:
+            atm = build_atmosphere(case, env.earth, sun=env.sun)
         (profile,) = resolve_profiles(sc, Path("."))
         rows = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=weather_step_s(case),
                                    stop_altitude_m=floor_km * 1e3)

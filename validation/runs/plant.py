@@ -79,7 +79,9 @@ class OrekitPlant:
                 self.area[k] = area
 
         def advance(k: int):
-            return self._mean(k, self.props[k].propagate(stop).getOrbit())
+            final = self.props[k].propagate(stop)
+            with runtime.jpype_lock:
+                return self._mean(k, final.getOrbit())
 
         with ThreadPoolExecutor(max_workers=self.threads) as pool:
             means = list(pool.map(advance, range(len(self.props))))

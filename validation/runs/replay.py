@@ -190,6 +190,19 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     the space-weather grid (atmosphere.weather_step_s). `stop_altitude_m` ends the propagation
     when the geodetic altitude falls through it (decay runs); the rows end there.
     """
+    with runtime.jpype_lock:
+        prop, sampler, end = _propagator(scenario, sat_index, profile, atmosphere, env, step_handlers,
+                                         on_sampler, weather_step_s, stop_altitude_m)
+    # In parallel with the other threads: its argument's class is wrapped already and matches
+    # exactly, so JPype needs no conversion hints here (runtime.jpype_lock says why that matters).
+    prop.propagate(end)
+    with runtime.jpype_lock:
+        return sampler_values(sampler)
+
+
+def _propagator(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
+                env: Environment, step_handlers, on_sampler, weather_step_s, stop_altitude_m):
+    """propagate_satellite's propagator with its sampler and handlers, and the end date."""
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
     duration_s = scenario.duration_days * 86400.0
@@ -215,17 +228,15 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
                               .withHandler(StopOnDecreasing()))
     if on_sampler is not None:
         on_sampler(sampler)
-    prop.propagate(epoch.shiftedBy(duration_s))
-    return sampler_values(sampler)
+    return prop, sampler, epoch.shiftedBy(duration_s)
 
 
-_env_lock = threading.Lock()
 _process_env: dict = {}
 
 
 def _shared(key, make):
     """One Environment / Atmosphere per process, shared by its threads (all thread-safe)."""
-    with _env_lock:
+    with runtime.jpype_lock:  # building them goes through JPype too
         if key not in _process_env:
             _process_env[key] = make()
         return _process_env[key]
