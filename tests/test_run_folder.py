@@ -19,7 +19,7 @@ from conftest import BASE_SCENARIO, ROOT
 from validation import load_run
 from validation.cli import main
 from validation.config.scenario import parse_scenario
-from validation.runs.folder import RunLock
+from validation.runs.folder import REQUIRED, RunLock
 from validation.runs.replay import replay
 
 
@@ -190,9 +190,7 @@ def test_stray_temporary_files_in_staging_never_reach_the_result(tmp_path, monke
     (staging / "result" / ".trajectories.parquet.x1y2.tmp").write_bytes(b"half a file")
     (staging / ".key.json.a1b2.tmp").write_text("{")
     assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 0
-    assert sorted(os.listdir(tmp_path / "tiny")) == ["manifest.json", "metrics.json",
-                                                     "scenario.resolved.yaml",
-                                                     "trajectories.parquet"]
+    assert sorted(os.listdir(tmp_path / "tiny")) == sorted(REQUIRED)
     assert load_run(tmp_path / "tiny").manifest["sat_days_resumed"] == pytest.approx(0.5)
     assert sorted(os.listdir(tmp_path)) == ["tiny", "tiny.yaml"]
 
@@ -288,3 +286,28 @@ def test_out_below_a_file_is_refused_and_the_file_kept(tmp_path, capsys, orekit)
     assert main(["run", str(scenario), "--out", str(tmp_path / "file.txt" / "o")]) == 2
     assert "is not a folder" in _one_error_line(capsys)
     assert _tree(tmp_path) == before
+
+
+def test_a_planned_run_prints_and_keeps_planned_beside_achieved(tmp_path, capsys, orekit):
+    """Issue #15: the run folder of a planner scenario holds the comparison, and `dragval run`
+    prints it; the planned numbers are the planner's (the N = 5 LP spends 7.94 km)."""
+    doc = yaml.safe_load((ROOT / "scenarios" / "sin_2017_n5_lp.yaml").read_text())
+    doc.update(duration_days=71, sample_step_s=86400, truth={"density": {"mode": "constant",
+                                                                          "rho_kg_m3": 5.9616e-13}})
+    scenario = _write(tmp_path / "lp.yaml", doc)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "lp")]) == 0
+    out = capsys.readouterr().out
+    assert "planned beside achieved" in out and "constant (planned -> achieved, 71 d, target 72 deg)" in out
+    table = pd.read_csv(tmp_path / "lp" / "comparison.csv")
+    assert bool(table["has_plan"].iloc[0])
+    assert table["planned_altitude_spent_km"].iloc[0] == pytest.approx(7.94, abs=0.01)
+    series = pd.read_parquet(tmp_path / "lp" / "comparison.parquet")
+    assert {"planned_sep_deg", "achieved_sep_deg", "error_deg"} <= set(series.columns)
+    assert series["planned_sep_deg"].notna().all()
+
+
+def test_a_schedule_only_run_says_it_has_no_plan(finished):
+    run_dir, _ = finished
+    table = pd.read_csv(run_dir / "comparison.csv")
+    assert not table["has_plan"].any() and table["planned_utility_deg_days"].isna().all()
+    assert "No plan" in (run_dir / "comparison.md").read_text()

@@ -100,7 +100,19 @@ def _cmd_run(args) -> int:
         seps = ", ".join(f"{v:.2f}" for v in values["final_successive_separation_deg"].values())
         print(f"  {case}: final successive separations [{seps}] deg; max altitude drop "
               f"{values['max_altitude_drop_km']:.2f} km; RAAN spread {values['final_raan_spread_deg']:.3f} deg")
+    _print_comparison(run_dir)
     return 0
+
+
+def _print_comparison(run_dir: Path) -> None:
+    import pandas as pd
+
+    from .runs.comparison import summary_lines
+    from .runs.folder import COMPARISON_CSV
+
+    print("planned beside achieved (comparison.md):")
+    for line in summary_lines(pd.read_csv(Path(run_dir) / COMPARISON_CSV)):
+        print(f"  {line}")
 
 
 def _cmd_tables(args) -> int:

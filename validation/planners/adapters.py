@@ -17,8 +17,6 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable
 
-import pandas as pd
-
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 from ..config.errors import InfeasiblePlan, InputError
 from ..config.scenario import Scenario
@@ -206,15 +204,6 @@ def _solver_failure_is_input(scenario: Scenario):
         raise InputError("planner", f"{scenario.planner.method} could not solve this problem "
                          f"({str(exc)[:160]})", "change planner.options (e.g. a smaller "
                          "eps_theta_deg or a larger eps_omega_rad_s) or horizon_days") from None
-
-
-def sat_name_schedule(result: PlanResult, scenario: Scenario) -> pd.DataFrame:
-    """The schedule with satellite names beside indices, as written into run folders today
-    (`PlanResult.schedule_table` is the tidy one)."""
-    names = [m.name for m in scenario.fleet.members()]
-    table = result.schedule.copy()
-    table.insert(1, "satellite_name", [names[int(k)] for k in table["satellite"]])
-    return table
 
 
 __all__ = ["ADAPTERS", "PlanResult", "check_planner", "plan_scenario", "li_mason_problem",

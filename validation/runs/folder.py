@@ -33,8 +33,11 @@ MANIFEST = "manifest.json"
 PLANNED_SCHEDULE = "planned_schedule.parquet"
 PLANNED_TRAJECTORY = "planned_trajectory.parquet"
 VIEW = "view.rrd"
+COMPARISON = "comparison.parquet"  # planned beside achieved separations, per case and pair
+COMPARISON_CSV = "comparison.csv"  # the summary per case (runs.comparison.SUMMARY_COLUMNS)
+COMPARISON_MD = "comparison.md"
 
-REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST)
+REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST, COMPARISON, COMPARISON_CSV, COMPARISON_MD)
 RUN_FILES = frozenset(REQUIRED + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
 
 # storage.write_*_atomic stages `<dir>/.<name>.<random>.tmp`; a SIGKILL can leave one behind.
@@ -387,3 +390,30 @@ def _remove_files(folder: Path, ours) -> None:
         folder.rmdir()
     except OSError:
         pass  # not empty: foreign files stay where they are
+
+
+def load_planned(path: str | Path) -> pd.DataFrame | None:
+    """A run folder's planned trajectory (planners.plan schema); None without a plan."""
+    from ..planners.plan import check_planned_trajectory
+
+    file = Path(path) / PLANNED_TRAJECTORY
+    return check_planned_trajectory(pd.read_parquet(file)) if file.is_file() else None
+
+
+def write_comparison(folder: Path, trajectories: pd.DataFrame, scenario, planned: pd.DataFrame | None):
+    """Planned beside achieved (runs.comparison) into a run folder being assembled:
+    COMPARISON (separations per case, pair and sample), COMPARISON_CSV and COMPARISON_MD (the
+    summary per case). A run without a plan gets the achieved half, and says so."""
+    from .comparison import compare_scenario, summary_lines
+    from .storage import write_parquet_atomic, write_text_atomic
+
+    comparison = compare_scenario(trajectories, scenario, planned)
+    write_parquet_atomic(folder / COMPARISON, comparison.separations)
+    write_text_atomic(folder / COMPARISON_CSV, comparison.summary.to_csv(index=False))
+    lines = [f"# {scenario.name}: planned beside achieved", "",
+             "Planned is the planner's own model; achieved the Orekit replay (separations of "
+             "successive satellites, mean argument of latitude)." if planned is not None else
+             "No plan: the schedule was given, so only the achieved half is scored.", ""]
+    lines += [f"* {line}" for line in summary_lines(comparison.summary)]
+    write_text_atomic(folder / COMPARISON_MD, "\n".join(lines) + "\n")
+    return comparison

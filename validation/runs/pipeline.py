@@ -10,7 +10,7 @@ from typing import Callable
 
 from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import intervals_from_frame
-from ..planners.adapters import PlanResult, plan_scenario, sat_name_schedule
+from ..planners.adapters import PlanResult, plan_scenario
 from .folder import PLANNED_SCHEDULE, PLANNED_TRAJECTORY, check_out
 from .replay import check_resources, replay
 
@@ -21,7 +21,8 @@ def run_scenario(scenario: Scenario, base: Path, out: Path, *,
                  plan: PlanResult | None = None, allow_large: bool = False) -> Path:
     """Plan (if asked, or use `plan`) and replay `scenario` into the run folder `out`.
 
-    A planned run folder also holds planned_schedule.parquet and planned_trajectory.parquet.
+    A planned run folder also holds planned_schedule.parquet and planned_trajectory.parquet
+    (the tidy tables of planners.plan), and its comparison files compare against the plan.
     `out` and the run's size are checked before planning (replay checks them again)."""
     intervals = extra = None
     if isinstance(scenario.schedule, PlannerSchedule):
@@ -29,8 +30,8 @@ def run_scenario(scenario: Scenario, base: Path, out: Path, *,
         check_resources(scenario, allow_large)
         plan = plan or plan_scenario(scenario)
         intervals = intervals_from_frame(plan.schedule)
-        extra = {PLANNED_SCHEDULE: sat_name_schedule(plan, scenario),
-                 PLANNED_TRAJECTORY: plan.planned.reset_index(drop=True)}
+        extra = {PLANNED_SCHEDULE: plan.schedule_table(scenario),
+                 PLANNED_TRAJECTORY: plan.trajectory}
     return replay(scenario, base, out, progress=progress, on_piece=on_piece, threads=threads,
                   executor=executor, intervals=intervals, extra_tables=extra,
                   allow_large=allow_large)

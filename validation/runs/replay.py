@@ -43,6 +43,7 @@ from . import metrics
 from .folder import (
     MANIFEST,
     METRICS,
+    PLANNED_TRAJECTORY,
     RESOLVED,
     RUN_FILES,
     TRAJECTORIES,
@@ -50,6 +51,7 @@ from .folder import (
     RunKey,
     RunLock,
     check_out,
+    write_comparison,
 )
 from .specs import density_specs, force_model_spec, member_orbit, spacecraft_spec
 from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
@@ -445,6 +447,7 @@ def _assemble(scenario: Scenario, staging: PartialRun, tasks: list[_Task], compu
         if name not in RUN_FILES:  # the next run would take the folder for a user's
             raise ValueError(f"{name} is not a run-folder file name (folder.RUN_FILES)")
         write_parquet_atomic(result / name, table)
+    write_comparison(result, traj, scenario, extra_tables.get(PLANNED_TRAJECTORY))
     days = scenario.duration_days
     wall_s = timing["wall_s"]
     write_json_atomic(result / MANIFEST, {
