@@ -327,3 +327,20 @@ def test_summary_lines_put_planned_beside_achieved():
     assert "altitude spent 0.14 -> 0.14 km" in lines[0]
     alone = comparison.summary_lines(compare(run, None, Scoring(20.0)).summary)
     assert "no plan" in alone[0] and "->" not in alone[0] and "%" not in alone[0]
+
+
+def test_a_one_satellite_run_is_scored_on_altitude_alone():
+    """No pair, no separation: the scores that need one are NaN (it used to raise)."""
+    import numpy as np
+    import pandas as pd
+
+    from validation.runs.comparison import Scoring, compare
+
+    t = np.array([0.0, 600.0, 1200.0])
+    run = pd.DataFrame({"time_utc": pd.to_datetime("2014-02-11T00:00:00Z") + pd.to_timedelta(t, "s"),
+                        "elapsed_s": t, "case": "constant", "satellite": "sat0", "sat_index": 0,
+                        "arglat_mean_deg": [0.0, 36.0, 72.0], "sma_mean_km": [6778.0, 6777.9, 6777.8],
+                        "area_m2": 0.0371, "raan_deg": 0.0})
+    row = compare(run, None, Scoring(target_deg=360.0)).summary.iloc[0]
+    assert np.isnan(row.achieved_utility_deg_days) and np.isnan(row.achieved_final_error_max_deg)
+    assert row.achieved_altitude_spent_km == pytest.approx(0.2)

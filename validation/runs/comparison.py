@@ -152,6 +152,12 @@ class _Half:
                              scoring.utility, math.radians(scoring.target_deg), scoring.lifetime)
 
     def scores(self, scoring: Scoring, prefix: str) -> dict:
+        spent = float(np.max(self.sma_km[0] - self.sma_km[-1]))
+        if self.seps.shape[1] == 0:  # one satellite: no separation to score
+            nan = float("nan")
+            return {f"{prefix}_utility_deg_days": nan, f"{prefix}_acquisition_deg_days": nan,
+                    f"{prefix}_final_error_max_deg": nan, f"{prefix}_final_error_rms_deg": nan,
+                    f"{prefix}_time_to_target_days": nan, f"{prefix}_altitude_spent_km": spent}
         u = self.utility(scoring)
         err = self.seps[-1] - scoring.target_deg
         return {f"{prefix}_utility_deg_days": u.total_deg_days,
@@ -160,7 +166,7 @@ class _Half:
                 f"{prefix}_final_error_rms_deg": float(np.sqrt(np.mean(err**2))),
                 f"{prefix}_time_to_target_days": time_to_target_s(
                     self.t, self.seps, scoring.target_deg, scoring.tolerance_deg) / _DAY,
-                f"{prefix}_altitude_spent_km": float(np.max(self.sma_km[0] - self.sma_km[-1]))}
+                f"{prefix}_altitude_spent_km": spent}
 
 
 def _half(t: np.ndarray, arglat: pd.DataFrame, sma: pd.DataFrame, window_s: float) -> _Half:

@@ -318,8 +318,10 @@ class PartialRun:
 
     @staticmethod
     def _is_piece(name: str) -> bool:
-        return name.endswith(".parquet") and not name.startswith(".") or (
-            name.startswith(".") and name.endswith(".tmp") and ".parquet." in name)
+        """A finished piece (`<case>__<k>.parquet`) or the temporary file of one being written."""
+        finished = name.endswith(".parquet") and not name.startswith(".")
+        being_written = name.startswith(".") and name.endswith(".tmp") and ".parquet." in name
+        return finished or being_written
 
     @staticmethod
     def _is_run_file(name: str) -> bool:

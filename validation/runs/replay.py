@@ -56,8 +56,9 @@ from .folder import (
 from .specs import density_specs, force_model_spec, member_orbit, spacecraft_spec
 from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
 
-# What one trajectory row costs, measured on the demo run (benchmarks/…; reports/benchmarks.md):
-# on disk in trajectories.parquet, and in memory while the run folder is assembled.
+# What one trajectory row costs, rounded up from the demo run (144,010 rows): 140 B in
+# trajectories.parquet, 177 B in a DataFrame; assembling holds the pieces and their
+# concatenation at once, hence about twice that in memory.
 BYTES_PER_ROW_DISK = 150
 BYTES_PER_ROW_MEMORY = 400
 MAX_ROWS = 30_000_000  # ~12 GB in memory while assembling; beyond it only with allow_large
@@ -84,11 +85,11 @@ class Estimate:
 
 
 def _size(n: float) -> str:
-    for unit in ("B", "kB", "MB", "GB", "TB"):
-        if n < 1000 or unit == "TB":
+    for unit in ("B", "kB", "MB", "GB"):
+        if n < 1000:
             return f"{n:.0f} {unit}" if unit == "B" else f"{n:.3g} {unit}"
         n /= 1000
-    return ""
+    return f"{n:.3g} TB"
 
 
 def samples_per_satellite(scenario: Scenario) -> int:
