@@ -136,15 +136,20 @@ def test_frozen_sensitivity_trajectory_ends_on_the_lps_terminal_prediction():
     assert flat.dr_m == pytest.approx(ref.dr_m, rel=1e-12)
 
 
-@pytest.mark.parametrize("method, key", [("li-mason-sbb", "total_deg_days"),
-                                         ("li-mason-optimal", "objective_deg_days")])
-def test_planned_utility_is_the_planners_own_objective(plans, method, key):
+# SBB scores its plan with total_utility itself: the same numbers. Optimal control integrates its
+# acquisition with an RK4 quadrature state between IPOPT's nodes, which the comparison's trapezoid
+# on the nodes matches to 1e-5 at this test's 30 intervals (1e-8 at the paper's 150). Making the
+# planner use the trapezoid instead moved the paper's optimal switch times by up to 4 h, so the
+# planner stays as published in reports/li_mason_2014 and the tolerance says how close they are.
+@pytest.mark.parametrize("method, key, rel", [("li-mason-sbb", "total_deg_days", 1e-9),
+                                              ("li-mason-optimal", "objective_deg_days", 2e-5)])
+def test_planned_utility_is_the_planners_own_objective(plans, method, key, rel):
     scenario, result = plans[method]
     objective = result.info[key]
     got = planned_utility(result.trajectory, scoring_for(scenario))
-    assert got.total_deg_days == pytest.approx(objective, rel=1e-9)
+    assert got.total_deg_days == pytest.approx(objective, rel=rel)
     row = compare_scenario(_run_from(result.trajectory), scenario, result).summary.iloc[0]
-    assert row["planned_utility_deg_days"] == pytest.approx(objective, rel=1e-9)
+    assert row["planned_utility_deg_days"] == pytest.approx(objective, rel=rel)
     if "acquisition_deg_days" in result.info:  # IPOPT's to t_f, then the coast on target
         coast_days = LI_MASON_DAYS - result.plan.final_time_s / 86400.0
         n_pairs = len(scenario.fleet.members()) - 1

@@ -16,12 +16,6 @@ acquisition integral to t_f, then the fleet holds the target at nominal area unt
 (Eq 4 gives the speed there exactly), plus (n - 1) L(v_horizon) f_max. This differs from Eq 12
 taken at t_f by (n - 1)(f(theta_t) - f_max)(horizon - t_f) plus the lifetime model's departure
 from dL/dt = -1, both small (zero for linear and inverse parabola).
-
-The acquisition integral is the trapezoid rule on the node states, the rule `total_utility`
-applies to every planned and achieved series, so the objective IPOPT reports is exactly what
-`runs.comparison` computes from the planned trajectory at these nodes (`schedule.
-planned_states`). An RK4 quadrature state instead differs by ~1e-8 of the total (1e-7 with 40
-intervals), within the plan's own accuracy, but would make that identity approximate.
 """
 
 from __future__ import annotations
@@ -68,13 +62,13 @@ def check_horizon(problem: PhasingProblem) -> float:
     return bound
 
 
-def _dynamics(problem: PhasingProblem):
-    """CasADi function xdot(x, u) in Appendix units; x = [dw (n), Theta (n-1)], u in [0, 1]."""
+def _dynamics(problem: PhasingProblem, utility):
+    """CasADi function xdot(x, u) in Appendix units; x = [dw (n), Theta (n-1), q], u in [0, 1]."""
     sc = problem.spacecraft
     rho = problem.density.density_kg_m3
     n = problem.n_sat
     omega0 = problem.initial_speed_m_s / SPEED_SCALE_M_S
-    x = ca.SX.sym("x", 2 * n - 1)
+    x = ca.SX.sym("x", 2 * n)
     u = ca.SX.sym("u", n)
     omega = omega0 + x[:n]
     area = sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2)
@@ -83,7 +77,9 @@ def _dynamics(problem: PhasingProblem):
     # Eq 8, dtheta_i/dt = (v_i^3 - v_{i+1}^3) / mu, in tau and degrees
     a, b = omega[:-1], omega[1:]
     dtheta = (TIME_SCALE_S * DEG * SPEED_SCALE_M_S**3 / MU_EARTH_M3_S2) * (a - b) * (a * a + a * b + b * b)
-    return ca.Function("xdot", [x, u], [ca.vertcat(domega, dtheta)])
+    theta_t = problem.theta_target_rad
+    dq = ca.sum1(DEG * utility(x[n:2 * n - 1] / DEG, theta_t, xp=ca))  # deg per tau
+    return ca.Function("xdot", [x, u], [ca.vertcat(domega, dtheta, dq)])
 
 
 def _rk4_interval(xdot, substeps: int):
@@ -112,7 +108,7 @@ def _fallback_guess(problem: PhasingProblem) -> Plan:
     return Plan("guess", "", breaks, np.where(on, sc.area_max_m2, sc.area_min_m2), horizon)
 
 
-def _guess_on_grid(guess: Plan, problem: PhasingProblem, n_intervals: int):
+def _guess_on_grid(guess: Plan, problem: PhasingProblem, utility, n_intervals: int):
     """Controls (fraction of each interval at the guess's area) and node states of a plan."""
     sc = problem.spacecraft
     tf = guess.final_time_s
@@ -126,7 +122,9 @@ def _guess_on_grid(guess: Plan, problem: PhasingProblem, n_intervals: int):
     traj = guess.trajectory(problem, tf)
     speeds = np.array([np.interp(grid, traj.times_s, s) for s in traj.speed_m_s])
     thetas = np.array([np.interp(grid, traj.times_s, s) for s in traj.separations_rad])
-    x = np.vstack([(speeds - problem.initial_speed_m_s) / SPEED_SCALE_M_S, thetas * DEG])
+    f = np.sum(utility(thetas, problem.theta_target_rad), axis=0) * DEG
+    q = np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(grid / TIME_SCALE_S))])
+    x = np.vstack([(speeds - problem.initial_speed_m_s) / SPEED_SCALE_M_S, thetas * DEG, q])
     return tf, u, x
 
 
@@ -154,10 +152,10 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     sc = problem.spacecraft
     theta_t_deg = problem.theta_target_deg
     tau_h = problem.horizon_s / TIME_SCALE_S
-    step = _rk4_interval(_dynamics(problem), rk4_substeps)
+    step = _rk4_interval(_dynamics(problem, utility), rk4_substeps)
 
     opti = ca.Opti()
-    X = opti.variable(2 * n - 1, N + 1)
+    X = opti.variable(2 * n, N + 1)
     U = opti.variable(n, N)
     tau_f = opti.variable()
     h = tau_f / N
@@ -175,16 +173,11 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     coast_s = (tau_h - tau_f) * TIME_SCALE_S
     v_horizon = eq4_speed(v_final, coast_s, sc.area_min_m2, problem.density.density_kg_m3,
                           sc.drag_coefficient, sc.mass_kg)
-    # trapezoid rule on the nodes, as total_utility scores every series (module docstring);
-    # node 0 is pinned to theta = 0 above, so its term is the constant (n - 1) f(0)
-    f_nodes = ca.sum1(DEG * utility(X[n:2 * n - 1, 1:] / DEG, theta_t, xp=ca))  # deg, 1 x N
-    f_start = (n - 1) * DEG * float(utility(np.array(0.0), theta_t))
-    acquisition = h * (0.5 * f_start + ca.sum2(f_nodes) - 0.5 * f_nodes[N - 1])  # deg*tau
-    objective = (acquisition + (n - 1) * f_target_deg * (tau_h - tau_f)
+    objective = (X[2 * n - 1, N] + (n - 1) * f_target_deg * (tau_h - tau_f)
                  + (n - 1) * f_max_deg * lifetime(v_horizon, xp=ca) / TIME_SCALE_S)  # deg*tau
     opti.minimize(-objective)
 
-    tf0, u0, x0 = _guess_on_grid(initial_guess, problem, N)
+    tf0, u0, x0 = _guess_on_grid(initial_guess, problem, utility, N)
     opti.set_initial(tau_f, tf0 / TIME_SCALE_S)
     opti.set_initial(U, u0)
     opti.set_initial(X, x0)
@@ -217,7 +210,6 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
         "status": opti.stats()["return_status"], "iterations": opti.stats()["iter_count"],
         "solve_time_s": elapsed,
         "objective_deg_days": float(sol.value(objective)) * TIME_SCALE_S / 86400,
-        "acquisition_deg_days": float(sol.value(acquisition)) * TIME_SCALE_S / 86400,
         "discretisation": f"multiple shooting, {N} uniform intervals over free t_f, piecewise-"
                           f"constant area, {rk4_substeps} RK4 steps per interval",
         "node_times_s": breaks, "node_speeds_m_s": speeds, "node_theta_deg": x[n:2 * n - 1],
