@@ -27,9 +27,10 @@ from validation.orekit import (
     propagation,  # noqa: E402
     runtime,  # noqa: E402
 )
-from validation.orekit.atmosphere import build_atmosphere, weather_step_s  # noqa: E402
+from validation.orekit.atmosphere import build_atmosphere  # noqa: E402
 from validation.orekit.forces import environment  # noqa: E402
 from validation.orekit.propagation import integrator as make_integrator  # noqa: E402
+from validation.orekit.space_weather import weather_step_s  # noqa: E402
 from validation.runs.replay import propagate_satellite  # noqa: E402
 from validation.runs.specs import density_spec  # noqa: E402
 

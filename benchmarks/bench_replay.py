@@ -199,7 +199,7 @@ def sampling(quick: bool) -> dict:
 
 def _best_cpu(sc, profile, atm, env):
     """Satellite 0 of `sc` propagated REPEATS times: its rows and the least CPU seconds."""
-    from validation.orekit.atmosphere import weather_step_s
+    from validation.orekit.space_weather import weather_step_s
     from validation.runs.replay import propagate_satellite
 
     cpus = []

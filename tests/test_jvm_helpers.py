@@ -67,8 +67,8 @@ def test_weather_table_reproduces_cssi_exactly(helpers, span):
     elapsed time, the same numbers)."""
     from org.orekit.time import AbsoluteDate, TimeScalesFactory
 
-    from validation.orekit.atmosphere import space_weather
     from validation.orekit.helpers import tabulated_weather
+    from validation.orekit.space_weather import space_weather
 
     cssi = space_weather(DensitySpec("nrlmsise00"))
     start, end, dates = _dates(400, span=span)

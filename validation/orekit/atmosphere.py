@@ -1,76 +1,18 @@
-"""Density models for drag, and the span of space-weather data each one can use."""
+"""Density models for drag: an Orekit Atmosphere for each density case.
+
+Where their space weather comes from, and what span it covers, is `space_weather`'s concern.
+"""
 
 from __future__ import annotations
 
-from datetime import datetime
-
-from ..config.errors import InputError
-from ..config.timeutil import iso_utc, to_absolute_date
 from . import helpers as jvm_helpers
-from . import runtime
+from .space_weather import space_weather
 from .spec import DensitySpec
 
 # SimpleExponentialAtmosphere with this scale height varies by 2e-10 relative over 200 km:
 # constant for every purpose, and it keeps Orekit's co-rotating atmosphere velocity.
 _FLAT_SCALE_HEIGHT_M = 1e15
 _REFERENCE_ALTITUDE_M = 400e3
-
-
-# What Orekit's default file names for each model's space weather stand for (orekit-data folders).
-_WEATHER_FILES = {
-    "nrlmsise00": "CSSI space weather (CSSI-Space-Weather-Data/SpaceWeather-All-v1.2.txt)",
-    "dtm2000": "CSSI space weather (CSSI-Space-Weather-Data/SpaceWeather-All-v1.2.txt)",
-    "jb2008": "JB2008 solar and geomagnetic indices (Space-Environment-Data/SOLFSMY.TXT and DTCFILE.TXT)",
-}
-
-
-def _cssi():
-    from org.orekit.models.earth.atmosphere.data import CssiSpaceWeatherData
-
-    return CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES)
-
-
-def _jb2008_data():
-    from org.orekit.models.earth.atmosphere.data import JB2008SpaceEnvironmentData as J
-
-    return J(J.DEFAULT_SUPPORTED_NAMES_SOLFSMY, J.DEFAULT_SUPPORTED_NAMES_DTC)
-
-
-def space_weather(density: DensitySpec):
-    """The space-weather provider a variable model reads, or None when it needs none."""
-    if density.model in ("nrlmsise00", "dtm2000"):
-        return _cssi()
-    if density.model == "jb2008":
-        return _jb2008_data()
-    return None
-
-
-def weather_step_s(density: DensitySpec) -> float | None:
-    """Cadence at which a model's space-weather inputs jump (None: they do not).
-
-    CSSI Ap is 3-hourly (F10.7 daily, on the same grid); JB2008's DTC is hourly. A jump inside an
-    integration step costs accuracy the error control cannot see: ending steps on the grid
-    halved the 10-day position error at the default tolerance (measured, reports/benchmarks.md).
-    """
-    return {"nrlmsise00": 10800.0, "dtm2000": 10800.0, "jb2008": 3600.0}.get(density.model)
-
-
-def weather_grid_detector(step_s: float, start, end, utc):
-    """A date detector on every multiple of `step_s` after UTC midnight, inside [start, end]."""
-    from org.orekit.propagation.events import DateDetector
-    from org.orekit.propagation.events.handlers import ResetDerivativesOnEvent
-    from org.orekit.time import AbsoluteDate
-
-    c = start.getComponents(utc)
-    midnight = AbsoluteDate(c.getDate(), utc)
-    first = int(start.durationFrom(midnight) // step_s) + 1
-    count = int(end.durationFrom(midnight) // step_s) - first + 1
-    if count <= 0:
-        return None
-    detector = DateDetector(midnight.shiftedBy(first * step_s)).withHandler(ResetDerivativesOnEvent())
-    for k in range(first + 1, first + count):
-        detector.addEventDate(midnight.shiftedBy(k * step_s))
-    return detector
 
 
 def build_atmosphere(density: DensitySpec, earth, weather=None, sun=None, span=None):
@@ -102,31 +44,3 @@ def build_atmosphere(density: DensitySpec, earth, weather=None, sun=None, span=N
         return jvm_helpers.nrlmsise00(weather, sun, earth)
     cls = {"dtm2000": DTM2000, "jb2008": JB2008}[density.model]
     return cls(weather, sun, earth)
-
-
-def check_coverage(density: DensitySpec, start: datetime, end: datetime, field: str) -> None:
-    """Fail before propagating when the data lack the space weather the model needs, or the
-    run leaves it."""
-    from jpype import JException
-
-    try:
-        weather = space_weather(density)
-    except JException:  # no file of that name, or none Orekit could parse: its message says neither
-        item = _WEATHER_FILES[density.model]
-        raise runtime.data_error(f"{item}, which {field} ({density.model}) needs",
-                                 fix=f"add it, or use another density model in {field}") from None
-    if weather is None:
-        return
-    first, last = weather.getMinDate(), weather.getMaxDate()
-    # NRLMSISE-00 reads the 81-day mean and 3-hourly Ap history; JB2008 needs 5 days of lag.
-    margin_s = 3 * 86400.0
-    if to_absolute_date(start).durationFrom(first) < margin_s or \
-            last.durationFrom(to_absolute_date(end)) < margin_s:
-        from org.orekit.time import TimeScalesFactory
-
-        utc = TimeScalesFactory.getUTC()
-        span = f"{first.toString(utc)[:10]} … {last.toString(utc)[:10]}"
-        raise InputError(field, f"{density.model} space weather covers {span}, the run spans "
-                         f"{iso_utc(start)} … {iso_utc(end)}",
-                         "move epoch/duration_days inside the data (with 3 days margin) or use "
-                         "another model or OREKIT_DATA with newer data")

@@ -20,9 +20,10 @@ from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 from ..config.scenario import parse_scenario
 from ..config.schedule import resolve_profiles
 from ..orekit import runtime
-from ..orekit.atmosphere import build_atmosphere, weather_step_s
+from ..orekit.atmosphere import build_atmosphere
 from ..orekit.forces import environment
 from ..orekit.sampling import COLUMNS
+from ..orekit.space_weather import weather_step_s
 from ..runs.replay import propagate_satellite
 from ..runs.specs import density_specs
 

@@ -18,10 +18,11 @@ from ..config.scenario import Density, Scenario
 from ..config.schedule import AreaProfile
 from ..config.timeutil import to_absolute_date
 from ..orekit import runtime
-from ..orekit.atmosphere import build_atmosphere, weather_grid_detector, weather_step_s
+from ..orekit.atmosphere import build_atmosphere
 from ..orekit.forces import environment
 from ..orekit.propagation import build_propagator, initial_orbit
 from ..orekit.sampling import mean_circular_orbit, mean_converter
+from ..orekit.space_weather import weather_grid_detector, weather_step_s
 from .specs import density_spec, force_model_spec, member_orbit, spacecraft_spec
 
 

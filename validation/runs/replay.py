@@ -29,15 +29,11 @@ from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import AreaProfile, resolve_profiles
 from ..config.timeutil import iso_utc, to_absolute_date, utc_timestamps
 from ..orekit import runtime
-from ..orekit.atmosphere import (
-    build_atmosphere,
-    check_coverage,
-    weather_grid_detector,
-    weather_step_s,
-)
+from ..orekit.atmosphere import build_atmosphere
 from ..orekit.forces import Environment, environment
 from ..orekit.propagation import build_propagator, initial_orbit
 from ..orekit.sampling import COLUMNS, make_sampler, sampler_values
+from ..orekit.space_weather import check_coverage, weather_grid_detector, weather_step_s
 from ..orekit.spec import DensitySpec
 from . import metrics
 from .folder import (
@@ -190,7 +186,7 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
     them to see where integrator steps end); `on_sampler` receives the sampler before the
     propagation starts, so progress can be read while it runs. `weather_step_s` ends steps on
-    the space-weather grid (atmosphere.weather_step_s). `stop_altitude_m` ends the propagation
+    the space-weather grid (space_weather.weather_step_s). `stop_altitude_m` ends the propagation
     when the geodetic altitude falls through it (decay runs); the rows end there.
     """
     with runtime.jpype_lock:
