@@ -2,7 +2,7 @@
 
 `load_scenario(path)` returns a validated `Scenario` or raises one `InputError` naming the
 field and the fix. Everything is checked here that can be checked without the JVM; checks that
-need Orekit data (space-weather coverage) live in `checks.py`.
+need Orekit data (space-weather coverage) are `runs.replay.check_scenario`'s.
 """
 
 from __future__ import annotations
@@ -18,13 +18,13 @@ from typing import Annotated, Literal, Union
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-# Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
-# computes nonsense, so they are refused before any propagation. Each is named in its field's
-# description, which `dragval schema` shows.
 from .constants import WGS84_EQUATORIAL_RADIUS_M  # the reference of every altitude here
 from .errors import InputError
 from .timeutil import iso_utc, parse_utc
 
+# Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
+# computes nonsense, so they are refused before any propagation. Each is named in its field's
+# description, which `dragval schema` shows.
 R_E_KM = WGS84_EQUATORIAL_RADIUS_M / 1e3
 PERIGEE_FLOOR_KM = 120.0  # below it a CubeSat re-enters within about a revolution
 APOGEE_CEILING_KM = 5000.0  # a drag study far above the thermosphere is a typo
