@@ -19,7 +19,7 @@ from conftest import BASE_SCENARIO, ROOT
 from validation import load_run
 from validation.cli import main
 from validation.config.scenario import parse_scenario
-from validation.runs.folder import REQUIRED, RunLock
+from validation.runs.folder import WRITTEN, RunLock
 from validation.runs.replay import replay
 
 
@@ -190,7 +190,7 @@ def test_stray_temporary_files_in_staging_never_reach_the_result(tmp_path, monke
     (staging / "result" / ".trajectories.parquet.x1y2.tmp").write_bytes(b"half a file")
     (staging / ".key.json.a1b2.tmp").write_text("{")
     assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 0
-    assert sorted(os.listdir(tmp_path / "tiny")) == sorted(REQUIRED)
+    assert sorted(os.listdir(tmp_path / "tiny")) == sorted(WRITTEN)
     assert load_run(tmp_path / "tiny").manifest["sat_days_resumed"] == pytest.approx(0.5)
     assert sorted(os.listdir(tmp_path)) == ["tiny", "tiny.yaml"]
 
@@ -311,3 +311,16 @@ def test_a_schedule_only_run_says_it_has_no_plan(finished):
     table = pd.read_csv(run_dir / "comparison.csv")
     assert not table["has_plan"].any() and table["planned_utility_deg_days"].isna().all()
     assert "No plan" in (run_dir / "comparison.md").read_text()
+
+
+def test_compare_recreates_identical_comparison_files_without_orekit(finished, tmp_path, capsys):
+    run_dir, _ = finished
+    shutil.copytree(run_dir, tmp_path / "tiny")
+    names = ("comparison.parquet", "comparison.csv", "comparison.md")
+    before = {n: (tmp_path / "tiny" / n).read_bytes() for n in names}
+    for n in names:
+        (tmp_path / "tiny" / n).unlink()
+    assert main(["compare", str(tmp_path / "tiny")]) == 0
+    assert {n: (tmp_path / "tiny" / n).read_bytes() for n in names} == before
+    assert "planned beside achieved" in capsys.readouterr().out
+    assert sorted(os.listdir(tmp_path)) == ["tiny"]

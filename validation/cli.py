@@ -104,6 +104,14 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _cmd_compare(args) -> int:
+    from .runs.folder import rebuild_comparison
+
+    run_dir = rebuild_comparison(Path(args.run_dir))
+    _print_comparison(run_dir)
+    return 0
+
+
 def _print_comparison(run_dir: Path) -> None:
     import pandas as pd
 
@@ -226,6 +234,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=cliargs.threads, default=2, help="propagation threads")
     p.add_argument("--out", default="reports/li_mason_2014")
     p.set_defaults(func=_cmd_lifetime_fit)
+
+    p = sub.add_parser("compare", help="rebuild a finished run folder's planned-beside-achieved "
+                                       "files (comparison.*) from its own tables, without Orekit")
+    p.add_argument("run_dir", help="a run folder written by `dragval run`")
+    p.set_defaults(func=_cmd_compare)
 
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")
     p.set_defaults(func=_cmd_schema)

@@ -37,8 +37,9 @@ COMPARISON = "comparison.parquet"  # planned beside achieved separations, per ca
 COMPARISON_CSV = "comparison.csv"  # the summary per case (runs.comparison.SUMMARY_COLUMNS)
 COMPARISON_MD = "comparison.md"
 
-REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST, COMPARISON, COMPARISON_CSV, COMPARISON_MD)
-RUN_FILES = frozenset(REQUIRED + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
+REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST)  # what load_run needs (any version's)
+WRITTEN = REQUIRED + (COMPARISON, COMPARISON_CSV, COMPARISON_MD)  # what every run commits
+RUN_FILES = frozenset(WRITTEN + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
 
 # storage.write_*_atomic stages `<dir>/.<name>.<random>.tmp`; a SIGKILL can leave one behind.
 _TMP = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")
@@ -368,7 +369,7 @@ class PartialRun:
 
     def commit(self) -> Path:
         """Move the assembled run into place, replacing an older result of the same scenario."""
-        missing = [n for n in REQUIRED if not (self.result_dir / n).is_file()]
+        missing = [n for n in WRITTEN if not (self.result_dir / n).is_file()]
         if missing:  # a bug in the writer, never a user's doing: keep everything for a look
             raise RuntimeError(f"refusing to commit {self.out}: {', '.join(missing)} not written")
         check_out(self.out, self.scenario_name)  # a user may have put files there meanwhile
@@ -419,3 +420,14 @@ def write_comparison(folder: Path, trajectories: pd.DataFrame, scenario, planned
     lines += [f"* {line}" for line in summary_lines(comparison.summary)]
     write_text_atomic(folder / COMPARISON_MD, "\n".join(lines) + "\n")
     return comparison
+
+
+def rebuild_comparison(path: Path) -> Path:
+    """Write a finished run folder's comparison files again from its own trajectories, plan and
+    resolved scenario (a newer comparison, or files a user deleted), under the folder's lock."""
+    from ..config.scenario import parse_scenario
+
+    run = load_run(path)
+    with RunLock(run.path):
+        write_comparison(run.path, run.trajectories, parse_scenario(run.scenario), load_planned(run.path))
+    return run.path
