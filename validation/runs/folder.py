@@ -320,9 +320,10 @@ class PartialRun:
     @staticmethod
     def _is_piece(name: str) -> bool:
         """A finished piece (`<case>__<k>.parquet`) or the temporary file of one being written."""
-        finished = name.endswith(".parquet") and not name.startswith(".")
-        being_written = name.startswith(".") and name.endswith(".tmp") and ".parquet." in name
-        return finished or being_written
+        being_written = _TMP.match(name)
+        if being_written:
+            return being_written.group("name").endswith(".parquet")
+        return name.endswith(".parquet") and not name.startswith(".")
 
     @staticmethod
     def _is_run_file(name: str) -> bool:
@@ -338,16 +339,8 @@ class PartialRun:
         """Delete what dragval wrote in the staging folder; leave (and name) anything else."""
         for sub in (self.PIECES, self.RESULT, self.REPLACED):
             _remove_files(self.dir / sub, self._is_piece if sub == self.PIECES else self._is_run_file)
-        for name in (self.KEY, self._OLD_KEY):
-            (self.dir / name).unlink(missing_ok=True)
-        for p in list(self.dir.iterdir()) if self.dir.is_dir() else []:
-            if is_tmp_of(p.name, {self.KEY}):
-                p.unlink()
-        try:
-            self.dir.rmdir()
-        except FileNotFoundError:
-            pass
-        except OSError:
+        _remove_files(self.dir, lambda n: n in (self.KEY, self._OLD_KEY) or is_tmp_of(n, {self.KEY}))
+        if self.dir.exists():
             warn(f"left '{self.dir}': it holds files dragval did not write")
 
     @property
