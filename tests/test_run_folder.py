@@ -324,3 +324,20 @@ def test_compare_recreates_identical_comparison_files_without_orekit(finished, t
     assert {n: (tmp_path / "tiny" / n).read_bytes() for n in names} == before
     assert "planned beside achieved" in capsys.readouterr().out
     assert sorted(os.listdir(tmp_path)) == ["tiny"]
+
+
+def test_a_staging_file_that_vanishes_while_it_is_checked_was_dragvals(tmp_path, monkeypatch):
+    """check_out runs before the lock, while another process may rename a temporary piece or
+    commit result/: an entry gone by the time it is looked at is not a user's file."""
+    from validation.runs import folder
+
+    staging = tmp_path / "tiny.partial"
+    (staging / "pieces").mkdir(parents=True)
+    ghost = staging / "pieces" / ".constant__0000.parquet.ab12.tmp"
+    listed = [ghost, staging / "result"]  # neither exists any more when it is examined
+    real = folder._entries
+    monkeypatch.setattr(folder, "_entries",
+                        lambda p: listed[:1] if p == staging / "pieces" else
+                        real(p) + listed[1:] if p == staging else real(p))
+    assert folder.PartialRun.foreign_entries(staging) == []
+    folder.check_out(tmp_path / "tiny", "tiny")  # no error

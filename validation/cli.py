@@ -23,29 +23,34 @@ def _cmd_schema(args) -> int:
     return 0
 
 
-def _cmd_validate(args) -> int:
+def _checked(args):
+    """The checks `run` makes before any output, cheapest first, which `validate` makes too:
+    the scenario, the run folder, the size, the planner (its plan, when proving it feasible
+    meant solving it). Returns (scenario, base, out, size, plan)."""
     from .config.scenario import load_scenario
     from .planners.adapters import check_planner
-    from .runs.folder import check_out
-    from .runs.replay import check_resources, check_scenario, estimate
+    from .runs.folder import check_out, default_out
+    from .runs.replay import check_resources
 
     scenario, base = load_scenario(args.scenario)
-    check_out(_out(args, scenario), scenario.name)
-    check_resources(scenario, args.yes_large)
-    check_planner(scenario)
+    out = Path(args.out) if args.out is not None else default_out(scenario.name)
+    check_out(out, scenario.name)
+    size = check_resources(scenario, args.yes_large)
+    plan = check_planner(scenario)
+    return scenario, base, out, size, plan
+
+
+def _cmd_validate(args) -> int:
+    from .runs.replay import check_scenario
+
+    scenario, base, _, size, _ = _checked(args)
     profiles = check_scenario(scenario, base, allow_large=args.yes_large)
     what = (f"schedule from planner {scenario.planner.method}" if scenario.planner else
             f"{sum(len(p.switch_s) for p in profiles)} area switches")
     print(f"{args.scenario}: ok ({len(profiles)} satellites, {len(scenario.truth.density)} density "
           f"case(s), {what}, {scenario.duration_days:g} days)")
-    print(f"  will produce {estimate(scenario).line()}")
+    print(f"  will produce {size.line()}")
     return 0
-
-
-def _out(args, scenario) -> Path:
-    from .runs.folder import default_out
-
-    return Path(args.out) if args.out is not None else default_out(scenario.name)
 
 
 def _progress_bar(description: str):
@@ -64,18 +69,11 @@ def _progress_bar(description: str):
 
 
 def _cmd_run(args) -> int:
-    from .config.scenario import load_scenario
-    from .planners.adapters import check_planner
-    from .runs.folder import check_out, load_run
+    from .runs.folder import load_run
     from .runs.pipeline import run_scenario
-    from .runs.replay import check_resources
     from .view import streamer_from_args
 
-    scenario, base = load_scenario(args.scenario)
-    out = _out(args, scenario)
-    check_out(out, scenario.name)
-    size = check_resources(scenario, args.yes_large)
-    plan = check_planner(scenario)  # bad planner input, unreachable target: exit 2, nothing written
+    scenario, base, out, size, plan = _checked(args)  # bad input: exit 2, nothing written
     print(f"{scenario.name}: {size.line()} -> {out}", flush=True)
     streamer = streamer_from_args(args, scenario, out)  # None without --rerun
     bar, update = _progress_bar(scenario.name)

@@ -18,6 +18,7 @@ import fcntl
 import json
 import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -81,7 +82,7 @@ def check_out(out: Path, scenario_name: str) -> None:
         raise InputError("--out", f"not a dragval run folder: '{out}' is "
                          f"{'a symbolic link' if out.is_symlink() else 'a file'}", fix)
     if out.is_dir():
-        names = {p.name for p in out.iterdir()}
+        names = {p.name for p in _entries(out)}  # (empty if another writer just replaced it)
         foreign = sorted(n for n in names if n not in RUN_FILES and not is_tmp_of(n, RUN_FILES))
         if foreign or (names and MANIFEST not in names):
             raise InputError("--out", f"not a dragval run folder: '{out}' holds "
@@ -303,18 +304,23 @@ class PartialRun:
 
     @classmethod
     def foreign_entries(cls, folder: Path) -> list[str]:
-        """Entries of a staging folder that dragval did not write."""
+        """Entries of a staging folder that dragval did not write.
+
+        Another process may be writing the folder meanwhile (`check_out` runs before the lock):
+        an entry that vanishes while it is read (a temporary file renamed, `result/` committed)
+        was dragval's, not a user's."""
         foreign = []
-        for p in folder.iterdir():
-            if p.is_file() and not p.is_symlink() and (
-                    p.name in (cls.KEY, cls._OLD_KEY) or is_tmp_of(p.name, {cls.KEY})):
+        for p in _entries(folder):
+            kind = _kind(p)
+            if kind == "file" and (p.name in (cls.KEY, cls._OLD_KEY) or is_tmp_of(p.name, {cls.KEY})):
                 continue
-            if p.is_dir() and not p.is_symlink() and p.name in (cls.PIECES, cls.RESULT, cls.REPLACED):
+            if kind == "dir" and p.name in (cls.PIECES, cls.RESULT, cls.REPLACED):
                 ok = cls._is_piece if p.name == cls.PIECES else cls._is_run_file
-                foreign += [f"{p.name}/{q.name}" for q in p.iterdir()
-                            if q.is_symlink() or not q.is_file() or not ok(q.name)]
+                foreign += [f"{p.name}/{q.name}" for q in _entries(p)
+                            if (k := _kind(q)) is not None and (k != "file" or not ok(q.name))]
                 continue
-            foreign.append(p.name)
+            if kind is not None:
+                foreign.append(p.name)
         return sorted(repr(n)[1:-1] for n in foreign)
 
     @staticmethod
@@ -373,6 +379,22 @@ class PartialRun:
         os.replace(self.result_dir, self.out)
         self._remove_ours()
         return self.out
+
+
+def _entries(folder: Path) -> list[Path]:
+    try:
+        return list(folder.iterdir())
+    except FileNotFoundError:
+        return []
+
+
+def _kind(path: Path) -> str | None:
+    """"file", "dir", "other" (a symbolic link, a device...) or None when it no longer exists."""
+    try:
+        mode = path.lstat().st_mode
+    except FileNotFoundError:
+        return None
+    return "file" if stat.S_ISREG(mode) else "dir" if stat.S_ISDIR(mode) else "other"
 
 
 def _remove_files(folder: Path, ours) -> None:
