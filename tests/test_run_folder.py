@@ -249,16 +249,25 @@ def test_bad_thread_count_exits_2_before_anything_is_written(tmp_path, capsys, t
 
 
 def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
-    doc = _doc(duration_days=20, sample_step_s=60)
+    # ~2 min of propagation with the helpers: far longer than the wait below, on any machine
+    doc = _doc(duration_days=365, sample_step_s=600)
     scenario = _write(tmp_path / "long.yaml", doc)
     proc = subprocess.Popen([sys.executable, "-m", "validation", "run", str(scenario), "--out",
                              str(tmp_path / "long")], cwd=tmp_path, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
-    # the size line is printed once the scenario is checked, before propagation starts
-    assert "rows" in proc.stdout.readline()
-    time.sleep(8)  # JVM started, satellites propagating (the run takes ~30 s)
-    proc.send_signal(signal.SIGINT)
-    code = proc.wait(timeout=120)
+    try:
+        # the size line is printed once the scenario is checked, before propagation starts
+        assert "rows" in proc.stdout.readline()
+        key = tmp_path / "long.partial" / "key.json"
+        deadline = time.monotonic() + 120
+        while not key.is_file() and time.monotonic() < deadline:  # staged: JVM up, run keyed
+            time.sleep(0.2)
+        time.sleep(2)  # satellites propagating
+        proc.send_signal(signal.SIGINT)
+        code = proc.wait(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
     err = proc.stderr.read()
     assert code == 130, err
     lines = [ln for ln in err.splitlines() if ln.strip() and "%|" not in ln]
