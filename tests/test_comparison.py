@@ -42,7 +42,7 @@ SCENARIOS = {"li-mason-optimal": "li_mason_2014_optimal_hbt", "li-mason-sbb": "l
              "sin2017-lp": "sin_2017_n5_lp", "sin2017-mpc": "sin_2017_n5_mpc",
              "sin2017-nlp": "sin_2017_n5_nlp"}
 LI_MASON_DAYS = 30
-LI_MASON_OPTIONS = {"li-mason-optimal": {"step_s": 22200.0, "n_intervals": 30},
+LI_MASON_OPTIONS = {"li-mason-optimal": {"step_s": 22200.0, "n_intervals": 30, "rk4_substeps": 8},
                     "li-mason-sbb": {"step_s": 22200.0}}
 
 
@@ -137,12 +137,12 @@ def test_frozen_sensitivity_trajectory_ends_on_the_lps_terminal_prediction():
 
 
 # SBB scores its plan with total_utility itself: the same numbers. Optimal control integrates its
-# acquisition with an RK4 quadrature state between IPOPT's nodes, which the comparison's trapezoid
-# on the nodes matches to 1e-5 at this test's 30 intervals (1e-8 at the paper's 150). Making the
-# planner use the trapezoid instead moved the paper's optimal switch times by up to 4 h, so the
-# planner stays as published in reports/li_mason_2014 and the tolerance says how close they are.
+# acquisition by RK4 between IPOPT's nodes; the planned trajectory samples its model exactly
+# between the nodes (schedule.planned_states), so the comparison's trapezoid meets IPOPT's
+# objective to the RK4 error: 1.2e-7 at 30 intervals with the paper's 2 RK4 steps, 3e-10 at
+# the paper's 150 intervals, and below 1e-9 with this test's 8 steps on 30 intervals.
 @pytest.mark.parametrize("method, key, rel", [("li-mason-sbb", "total_deg_days", 1e-9),
-                                              ("li-mason-optimal", "objective_deg_days", 2e-5)])
+                                              ("li-mason-optimal", "objective_deg_days", 1e-9)])
 def test_planned_utility_is_the_planners_own_objective(plans, method, key, rel):
     scenario, result = plans[method]
     objective = result.info[key]
@@ -160,20 +160,31 @@ def test_planned_utility_is_the_planners_own_objective(plans, method, key, rel):
 def test_optimal_trajectory_is_ipopts_nodes_then_the_coast(plans):
     scenario, result = plans["li-mason-optimal"]
     from validation.planners.adapters import li_mason_problem
+    from validation.planners.li_mason.taylor import eq4_speed
 
     problem, _ = li_mason_problem(scenario)
-    states = planned_states(result.plan, problem)
+    samples = 16
+    states = planned_states(result.plan, problem, samples_per_interval=samples)
     nodes = result.plan.info["node_times_s"]
     n_nodes = len(nodes)
-    assert states.times_s[:n_nodes] == pytest.approx(nodes, abs=0)
-    assert states.speed_m_s[:, :n_nodes] == pytest.approx(result.plan.info["node_speeds_m_s"], abs=0)
+    at_nodes = np.arange(n_nodes) * samples  # every node is a sample, then 15 between
+    assert states.times_s[at_nodes] == pytest.approx(nodes, abs=0)
+    assert states.speed_m_s[:, at_nodes] == pytest.approx(result.plan.info["node_speeds_m_s"], abs=0)
     seps = np.degrees(states.phase_rad[:-1] - states.phase_rad[1:])
-    assert seps[:, :n_nodes] == pytest.approx(result.plan.info["node_theta_deg"], abs=1e-9)
+    assert seps[:, at_nodes] == pytest.approx(result.plan.info["node_theta_deg"], abs=1e-9)
+    # between two nodes the model is solved from the first: it lands on IPOPT's next node to
+    # the RK4 error of the multiple-shooting constraint
+    sc = problem.spacecraft
+    rho = problem.density.density_kg_m3
+    v_end = eq4_speed(states.speed_m_s[:, at_nodes[:-1]], np.diff(nodes), result.plan.areas_m2, rho,
+                      sc.drag_coefficient, sc.mass_kg)
+    assert v_end == pytest.approx(np.asarray(result.plan.info["node_speeds_m_s"])[:, 1:], rel=1e-10)
+    assert np.abs(np.diff(seps[:, :at_nodes[-1] + 1], axis=1)).max() < 0.5  # no jumps at nodes
     assert states.times_s[-1] == problem.horizon_s
     # coast at nominal area with the separations held
-    assert np.all(states.areas_m2[:, n_nodes - 1:] == problem.spacecraft.area_min_m2)
-    assert np.ptp(seps[:, n_nodes - 1:], axis=1) == pytest.approx(0, abs=1e-12)
-    assert np.all(np.diff(states.speed_m_s[0, n_nodes - 1:]) > 0)  # decaying: faster
+    last = at_nodes[-1]
+    assert np.all(states.areas_m2[:, last:] == problem.spacecraft.area_min_m2)
+    assert np.ptp(seps[:, last:], axis=1) == pytest.approx(0, abs=1e-12)
 
 
 # --- comparisons on synthetic runs --------------------------------------------------------------

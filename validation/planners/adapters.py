@@ -122,7 +122,7 @@ def _plan_li_mason(scenario: Scenario) -> PlanResult:
             # back-to-back manoeuvres) and starts from its own guess then
             guess = None
         plan = solve_optimal_control(problem, utility, lifetime, n_intervals=opts["n_intervals"],
-                                     initial_guess=guess)
+                                     rk4_substeps=opts["rk4_substeps"], initial_guess=guess)
         info, detail = {}, None
     schedule = schedule_dataframe(plan, scenario.epoch, problem.horizon_s, problem.spacecraft.area_min_m2)
     planned = planned_timeseries(plan, problem, utility, scenario.epoch)

@@ -69,9 +69,11 @@ def _excerpt(value, limit: int = 24) -> str:
 # Li & Mason: n_intervals is the optimal-control grid (IPOPT's problem grows as n_sat x
 # n_intervals; the paper's 150 solves in ~15 s, 5000 is far past any accuracy gain) and step_s
 # the Taylor step (the paper's one orbit, 5550 s; below a minute the SBB root solves take hours,
-# above a day the first-order step no longer follows the decay).
+# above a day the first-order step no longer follows the decay). rk4_substeps are IPOPT's RK4
+# steps per interval (the paper's plans use 2; more only tighten the objective's quadrature).
 LI_MASON_OPTIONS = {
     "n_intervals": Option(150, int, 10, 5000),
+    "rk4_substeps": Option(2, int, 1, 64),
     "step_s": Option(5550.0, float, 60.0, 86400.0),
 }
 

@@ -16,8 +16,8 @@ from .taylor import (
     PhasingProblem,
     TaylorTrajectory,
     altitude_from_speed,
+    eq4_phase,
     eq4_speed,
-    mean_motion,
     propagate,
     radius_from_speed,
     time_grid,
@@ -130,17 +130,20 @@ class PlannedStates:
     areas_m2: np.ndarray  # (n_sat, K)
 
 
-def planned_states(plan: Plan, problem: PhasingProblem) -> PlannedStates:
+def planned_states(plan: Plan, problem: PhasingProblem, samples_per_interval: int = 16) -> PlannedStates:
     """The states each Li & Mason planner scores its plan on, so that Eq 12 by the trapezoid
     rule on them (`utility.total_utility`, final speed of satellite 0) is the planner's own
     objective.
 
     SBB (and any plan without optimal-control nodes): the Taylor trajectory (Eqs 5-7) to the
     horizon, as `sbb.score_times`. Optimal control: IPOPT's multiple-shooting nodes on [0, t_f]
-    (speeds, successive separations theta_i = phi_i - phi_{i+1}), then the coast its objective
-    assumes: nominal area, speeds by Eq 4 (exact), separations held, on the Taylor step to the
-    horizon. Satellite 0's phase integrates its mean motion v^3 / mu by the trapezoid rule
-    (the others follow from the separations); only differences of phases enter any score.
+    and, between them, `samples_per_interval` samples of its own model solved exactly from each
+    node (Eq 4 for the speeds, `eq4_phase` for the angles, the interval's constant area); then
+    the coast its objective assumes: nominal area, speeds by Eq 4, separations held, on the
+    Taylor step to the horizon. IPOPT integrates its objective by RK4 between the nodes, so a
+    trapezoid on the nodes alone misses it by 1e-5 at 30 intervals; on 16 samples per interval
+    the two agree to the planner's own RK4 error (3e-10 at the paper's 150 intervals, 2 RK4
+    steps each). Only differences of phases enter any score; satellite 0's starts at 0.
     """
     sc = problem.spacecraft
     if not (plan.method == "optimal" and "node_times_s" in plan.info):
@@ -148,23 +151,45 @@ def planned_states(plan: Plan, problem: PhasingProblem) -> PlannedStates:
         areas = np.hstack([traj.areas_m2, np.full((plan.n_sat, 1), sc.area_min_m2)])
         return PlannedStates(traj.times_s, traj.phase_rad, traj.speed_m_s, areas)
     nodes = np.asarray(plan.info["node_times_s"], dtype=float)
-    speeds = np.atleast_2d(np.asarray(plan.info["node_speeds_m_s"], dtype=float))
-    thetas = np.radians(np.atleast_2d(np.asarray(plan.info["node_theta_deg"], dtype=float)))
+    node_speeds = np.atleast_2d(np.asarray(plan.info["node_speeds_m_s"], dtype=float))
+    node_thetas = np.radians(np.atleast_2d(np.asarray(plan.info["node_theta_deg"], dtype=float)))
+    node_areas = np.atleast_2d(np.asarray(plan.areas_m2, dtype=float))
     t_f = float(nodes[-1])
-    coast = time_grid([], problem.horizon_s, problem.step_s)
-    coast = coast[coast > t_f + 1e-6]
     rho = float(problem.density(np.array([problem.initial_altitude_m]), t_f)[0])
-    coast_speeds = eq4_speed(speeds[:, -1:], coast[None, :] - t_f, sc.area_min_m2, rho,
-                             sc.drag_coefficient, sc.mass_kg)
-    times = np.concatenate([nodes, coast])
-    speeds = np.hstack([speeds, coast_speeds])
-    thetas = np.hstack([thetas, np.repeat(thetas[:, -1:], coast.size, axis=1)])
-    n0 = mean_motion(speeds[0])
-    phi0 = np.concatenate([[0.0], np.cumsum(0.5 * (n0[1:] + n0[:-1]) * np.diff(times))])
-    phase = phi0[None, :] - np.vstack([np.zeros((1, times.size)), np.cumsum(thetas, axis=0)])
-    areas = np.hstack([np.asarray(plan.areas_m2, dtype=float),
-                       np.full((plan.n_sat, 1 + coast.size), sc.area_min_m2)])
-    return PlannedStates(times, phase, speeds, areas)
+    model = (rho, sc.drag_coefficient, sc.mass_kg)
+
+    def swept(v0, dt, area):  # (speeds, angles swept) of every satellite dt >= 0 after a state
+        v = eq4_speed(v0, dt, area, *model)
+        v[:, 0] = v0[:, 0]  # the state itself, not Eq 4's rounding of it at dt = 0
+        return v, eq4_phase(v0, dt, area, *model)
+
+    def separations(theta0, phase):  # successive separations from theta0 plus the angles swept
+        return theta0 + phase[:-1] - phase[1:]
+
+    times, speeds, thetas, phase0, areas = [], [], [], [], []
+    start_phase0 = 0.0
+    for k in range(nodes.size - 1):
+        dt = np.linspace(0.0, nodes[k + 1] - nodes[k], samples_per_interval + 1)[None, :-1]
+        area = node_areas[:, k:k + 1]
+        v, phase = swept(node_speeds[:, k:k + 1], dt, area)
+        times.append(nodes[k] + dt[0])
+        speeds.append(v)
+        thetas.append(separations(node_thetas[:, k:k + 1], phase))
+        phase0.append(start_phase0 + phase[0])
+        areas.append(np.repeat(area, dt.size, axis=1))
+        start_phase0 += float(eq4_phase(node_speeds[0, k], nodes[k + 1] - nodes[k], area[0, 0], *model))
+    coast = time_grid([], problem.horizon_s, problem.step_s)
+    coast = np.concatenate([[t_f], coast[coast > t_f + 1e-6]])
+    v, phase = swept(node_speeds[:, -1:], coast[None, :] - t_f, sc.area_min_m2)
+    times.append(coast)
+    speeds.append(v)
+    thetas.append(np.repeat(node_thetas[:, -1:], coast.size, axis=1))
+    phase0.append(start_phase0 + phase[0])
+    areas.append(np.full((plan.n_sat, coast.size), sc.area_min_m2))
+    thetas = np.hstack(thetas)
+    phase = np.concatenate(phase0)[None, :] - np.vstack([np.zeros((1, thetas.shape[1])),
+                                                          np.cumsum(thetas, axis=0)])
+    return PlannedStates(np.concatenate(times), phase, np.hstack(speeds), np.hstack(areas))
 
 
 def planned_trajectory(plan: Plan, problem: PhasingProblem, epoch_utc: str, names,

@@ -82,6 +82,17 @@ def eq4_speed(v0_m_s, t_s, area_m2, density_kg_m3, drag_coefficient, mass_kg):
     return 2 * mass_kg * v0_m_s / (2 * mass_kg - drag_coefficient * area_m2 * density_kg_m3 * v0_m_s * t_s)
 
 
+def eq4_phase(v0_m_s, t_s, area_m2, density_kg_m3, drag_coefficient, mass_kg):
+    """The along-track angle swept in t under Eq 4, integral of v^3 / mu (rad), exact.
+
+    With x = 1 - c v0 t (c = C_D A rho / 2m), v = v0 / x and the integral is
+    v0^2 (x^-2 - 1) / (2 c mu), written as v0^3 t (2 - c v0 t) / (2 mu x^2): no cancellation
+    for the tiny c v0 t of a day (~1e-6), and c = 0 (no drag) gives n0 t.
+    """
+    cvt = 0.5 * drag_coefficient * area_m2 * density_kg_m3 * v0_m_s * t_s / mass_kg
+    return np.power(v0_m_s, 3) * t_s * (2 - cvt) / (2 * MU_EARTH_M3_S2 * np.square(1 - cvt))
+
+
 def eq5_speed_step(speed_m_s, area_m2, density_kg_m3, dt_s, drag_coefficient, mass_kg):
     """Eq 5: v_{i+1} = v_i (1 + C_D A_i rho_i v_i dt / (2 m)), the first-order Taylor step of Eq 4."""
     return speed_m_s * (1 + drag_coefficient * area_m2 * density_kg_m3 * speed_m_s * dt_s / (2 * mass_kg))
