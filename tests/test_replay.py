@@ -228,6 +228,7 @@ def test_n105_table_is_built_from_finished_run_folders(tiny_run, tmp_path):
 
     from validation.config.errors import InputError
     from validation.reports.tables import ring_spacing_error_deg, sin_2017_n105_from_runs
+    from validation.runs.comparison import Scoring, compare
 
     run, _ = tiny_run
     runs = tmp_path / "runs"
@@ -239,9 +240,14 @@ def test_n105_table_is_built_from_finished_run_folders(tiny_run, tmp_path):
     (row,) = table.to_dict("records")
     m = run.metrics["constant"]
     assert row["case_id"] == "nlp_n105" and row["predicted_drop_km"] == 10.23
-    assert row["orekit_const_drop_km"] == m["max_altitude_drop_km"]
-    assert row["orekit_var_drop_km"] == run.metrics["harris-priester"]["max_altitude_drop_km"]
-    assert row["orekit_const_spacing_err_deg"] == ring_spacing_error_deg(m["final_successive_separation_deg"].values())
+    # the cells are the comparison layer's, which agrees with the run's own metrics.json
+    summary = compare(run.trajectories, None, Scoring(360.0 / 2)).summary.set_index("case")
+    assert row["orekit_const_drop_km"] == summary.loc["constant", "achieved_altitude_spent_km"]
+    assert row["orekit_const_drop_km"] == pytest.approx(m["max_altitude_drop_km"], abs=1e-12)
+    assert row["orekit_var_drop_km"] == pytest.approx(
+        run.metrics["harris-priester"]["max_altitude_drop_km"], abs=1e-12)
+    assert row["orekit_const_spacing_err_deg"] == pytest.approx(
+        ring_spacing_error_deg(m["final_successive_separation_deg"].values()), abs=1e-9)
     assert row["code_digest"] == run.manifest["run_key"]["code_digest"]
     assert {p.name for p in out.iterdir()} >= {"n105_orekit.md", "n105_orekit.csv", "n105_orekit.tex", "runs_n105.json"}
     with pytest.raises(InputError, match="no finished N = 105 run folder"):

@@ -8,7 +8,7 @@ from validation.planners.li_mason.sbb import closed_form, plan_from_times
 from validation.planners.li_mason.schedule import Plan, planned_timeseries, schedule_dataframe
 from validation.planners.li_mason.taylor import PhasingProblem
 from validation.planners.li_mason.utility import HyperbolicTangentUtility
-from validation.reports.li_mason_2014 import build_table1, planned_series
+from validation.reports.li_mason_2014 import as_replay, build_table1, plan_trajectory
 
 DAY = 86400.0
 
@@ -44,24 +44,31 @@ def test_planned_timeseries_columns(sbb_plan):
     assert np.all(np.diff(df["utility_cum_deg_days"]) >= 0)
 
 
+def _short_replay(planned: pd.DataFrame, factor: float) -> pd.DataFrame:
+    """A perfect replay of `planned` whose separations from satellite 0 fall short by `factor`."""
+    run = as_replay(planned, "constant")
+    lead = run.groupby("elapsed_s")["arglat_mean_deg"].transform("first")
+    behind = np.mod(lead - run["arglat_mean_deg"] + 180.0, 360.0) - 180.0
+    run["arglat_mean_deg"] = np.mod(lead - factor * behind, 360.0)
+    return run
+
+
 def test_table1_without_and_with_replay(tmp_path, sbb_plan):
     problem, plan = sbb_plan
     plans = {"optimal": plan, "sbb": plan}
     table = build_table1(tmp_path, None, problem, plans=plans)
     assert (table.loc[table.evaluation != "Taylor", "total utility [deg*days]"] == "not run").all()
     assert {p.name for p in tmp_path.iterdir()} >= {"table1.md", "table1.csv", "table1.tex"}
-    calls = []
-
-    def replay(schedule_df, planned_df, meta):
-        calls.append(meta["density"])
-        assert set(schedule_df.columns) == {"satellite", "start_utc", "end_utc", "area_m2"}
-        series = planned_series(plan, problem)  # a perfect replay
-        return {**series, "separation_deg": series["separation_deg"] * 0.9}  # ... that falls 10 % short
-
-    table = build_table1(tmp_path, replay, problem, plans=plans)
-    assert calls == ["constant", "variable", "constant", "variable"]
+    short = _short_replay(plan_trajectory(plan, problem), 0.9)  # ... that falls 10 % short
+    replays = {m: {"constant": short} for m in plans}
+    table = build_table1(tmp_path, replays, problem, plans=plans)
     taylor = float(table.loc[table.evaluation == "Taylor", "acquisition part"].iloc[0])
     achieved = float(table.loc[table.evaluation == "Orekit, constant rho", "acquisition part"].iloc[0])
     assert achieved < taylor
-    assert table.loc[table.evaluation == "Orekit, constant rho", "time to target [days]"].iloc[0] == "not reached"
+    row = table[table.evaluation == "Orekit, constant rho"].iloc[0]
+    assert row["time to target [days]"] == "not reached"
+    planned_final = table.loc[table.evaluation == "Taylor", "final successive separations [deg]"].iloc[0]
+    short_final = [float(v) for v in row["final successive separations [deg]"].split(", ")]
+    assert short_final == pytest.approx([0.9 * float(v) for v in planned_final.split(", ")], abs=0.01)
+    assert (table.loc[table.evaluation == "Orekit, variable rho", "total utility [deg*days]"] == "not run").all()
     assert pd.read_csv(tmp_path / "table1.csv").shape[0] == 6

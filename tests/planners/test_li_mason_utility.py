@@ -6,7 +6,6 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from validation.planners.li_mason.taylor import PhasingProblem, altitude_from_speed
 from validation.planners.li_mason.utility import (
     RAD_S_TO_DEG_DAYS,
     HyperbolicTangentUtility,
@@ -14,7 +13,6 @@ from validation.planners.li_mason.utility import (
     LinearUtility,
     total_utility,
 )
-from validation.reports.li_mason_2014 import score_series
 
 T = math.radians(20.0)
 ALL = [HyperbolicTangentUtility(), LinearUtility(), InverseParabolicUtility()]
@@ -65,9 +63,4 @@ def test_total_utility_of_a_hand_computable_profile():
     assert result.acquisition_deg_days == pytest.approx(4 * 20.0 * (5 + 50), rel=1e-12)
     assert result.lifetime_deg_days == pytest.approx(4 * 20.0 * 300, rel=1e-12)
     assert result.total_deg_days == pytest.approx(4 * 20.0 * 355, rel=1e-12)
-    # the degree-edge scorer used for planned and achieved series gives the same, and cuts at the window
-    problem = PhasingProblem(horizon_days=35.0)
-    final_altitude = altitude_from_speed(7668.0)
-    scored = score_series(days * 86400, np.degrees(sep), final_altitude, problem, f, lambda v: 300 * 86400.0)
-    assert scored.acquisition_deg_days == pytest.approx(4 * 20.0 * (5 + 25), rel=1e-9)
     assert RAD_S_TO_DEG_DAYS == pytest.approx(180 / math.pi / 86400)

@@ -1,24 +1,18 @@
 """Li & Mason Table 1 and Figures 2, 4, 5, 8, 9, 10 from plans, with an optional Orekit replay.
 
-The replay is the lead's callback ``replay(schedule_df, planned_df, meta) -> dict`` returning the
-achieved series on its own time grid:
-
-    time_s          (K,)            seconds since the epoch
-    separation_deg  (n_sat - 1, K)  successive separations, satellite i minus i + 1
-    altitude_m      (n_sat, K)      mean altitude (its circular speed enters the lifetime term)
-    raan_deg        (n_sat, K)      optional
-
-``meta`` says what to run: method, utility, density ("constant" or "variable"), epoch_utc,
-horizon_days, n_sat, theta_target_deg. Planned and achieved series are scored by the same
-`score_series` (Eq 12 over the same window), so the two columns are comparable.
+Every planned-versus-achieved number comes from `runs.comparison` on tidy frames: the plan's
+planned trajectory (`planners.plan` schema, `PlanResult.trajectory`; here built by
+`schedule.planned_trajectory`) and, for the replay rows, one density case of a run's
+trajectories. Table 1 scores both over the common window [0, horizon] (`compare(...,
+window_s=horizon)`); the "Taylor" rows are the comparison's planned side. What stays here is
+the paper's: its published numbers, the table layout, the J2 RAAN estimate of the plan (the
+paper's "about 1 deg over 2 months"; the planned trajectory carries no RAAN) and the figures.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 import pandas as pd
@@ -26,98 +20,95 @@ import pandas as pd
 from ..planners.li_mason.lifetime import LifetimeModel
 from ..planners.li_mason.optimal_control import solve_optimal_control
 from ..planners.li_mason.sbb import SbbResult, plan_sbb
-from ..planners.li_mason.schedule import Plan, planned_timeseries, schedule_dataframe
+from ..planners.li_mason.schedule import (
+    Plan,
+    planned_timeseries,
+    planned_trajectory,
+    schedule_dataframe,
+)
 from ..planners.li_mason.taylor import (
     ConstantDensity,
     ExponentialDensity,
     PhasingProblem,
-    altitude_from_speed,
     eq4_speed,
     j2_nodal_rate,
     propagate,
-    radius_from_speed,
     separation_rate,
-    speed_from_altitude,
 )
-from ..planners.li_mason.utility import HyperbolicTangentUtility, UtilityBreakdown, total_utility
+from ..planners.li_mason.utility import HyperbolicTangentUtility
+from ..planners.plan import wide
+from ..runs import comparison
 
 DEFAULT_EPOCH_UTC = "2014-02-11T00:00:00Z"  # Flock 1 deployment season; the replay notes' epoch
-RAAN_AT_DAYS = 60.0
 # Li & Mason Table 1 (deg*days, % of Taylor optimal); their numerical runs used constant density.
 PAPER_TABLE1 = {("optimal", "Taylor"): (2649.1, 100.0), ("optimal", "Orekit, constant rho"): (2159.6, 81.5),
                 ("sbb", "Taylor"): (2574.3, 97.2), ("sbb", "Orekit, constant rho"): (2247.2, 84.8)}
+REPLAY_ROWS = (("constant", "Orekit, constant rho"), ("variable", "Orekit, variable rho"))
 _DAY = 86400.0
 
 
-def score_series(time_s, separation_deg, final_altitude_m: float, problem: PhasingProblem, utility,
-                 lifetime, window_s: float | None = None) -> UtilityBreakdown:
-    """Eq 12 of any successive-separation series (planned or achieved) over [0, window].
-
-    The series is cut at the window (interpolated there); the lifetime term uses the circular
-    speed of `final_altitude_m`, the altitude at the window's end.
-    """
-    t = np.asarray(time_s, dtype=float)
-    sep = np.atleast_2d(np.asarray(separation_deg, dtype=float))
-    window = problem.horizon_s if window_s is None else window_s
-    if t[-1] < window - 1e-6:
-        raise ValueError(f"series ends at {t[-1] / _DAY:.2f} days, before the {window / _DAY:.2f}-day window")
-    keep = t < window
-    t_cut = np.append(t[keep], window)
-    sep_cut = np.hstack([sep[:, keep], [[np.interp(window, t, s)] for s in sep]])
-    return total_utility(t_cut, np.radians(sep_cut), float(speed_from_altitude(final_altitude_m)),
-                         utility, problem.theta_target_rad, lifetime)
+def fleet_names(n_sat: int) -> list[str]:
+    """Satellite names of a plan made without a scenario (the planner-side report)."""
+    return [f"sat{k}" for k in range(n_sat)]
 
 
-def time_to_target_s(time_s, separation_deg, theta_target_deg: float, tolerance_deg: float) -> float:
-    """First time from which every successive separation stays within tolerance of the target
-    (NaN if that never happens in the series)."""
-    ok = np.all(np.abs(np.atleast_2d(separation_deg) - theta_target_deg) <= tolerance_deg, axis=0)
-    if not ok[-1]:
-        return math.nan
-    bad = np.flatnonzero(~ok)
-    return float(time_s[0] if bad.size == 0 else time_s[bad[-1] + 1])
+def plan_trajectory(plan: Plan, problem: PhasingProblem, epoch_utc: str = DEFAULT_EPOCH_UTC,
+                    names=None, arg_latitude_deg: float = 0.0) -> pd.DataFrame:
+    """The tidy planned trajectory of a plan made without a scenario, as
+    `planners.adapters` builds it for a scenario (`PlanResult.trajectory`)."""
+    return planned_trajectory(plan, problem, epoch_utc, names or fleet_names(plan.n_sat),
+                              arg_latitude_deg)
 
 
-def _raan_spread_deg(time_s, raan_deg, at_s: float) -> float:
-    raan = np.unwrap(np.radians(np.atleast_2d(raan_deg)), axis=1)
-    values = np.array([np.interp(min(at_s, time_s[-1]), time_s, r) for r in raan])
-    return float(np.degrees(np.ptp(values)))
+def as_replay(planned: pd.DataFrame, case: str = "Taylor") -> pd.DataFrame:
+    """A planned trajectory in a run's trajectory columns: the plan as its own perfect replay,
+    so that `comparison.compare(as_replay(p), p, ...)` scores a plan that was not replayed."""
+    run = planned.rename(columns={"arglat_deg": "arglat_mean_deg", "sma_km": "sma_mean_km"})
+    run.insert(2, "case", case)
+    return run
 
 
-def series_metrics(series: dict, problem: PhasingProblem, utility, lifetime,
-                   tolerance_deg: float = 0.5) -> dict:
-    """Table 1 columns of one series (the replay's dict layout)."""
-    t = np.asarray(series["time_s"], dtype=float)
-    sep = np.atleast_2d(series["separation_deg"])
-    alt = np.atleast_2d(series["altitude_m"])
-    window = problem.horizon_s
-    alt_end = np.array([np.interp(window, t, a) for a in alt])
-    score = score_series(t, sep, float(alt_end.mean()), problem, utility, lifetime)
-    out = {"total_deg_days": score.total_deg_days, "acquisition_deg_days": score.acquisition_deg_days,
-           "lifetime_deg_days": score.lifetime_deg_days,
-           "final_separations_deg": [float(np.interp(window, t, s)) for s in sep],
-           "time_to_target_days": time_to_target_s(t, sep, problem.theta_target_deg, tolerance_deg) / _DAY,
-           "altitude_lost_km": float((alt[:, 0] - alt_end).mean() / 1e3)}
-    if series.get("raan_deg") is not None:
-        out["raan_spread_deg"] = _raan_spread_deg(t, series["raan_deg"], RAAN_AT_DAYS * _DAY)
-    return out
+def final_separations_deg(result: comparison.Comparison, case: str, side: str) -> list[float]:
+    """Successive separations of one side ('planned' or 'achieved') of a comparison case at the
+    end of its scoring window, fleet order (the separation series interpolated at W, as the
+    comparison cuts every score there)."""
+    window_s = float(result.summary.set_index("case").loc[case, "window_days"]) * _DAY
+    seps = result.separations[result.separations["case"] == case]
+    return [float(np.interp(window_s, g["elapsed_s"].to_numpy(float), g[f"{side}_sep_deg"].to_numpy(float)))
+            for _, g in seps.groupby("pair", sort=False)]
 
 
-def planned_series(plan: Plan, problem: PhasingProblem) -> dict:
-    """The plan's Taylor trajectory in the replay's dict layout, with a J2 RAAN estimate."""
-    traj = plan.trajectory(problem)
-    rate = j2_nodal_rate(radius_from_speed(traj.speed_m_s), math.radians(problem.inclination_deg))
-    steps = 0.5 * (rate[:, 1:] + rate[:, :-1]) * np.diff(traj.times_s)
-    raan = np.degrees(np.hstack([np.zeros((rate.shape[0], 1)), np.cumsum(steps, axis=1)]))
-    return {"time_s": traj.times_s, "separation_deg": np.degrees(traj.separations_rad),
-            "altitude_m": altitude_from_speed(traj.speed_m_s), "raan_deg": raan}
+def table1_metrics(result: comparison.Comparison, case: str, side: str) -> dict:
+    """Table 1 columns of one side of one comparison case: Eq 12 (the summary's utility and its
+    acquisition part; the lifetime part is their difference), final separations, time to target
+    and the fleet-mean altitude lost (mean of the comparison's per-satellite drops)."""
+    row = result.summary.set_index("case").loc[case]
+    alt = result.altitude[result.altitude["case"] == case]
+    total, acquisition = float(row[f"{side}_utility_deg_days"]), float(row[f"{side}_acquisition_deg_days"])
+    return {"total_deg_days": total, "acquisition_deg_days": acquisition,
+            "lifetime_deg_days": total - acquisition,
+            "final_separations_deg": final_separations_deg(result, case, side),
+            "time_to_target_days": float(row[f"{side}_time_to_target_days"]),
+            "altitude_lost_km": float(alt[f"{side}_drop_km"].mean()),
+            "raan_spread_deg": float(row["final_raan_spread_deg"])}
+
+
+def planned_raan_spread_deg(planned: pd.DataFrame, inclination_deg: float, at_s: float) -> float:
+    """RAAN spread the plan predicts at `at_s`: the J2 secular nodal rate on each satellite's
+    planned radius (`sma_km`), integrated by the trapezoid rule (not a paper model)."""
+    t = wide(planned, "sma_km").index.to_numpy(float)
+    rate = j2_nodal_rate(wide(planned, "sma_km").to_numpy(float).T * 1e3, math.radians(inclination_deg))
+    raan = np.hstack([np.zeros((rate.shape[0], 1)),
+                      np.cumsum(0.5 * (rate[:, 1:] + rate[:, :-1]) * np.diff(t), axis=1)])
+    return float(np.degrees(np.ptp([np.interp(min(at_s, t[-1]), t, r) for r in raan])))
 
 
 def _fmt_list(values) -> str:
     return ", ".join(f"{v:.2f}" for v in values)
 
 
-def _row(method: str, evaluation: str, metrics: dict | None, reference: float | None) -> dict:
+def _row(method: str, evaluation: str, metrics: dict | None, reference: float | None,
+         raan_column: str) -> dict:
     paper = PAPER_TABLE1.get((method, evaluation))
     row = {"method": f"{'optimal' if method == 'optimal' else 'SBB'}/HBT", "evaluation": evaluation}
     if metrics is None:
@@ -125,9 +116,9 @@ def _row(method: str, evaluation: str, metrics: dict | None, reference: float | 
                                            "lifetime part", "relative performance [%]",
                                            "final successive separations [deg]",
                                            "time to target [days]", "altitude lost [km]",
-                                           f"RAAN spread at {RAAN_AT_DAYS:g} d [deg]")})
+                                           raan_column)})
     else:
-        ttt = metrics["time_to_target_days"]
+        ttt, raan = metrics["time_to_target_days"], metrics["raan_spread_deg"]
         row.update({
             "total utility [deg*days]": f"{metrics['total_deg_days']:.1f}",
             "acquisition part": f"{metrics['acquisition_deg_days']:.1f}",
@@ -136,8 +127,7 @@ def _row(method: str, evaluation: str, metrics: dict | None, reference: float | 
             "final successive separations [deg]": _fmt_list(metrics["final_separations_deg"]),
             "time to target [days]": "not reached" if math.isnan(ttt) else f"{ttt:.2f}",
             "altitude lost [km]": f"{metrics['altitude_lost_km']:.2f}",
-            f"RAAN spread at {RAAN_AT_DAYS:g} d [deg]":
-                f"{metrics['raan_spread_deg']:.3f}" if "raan_spread_deg" in metrics else "n/a"})
+            raan_column: "n/a" if math.isnan(raan) else f"{raan:.3f}"})
     row["paper total [deg*days]"] = f"{paper[0]:.1f}" if paper else "-"
     row["paper relative [%]"] = f"{paper[1]:.1f}" if paper else "-"
     return row
@@ -149,15 +139,19 @@ def _markdown(df: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def build_table1(out_dir, replay: Callable | None = None, problem: PhasingProblem | None = None,
+def build_table1(out_dir, replays: dict | None = None, problem: PhasingProblem | None = None,
                  utility=None, lifetime=None, epoch_utc: str = DEFAULT_EPOCH_UTC,
-                 plans: dict | None = None, tolerance_deg: float = 0.5) -> pd.DataFrame:
+                 plans: dict | None = None, tolerance_deg: float = comparison.DEFAULT_TOLERANCE_DEG,
+                 planned: dict | None = None) -> pd.DataFrame:
     """Table 1 as table1.md / .csv / .tex in `out_dir`; returns the DataFrame.
 
-    `plans` = {"optimal": Plan, "sbb": Plan} (HBT) if already computed, else both are planned.
-    Rows: each method scored on its Taylor trajectory and on the replay with constant and with
-    variable density ("not run" without a replay). Relative performance is against the Taylor
-    optimal row. Also writes each plan's schedule and planned series as CSV.
+    `plans` = {"optimal": Plan, "sbb": Plan} (HBT) if already computed, else both are planned;
+    `planned` their tidy planned trajectories ({method: DataFrame}, e.g. `PlanResult.
+    trajectory`; default `plan_trajectory`). `replays` = {method: {"constant": trajectories,
+    "variable": trajectories}}, one density case of a run each (a density left out reads "not
+    run"). Rows: each method's planned side ("Taylor") and each replay, all from
+    `comparison.compare(replay, planned, scoring, window_s=horizon)`; relative performance is
+    against the Taylor optimal row. Also writes each plan's schedule and planner series as CSV.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -167,37 +161,42 @@ def build_table1(out_dir, replay: Callable | None = None, problem: PhasingProble
     if plans is None:
         plans = {"sbb": plan_sbb(problem, utility, lifetime).plan}
         plans["optimal"] = solve_optimal_control(problem, utility, lifetime, initial_guess=plans["sbb"])
+    planned = planned or {m: plan_trajectory(p, problem, epoch_utc) for m, p in plans.items()}
+    scoring = comparison.Scoring(problem.theta_target_deg, utility, lifetime, tolerance_deg)
+    window_s = problem.horizon_s
+    raan_column = f"RAAN spread at {problem.horizon_days:g} d [deg]"
     sc = problem.spacecraft
     metrics = {}
     for method, plan in plans.items():
         sched = schedule_dataframe(plan, epoch_utc, problem.horizon_s, sc.area_min_m2)
-        planned_df = planned_timeseries(plan, problem, utility, epoch_utc)
         sched.to_csv(out / f"schedule_{method}_{utility.name}.csv", index=False)
-        planned_df.to_csv(out / f"planned_{method}_{utility.name}.csv", index=False)
-        metrics[(method, "Taylor")] = series_metrics(planned_series(plan, problem), problem, utility,
-                                                     lifetime, tolerance_deg)
-        for density, label in (("constant", "Orekit, constant rho"), ("variable", "Orekit, variable rho")):
-            if replay is None:
+        planned_timeseries(plan, problem, utility, epoch_utc).to_csv(
+            out / f"planned_{method}_{utility.name}.csv", index=False)
+        plan_df = planned[method]
+        taylor = comparison.compare(as_replay(plan_df), plan_df, scoring, window_s)
+        metrics[(method, "Taylor")] = {**table1_metrics(taylor, "Taylor", "planned"),
+                                       "raan_spread_deg": planned_raan_spread_deg(
+                                           plan_df, problem.inclination_deg, window_s)}
+        for density, label in REPLAY_ROWS:
+            traj = (replays or {}).get(method, {}).get(density)
+            if traj is None:
                 metrics[(method, label)] = None
                 continue
-            meta = {"method": method, "utility": utility.name, "density": density,
-                    "epoch_utc": epoch_utc, "horizon_days": problem.horizon_days,
-                    "n_sat": problem.n_sat, "theta_target_deg": problem.theta_target_deg,
-                    "spacecraft": asdict(sc), "initial_altitude_m": problem.initial_altitude_m,
-                    "inclination_deg": problem.inclination_deg}
-            metrics[(method, label)] = series_metrics(replay(sched, planned_df, meta), problem,
-                                                      utility, lifetime, tolerance_deg)
+            result = comparison.compare(traj, plan_df, scoring, window_s)
+            (case,) = result.summary["case"]
+            metrics[(method, label)] = table1_metrics(result, case, "achieved")
     reference = metrics[("optimal", "Taylor")]["total_deg_days"]
-    rows = [_row(m, e, v, reference) for (m, e), v in metrics.items()]
+    rows = [_row(m, e, v, reference, raan_column) for (m, e), v in metrics.items()]
     df = pd.DataFrame(rows)
     df.to_csv(out / "table1.csv", index=False)
-    note = (f"\nHorizon {problem.horizon_days:g} days; time to target: all successive separations "
-            f"within {tolerance_deg:g} deg of {problem.theta_target_deg:g} deg; altitude lost: "
-            f"fleet mean at the horizon; Taylor RAAN: J2 secular rate on the planned altitudes.\n")
+    note = (f"\nHorizon {problem.horizon_days:g} days (every score over [0, horizon], "
+            f"`runs.comparison`); Eq 12's lifetime term at the speed of satellite 0; time to "
+            f"target: all successive separations within {tolerance_deg:g} deg of "
+            f"{problem.theta_target_deg:g} deg; altitude lost: fleet mean at the horizon; Taylor "
+            f"RAAN: J2 secular rate on the planned altitudes.\n")
     (out / "table1.md").write_text(_markdown(df) + note)
     (out / "table1.tex").write_text(df.to_latex(index=False, escape=True))
     return df
-
 
 # --- figures ------------------------------------------------------------------------------------
 
@@ -302,16 +301,19 @@ def figure8(path, sbb: SbbResult, problem: PhasingProblem, curve_path=None):
         plt.close(fig)
 
 
-def figure_9_10(path, planned: dict, achieved: dict | None, title: str):
+def figure_9_10(path, separations: pd.DataFrame, title: str, achieved: bool = True):
     """Figures 9/10 analogue: (a) separations from satellite 0, (b) successive separations;
-    planned solid, achieved dashed (series in the replay's dict layout)."""
+    planned solid, achieved dashed. `separations`: one case of `comparison.separation_series`
+    (planned interpolated at the achieved samples); `achieved=False` draws the planned only."""
     plt = _pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
-    for series, style, tag in ((planned, "-", "planned"), (achieved, "--", "Orekit")):
-        if series is None:
-            continue
-        days = np.asarray(series["time_s"]) / _DAY
-        sep = np.atleast_2d(series["separation_deg"])
+    sides = (("planned", "-", "planned"),) + ((("achieved", "--", "Orekit"),) if achieved else ())
+    wide_seps = {side: separations.pivot(index="elapsed_s", columns="pair", values=f"{side}_sep_deg")[
+        list(pd.unique(separations["pair"]))] for side, _, _ in sides}
+    for side, style, tag in sides:
+        seps = wide_seps[side]
+        days = seps.index.to_numpy(float) / _DAY
+        sep = seps.to_numpy(float).T
         for i, cum in enumerate(np.cumsum(sep, axis=0)):
             ax[0].plot(days, cum, style, lw=1, label=f"{tag} sat 0 - sat {i + 1}")
         for i, s in enumerate(sep):
@@ -331,7 +333,8 @@ def figure_9_10(path, planned: dict, achieved: dict | None, title: str):
 # --- the planner-side report --------------------------------------------------------------------
 
 def sensitivity_table(problem: PhasingProblem | None = None) -> pd.DataFrame:
-    """Planned Eq 12 totals (SBB and optimal, HBT) when one unpublished constant moves."""
+    """Planned Eq 12 totals (SBB and optimal, HBT) when one unpublished constant moves, each
+    `comparison.planned_utility` of the plan's tidy planned trajectory over [0, horizon]."""
     from dataclasses import replace
 
     from ..planners.li_mason.lifetime import analytic_lifetime_samples
@@ -350,24 +353,26 @@ def sensitivity_table(problem: PhasingProblem | None = None) -> pd.DataFrame:
         problem = replace(base, **changes)
         sbb = plan_sbb(problem, utility, lifetime)
         opt = solve_optimal_control(problem, utility, lifetime, initial_guess=sbb.plan)
-        scores = {m: series_metrics(planned_series(p, problem), problem, utility, lifetime)
+        scoring = comparison.Scoring(problem.theta_target_deg, utility, lifetime)
+        scores = {m: comparison.planned_utility(plan_trajectory(p, problem), scoring, problem.horizon_s)
                   for m, p in (("sbb", sbb.plan), ("optimal", opt))}
         rows.append({"case": label,
                      "L(v0) [days]": lifetime(problem.initial_speed_m_s) / _DAY,
-                     "optimal total": scores["optimal"]["total_deg_days"],
-                     "SBB total": scores["sbb"]["total_deg_days"],
-                     "SBB / optimal [%]": 100 * scores["sbb"]["total_deg_days"] / scores["optimal"]["total_deg_days"],
-                     "optimal acquisition": scores["optimal"]["acquisition_deg_days"],
-                     "SBB acquisition": scores["sbb"]["acquisition_deg_days"],
+                     "optimal total": scores["optimal"].total_deg_days,
+                     "SBB total": scores["sbb"].total_deg_days,
+                     "SBB / optimal [%]": 100 * scores["sbb"].total_deg_days / scores["optimal"].total_deg_days,
+                     "optimal acquisition": scores["optimal"].acquisition_deg_days,
+                     "SBB acquisition": scores["sbb"].acquisition_deg_days,
                      "optimal t_f [days]": opt.final_time_s / _DAY,
                      "SBB t_f [days]": sbb.plan.final_time_s / _DAY,
                      "OC solve [s]": opt.info["solve_time_s"], "SBB solve [s]": sbb.plan.info["solve_time_s"]})
     return pd.DataFrame(rows)
 
 
-def write_report(out_dir, replay: Callable | None = None, with_sensitivity: bool = True) -> dict:
+def write_report(out_dir, replays: dict | None = None, with_sensitivity: bool = True) -> dict:
     """Every planner-side product: plans for three utilities, Table 1, Figures 1, 2, 4, 5, 8
-    (9, 10 with a replay), the sensitivity table, and a JSON of measured numbers."""
+    (9, 10 planned only), the sensitivity table, and a JSON of measured numbers. `replays` as
+    in `build_table1`."""
     import json
 
     from ..planners.li_mason.lifetime import analytic_lifetime_samples
@@ -382,17 +387,18 @@ def write_report(out_dir, replay: Callable | None = None, with_sensitivity: bool
     optimal = {}
     for utility in (InverseParabolicUtility(), LinearUtility(), hbt):
         optimal[utility.name] = solve_optimal_control(problem, utility, lifetime, initial_guess=sbb.plan)
-    table = build_table1(out, replay, problem, hbt, lifetime, plans={"optimal": optimal["hbt"], "sbb": sbb.plan})
+    table = build_table1(out, replays, problem, hbt, lifetime, plans={"optimal": optimal["hbt"], "sbb": sbb.plan})
     plot_lifetime_figure(*analytic_lifetime_samples(), lifetime, out / "fig1_lifetime.png",
                          "Provisional lifetime model (analytic decay, exponential atmosphere)")
     figure2(out / "fig2_separation_rate.png", problem)
     figures_4_5(out / "fig4_separations.png", out / "fig5_drag_profiles.png", optimal, problem)
     figure8(out / "fig8_sbb.png", sbb, problem, out / "fig8b_sbb_utility_vs_t1.png")
     sbb.curve.to_csv(out / "sbb_utility_vs_t1.csv", index=False)
-    if replay is None:
-        for name, plan in (("fig9_optimal", optimal["hbt"]), ("fig10_sbb", sbb.plan)):
-            figure_9_10(out / f"{name}_planned.png", planned_series(plan, problem), None,
-                        f"{name[6:]} / HBT, planned (Taylor) only")
+    for name, plan in (("fig9_optimal", optimal["hbt"]), ("fig10_sbb", sbb.plan)):
+        planned = plan_trajectory(plan, problem)
+        seps = comparison.separation_series(as_replay(planned), planned)
+        figure_9_10(out / f"{name}_planned.png", seps, f"{name[6:]} / HBT, planned (Taylor) only",
+                    achieved=False)
     facts = {"sbb": {k: v for k, v in sbb.plan.info.items()}, "sbb_concave": sbb.concave,
              "optimal": {name: {k: v for k, v in p.info.items() if not k.startswith("node_")}
                          | {"final_time_days": p.final_time_s / _DAY} for name, p in optimal.items()}}

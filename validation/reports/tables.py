@@ -12,30 +12,14 @@ from typing import Callable
 import pandas as pd
 
 from ..config.scenario import NominalSchedule, load_scenario
-from ..planners.adapters import li_mason_lifetime, li_mason_problem, li_mason_utility, plan_scenario
-from ..runs import metrics
+from ..planners.adapters import li_mason_problem, plan_scenario
+from ..runs.comparison import Scoring, compare, scoring_for, separation_series
 from ..runs.folder import Run, load_run
 from ..runs.pipeline import run_scenario
 
 LI_MASON_ROWS = {"optimal": "li_mason_2014_optimal_hbt.yaml", "sbb": "li_mason_2014_sbb_hbt.yaml"}
 LI_MASON_PLANNED_ONLY = {"linear": "li_mason_2014_optimal_linear.yaml",
                          "inverse-parabolic": "li_mason_2014_optimal_inverse-parabolic.yaml"}
-
-
-def achieved_series(traj: pd.DataFrame) -> dict:
-    """One density case of a run in the planners' series layout: time_s (K,), successive
-    separations (n−1, K) in degrees, mean altitude (n, K) in m, RAAN (n, K) in degrees."""
-    from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
-
-    seps = metrics.successive_separations_deg(traj)
-    sma = metrics.wide(traj, "sma_mean_km")
-    raan = metrics.wide(traj, "raan_deg")
-    return {
-        "time_s": seps.index.to_numpy(dtype=float),
-        "separation_deg": seps.to_numpy().T,
-        "altitude_m": sma.to_numpy().T * 1e3 - WGS84_EQUATORIAL_RADIUS_M,
-        "raan_deg": metrics.unwrapped_deg(raan.to_numpy()).T,
-    }
 
 
 def _case_label(run: Run, density: str) -> str:
@@ -58,27 +42,27 @@ def _plan_and_replay(path: Path, runs: Path, progress, threads):
 def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
                   progress: Callable[[float, float], None] | None = None,
                   threads: int | None = None) -> pd.DataFrame:
-    """Table 1 and Figures 1, 2, 4, 5, 8, 9, 10 into `out` (Markdown, CSV, LaTeX, PNG)."""
+    """Table 1 and Figures 1, 2, 4, 5, 8, 9, 10 into `out` (Markdown, CSV, LaTeX, PNG).
+
+    Planned beside achieved is `runs.comparison` of each run's density cases against the plan's
+    tidy planned trajectory (`PlanResult.trajectory`, the run folder's planned_trajectory)."""
     from . import li_mason_2014 as lm
 
     done = {m: _plan_and_replay(scenarios / f, runs, progress, threads) for m, f in LI_MASON_ROWS.items()}
     scenario = done["optimal"][0]
     problem, _ = li_mason_problem(scenario)
-    utility, lifetime = li_mason_utility(scenario), li_mason_lifetime(scenario)
-    achieved = {}
-
-    def replay(schedule_df, planned_df, meta) -> dict:
-        run = done[meta["method"]][2]
-        series = achieved_series(run.case(_case_label(run, meta["density"])))
-        achieved[(meta["method"], meta["density"])] = series
-        return series
+    scoring = scoring_for(scenario)
+    planned = {m: d[1].trajectory for m, d in done.items()}
+    replays = {m: {density: d[2].case(_case_label(d[2], density)) for density in ("constant", "variable")}
+               for m, d in done.items()}
 
     out.mkdir(parents=True, exist_ok=True)
     plans = {m: d[1].plan for m, d in done.items()}
-    table = lm.build_table1(out, replay, problem, utility, lifetime, scenario.epoch, plans=plans)
+    table = lm.build_table1(out, replays, problem, scoring.utility, scoring.lifetime, scenario.epoch,
+                            plans=plans, tolerance_deg=scoring.tolerance_deg, planned=planned)
     for method, figure in (("optimal", "fig9_optimal"), ("sbb", "fig10_sbb")):
-        lm.figure_9_10(out / f"{figure}.png", lm.planned_series(plans[method], problem),
-                       achieved[(method, "constant")],
+        seps = separation_series(replays[method]["constant"], planned[method])
+        lm.figure_9_10(out / f"{figure}.png", seps,
                        f"{method} / HBT: Taylor plan vs Orekit (constant density)")
     optimal_by_utility = {"hbt": plans["optimal"]}
     for name, f in LI_MASON_PLANNED_ONLY.items():
@@ -100,7 +84,8 @@ SIN_REPLAYED_N105 = {"lp_relaxed_n105", "mpc_highs_n105", "nlp_n105"}
 
 def ring_spacing_error_deg(final_successive_deg) -> float:
     """Worst deviation from the even ring 360/N, closing pair included (N−1 successive
-    separations given; the closing one is what is left of 360°)."""
+    separations given; the closing one is what is left of 360°). The papers' spacing error; the
+    comparison layer's final error covers the N−1 successive pairs only."""
     seps = list(final_successive_deg)
     n = len(seps) + 1
     closing = 360.0 - sum(seps)
@@ -108,16 +93,24 @@ def ring_spacing_error_deg(final_successive_deg) -> float:
 
 
 def _orekit_cells(run: Run) -> dict:
-    """The Sin 2017 tables' Orekit columns of one replay: altitude drop and worst ring spacing
-    error per density case that was replayed."""
+    """The Sin 2017 tables' Orekit columns of one replay, per density case that was replayed,
+    from `runs.comparison` over the whole run (no planned trajectory: the report's planner cases
+    are not `PlanResult`s): the altitude spent (largest drop of the mean semi-major axis) and
+    the worst ring spacing error of the final successive separations."""
+    from .li_mason_2014 import final_separations_deg
+
+    n = run.trajectories["satellite"].nunique()
+    result = compare(run.trajectories, None, Scoring(target_deg=360.0 / n))
+    summary = result.summary.set_index("case")
     cells = {}
     for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
         try:
-            m = run.metrics[_case_label(run, density)]
+            case = _case_label(run, density)
         except KeyError:  # that density case was not replayed
             continue
-        cells[f"{prefix}_drop_km"] = m["max_altitude_drop_km"]
-        cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(m["final_successive_separation_deg"].values())
+        cells[f"{prefix}_drop_km"] = float(summary.loc[case, "achieved_altitude_spent_km"])
+        cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(
+            final_separations_deg(result, case, "achieved"))
     return cells
 
 
@@ -284,5 +277,5 @@ def _replay_manifest(out: Path, runs: dict[str, Run], name: str = "runs.json") -
             "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
 
 
-__all__ = ["achieved_series", "li_mason_2014", "ring_spacing_error_deg", "sin_2017",
+__all__ = ["li_mason_2014", "ring_spacing_error_deg", "sin_2017",
            "sin_2017_mpc_orekit", "sin_2017_n105_from_runs"]
