@@ -31,6 +31,8 @@ schedule:
     - {satellite: 2, start_utc: "2014-02-11T00:00:00Z", end_utc: "2014-02-12T04:48:00Z"}
     - {satellite: 3, start_utc: "2014-02-11T00:00:00Z", end_utc: "2014-02-11T19:12:00Z"}
     - {satellite: 4, start_utc: "2014-02-11T00:00:00Z", end_utc: "2014-02-11T09:36:00Z", area_m2: 0.225}
+comparison:
+  target_deg: 4          # what the fan-out aims at: scores the spacing error and time to target
 truth:
   gravity: {degree: 10, order: 10}
   srp: {enabled: true}

@@ -323,7 +323,7 @@ def test_scoring_follows_the_scenario():
     demo, _ = load_scenario(ROOT / "scenarios" / "demo.yaml")
     assert scoring_for(li).target_deg == 20.0
     assert scoring_for(sin).target_deg == 72.0
-    assert scoring_for(demo).target_deg == pytest.approx(360.0 / len(demo.fleet.members()))
+    assert scoring_for(demo).target_deg == demo.comparison.target_deg == 4.0  # its own block
     assert scoring_for(sin).utility == HyperbolicTangentUtility()  # the documented default
     assert scoring_for(sin, tolerance_deg=1.0).tolerance_deg == 1.0
 
@@ -360,3 +360,34 @@ def test_a_one_satellite_run_is_scored_on_altitude_alone():
     row = compare(run, None, Scoring(target_deg=360.0)).summary.iloc[0]
     assert np.isnan(row.achieved_utility_deg_days) and np.isnan(row.achieved_final_error_max_deg)
     assert row.achieved_altitude_spent_km == pytest.approx(0.2)
+
+
+def test_target_comes_from_the_comparison_block_then_the_planner_else_none(plans):
+    sin, _ = plans["sin2017-lp"]
+    li, _ = plans["li-mason-sbb"]
+    n = len(sin.fleet.members())
+    assert scoring_for(sin).target_deg == pytest.approx(360.0 / n)
+    assert scoring_for(li).target_deg == 20.0
+    given = sin.model_copy(update={"planner": sin.planner.model_copy(update={"theta_target_deg": 50.0})})
+    assert scoring_for(given).target_deg == 50.0
+    block = type(sin.comparison)(target_deg=4.0, tolerance_deg=0.25)
+    own = scoring_for(li.model_copy(update={"comparison": block}))
+    assert (own.target_deg, own.tolerance_deg) == (4.0, 0.25)
+    bare = li.model_copy(update={"planner": None})
+    assert np.isnan(scoring_for(bare).target_deg)
+
+
+def test_case_metrics_put_planned_beside_achieved_and_drop_what_is_not_a_number(plans):
+    scenario, result = plans["li-mason-sbb"]
+    table = compare_scenario(_run_from(result.trajectory), scenario, result).summary
+    got = comparison.case_metrics(table.iloc[0])
+    assert set(got["planned"]) == set(got["achieved"])
+    for key, value in got["planned"].items():
+        assert value == pytest.approx(got["achieved"][key], rel=1e-12, abs=1e-12), key
+        assert value == table.iloc[0][f"planned_{key}"]
+    assert got["utility_ratio"] == pytest.approx(1.0, rel=1e-12)
+    assert "final_raan_spread_deg" not in got  # NaN without raan_deg: left out
+    none = comparison.case_metrics(compare(_run_from(result.trajectory), None,
+                                           Scoring(math.nan)).summary.iloc[0])
+    assert none["has_plan"] is False and "planned" not in none and "target_deg" not in none
+    assert set(none["achieved"]) == {"altitude_spent_km"}

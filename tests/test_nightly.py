@@ -110,6 +110,30 @@ def test_first_nightly_runs_tagged_scenarios_and_reports_new_metrics(first):
     md = (first.out / SUMMARY_MD).read_text()
     assert "| nA | computed | **new** |" in md
     assert all(f"`{m}`" in md for m in got)
+    # the comparison's scores are metrics too: schedule-only, so only the achieved side
+    assert got["constant.comparison.achieved.altitude_spent_km"] == case["max_altitude_drop_km"]
+    assert not any(".comparison.planned." in m for m in got)
+    assert entry["comparison"] == {"constant": case["comparison"]}
+    assert "| constant | — | 0.25 | achieved |" in md
+
+
+def test_summary_shows_planned_beside_achieved():
+    from validation.ops.nightly import markdown
+
+    entry = {"name": "p", "run": "cached", "verdict": "pass", "file": "p.yaml", "run_dir": "out/p",
+             "error": None, "wall_s": 1.0, "sat_days_computed": 0, "sat_days_resumed": 0,
+             "counts": dict.fromkeys(("ok", "new", "regression", "missing"), 0), "metrics": [],
+             "comparison": {"constant": {
+                 "has_plan": True, "target_deg": 72.0, "window_days": 100.0,
+                 "planned": {"utility_deg_days": 1234.5, "final_error_max_deg": 0.0},
+                 "achieved": {"utility_deg_days": 1000.25, "final_error_max_deg": 3.5}}}}
+    summary = {"verdict": "pass", "started_utc": "a", "finished_utc": "b", "dragval_version": "0",
+               "runtime": {"orekit_version": "13", "java_version": "21", "data_fingerprint": "x"},
+               "scenario_dir": "s", "tags": [], "baselines": "b", "executor": "threads",
+               "scenarios": [entry]}
+    md = markdown(summary)
+    assert "| constant | 72 | 100 | planned | 1234 | 0 | — | — | — |" in md
+    assert "| constant | 72 | 100 | achieved | 1000 | 3.5 | — | — | — |" in md
 
 
 def test_unchanged_scenario_is_a_cache_hit(first, capsys):

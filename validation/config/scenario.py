@@ -276,6 +276,17 @@ class Lifetime(_Strict):
     c2_s_per_m: float = Field(..., lt=0)
 
 
+class Comparison(_Strict):
+    """How a run is scored, planned beside achieved (runs.comparison, comparison.md)."""
+
+    target_deg: float | None = Field(
+        None, gt=0, lt=360, description="successive separation to reach; default: the planner's "
+        "(theta_target_deg, else 20 for Li & Mason and 360/N for Sin 2017); without a planner "
+        "none, and the target scores are left blank")
+    tolerance_deg: float = Field(0.5, gt=0, le=45, description="'on target' band for the time "
+                                 "to target, 0 ... 45 deg")
+
+
 class Gravity(_Strict):
     """Holmes-Featherstone field from EIGEN-6S (degree 0: point mass only)."""
 
@@ -396,6 +407,7 @@ class Scenario(_Strict):
     planner: Planner | None = None
     utility: Utility | None = None
     lifetime: Lifetime | None = None
+    comparison: Comparison = Comparison()
 
     @model_validator(mode="after")
     def _span(self):

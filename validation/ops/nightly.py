@@ -105,6 +105,7 @@ class Result:
     sat_days_computed: float = 0.0
     sat_days_resumed: float = 0.0
     wall_s: float = 0.0
+    comparison: dict = field(default_factory=dict)  # case -> metrics.json's `comparison`
 
     @property
     def verdict(self) -> str:
@@ -173,6 +174,8 @@ def _run_one(item: Selected, out: Path, entries: dict[str, baseline.Entry], thre
             result.sat_days_resumed = run.manifest["sat_days_resumed"]
             result.run = "resumed" if result.sat_days_resumed else "computed"
         result.checks = baseline.compare(baseline.flat_metrics(run.metrics), entries)
+        result.comparison = {case: m["comparison"] for case, m in run.metrics.items()
+                             if isinstance(m, dict) and "comparison" in m}
     except InputError as exc:
         raise _in_file(item.path, exc) from None
     except Exception as exc:  # one broken scenario must not hide the others' results
@@ -269,6 +272,7 @@ def _result_dict(r: Result) -> dict:
         "name": r.name, "file": r.file, "run_dir": r.run_dir, "run": r.run, "verdict": r.verdict,
         "cache_key": r.cache_key, "error": r.error, "wall_s": r.wall_s,
         "sat_days_computed": r.sat_days_computed, "sat_days_resumed": r.sat_days_resumed,
+        "comparison": r.comparison,
         "counts": {s: sum(c.status == s for c in r.checks)
                    for s in ("ok", "new", "regression", "missing")},
         "metrics": [{"metric": c.metric, "status": c.status, "value": c.value,
@@ -326,6 +330,7 @@ def markdown(summary: dict) -> str:
                   f"`{s['file']}` → `{s['run_dir']}`", ""]
         if s["error"]:
             lines += [f"Run failed: {_cell(s['error'])}", ""]
+        lines += _comparison_table(s.get("comparison") or {})
         lines += ["| metric | value | baseline | drift | tolerance | status | why |",
                   "|---|---:|---:|---:|---:|---|---|"]
         for m in s["metrics"]:
@@ -334,6 +339,30 @@ def markdown(summary: dict) -> str:
                          f"{_num(m['drift'], '+.3g')} | {_num(m['tolerance'], '.3g')} | {status} | "
                          f"{_cell(m['why'])} |")
     return "\n".join(lines) + "\n"
+
+
+# the columns of the planned-beside-achieved table: metrics.json key, heading
+_SIDES = (("utility_deg_days", "utility deg·d"), ("final_error_max_deg", "final error max deg"),
+          ("final_error_rms_deg", "final error rms deg"),
+          ("time_to_target_days", "on target after d"), ("altitude_spent_km", "altitude spent km"))
+
+
+def _comparison_table(comparison: dict) -> list[str]:
+    """Planned beside achieved per case (runs.comparison.case_metrics), '—' where a side has
+    no number (no plan, no target, never on target)."""
+    if not comparison:
+        return []
+    lines = ["| case | target deg | window d | side | " + " | ".join(h for _, h in _SIDES) + " |",
+             "|---|---:|---:|---|" + "---:|" * len(_SIDES)]
+    for case, c in comparison.items():
+        for side in ("planned", "achieved"):
+            if side == "planned" and not c.get("has_plan"):
+                continue
+            values = c.get(side, {})
+            lines.append(f"| {case} | {_num(c.get('target_deg'), 'g')} | "
+                         f"{_num(c.get('window_days'), 'g')} | {side} | "
+                         + " | ".join(_num(values.get(k), ".4g") for k, _ in _SIDES) + " |")
+    return lines + [""]
 
 
 def junit_xml(summary: dict) -> bytes:

@@ -80,20 +80,23 @@ class Comparison:
     summary: pd.DataFrame
 
 
-def scoring_for(scenario, tolerance_deg: float = DEFAULT_TOLERANCE_DEG) -> Scoring:
-    """The scenario's scoring: Li & Mason's `planner.theta_target_deg` (default 20); the ring
-    spacing 360/N for Sin 2017 and for scenarios without a planner; the scenario's utility and
-    lifetime blocks, else the HBT with default parameters and the default lifetime model."""
+def scoring_for(scenario, tolerance_deg: float | None = None) -> Scoring:
+    """The scenario's scoring: `comparison.target_deg`, else the planner's target
+    (`planner.theta_target_deg`, else 20 deg for Li & Mason and the ring spacing 360/N for
+    Sin 2017), else none (NaN: a given schedule states no goal, and a made-up one would score
+    it as failing); `comparison.tolerance_deg` unless `tolerance_deg` is given; the scenario's
+    utility and lifetime blocks, else the HBT with default parameters and the default lifetime
+    model."""
     from ..planners.adapters import li_mason_lifetime, li_mason_utility
 
     planner = scenario.planner
-    n = len(scenario.fleet.members())
-    if planner is None or planner.method in SIN2017_METHODS:
-        target = 360.0 / n
-    else:
-        target = planner.theta_target_deg or 20.0
-    return Scoring(float(target), li_mason_utility(scenario), li_mason_lifetime(scenario),
-                   tolerance_deg)
+    target = scenario.comparison.target_deg
+    if target is None and planner is not None:
+        ring = 360.0 / len(scenario.fleet.members())
+        target = planner.theta_target_deg or (ring if planner.method in SIN2017_METHODS else 20.0)
+    tolerance = scenario.comparison.tolerance_deg if tolerance_deg is None else tolerance_deg
+    return Scoring(math.nan if target is None else float(target), li_mason_utility(scenario),
+                   li_mason_lifetime(scenario), tolerance)
 
 
 # --- separations ------------------------------------------------------------------------------
@@ -349,15 +352,37 @@ def compare(trajectories: pd.DataFrame, planned: pd.DataFrame | None, scoring: S
 
 
 def compare_scenario(trajectories: pd.DataFrame, scenario, plan=None,
-                     tolerance_deg: float = DEFAULT_TOLERANCE_DEG) -> Comparison:
+                     tolerance_deg: float | None = None) -> Comparison:
     """`compare` with the scenario's scoring (`scoring_for`); `plan` a PlanResult (its
     `trajectory`), a planned-trajectory DataFrame, or None."""
     planned = getattr(plan, "trajectory", plan)
     return compare(trajectories, planned, scoring_for(scenario, tolerance_deg))
 
 
+def case_metrics(row) -> dict:
+    """One summary row as metrics.json's `comparison` entry of its case: `planned` and
+    `achieved` side by side (same keys, SUMMARY_COLUMNS without the prefix), the target and
+    window they were scored on, and the utility ratio. Values that are not numbers (no plan, no
+    target, never on target) are left out: JSON has no NaN, and a baseline then reports a
+    metric that appears or disappears."""
+    def clean(items) -> dict:
+        return {k: float(v) for k, v in items if not math.isnan(float(v))}
+
+    sides = {side: clean((c[len(side) + 1:], row[c]) for c in SUMMARY_COLUMNS
+                         if c.startswith(side + "_"))
+             for side in ("planned", "achieved")}
+    head = clean((c, row[c]) for c in ("window_days", "target_deg", "tolerance_deg", "utility_ratio"))
+    return {"has_plan": bool(row["has_plan"]), **head, **{k: v for k, v in sides.items() if v}}
+
+
+def _num(value: float, fmt: str) -> str:
+    return "-" if math.isnan(value) else f"{value:{fmt}}"
+
+
 def _pair(planned: float, achieved: float, fmt: str) -> str:
-    return f"{achieved:{fmt}}" if math.isnan(planned) else f"{planned:{fmt}} -> {achieved:{fmt}}"
+    if math.isnan(planned):
+        return _num(achieved, fmt)
+    return f"{_num(planned, fmt)} -> {_num(achieved, fmt)}"
 
 
 def summary_lines(table: pd.DataFrame) -> list[str]:
@@ -374,11 +399,12 @@ def summary_lines(table: pd.DataFrame) -> list[str]:
     """
     lines = []
     for r in table.itertuples(index=False):
+        target = ("no target: set comparison.target_deg" if math.isnan(r.target_deg)
+                  else f"target {r.target_deg:g} deg")
         head = (f"{r.case} ({'planned -> achieved' if r.has_plan else 'no plan'}, "
-                f"{r.window_days:g} d, target {r.target_deg:g} deg)")
+                f"{r.window_days:g} d, {target})")
         ratio = "" if math.isnan(r.utility_ratio) else f" ({100 * r.utility_ratio:.2f} %)"
-        ttt = [("-" if math.isnan(v) else f"{v:.2f}") for v in
-               (r.planned_time_to_target_days, r.achieved_time_to_target_days)]
+        ttt = [_num(v, ".2f") for v in (r.planned_time_to_target_days, r.achieved_time_to_target_days)]
         lines.append(
             f"{head}: utility {_pair(r.planned_utility_deg_days, r.achieved_utility_deg_days, '.1f')} "
             f"deg*d{ratio}; final error max "
@@ -386,10 +412,11 @@ def summary_lines(table: pd.DataFrame) -> list[str]:
             f"{_pair(r.planned_final_error_rms_deg, r.achieved_final_error_rms_deg, '.2f')} deg; "
             f"on target after {ttt[1] if not r.has_plan else ' -> '.join(ttt)} d; altitude spent "
             f"{_pair(r.planned_altitude_spent_km, r.achieved_altitude_spent_km, '.2f')} km; "
-            f"RAAN spread {r.final_raan_spread_deg:.3f} deg")
+            f"RAAN spread {_num(r.final_raan_spread_deg, '.3f')} deg")
     return lines
 
 
 __all__ = ["Scoring", "Comparison", "scoring_for", "compare", "compare_scenario",
-           "separation_series", "altitude_spent", "summary", "summary_lines", "planned_utility",
+           "separation_series", "altitude_spent", "summary", "summary_lines", "case_metrics",
+           "planned_utility",
            "successive_separations_deg", "time_to_target_s"]

@@ -35,10 +35,8 @@ from ..orekit.propagation import build_propagator, initial_orbit
 from ..orekit.sampling import COLUMNS, make_sampler, sampler_values
 from ..orekit.space_weather import check_coverage, weather_grid_detector, weather_step_s
 from ..orekit.spec import DensitySpec
-from . import metrics
 from .folder import (
     MANIFEST,
-    METRICS,
     PLANNED_TRAJECTORY,
     RESOLVED,
     RUN_FILES,
@@ -437,8 +435,6 @@ def _assemble(scenario: Scenario, staging: PartialRun, tasks: list[_Task], compu
     result = staging.start_result()
     traj = pd.concat([pd.read_parquet(staging.piece(t.piece)) for t in tasks], ignore_index=True)
     write_parquet_atomic(result / TRAJECTORIES, traj)
-    case_metrics = {case: metrics.summary(group) for case, group in traj.groupby("case", sort=False)}
-    write_json_atomic(result / METRICS, case_metrics)
     write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
     for name, table in extra_tables.items():
         if name not in RUN_FILES:  # the next run would take the folder for a user's
