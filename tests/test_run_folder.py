@@ -190,7 +190,7 @@ def test_stray_temporary_files_in_staging_never_reach_the_result(tmp_path, monke
     (staging / "result" / ".trajectories.parquet.x1y2.tmp").write_bytes(b"half a file")
     (staging / ".key.json.a1b2.tmp").write_text("{")
     assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 0
-    assert sorted(os.listdir(tmp_path / "tiny")) == sorted(WRITTEN)
+    assert sorted(os.listdir(tmp_path / "tiny")) == sorted([*WRITTEN, "figures"])
     assert load_run(tmp_path / "tiny").manifest["sat_days_resumed"] == pytest.approx(0.5)
     assert sorted(os.listdir(tmp_path)) == ["tiny", "tiny.yaml"]
 
@@ -325,14 +325,33 @@ def test_a_schedule_only_run_says_it_has_no_plan(finished):
 def test_compare_recreates_identical_comparison_files_without_orekit(finished, tmp_path, capsys):
     run_dir, _ = finished
     shutil.copytree(run_dir, tmp_path / "tiny")
-    names = ("comparison.parquet", "comparison.csv", "comparison.md")
+    figures = sorted(f"figures/{p.name}" for p in (run_dir / "figures").iterdir())
+    assert figures == ["figures/altitude_constant.png", "figures/area.png",
+                       "figures/separations_constant.png"]
+    names = ("comparison.parquet", "comparison.csv", "comparison.md", "metrics.json", *figures)
     before = {n: (tmp_path / "tiny" / n).read_bytes() for n in names}
-    for n in names:
+    for n in names[:3] + names[4:]:  # metrics.json stays: load_run needs it (it is rewritten)
         (tmp_path / "tiny" / n).unlink()
     assert main(["compare", str(tmp_path / "tiny")]) == 0
     assert {n: (tmp_path / "tiny" / n).read_bytes() for n in names} == before
     assert "planned beside achieved" in capsys.readouterr().out
     assert sorted(os.listdir(tmp_path)) == ["tiny"]
+
+
+@pytest.mark.parametrize("entry", ["figures/notes.txt", "figures/sub/", "extra/"])
+def test_a_users_entry_beside_the_figures_makes_the_folder_foreign(finished, tmp_path, capsys,
+                                                                   entry):
+    run_dir, scenario = finished
+    shutil.copytree(run_dir, tmp_path / "tiny")
+    target = tmp_path / "tiny" / entry
+    if entry.endswith("/"):
+        target.mkdir()
+    else:
+        target.write_text("mine")
+    before = _tree(tmp_path)
+    assert main(["run", str(scenario), "--out", str(tmp_path / "tiny")]) == 2
+    assert "not a dragval run folder" in _one_error_line(capsys)
+    assert _tree(tmp_path) == before and target.exists()
 
 
 def test_a_staging_file_that_vanishes_while_it_is_checked_was_dragvals(tmp_path, monkeypatch):

@@ -23,11 +23,10 @@ import pandas as pd
 
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 from .comparison import Comparison
-from .storage import write_bytes_atomic
+from .storage import TMP_NAME, write_bytes_atomic
 
 FIGURES_DIR = "figures"  # the run folder's subfolder holding them
 FIGURE_NAME = re.compile(r"^(?:(?:separations|altitude)_[a-z0-9_-]{1,60}|area)\.png$")
-_TMP = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")  # storage's temp names (folder._TMP)
 MAX_POINTS = 2000  # per plotted line: a 60-day run at 600 s has 8640 samples per satellite
 MAX_LEGEND = 10  # lines beyond which a colorbar replaces the legend
 SIZE_IN, DPI = (8.0, 4.5), 110
@@ -39,7 +38,7 @@ _TIME_LABEL = "time since epoch (days)"
 def is_figure_name(name: str, *, temporary: bool = False) -> bool:
     """Whether `name` is a file name write_figures may write (any case label's stem); with
     `temporary`, also its atomic writer's `.<name>.<random>.tmp` that a SIGKILL can leave."""
-    m = _TMP.match(name) if temporary else None
+    m = TMP_NAME.match(name) if temporary else None
     return bool(FIGURE_NAME.match(m.group("name") if m else name))
 
 

@@ -25,6 +25,8 @@ from pathlib import Path
 import pandas as pd
 
 from ..config.errors import InputError, warn
+from .figures import FIGURES_DIR, is_figure_name
+from .storage import TMP_NAME as _TMP
 from .storage import write_json_atomic
 
 TRAJECTORIES = "trajectories.parquet"
@@ -41,9 +43,9 @@ COMPARISON_MD = "comparison.md"
 REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST)  # what load_run needs (any version's)
 WRITTEN = REQUIRED + (COMPARISON, COMPARISON_CSV, COMPARISON_MD)  # what every run commits
 RUN_FILES = frozenset(WRITTEN + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
+FIGURES = FIGURES_DIR  # the one subfolder: PNGs of runs.figures (planned beside achieved)
 
 # storage.write_*_atomic stages `<dir>/.<name>.<random>.tmp`; a SIGKILL can leave one behind.
-_TMP = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")
 _PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
 _RESERVED_SUFFIXES = (".partial", ".lock", ".tmp")
 
@@ -83,7 +85,7 @@ def check_out(out: Path, scenario_name: str) -> None:
                          f"{'a symbolic link' if out.is_symlink() else 'a file'}", fix)
     if out.is_dir():
         names = {p.name for p in _entries(out)}  # (empty if another writer just replaced it)
-        foreign = sorted(n for n in names if n not in RUN_FILES and not is_tmp_of(n, RUN_FILES))
+        foreign = _foreign_in_run(out)
         if foreign or (names and MANIFEST not in names):
             raise InputError("--out", f"not a dragval run folder: '{out}' holds "
                              f"{', '.join(repr(n)[1:-1] for n in foreign[:3]) or 'no manifest.json'}"
@@ -314,10 +316,12 @@ class PartialRun:
             kind = _kind(p)
             if kind == "file" and (p.name in (cls.KEY, cls._OLD_KEY) or is_tmp_of(p.name, {cls.KEY})):
                 continue
-            if kind == "dir" and p.name in (cls.PIECES, cls.RESULT, cls.REPLACED):
-                ok = cls._is_piece if p.name == cls.PIECES else cls._is_run_file
+            if kind == "dir" and p.name == cls.PIECES:
                 foreign += [f"{p.name}/{q.name}" for q in _entries(p)
-                            if (k := _kind(q)) is not None and (k != "file" or not ok(q.name))]
+                            if (k := _kind(q)) is not None and (k != "file" or not cls._is_piece(q.name))]
+                continue
+            if kind == "dir" and p.name in (cls.RESULT, cls.REPLACED):
+                foreign += [f"{p.name}/{n}" for n in _foreign_in_run(p)]
                 continue
             if kind is not None:
                 foreign.append(p.name)
@@ -331,10 +335,6 @@ class PartialRun:
             return being_written.group("name").endswith(".parquet")
         return name.endswith(".parquet") and not name.startswith(".")
 
-    @staticmethod
-    def _is_run_file(name: str) -> bool:
-        return name in RUN_FILES or is_tmp_of(name, RUN_FILES)
-
     def _stored_key(self) -> dict | None:
         try:
             return json.loads((self.dir / self.KEY).read_text())
@@ -343,8 +343,9 @@ class PartialRun:
 
     def _remove_ours(self) -> None:
         """Delete what dragval wrote in the staging folder; leave (and name) anything else."""
-        for sub in (self.PIECES, self.RESULT, self.REPLACED):
-            _remove_files(self.dir / sub, self._is_piece if sub == self.PIECES else self._is_run_file)
+        _remove_files(self.dir / self.PIECES, self._is_piece)
+        for sub in (self.RESULT, self.REPLACED):
+            _remove_run(self.dir / sub)
         _remove_files(self.dir, lambda n: n in (self.KEY, self._OLD_KEY) or is_tmp_of(n, {self.KEY}))
         if self.dir.exists():
             warn(f"left '{self.dir}': it holds files dragval did not write")
@@ -362,7 +363,7 @@ class PartialRun:
 
     def start_result(self) -> Path:
         """An empty result folder (what an earlier, interrupted assembly left is dropped)."""
-        _remove_files(self.result_dir, self._is_run_file)
+        _remove_run(self.result_dir)
         self.result_dir.mkdir(parents=True, exist_ok=True)
         return self.result_dir
 
@@ -373,7 +374,7 @@ class PartialRun:
             raise RuntimeError(f"refusing to commit {self.out}: {', '.join(missing)} not written")
         check_out(self.out, self.scenario_name)  # a user may have put files there meanwhile
         replaced = self.dir / self.REPLACED
-        _remove_files(replaced, self._is_run_file)
+        _remove_run(replaced)
         if self.out.exists():
             os.replace(self.out, replaced)
         os.replace(self.result_dir, self.out)
@@ -395,6 +396,37 @@ def _kind(path: Path) -> str | None:
     except FileNotFoundError:
         return None
     return "file" if stat.S_ISREG(mode) else "dir" if stat.S_ISDIR(mode) else "other"
+
+
+def _is_run_file(name: str) -> bool:
+    return name in RUN_FILES or is_tmp_of(name, RUN_FILES)
+
+
+def _is_figure(name: str) -> bool:
+    return is_figure_name(name, temporary=True)
+
+
+def _foreign_in_run(folder: Path) -> list[str]:
+    """Entries of a run folder that dragval did not write: anything but regular files of
+    RUN_FILES (or their temporary files) and a FIGURES folder of figure files."""
+    foreign = []
+    for p in _entries(folder):
+        kind = _kind(p)
+        if kind == "file" and _is_run_file(p.name):
+            continue
+        if kind == "dir" and p.name == FIGURES:
+            foreign += [f"{FIGURES}/{q.name}" for q in _entries(p)
+                        if (k := _kind(q)) is not None and (k != "file" or not _is_figure(q.name))]
+            continue
+        if kind is not None:
+            foreign.append(p.name)
+    return sorted(repr(n)[1:-1] for n in foreign)
+
+
+def _remove_run(folder: Path) -> None:
+    """Remove what dragval writes in a run folder (its figures too), then the folder if empty."""
+    _remove_files(folder / FIGURES, _is_figure)
+    _remove_files(folder, _is_run_file)
 
 
 def _remove_files(folder: Path, ours) -> None:
@@ -419,13 +451,21 @@ def load_planned(path: str | Path) -> pd.DataFrame | None:
 
 
 def write_comparison(folder: Path, trajectories: pd.DataFrame, scenario, planned: pd.DataFrame | None):
-    """Planned beside achieved (runs.comparison) into a run folder being assembled:
+    """The run's scores into a run folder being assembled: METRICS (per case, the final
+    achieved values of runs.metrics and, under `comparison`, planned beside achieved),
     COMPARISON (separations per case, pair and sample), COMPARISON_CSV and COMPARISON_MD (the
-    summary per case). A run without a plan gets the achieved half, and says so."""
-    from .comparison import compare_scenario, summary_lines
+    summary per case), and FIGURES (runs.figures: planned dashed, achieved solid). A run
+    without a plan gets the achieved half, and says so."""
+    from . import metrics
+    from .comparison import case_metrics, compare_scenario, summary_lines
+    from .figures import write_figures
     from .storage import write_parquet_atomic, write_text_atomic
 
     comparison = compare_scenario(trajectories, scenario, planned)
+    rows = {row["case"]: row for row in comparison.summary.to_dict("records")}
+    write_json_atomic(folder / METRICS, {
+        case: {**metrics.summary(group), "comparison": case_metrics(rows[case])}
+        for case, group in trajectories.groupby("case", sort=False)})
     write_parquet_atomic(folder / COMPARISON, comparison.separations)
     write_text_atomic(folder / COMPARISON_CSV, comparison.summary.to_csv(index=False))
     lines = [f"# {scenario.name}: planned beside achieved", "",
@@ -434,12 +474,14 @@ def write_comparison(folder: Path, trajectories: pd.DataFrame, scenario, planned
              "No plan: the schedule was given, so only the achieved half is scored.", ""]
     lines += [f"* {line}" for line in summary_lines(comparison.summary)]
     write_text_atomic(folder / COMPARISON_MD, "\n".join(lines) + "\n")
+    write_figures(folder / FIGURES, comparison, trajectories, planned, prune=True)
     return comparison
 
 
 def rebuild_comparison(path: Path) -> Path:
-    """Write a finished run folder's comparison files again from its own trajectories, plan and
-    resolved scenario (a newer comparison, or files a user deleted), under the folder's lock."""
+    """Write a finished run folder's scores (metrics.json and the comparison files) again from
+    its own trajectories, plan and resolved scenario (a newer comparison, or files a user
+    deleted), under the folder's lock."""
     from ..config.scenario import parse_scenario
 
     run = load_run(path)

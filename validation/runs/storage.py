@@ -8,11 +8,15 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
 import pandas as pd
 import yaml
+
+# the temporary names below: `.<name>.<random>.tmp`
+TMP_NAME = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")
 
 
 def _umask_mode() -> int:
