@@ -21,10 +21,13 @@ from conftest import BASE_SCENARIO
 from validation import load_run, metrics
 from validation.config.errors import InputError
 from validation.config.scenario import parse_scenario
+from validation.planners.plan import check_planned_trajectory, trajectory_frame
+from validation.runs.folder import PLANNED_TRAJECTORY
 from validation.runs.replay import replay
 from validation.view import (
     Streamer,
     add_run_options,
+    blueprint,
     earth,
     log_run,
     open_stream,
@@ -39,6 +42,7 @@ from validation.view import (
 from validation.view import fleet as fleet_mod
 
 rr = pytest.importorskip("rerun")
+import rerun.blueprint as rrb  # noqa: E402
 from rerun.chunk import RrdReader  # noqa: E402
 
 CASES = ["constant", "harris-priester"]
@@ -76,6 +80,43 @@ def saved(tiny, tmp_path_factory):
     run, _ = tiny
     path = tmp_path_factory.mktemp("saved") / "tiny.rrd"
     assert view(run.path, save=path) == path
+    return path
+
+
+PLAN_STEP_S = 5400.0             # Li & Mason's step, about an orbit: angles alone do not unwrap
+PLAN_END_S = 43200.0             # the plan covers half the day
+PLAN_LEAD_DEG = 1.0              # sat1 planned this far ahead of where it flew
+PLAN_DRIFT_DEG_PER_S = 3.0 / 86400   # a Keplerian model's common drift from the replay (J2)
+PLAN_RAISE_KM = 10.0             # planned radius above the achieved mean semi-major axis
+
+
+@pytest.fixture(scope="module")
+def planned_dir(tiny, tmp_path_factory):
+    """The tiny run folder with a plan beside it, as a planner scenario's run has: the achieved
+    mean phases on a coarse grid, sat1 PLAN_LEAD_DEG ahead, both drifting by a common rate, the
+    radius PLAN_RAISE_KM above the achieved one."""
+    run, _ = tiny
+    folder = tmp_path_factory.mktemp("planned") / "tiny"
+    shutil.copytree(run.path, folder, ignore=shutil.ignore_patterns("*.rrd"))
+    t = np.arange(0.0, PLAN_END_S + 1, PLAN_STEP_S)
+    traj = run.case("constant").sort_values(["sat_index", "elapsed_s"])
+    u = traj["arglat_mean_deg"].to_numpy().reshape(2, -1)
+    a = traj["sma_mean_km"].to_numpy().reshape(2, -1)
+    grid = traj["elapsed_s"].to_numpy()[:N_SAMPLES]
+    at = np.searchsorted(grid, t)
+    assert np.array_equal(grid[at], t)                        # plan steps are run samples
+    arglat = u[:, at] + PLAN_DRIFT_DEG_PER_S * t + np.array([[0.0], [PLAN_LEAD_DEG]])
+    plan = trajectory_frame(run.scenario["epoch"], ["sat0", "sat1"], t, arglat,
+                            a[:, at] + PLAN_RAISE_KM, np.full((2, len(t)), 0.0371))
+    check_planned_trajectory(plan, ["sat0", "sat1"])
+    plan.to_parquet(folder / PLANNED_TRAJECTORY)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def planned_saved(planned_dir, tmp_path_factory):
+    path = tmp_path_factory.mktemp("planned_view") / "planned.rrd"
+    assert view(planned_dir, save=path) == path           # no plan argument: the folder's
     return path
 
 
@@ -158,23 +199,150 @@ def test_positions_round_trip_in_km_within_float32(tiny, saved):
         assert 6600 < np.linalg.norm(got, axis=-1).min() < 6800   # in km, not metres
 
 
-def test_blueprint_present_with_3d_beside_time_series(saved):
-    reader = RrdReader(saved)
-    assert len(reader.blueprints()) == 1
-    kinds, names, ranges = [], [], []
-    for ch in reader.stream(store=reader.blueprints()[0]):
+def _blueprint(path, sent=1):
+    """The last of the `sent` default blueprints saved: views {id: {kind, name, origin,
+    corner, legend, y_range}}, containers {id: {kind, name, contents}} (ids 'view/…',
+    'container/…') and the entities with a visible time range."""
+    reader = RrdReader(path)
+    assert len(reader.blueprints()) == sent
+    views, containers, ranges = {}, {}, []
+    columns = {"ViewBlueprint:class_identifier": "kind", "ViewBlueprint:display_name": "name",
+               "ViewBlueprint:space_origin": "origin", "PlotLegend:corner": "corner",
+               "PlotLegend:visible": "legend", "ScalarAxis:range": "y_range",
+               "ContainerBlueprint:display_name": "name",
+               "ContainerBlueprint:container_kind": "kind",
+               "ContainerBlueprint:contents": "contents"}
+    for ch in reader.stream(store=reader.blueprints()[-1]):
         batch = ch.to_record_batch()
-        if "ViewBlueprint:class_identifier" in batch.schema.names:
-            kinds += [v[0] for v in batch.column("ViewBlueprint:class_identifier").to_pylist()]
-            names += [v[0] for v in batch.column("ViewBlueprint:display_name").to_pylist()]
+        entity = str(ch.entity_path).strip("/")
         if "VisibleTimeRanges:ranges" in batch.schema.names:
-            ranges.append(str(ch.entity_path))
-    assert kinds.count("3D") == len(CASES)
-    assert kinds.count("TimeSeries") == 4
-    assert any("separation" in n for n in names)
+            ranges.append(entity)
+        parts = entity.split("/")
+        if parts[0] not in ("view", "container"):
+            continue
+        into = views if parts[0] == "view" else containers
+        item = into.setdefault("/".join(parts[:2]), {})
+        for column, key in columns.items():
+            if column in batch.schema.names:
+                value = batch.column(column).to_pylist()[-1]
+                item[key] = value if key == "contents" else value[0]
+    return views, containers, ranges
+
+
+def _views_under(containers, views, item):
+    if item.startswith("view/"):
+        return [item]
+    return [v for child in containers[item].get("contents", []) for v in
+            _views_under(containers, views, child)]
+
+
+def _tabs(path, sent=1):
+    """{tab name: [views inside]} of the one Tabs container."""
+    views, containers, _ = _blueprint(path, sent)
+    tabs = [c for c in containers.values() if c["kind"] == 1]           # ContainerKind.Tabs
+    assert len(tabs) == 1
+    return {containers[c]["name"]: [views[v] for v in _views_under(containers, views, c)]
+            for c in tabs[0]["contents"]}, views
+
+
+def test_blueprint_one_tab_per_case_each_with_its_own_plots(saved):
+    tabs, views = _tabs(saved)
+    assert sorted(tabs) == sorted(CASES)
+    quantities = [q for q, _, _ in blueprint.QUANTITIES]
+    for case, inside in tabs.items():
+        assert [v["kind"] for v in inside].count("3D") == 1
+        series = [v for v in inside if v["kind"] == "TimeSeries"]
+        # one plot per quantity, holding this case's entities only, and saying so in its title
+        assert sorted(v["origin"] for v in series) == \
+            sorted(paths.plot(q, case) for q in quantities)
+        assert all(case in v["name"] and "planned" not in v["name"] for v in series)
+    assert sum(v["kind"] == "TimeSeries" for v in views.values()) == 4 * len(CASES)
     # the trails are joined into the last orbit by a visible time range on each trail entity
+    _, _, ranges = _blueprint(saved)
     assert sorted(r.split("/overrides")[1].removesuffix("/visualizers") for r in ranges) == \
         sorted(paths.trails(c) for c in CASES)
+
+
+def _series_points(store, entities, origin):
+    """(elapsed_s, value) of every logged scalar under a plot's origin, one row per point."""
+    points = []
+    for entity in sorted(e for e in entities if e == origin or e.startswith(origin + "/")):
+        table = _table(store, entity, paths.ELAPSED)
+        t = np.array([pd.Timedelta(x).total_seconds() for x in table.column("elapsed").to_pylist()])
+        values = table.column(f"{entity}:Scalars:scalars").to_pylist()
+        points += [(ti, v) for ti, row in zip(t, values) if row is not None for v in row]
+    return np.array(points)
+
+
+def _check_legends(path, cases, names_per_plot):
+    """Every plot's legend is visible and covers no data: either its corner is empty at the
+    automatic range (the data's), or the y range keeps every point below the legend's band.
+    Returns the corners used, by plot origin."""
+    tabs, _ = _tabs(path)
+    store = _store(path)
+    entities = _entities(path)
+    corners = {}
+    for case in cases:
+        for v in (v for v in tabs[case] if v["kind"] == "TimeSeries"):
+            origin = v["origin"]
+            assert v["legend"] is True, v["name"]
+            points = _series_points(store, entities, origin)
+            t, y = points[:, 0], points[:, 1]
+            names = names_per_plot[origin.split("/")[2]]
+            height = blueprint.legend_fraction(len(names))
+            if "y_range" in v:
+                bottom, top = v["y_range"]
+                assert v["corner"] == rrb.Corner2D.LeftTop.value
+                assert bottom <= y.min() and y.max() <= top - height * (top - bottom), v["name"]
+            else:
+                width = blueprint.legend_width_fraction(tuple(names))
+                corner = rrb.Corner2D(v["corner"]).name
+                x = (t - t.min()) / (t.max() - t.min())
+                yn = (y - y.min()) / max(y.max() - y.min(), 1e-300)
+                in_x = x <= width if corner.startswith("Left") else x >= 1 - width
+                in_y = yn >= 1 - height if corner.endswith("Top") else yn <= height
+                assert not np.any(in_x & in_y), v["name"]
+            corners[origin] = v["corner"]
+    return corners
+
+
+def test_every_legend_shown_where_it_covers_no_data(saved):
+    names = {"separation_deg": ["sat0-sat1"], "mean_altitude_km": ["sat0", "sat1"],
+             "area_m2": ["sat0", "sat1"], "density_g_km3": ["sat0", "sat1"]}
+    corners = _check_legends(saved, CASES, names)
+    # the altitude decays from the top left: its legend finds an empty corner (no range set)
+    assert corners[paths.plot(paths.MEAN_ALTITUDE, "constant")] != rrb.Corner2D.LeftTop.value
+
+
+def test_legend_placement_free_corner_headroom_or_hidden():
+    span = (0.0, 100.0)
+    t = np.linspace(0.0, 100.0, 50)
+    names = ["sat0", "sat1"]
+    rising = blueprint.Extent.of(span, t, np.stack([t, t / 2], axis=1), names)
+    # a rising line leaves the top left empty: legend there, automatic range
+    assert blueprint.legend_placement(rising) == blueprint.LegendPlacement(
+        True, rrb.Corner2D.LeftTop, None)
+    falling = blueprint.Extent.of(span, t, np.stack([100 - t, 90 - t], axis=1), names)
+    assert blueprint.legend_placement(falling).corner == rrb.Corner2D.RightTop
+    # lines across the whole plot: no free corner; the range makes room above the data
+    full = blueprint.Extent.of(span, t, np.stack([np.full_like(t, 1.0), np.full_like(t, 5.0)],
+                                                 axis=1), names)
+    assert blueprint.free_corner(full) is None
+    placed = blueprint.legend_placement(full)
+    bottom, top = placed.y_range
+    assert placed.visible and placed.corner == rrb.Corner2D.LeftTop
+    assert bottom < 1.0 and 5.0 < top - blueprint.legend_fraction(2) * (top - bottom)
+    # steps hold their value to the next change (and the last to the end): two step series
+    # swapping levels halfway fill every corner; drawn as lines they would stop halfway
+    swap = (np.array([0.0, 50.0]), np.array([[5.0, 1.0], [1.0, 5.0]]), names)
+    assert blueprint.free_corner(blueprint.Extent.of(span, *swap, steps=True)) is None
+    assert blueprint.free_corner(blueprint.Extent.of(span, *swap)) == rrb.Corner2D.RightTop
+    # a legend taller than half the plot (a large fleet) is hidden, the range left automatic
+    many = blueprint.Extent.of(span, t, np.tile(t[:, None], 40), [f"sat{k}" for k in range(40)])
+    assert blueprint.legend_placement(many) == blueprint.LegendPlacement(
+        False, rrb.Corner2D.LeftTop, None)
+    # series of one name share an entry, as in the viewer
+    assert (rising + rising).entries == 2
 
 
 def test_colour_changes_at_scheduled_drag_switch(saved):
@@ -238,7 +406,7 @@ def test_streamed_previews_never_outlive_the_final_case(tiny, tmp_path):
         for k in (1, 0):
             streamer.on_piece(run.case(case).query(f"sat_index == {k}"))
             if k == 1:
-                assert case not in streamer.logged
+                assert case not in streamer.extents
     streamer.close()
     entity = paths.sats("constant")
     # previews on every 6th sample (2 x 289 / 100 -> 6, a multiple of the decimation); 288 = 48 x 6,
@@ -320,65 +488,148 @@ def test_separations_from_arrays_equal_metrics(tiny):
     traj = run.case("constant")
     fleet = fleet_mod.fleet_from_table(traj)
     want = metrics.successive_separations_deg(traj)
-    got = fleet_mod.successive_separations_deg(fleet.arglat_mean_deg)
+    got, pairs = fleet_mod.successive_separations_deg(fleet.arglat_mean_deg, fleet.names)
     assert np.abs(got - want.to_numpy()).max() < 1e-9
     assert np.abs(want.to_numpy()).max() > 0.01             # the pair did drift apart
+    assert pairs == list(want.columns)
     # on a decimated grid too (single angles would no longer unwrap there)
     every_hour = fleet_mod.decimation_rows(fleet.n_times, 12)
-    coarse = fleet_mod.successive_separations_deg(fleet.arglat_mean_deg[every_hour])
+    coarse, _ = fleet_mod.successive_separations_deg(fleet.arglat_mean_deg[every_hour], fleet.names)
     assert np.abs(coarse - want.to_numpy()[every_hour]).max() < 1e-9
-    assert fleet_mod.pair_names(fleet.names) == list(want.columns)
     # a shuffled table reshapes to the same arrays
     shuffled = fleet_mod.fleet_from_table(traj.sample(frac=1.0, random_state=1))
     np.testing.assert_array_equal(shuffled.xyz_km, fleet.xyz_km)
 
 
-def test_planned_ghosts_and_utility(tiny, tmp_path):
-    """A plan 1° ahead of sat1's achieved phase: its ghost sits 1° along sat1's orbit, the
-    planned separation is 1° smaller, and the utility hook's output is logged as given."""
-    run, _ = tiny
-    traj = run.case("constant")
-    lead_deg = np.where(traj["satellite"] == "sat1", 1.0, 0.0)
-    planned = traj[["elapsed_s", "satellite"]].assign(
-        arglat_deg=np.mod(traj["arglat_mean_deg"] + lead_deg, 360))
-    planned = planned[planned["elapsed_s"] <= 43200]                 # the plan covers half a day
+def _static_names(path, entity):
+    for ch in RrdReader(path).stream():
+        if str(ch.entity_path) == entity and ch.is_static:
+            batch = ch.to_record_batch()
+            for column in batch.schema.names:
+                if column.endswith(":names") or column.endswith(":labels"):
+                    return batch.column(column).to_pylist()[-1]
+    return None
 
+
+def _ghosts(store, case):
+    entity = paths.planned(case)
+    return np.array(_table(store, entity).column(f"{entity}:Points3D:positions").to_pylist())
+
+
+def test_planned_run_shows_ghosts_and_planned_separations_for_each_case(tiny, planned_saved):
+    """`view RUN_DIR` of a planned run: ghosts and planned separations in every case, from the
+    folder's coarse plan. The ghosts keep the planned formation about the achieved one (the
+    common drift gone): sat0's 0.5° behind sat0, sat1's 0.5° ahead of sat1, at the planned
+    radius; planned separations are the achieved ones less the lead, under the same names."""
+    run, _ = tiny
+    store = _store(planned_saved)
+    entities = _entities(planned_saved)
+    plan_rows = int(PLAN_END_S // 300) + 1
+    for case in CASES:
+        assert {paths.planned(case), paths.plot(paths.SEPARATION, case, "planned")} <= entities
+        assert _ghosts(store, case).shape == (plan_rows, 2, 3)
+        assert _static_names(planned_saved, paths.planned(case)) == ["sat0 planned", "sat1 planned"]
+        planned_sep = _scalars(store, paths.plot(paths.SEPARATION, case, "planned"))
+        assert len(planned_sep) == plan_rows
+        assert _static_names(planned_saved, paths.plot(paths.SEPARATION, case, "planned")) == \
+            _static_names(planned_saved, paths.plot(paths.SEPARATION, case, "achieved")) == \
+            ["sat0-sat1"]
+
+    fleet = fleet_mod.fleet_from_table(run.case("constant"), velocities=True)
+    achieved_sep = _scalars(store, paths.plot(paths.SEPARATION, "constant", "achieved"))
+    knots = np.arange(0, plan_rows, int(PLAN_STEP_S // 300))
+    for case in CASES:          # one plan for every density case
+        planned_sep = _scalars(store, paths.plot(paths.SEPARATION, case, "planned"))
+        assert np.allclose(planned_sep[knots], achieved_sep[knots] - PLAN_LEAD_DEG, atol=1e-9)
+        assert np.allclose(planned_sep, achieved_sep[:plan_rows] - PLAN_LEAD_DEG, atol=0.01)
+
+    ghosts = _ghosts(store, "constant")
+    achieved = fleet.xyz_km[:plan_rows]
+    cos = np.sum(ghosts * achieved, axis=-1) / (np.linalg.norm(ghosts, axis=-1)
+                                                * np.linalg.norm(achieved, axis=-1))
+    angle_deg = np.degrees(np.arccos(np.clip(cos, -1, 1)))
+    assert np.allclose(angle_deg, PLAN_LEAD_DEG / 2, atol=0.02)
+    along = np.sum((ghosts - achieved) * fleet.vxyz_km_s[:plan_rows], axis=-1)
+    assert np.all(along[:, 0] < 0) and np.all(along[:, 1] > 0)      # behind, ahead
+    radius_km = np.linalg.norm(ghosts, axis=-1)
+    want_km = fleet.sma_mean_km[:plan_rows] + PLAN_RAISE_KM
+    assert np.abs(radius_km[knots] - want_km[knots]).max() < 2e-3      # float32 positions
+    # between the plan's steps: interpolated; the achieved mean a swings ~0.2 km within one
+    assert np.abs(radius_km - want_km).max() < 0.5
+
+
+def test_run_without_a_plan_has_no_planned_entities(saved):
+    entities = _entities(saved)
+    assert not any("planned" in e for e in entities)
+    tabs, _ = _tabs(saved)
+    assert not any("planned" in v["name"] for inside in tabs.values() for v in inside)
+
+
+def test_planned_run_blueprint_and_legends(planned_saved):
+    tabs, _ = _tabs(planned_saved)
+    assert sorted(tabs) == sorted(CASES)
+    for case, inside in tabs.items():
+        names = {v["origin"]: v["name"] for v in inside}
+        assert "planned" in names[paths.plot(paths.SEPARATION, case)]
+        assert "planned" in names["/"]                                    # the 3D view
+    # planned and achieved lines of a pair share the pair's one legend entry
+    names = {"separation_deg": ["sat0-sat1"], "mean_altitude_km": ["sat0", "sat1"],
+             "area_m2": ["sat0", "sat1"], "density_g_km3": ["sat0", "sat1"]}
+    _check_legends(planned_saved, CASES, names)
+
+
+def test_planned_utility_hook(planned_dir, tmp_path):
+    """The utility hook's output is logged as given, for the achieved and the planned side."""
     def utility(times_s, separations_rad):
         """Trapezoid integral of the summed separations, the shape planners' utilities take."""
         f = separations_rad.sum(axis=0)
         return np.concatenate([[0.0], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(times_s))])
 
-    path = tmp_path / "planned.rrd"
+    run = load_run(planned_dir)
+    path = tmp_path / "utility.rrd"
     rec = rr.RecordingStream("dragval-test")
     rec.save(path)
-    log_run(run, rec, cases=["constant"], planned=planned, utility=utility)
+    log_run(run, rec, cases=["constant"], utility=utility)
     rec.flush()
     rec.disconnect()
     store = _store(path)
-
-    ghosts = np.array(_table(store, paths.planned("constant"))
-                      .column(f"{paths.planned('constant')}:Points3D:positions").to_pylist())
-    assert ghosts.shape == (43200 // 300 + 1, 2, 3)
-    fleet = fleet_mod.fleet_from_table(traj, velocities=True)
-    achieved = fleet.xyz_km[: len(ghosts)]
-    norms = np.linalg.norm(ghosts, axis=-1) * np.linalg.norm(achieved, axis=-1)
-    cos = np.sum(ghosts * achieved, axis=-1) / norms
-    angle = np.degrees(np.arccos(np.clip(cos, -1, 1)))
-    assert np.allclose(angle[:, 0], 0.0, atol=0.02)
-    assert np.allclose(angle[:, 1], 1.0, atol=0.02)
-    # ahead means along the velocity
-    velocity = fleet.vxyz_km_s[: len(ghosts), 1]
-    assert np.all(np.sum((ghosts[:, 1] - achieved[:, 1]) * velocity, axis=-1) > 0)
-
-    achieved_sep = _scalars(store, paths.plot(paths.SEPARATION, "constant", "achieved"))
-    planned_sep = _scalars(store, paths.plot(paths.SEPARATION, "constant", "planned"))
-    assert len(planned_sep) == len(ghosts)
-    assert np.allclose(planned_sep, achieved_sep[: len(ghosts)] - 1.0, atol=1e-9)
-
+    fleet = fleet_mod.fleet_from_table(run.case("constant"))
+    separations, _ = fleet_mod.successive_separations_deg(fleet.arglat_mean_deg, fleet.names)
     logged = _scalars(store, paths.plot(paths.UTILITY, "constant", "achieved"))
-    separations_rad = np.radians(fleet_mod.successive_separations_deg(fleet.arglat_mean_deg).T)
-    assert np.array_equal(logged, utility(fleet.elapsed_s, separations_rad))
+    assert np.array_equal(logged, utility(fleet.elapsed_s, np.radians(separations.T)))
     assert logged[-1] > 0
+    planned_sep = _scalars(store, paths.plot(paths.SEPARATION, "constant", "planned"))
+    planned = _scalars(store, paths.plot(paths.UTILITY, "constant", "planned"))
+    rows = fleet.elapsed_s <= PLAN_END_S
+    assert np.allclose(planned, utility(fleet.elapsed_s[rows], np.radians(planned_sep[None, :])))
+    tabs, _ = _tabs(path)
+    assert paths.plot(paths.UTILITY, "constant") in [v["origin"] for v in tabs["constant"]]
+
+
+def test_streamed_planned_run_gets_its_plan_at_close(tiny, planned_dir, tmp_path):
+    """Streaming cannot know the plan of a run not yet written; close(run_dir) logs it from the
+    finished folder, and re-sends the layout sized to the data."""
+    run, _ = tiny
+    path = tmp_path / "streamed_planned.rrd"
+    rec, _ = open_stream("planned", save=path, connect=None, spawn=False, fallback=path)
+    streamer = Streamer.from_scenario(parse_scenario(run.scenario), rec, decimate=2)
+    for case in CASES:
+        for k in (0, 1):
+            streamer.on_piece(run.case(case).query(f"sat_index == {k}"))
+    streamer.close(planned_dir)
+    store = _store(path)
+    for case in CASES:
+        assert _ghosts(store, case).shape == (len(range(0, int(PLAN_END_S // 300) + 1, 2)), 2, 3)
+    # the layout sent first (before any data) and the one sent at close, which the viewer shows
+    tabs, _ = _tabs(path, sent=2)
+    assert all(any("planned" in v["name"] for v in inside) for inside in tabs.values())
+    # ... laid out as `dragval view` lays out the same data
+    viewed = tmp_path / "viewed.rrd"
+    view(planned_dir, save=viewed, decimate=2)
+    want, _ = _tabs(viewed)
+    legend = ("name", "origin", "corner", "legend", "y_range")
+    assert {c: [{k: v.get(k) for k in legend} for v in inside] for c, inside in tabs.items()} == \
+        {c: [{k: v.get(k) for k in legend} for v in inside] for c, inside in want.items()}
 
 
 def _scalars(store, entity, columns=1):

@@ -1,5 +1,6 @@
-"""Rerun view of a run: the fleet in 3D (km, GCRF, UTC) beside separations, mean altitude, area,
-density and, when given, planned phases and accumulated utility.
+"""Rerun view of a run, one tab per density case: the fleet in 3D (km, GCRF, UTC) beside
+separations, mean altitude, area and density; for a planned run (a planner scenario's folder)
+also the planned ghosts and planned separations, and, when given, accumulated utility.
 
     from validation.view import log_run, view, Streamer
     view("runs/demo", save=Path("demo.rrd"))                       # a finished run

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..runs import metrics
+from ..runs import comparison
 
 # (T, N) columns taken from the table as they are; units are in the names
 _WIDE = ("sma_mean_km", "area_m2", "density_kg_m3", "arglat_mean_deg")
@@ -128,17 +128,12 @@ def decimation_rows(n_times: int, decimate: int) -> np.ndarray:
     return keep if keep[-1] == n_times - 1 else np.append(keep, n_times - 1)
 
 
-def successive_separations_deg(arglat_deg: np.ndarray) -> np.ndarray:
-    """(T, N-1) θ_i = u_i − u_{i+1} from (T, N) angles, as metrics.successive_separations_deg
-    defines it, on arrays so 10⁷ samples need no pivot. The difference is unwrapped instead of
-    each angle (one pass, not two; equal up to rounding): it moves slowly, so this also holds on
-    a decimated grid, where single angles (4° per minute) would no longer unwrap."""
-    wrapped = arglat_deg[:, :-1] - arglat_deg[:, 1:]
-    return metrics.angle_difference_deg(wrapped, np.zeros((1, wrapped.shape[1])))
-
-
-def pair_names(names: list[str]) -> list[str]:
-    return [f"{a}-{b}" for a, b in zip(names, names[1:])]
+def successive_separations_deg(arglat_deg: np.ndarray, names: list[str]) -> tuple[np.ndarray, list[str]]:
+    """(T, N-1) θ_i = u_i − u_{i+1} from (T, N) angles of the satellites `names` (fleet order),
+    and the pairs 'A-B': runs.comparison's definition, which also holds on a decimated or a
+    planner's coarse grid (the difference moves slowly where single angles no longer unwrap)."""
+    table = comparison.successive_separations_deg(pd.DataFrame(arglat_deg, columns=names))
+    return table.to_numpy(), list(table.columns)
 
 
 def change_rows(values: np.ndarray) -> np.ndarray:

@@ -17,8 +17,9 @@ import pyarrow as pa
 import rerun as rr
 
 from ..config.errors import InputError
+from ..runs.folder import load_planned
 from . import paths
-from .blueprint import default_blueprint
+from .blueprint import Extent, default_blueprint
 from .earth import (
     WGS84_A_KM,
     WGS84_B_KM,
@@ -32,10 +33,9 @@ from .fleet import (
     change_rows,
     decimation_rows,
     fleets_from_table,
-    pair_names,
     successive_separations_deg,
 )
-from .planned import PlannedPhases, ghost_positions_km, planned_on_grid
+from .planned import ghost_positions_km, planned_on_grid
 from .style import EARTH_RGBA, GRATICULE_RGBA, PLANNED_RGBA, drag_colours, satellite_palette
 
 # (times_s (K,), successive separations (n_sat - 1, K) rad) -> accumulated utility (K,) rad·s;
@@ -135,25 +135,34 @@ def strips_array(points: np.ndarray, per_strip: int) -> pa.ListArray:
 
 def log_series(rec: rr.RecordingStream, path: str, fleet: Fleet, rows: np.ndarray | None,
                values: np.ndarray, names: list[str], colours: np.ndarray, *,
-               steps: bool = False, width: float = 1.5) -> None:
+               steps: bool = False, width: float = 1.5) -> Extent:
     """Scalars with one column per series; `steps` draws a piecewise-constant quantity logged
-    only where it changes."""
+    only where it changes. Returns what the plot's legend and range need."""
     mode = rr.components.InterpolationMode.StepAfter if steps else None
     rec.log(path, rr.SeriesLines(names=names, colors=colours, widths=[width] * len(names),
                                  interpolation_mode=mode), static=True)
     rec.send_columns(path, indexes=time_columns(fleet, rows),
                      columns=rr.Scalars.columns(scalars=np.ascontiguousarray(values,
                                                                              dtype=np.float64)))
+    t_s = fleet.elapsed_s if rows is None else fleet.elapsed_s[rows]
+    return Extent.of((fleet.elapsed_s[0], fleet.elapsed_s[-1]), t_s, values, names, steps=steps)
+
+
+# what one case's plots hold: quantity (paths.SEPARATION, ...) -> Extent, for the blueprint
+Extents = dict[str, Extent]
+
+
+def add_extent(extents: Extents, quantity: str, extent: Extent) -> None:
+    extents[quantity] = extents[quantity] + extent if quantity in extents else extent
 
 
 def log_case(rec: rr.RecordingStream, full: Fleet, facts: ViewFacts, *, decimate: int = 1,
              planned: pd.DataFrame | None = None, utility: Utility | None = None,
-             extra_colour_rows: np.ndarray | None = None) -> None:
+             extra_colour_rows: np.ndarray | None = None) -> Extents:
     """Everything about one density case, on every `decimate`-th sample; the drag-area changes
     keep their exact instants. `extra_colour_rows` (full-grid rows) must carry colours too
     (see stream.py). `full` needs velocities when a plan is given."""
-    keep = decimation_rows(full.n_times, decimate)
-    fleet = full if len(keep) == full.n_times else full.rows(keep)
+    fleet = decimated(full, decimate)
     colour_rows = change_rows(full.area_m2)
     if extra_colour_rows is not None:
         colour_rows = np.union1d(colour_rows, extra_colour_rows)
@@ -162,48 +171,66 @@ def log_case(rec: rr.RecordingStream, full: Fleet, facts: ViewFacts, *, decimate
 
     case = full.case
     palette = satellite_palette(full.n_sats)
-    labels = [f"{name} ({case})" for name in full.names]
-    separations = successive_separations_deg(fleet.arglat_mean_deg)
+    extents: Extents = {}
+    separations, pairs = successive_separations_deg(fleet.arglat_mean_deg, fleet.names)
     if full.n_sats > 1:
-        log_series(rec, paths.plot(paths.SEPARATION, case, "achieved"), fleet, None, separations,
-                   [f"{p} ({case})" for p in pair_names(full.names)], palette[:-1])
-    log_series(rec, paths.plot(paths.MEAN_ALTITUDE, case), fleet, None,
-               fleet.sma_mean_km - WGS84_A_KM, labels, palette)
-    log_series(rec, paths.plot(paths.DENSITY, case), fleet, None,
-               fleet.density_kg_m3 * KG_M3_TO_G_KM3, labels, palette)
+        extents[paths.SEPARATION] = log_series(rec, paths.plot(paths.SEPARATION, case, "achieved"),
+                                               fleet, None, separations, pairs, palette[:-1])
+    extents[paths.MEAN_ALTITUDE] = log_series(rec, paths.plot(paths.MEAN_ALTITUDE, case), fleet,
+                                              None, fleet.sma_mean_km - WGS84_A_KM, full.names,
+                                              palette)
+    extents[paths.DENSITY] = log_series(rec, paths.plot(paths.DENSITY, case), fleet, None,
+                                        fleet.density_kg_m3 * KG_M3_TO_G_KM3, full.names, palette)
     area_rows = np.union1d(change_rows(full.area_m2), [full.n_times - 1])
-    log_series(rec, paths.plot(paths.AREA, case), full, area_rows, full.area_m2[area_rows], labels,
-               palette, steps=True)
+    extents[paths.AREA] = log_series(rec, paths.plot(paths.AREA, case), full, area_rows,
+                                     full.area_m2[area_rows], full.names, palette, steps=True)
     if utility is not None and full.n_sats > 1:
-        log_series(rec, paths.plot(paths.UTILITY, case, "achieved"), fleet, None,
-                   _accumulated(utility, fleet.elapsed_s, separations), [f"achieved ({case})"],
-                   palette[:1])
-    plan = planned_on_grid(planned, fleet) if planned is not None else None
-    if plan is not None:
-        log_planned(rec, fleet, plan, palette, utility)
+        extents[paths.UTILITY] = log_series(
+            rec, paths.plot(paths.UTILITY, case, "achieved"), fleet, None,
+            _accumulated(utility, fleet.elapsed_s, separations), ["achieved"], palette[:1])
+    if planned is not None:
+        for quantity, extent in log_planned(rec, fleet, planned, utility).items():
+            add_extent(extents, quantity, extent)
+    return extents
 
 
-def log_planned(rec: rr.RecordingStream, fleet: Fleet, plan: PlannedPhases, palette: np.ndarray,
-                utility: Utility | None) -> None:
-    """Ghost markers at the planned phases, planned separations and their utility."""
+def decimated(full: Fleet, decimate: int) -> Fleet:
+    keep = decimation_rows(full.n_times, decimate)
+    return full if len(keep) == full.n_times else full.rows(keep)
+
+
+def log_planned(rec: rr.RecordingStream, fleet: Fleet, planned: pd.DataFrame,
+                utility: Utility | None = None) -> Extents:
+    """Ghost markers at the planned phases (planned.py), planned separations and their utility,
+    on `fleet`'s grid (it needs velocities); nothing where the plan does not cover the run."""
+    plan = planned_on_grid(planned, fleet)
+    if plan is None:
+        return {}
     case = fleet.case
+    names = [fleet.names[k] for k in plan.columns]
     ghosts = ghost_positions_km(fleet, plan)
     path = paths.planned(case)
-    rec.log(path, rr.Points3D.from_fields(colors=[PLANNED_RGBA], radii=[GHOST_RADIUS]), static=True)
+    rec.log(path, rr.Points3D.from_fields(colors=[PLANNED_RGBA], radii=[GHOST_RADIUS],
+                                          labels=[f"{name} planned" for name in names]),
+            static=True)
     rec.send_columns(path, indexes=time_columns(fleet, plan.rows),
                      columns=rr.Points3D.columns(positions=ghosts.reshape(-1, 3).astype(np.float32))
                      .partition(np.full(len(plan.rows), len(plan.columns))))
-    names = [fleet.names[k] for k in plan.columns]
     if len(names) < 2:
-        return
-    separations = successive_separations_deg(plan.arglat_deg)
-    log_series(rec, paths.plot(paths.SEPARATION, case, "planned"), fleet, plan.rows, separations,
-               [f"{p} planned ({case})" for p in pair_names(names)],
-               _faded(palette[plan.columns[:-1]]), width=1.0)
+        return {}
+    palette = satellite_palette(fleet.n_sats)
+    # A pair's planned line takes the achieved one's name: the viewer then gives both one legend
+    # entry (half the entries: a 5-satellite legend fits beside the data) and toggles them
+    # together; thinner and half transparent, it is told apart by the plot's title and its path.
+    extents = {paths.SEPARATION: log_series(
+        rec, paths.plot(paths.SEPARATION, case, "planned"), fleet, plan.rows,
+        plan.separations_deg, plan.pairs, _faded(palette[plan.columns[:-1]]), width=1.0)}
     if utility is not None:
-        log_series(rec, paths.plot(paths.UTILITY, case, "planned"), fleet, plan.rows,
-                   _accumulated(utility, fleet.elapsed_s[plan.rows], separations),
-                   [f"planned ({case})"], _faded(palette[:1]), width=1.0)
+        extents[paths.UTILITY] = log_series(
+            rec, paths.plot(paths.UTILITY, case, "planned"), fleet, plan.rows,
+            _accumulated(utility, fleet.elapsed_s[plan.rows], plan.separations_deg),
+            ["planned"], _faded(palette[:1]), width=1.0)
+    return extents
 
 
 def _accumulated(utility: Utility, times_s: np.ndarray, separations_deg: np.ndarray) -> np.ndarray:
@@ -221,19 +248,24 @@ def _faded(rgba: np.ndarray) -> np.ndarray:
 def log_run(run, rec: rr.RecordingStream, decimate: int = 1, *, cases: list[str] | None = None,
             planned: pd.DataFrame | None = None, utility: Utility | None = None,
             rotate_earth: bool = True, blueprint: bool = True) -> None:
-    """A finished run (validation.runs.replay.Run): the default blueprint, the Earth, then every
-    (chosen) case. `planned` and `utility` are the planners' hooks (see planned.py and
-    `Utility`); `rotate_earth` False leaves the Earth fixed in GCRF."""
+    """A finished run (validation.runs.folder.Run): the Earth, every (chosen) case, then the
+    default blueprint, sized to what was logged. `planned` defaults to the run folder's own plan
+    (`planned_trajectory.parquet`; none for a run with a given schedule); `utility` is the
+    planners' hook (`Utility`); `rotate_earth` False leaves the Earth fixed in GCRF."""
     facts = ViewFacts.from_run(run)
     chosen = chosen_cases(facts.cases, cases)
+    if planned is None:
+        planned = load_planned(run.path)
     fleets = fleets_from_table(run.trajectories, chosen, velocities=planned is not None)
-    if blueprint:
-        rec.send_blueprint(default_blueprint(chosen, facts.period_s, utility=utility is not None))
     log_scene_frame(rec)
     first = fleets[0]
     log_earth(rec, first if rotate_earth else None, decimation_rows(first.n_times, decimate))
-    for fleet in fleets:
-        log_case(rec, fleet, facts, decimate=decimate, planned=planned, utility=utility)
+    extents = {fleet.case: log_case(rec, fleet, facts, decimate=decimate, planned=planned,
+                                    utility=utility)
+               for fleet in fleets}
+    if blueprint:
+        rec.send_blueprint(default_blueprint(chosen, facts.period_s, utility=utility is not None,
+                                             planned=planned is not None, extents=extents))
 
 
 def chosen_cases(available: list[str], wanted: list[str] | None) -> list[str]:

@@ -188,7 +188,8 @@ def view(run_dir: str | Path, *, save: Path | None = None, connect: str | None =
          spawn: bool = False, cases: list[str] | None = None, decimate: int = 1,
          rotate_earth: bool = True, planned=None, utility=None) -> Path | None:
     """Send the finished run in `run_dir` to a file, a viewer, or both; returns the file written.
-    With nowhere to send it (or no viewer to spawn) the file is `<run_dir>/view.rrd`."""
+    With nowhere to send it (or no viewer to spawn) the file is `<run_dir>/view.rrd`. `planned`
+    defaults to the run folder's plan (recording.log_run)."""
     from ..runs.folder import load_run
     from .facts import ViewFacts
     from .recording import chosen_cases, log_run

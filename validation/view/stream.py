@@ -8,6 +8,10 @@ time wins in the viewer, so every preview replaces the previous one; when the la
 case arrives the case is logged in full, as `dragval view` logs it, on a grid that contains the
 preview grid so no preview row outlives it. The colours, logged only where the drag area changes,
 also get a row at every preview time for the same reason.
+
+The layout is sent first with automatic plot ranges (the data are not known yet) and again at
+`close`, sized to what was logged, as `dragval view` sends it; a planned run's ghosts and planned
+separations are logged at `close`, from the finished run folder's plan.
 """
 
 from __future__ import annotations
@@ -23,7 +27,16 @@ import pandas as pd
 from .blueprint import default_blueprint
 from .facts import ViewFacts
 from .fleet import case_rows, decimation_rows, fleet_from_table
-from .recording import log_case, log_earth, log_sats, log_scene_frame
+from .recording import (
+    Extents,
+    add_extent,
+    decimated,
+    log_case,
+    log_earth,
+    log_planned,
+    log_sats,
+    log_scene_frame,
+)
 from .session import VIEW_FILE, Recording, ViewerLost
 
 PREVIEW_BUDGET = 400_000      # satellite-samples per preview
@@ -52,10 +65,10 @@ class Streamer:
         self.pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
         self.preview_pieces: dict[str, dict[int, pd.DataFrame]] = {case: {} for case in facts.cases}
         self.previewed: dict[str, np.ndarray] = {}
-        self.logged: set[str] = set()
+        self.extents: dict[str, Extents] = {}     # per logged case, for the final layout
         self.started = False
         self.lock = threading.Lock()
-        rec.send_blueprint(default_blueprint(facts.cases, facts.period_s))
+        rec.send_blueprint(default_blueprint(facts.cases, facts.period_s, names=facts.names))
         log_scene_frame(rec)
 
     @classmethod
@@ -90,20 +103,19 @@ class Streamer:
             log_earth(self.rec, fleet if self.rotate_earth else None,
                       decimation_rows(fleet.n_times, self.decimate))
 
-    def _log_complete(self, case: str, fleet) -> None:
-        log_case(self.rec, fleet, self.facts, decimate=self.decimate,
-                 extra_colour_rows=self.previewed.get(case))
-        self.logged.add(case)
+    def _log_complete(self, case: str, fleet, planned: pd.DataFrame | None = None) -> None:
+        self.extents[case] = log_case(self.rec, fleet, self.facts, decimate=self.decimate,
+                                      planned=planned, extra_colour_rows=self.previewed.get(case))
         self.pieces[case] = {}          # the table is in the run folder now; free the memory
         self.preview_pieces[case] = {}
 
     def close(self, run_dir: Path | None = None) -> None:
         """Finish the recording. With the finished `run_dir`, cases whose satellites were resumed
-        from an earlier run (and so never passed through on_piece) are logged from it, and a
-        recording saved beside the run (`into_run`: the run folder did not exist when streaming
-        began) goes into it as view.rrd. A viewer lost on the way is one warning: the run's
-        result does not depend on it."""
-        from ..runs.folder import load_run
+        from an earlier run (and so never passed through on_piece) are logged from it, so is the
+        run's plan when it has one, and a recording saved beside the run (`into_run`: the run
+        folder did not exist when streaming began) goes into it as view.rrd. A viewer lost on the
+        way is one warning: the run's result does not depend on it."""
+        from ..runs.folder import load_planned, load_run
 
         with self.lock:
             if run_dir is None and (self.into_run or not self.started):
@@ -111,13 +123,16 @@ class Streamer:
                 # a run writes nothing outside its own folders; an empty one is no use to anyone.
                 self.rec.discard()
                 return
-            missing = [c for c in self.facts.cases if c not in self.logged]
-            if run_dir is not None and missing:
-                run = load_run(run_dir)
-                for case in missing:
-                    fleet = fleet_from_table(case_rows(run.trajectories, case))
-                    self._ensure_earth(fleet)
-                    self._log_complete(case, fleet)
+            planned = None
+            if run_dir is not None:
+                planned = load_planned(run_dir)
+                missing = [c for c in self.facts.cases if c not in self.extents]
+                if missing or planned is not None:
+                    self._log_from_folder(load_run(run_dir), missing, planned)
+            if self.extents:
+                self.rec.send_blueprint(default_blueprint(
+                    self.facts.cases, self.facts.period_s, planned=planned is not None,
+                    extents=self.extents, names=self.facts.names))
             into = Path(run_dir) / VIEW_FILE if run_dir is not None and self.into_run else None
             try:
                 written = self.rec.close(into)
@@ -128,3 +143,18 @@ class Streamer:
                 return
         if into is not None and written is not None:
             print(f"dragval: Rerun recording saved as {written}", file=sys.stderr)
+
+    def _log_from_folder(self, run, missing: list[str], planned: pd.DataFrame | None) -> None:
+        """The `missing` cases in full, and the plan beside the cases streamed without it."""
+        for case in self.facts.cases:
+            if case not in missing and planned is None:
+                continue
+            fleet = fleet_from_table(case_rows(run.trajectories, case),
+                                     velocities=planned is not None)
+            if case in missing:
+                self._ensure_earth(fleet)
+                self._log_complete(case, fleet, planned)
+                continue
+            for quantity, extent in log_planned(self.rec, decimated(fleet, self.decimate),
+                                                planned).items():
+                add_extent(self.extents[case], quantity, extent)
