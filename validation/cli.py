@@ -245,6 +245,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     register_nightly(sub)
     register_view(sub)
+    from .runs.export import register as register_export
+
+    register_export(sub)
     return parser
 
 
