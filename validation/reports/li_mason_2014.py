@@ -73,8 +73,10 @@ def final_separations_deg(result: comparison.Comparison, case: str, side: str) -
     end of its scoring window, fleet order (the separation series interpolated at W, as the
     comparison cuts every score there)."""
     window_s = float(result.summary.set_index("case").loc[case, "window_days"]) * _DAY
+    column = f"{side}_sep_deg"
     seps = result.separations[result.separations["case"] == case]
-    return [float(np.interp(window_s, g["elapsed_s"].to_numpy(float), g[f"{side}_sep_deg"].to_numpy(float)))
+    seps = seps[np.isfinite(seps[column])]  # the planned side is NaN outside the plan's span
+    return [float(np.interp(window_s, g["elapsed_s"].to_numpy(float), g[column].to_numpy(float)))
             for _, g in seps.groupby("pair", sort=False)]
 
 
@@ -96,8 +98,9 @@ def table1_metrics(result: comparison.Comparison, case: str, side: str) -> dict:
 def planned_raan_spread_deg(planned: pd.DataFrame, inclination_deg: float, at_s: float) -> float:
     """RAAN spread the plan predicts at `at_s`: the J2 secular nodal rate on each satellite's
     planned radius (`sma_km`), integrated by the trapezoid rule (not a paper model)."""
-    t = wide(planned, "sma_km").index.to_numpy(float)
-    rate = j2_nodal_rate(wide(planned, "sma_km").to_numpy(float).T * 1e3, math.radians(inclination_deg))
+    sma_km = wide(planned, "sma_km")
+    t = sma_km.index.to_numpy(float)
+    rate = j2_nodal_rate(sma_km.to_numpy(float).T * 1e3, math.radians(inclination_deg))
     raan = np.hstack([np.zeros((rate.shape[0], 1)),
                       np.cumsum(0.5 * (rate[:, 1:] + rate[:, :-1]) * np.diff(t), axis=1)])
     return float(np.degrees(np.ptp([np.interp(min(at_s, t[-1]), t, r) for r in raan])))
