@@ -43,8 +43,9 @@ from .model import (
 DR_UNIT_M = 1e3
 DW_UNIT_RAD_S = 1e-6
 
+# sb: no banner on stdout (a dragval run or nightly log is ours); it changes no number
 IPOPT_OPTIONS = {"tol": 1e-10, "constr_viol_tol": 1e-12, "max_iter": 3000, "print_level": 0,
-                 "mu_strategy": "adaptive"}
+                 "mu_strategy": "adaptive", "sb": "yes"}
 
 
 def _daily_step(p: Sin2017Params, r_base_m: float, omega_base_rad_s: float,
