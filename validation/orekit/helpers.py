@@ -1,13 +1,15 @@
 """Java helpers from `jvm/` that make a replay cheaper, each with its plain-Orekit fallback.
 
-They are compiled at JVM start when a `javac` is on the PATH (runtime.compiled_helpers). The
-weather table, scheduled drag and fixed force parameters give the same numbers as the plain
-Orekit objects they stand in for (tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the
-tabulated Earth frame, Sun, Moon and gravity field differ from the exact ones by 1e-11 rad,
-6 mm at the Sun's distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by
-the integrator's own noise (0.15 mm in half a day, tested) and the 71-day accuracy benchmark is
-unchanged; the constant atmosphere differs from its exponential stand-in by 2e-10 in density.
-Which set was used is recorded in every run manifest ("sampler").
+They load at JVM start from the shipped jar, or are compiled by a `javac` when the jar does not
+match the sources (runtime.compiled_helpers; runtime.py says which wins). The weather table,
+scheduled drag and fixed force parameters give the same numbers as the plain Orekit objects
+they stand in for (tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the tabulated Earth
+frame, Sun, Moon and gravity field differ from the exact ones by 1e-11 rad, 6 mm at the Sun's
+distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by the integrator's
+own noise (0.15 mm in half a day, tested) and the 71-day accuracy benchmark is unchanged; the
+constant atmosphere differs from its exponential stand-in by 2e-10 in density. Which set was
+used is recorded in every run manifest ("sampler", runtime "helpers"). "Without javac" below
+means without the helpers: neither the jar nor a compile.
 """
 
 from __future__ import annotations
