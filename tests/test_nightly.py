@@ -132,8 +132,8 @@ def test_summary_shows_planned_beside_achieved():
                "scenario_dir": "s", "tags": [], "baselines": "b", "executor": "threads",
                "scenarios": [entry]}
     md = markdown(summary)
-    assert "| constant | 72 | 100 | planned | 1234 | 0 | — | — | — |" in md
-    assert "| constant | 72 | 100 | achieved | 1000 | 3.5 | — | — | — |" in md
+    assert "| constant | 72 | 100 | planned | 1234.5 | 0 | — | — | — |" in md
+    assert "| constant | 72 | 100 | achieved | 1000.25 | 3.5 | — | — | — |" in md
 
 
 def test_unchanged_scenario_is_a_cache_hit(first, capsys):

@@ -361,7 +361,7 @@ def _comparison_table(comparison: dict) -> list[str]:
             values = c.get(side, {})
             lines.append(f"| {case} | {_num(c.get('target_deg'), 'g')} | "
                          f"{_num(c.get('window_days'), 'g')} | {side} | "
-                         + " | ".join(_num(values.get(k), ".4g") for k, _ in _SIDES) + " |")
+                         + " | ".join(_num(values.get(k), ".6g") for k, _ in _SIDES) + " |")
     return lines + [""]
 
 
