@@ -5,7 +5,7 @@ description: >
   successive separations by the optimal-control (CasADi + IPOPT) planner
   with the linear utility, in the paper's constant density. Replayed with 10x10 gravity + SRP +
   Sun/Moon and constant density (the paper's case) and with NRLMSISE-00 (historic space weather).
-tags: [li-mason-2014, paper, planned-only]
+tags: [li-mason-2014, paper, planned-only, nightly]
 epoch: "2014-02-11T00:00:00Z"
 duration_days: 60
 sample_step_s: 600

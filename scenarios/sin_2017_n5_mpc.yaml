@@ -5,7 +5,7 @@ description: >
   orbit, spread to 72 deg ring spacing by the shrinking-horizon MPC of daily LPs on the
   discrete model with the simplified Harris-Priester density. Replayed in Orekit with 10x10
   gravity + SRP + Sun/Moon, in a constant density (5.9616e-13 kg/m3, the planner's at 475 km) and in NRLMSISE-00.
-tags: [sin-2017, paper]
+tags: [sin-2017, paper, nightly]
 epoch: "2018-01-01T00:00:00Z"
 duration_days: 71
 sample_step_s: 600
