@@ -212,8 +212,24 @@ class IntervalSchedule(_Strict):
     intervals: list[Interval] = Field(..., max_length=MAX_INTERVALS, description="at most 100,000")
 
 
-_CSV_INSIDE = ("put the CSV in the scenario's folder tree and give its path relative to the YAML "
-               "(symlinks must stay inside too)")
+_INSIDE = ("put the {what} in the scenario's folder tree and give its path relative to the YAML "
+           "(symlinks must stay inside too)")
+_FILE_DESCRIPTION = ("path relative to the scenario YAML that stays inside the YAML's folder "
+                     "(symlinks resolved), at most 20 MB")
+
+
+def _relative_inside(v: str | None, what: str) -> str | None:
+    """An input file's path as the YAML gives it: relative and without '..'. The rule is
+    re-checked on the resolved path when the file is read (symlinks, `input_file`); refusing the
+    obvious escapes here lets `parse_scenario` catch them without a folder."""
+    if v is None:
+        return v
+    if any(ord(c) < 32 for c in v):
+        raise _FieldError("", "holds a control character", _INSIDE.format(what=what))
+    if Path(v).is_absolute() or ".." in Path(v).parts:
+        raise _FieldError("", "must be a path relative to the scenario YAML, inside its folder "
+                          "(no absolute path, no '..')", _INSIDE.format(what=what))
+    return v
 
 
 class CsvSchedule(_Strict):
@@ -221,20 +237,12 @@ class CsvSchedule(_Strict):
 
     kind: Literal["csv"]
     file: str = Field(..., min_length=1, max_length=1000,
-                      description="path relative to the scenario YAML that stays inside the YAML's "
-                                  "folder (symlinks resolved); at most 20 MB and 100,000 intervals")
+                      description=_FILE_DESCRIPTION + " and 100,000 intervals")
 
     @field_validator("file")
     @classmethod
     def _inside(cls, v: str) -> str:
-        # the rule is re-checked on the resolved path when the file is read (symlinks); refusing
-        # the obvious escapes here lets `parse_scenario` catch them without a folder
-        if any(ord(c) < 32 for c in v):
-            raise _FieldError("", "holds a control character", _CSV_INSIDE)
-        if Path(v).is_absolute() or ".." in Path(v).parts:
-            raise _FieldError("", "must be a path relative to the scenario YAML, inside its folder "
-                              "(no absolute path, no '..')", _CSV_INSIDE)
-        return v
+        return _relative_inside(v, "CSV")
 
 
 class PlannerSchedule(_Strict):
@@ -311,27 +319,84 @@ class ThirdBodies(_Strict):
     moon: bool = True
 
 
-class ConstantDensity(_Strict):
+_CASE_NAME = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,39}$"
+
+
+class _DensityCase(_Strict):
+    name: str | None = Field(None, pattern=_CASE_NAME, description=(
+        "the case's label in the run folder (trajectories `case`, metrics, file names); default: "
+        "the model ('constant' for constant density), with '_x<density_scale>' when scaled"))
+    density_scale: float = Field(1.0, gt=0, le=100, description=(
+        "multiplies the density the drag force sees, 0 ... 100 (applied as C_D x scale: exact "
+        "for drag, and SRP does not depend on density); density_kg_m3 stays the model's"))
+
+    def _default_label(self, model: str) -> str:
+        if self.name is not None:
+            return self.name
+        return model if self.density_scale == 1 else f"{model}_x{self.density_scale:g}"
+
+
+class ConstantDensity(_DensityCase):
     """The papers' assumption: one density everywhere, co-rotating with the Earth."""
 
-    mode: Literal["constant"]
-    rho_kg_m3: float = Field(2.5e-12, gt=0, lt=1e-6)
+    mode: Literal["constant"] = Field(description="one density everywhere")
+    rho_kg_m3: float = Field(2.5e-12, gt=0, lt=1e-6, description="the density, 0 ... 1e-6 kg/m³")
 
     @property
     def label(self) -> str:
-        return "constant"
+        return self._default_label("constant")
 
 
-class VariableDensity(_Strict):
-    """A thermosphere model driven by the packaged historic space weather (CSSI for NRLMSISE-00
-    and DTM2000, SOLFSMY/DTC for JB2008; Harris-Priester needs none)."""
+_CSSI_MODELS = ("nrlmsise00", "dtm2000")
 
-    mode: Literal["variable"]
-    model: Literal["nrlmsise00", "jb2008", "dtm2000", "harris-priester"] = "nrlmsise00"
+
+class VariableDensity(_DensityCase):
+    """A thermosphere model driven by historic space weather: the packaged files (CSSI for
+    NRLMSISE-00 and DTM2000, SOLFSMY/DTC for JB2008; Harris-Priester needs none) or the
+    scenario's own."""
+
+    mode: Literal["variable"] = Field(description="a thermosphere model")
+    model: Literal["nrlmsise00", "jb2008", "dtm2000", "harris-priester"] = Field(
+        "nrlmsise00", description="NRLMSISE-00, JB2008, DTM2000 or Harris-Priester")
+    cssi_file: str | None = Field(None, min_length=1, max_length=1000, description=(
+        "nrlmsise00, dtm2000: a CSSI space-weather file (SpaceWeather-All-v1.2.txt format) "
+        "instead of the packaged one; " + _FILE_DESCRIPTION))
+    solfsmy_file: str | None = Field(None, min_length=1, max_length=1000, description=(
+        "jb2008, with dtc_file: a SOLFSMY.TXT solar-index file instead of the packaged one; "
+        + _FILE_DESCRIPTION))
+    dtc_file: str | None = Field(None, min_length=1, max_length=1000, description=(
+        "jb2008, with solfsmy_file: a DTCFILE.TXT geomagnetic file instead of the packaged one; "
+        + _FILE_DESCRIPTION))
+
+    @field_validator("cssi_file", "solfsmy_file", "dtc_file")
+    @classmethod
+    def _inside(cls, v: str | None) -> str | None:
+        return _relative_inside(v, "space-weather file")
+
+    @model_validator(mode="after")
+    def _files_fit_the_model(self):
+        if self.cssi_file is not None and self.model not in _CSSI_MODELS:
+            raise _FieldError("cssi_file", f"is for nrlmsise00 and dtm2000, not {self.model}",
+                              "remove it, or use solfsmy_file and dtc_file for jb2008")
+        jb = (self.solfsmy_file is not None, self.dtc_file is not None)
+        if any(jb) and self.model != "jb2008":
+            field = "solfsmy_file" if jb[0] else "dtc_file"
+            raise _FieldError(field, f"is for jb2008, not {self.model}",
+                              "remove it, or use cssi_file for nrlmsise00 and dtm2000")
+        if any(jb) and not all(jb):
+            raise _FieldError("dtc_file" if jb[0] else "solfsmy_file", "is missing: JB2008 reads "
+                              "both files", "give solfsmy_file and dtc_file together")
+        return self
+
+    @property
+    def weather_files(self) -> dict[str, str]:
+        """The case's own space-weather files by field name (empty: the packaged data)."""
+        return {k: v for k, v in (("cssi_file", self.cssi_file), ("solfsmy_file", self.solfsmy_file),
+                                  ("dtc_file", self.dtc_file)) if v is not None}
 
     @property
     def label(self) -> str:
-        return self.model
+        return self._default_label(self.model)
 
 
 Density = Annotated[Union[ConstantDensity, VariableDensity], Field(discriminator="mode")]
@@ -380,8 +445,11 @@ class Truth(_Strict):
         labels = [d.label for d in self.density]
         if not labels:
             raise ValueError("density must name at least one case")
-        if len(set(labels)) != len(labels):
-            raise ValueError("density cases must differ")
+        for k, label in enumerate(labels):
+            if label in labels[:k]:
+                raise _FieldError(f"density[{k}]", f"has the label '{label}' of density"
+                                  f"[{labels.index(label)}]; each case needs its own",
+                                  "give one of them a different `name` (or model or scale)")
         return self
 
 
@@ -622,30 +690,38 @@ def _csv_interval(row: list[str], line: int) -> Interval:
         raise InputError(field, "is not satellite,start_utc,end_utc,area_m2", fix) from None
 
 
-def read_schedule_csv(file: str, base: Path) -> list[Interval]:
-    """Intervals from the schedule CSV `file` (relative to the scenario folder `base`).
+def input_file(file: str, base: Path, field: str, what: str) -> Path:
+    """The resolved path of an input file the scenario names (`file`, relative to the scenario
+    folder `base`), or one InputError naming `field`.
 
-    Only files inside `base` are read, whatever symlinks say, and errors name the line and say
-    what was expected but never quote the file: a schedule pointing at a secret must not put
-    the secret in a log. Rows are checked as they are read, so an oversized file stops at the
-    limit instead of first becoming a huge table."""
+    Only files inside `base` are accepted, whatever symlinks say, and errors never quote the
+    file: a scenario pointing at a secret must not put the secret in a log."""
     folder = Path(base).resolve()
     shown = _excerpt(file)
     try:
         path = (folder / file).resolve()
     except (OSError, RuntimeError, ValueError):  # symlink loop, name too long, NUL
-        raise InputError("schedule.file", f"{shown} cannot be resolved to a file",
-                         "give a CSV path relative to the scenario file") from None
+        raise InputError(field, f"{shown} cannot be resolved to a file",
+                         f"give a {what} path relative to the scenario file") from None
     if not path.is_relative_to(folder):
-        raise InputError("schedule.file", f"{shown} leads outside the scenario's folder",
-                         _CSV_INSIDE)
+        raise InputError(field, f"{shown} leads outside the scenario's folder",
+                         _INSIDE.format(what=what))
     if not path.is_file():
-        raise InputError("schedule.file", f"{shown} does not exist or is not a regular file",
-                         "give a CSV path relative to the scenario file")
+        raise InputError(field, f"{shown} does not exist or is not a regular file",
+                         f"give a {what} path relative to the scenario file")
     if path.stat().st_size > MAX_FILE_BYTES:
-        raise InputError("schedule.file", f"{shown} is larger than {MAX_FILE_BYTES // 2**20} MB",
-                         f"keep a schedule CSV within {MAX_FILE_BYTES // 2**20} MB and "
-                         f"{MAX_INTERVALS} intervals")
+        raise InputError(field, f"{shown} is larger than {MAX_FILE_BYTES // 2**20} MB",
+                         f"keep a {what} within {MAX_FILE_BYTES // 2**20} MB")
+    return path
+
+
+def read_schedule_csv(file: str, base: Path) -> list[Interval]:
+    """Intervals from the schedule CSV `file` (relative to the scenario folder `base`, read as
+    `input_file` allows). Errors name the line and say what was expected but never quote the
+    file. Rows are checked as they are read, so an oversized file stops at the limit instead of
+    first becoming a huge table."""
+    path = input_file(file, base, "schedule.file", "CSV")
+    shown = _excerpt(file)
     rows: list[Interval] = []
     with path.open(newline="", encoding="utf-8-sig") as fh:
         reader = csv.reader(fh)

@@ -73,7 +73,7 @@ def gravity_force(forces: ForceModelSpec, env: Environment):
 
 
 def drag_force(atmosphere, spacecraft: SpacecraftSpec, profile: AreaProfile, to_date, end_s=None,
-               extendable: bool = False):
+               extendable: bool = False, density_scale: float = 1.0):
     """Drag whose area follows the schedule, with a date detector on every switch, so integrator
     steps end exactly there instead of smearing the change over a step. Switches at or after
     `end_s` (seconds from the epoch) are left out: they change nothing, and an event on the
@@ -84,10 +84,15 @@ def drag_force(atmosphere, spacecraft: SpacecraftSpec, profile: AreaProfile, to_
     driver at every evaluation (~10x slower per day with 80 switches:
     `benchmarks/bench_replay.py --part switches`). `extendable`
     forces a TimeSpanDragForce, to which spans can still be added while propagating (the MPC
-    closed on Orekit learns its schedule one day at a time)."""
+    closed on Orekit learns its schedule one day at a time).
+
+    `density_scale` multiplies the density the drag sees. It is applied to C_D, with which the
+    density enters the acceleration only as the product rho C_D: exact for drag (and nothing else
+    here reads the density), and it keeps the Java helpers' atmospheres, which a wrapper around
+    them would slow down. A scale of 1 leaves C_D's bits, so the replay's, unchanged."""
     from org.orekit.forces.drag import IsotropicDrag, TimeSpanDragForce
 
-    cd = spacecraft.drag_coefficient
+    cd = spacecraft.drag_coefficient * density_scale
     spans = [(t_s, area) for t_s, area in zip(profile.switch_s, profile.areas_m2)
              if end_s is None or t_s < end_s]
     fast = None if extendable else jvm_helpers.scheduled_drag(
@@ -137,7 +142,8 @@ def srp_force(spacecraft: SpacecraftSpec, env: Environment):
 
 
 def force_models(spec: ForceModelSpec, spacecraft: SpacecraftSpec, profile: AreaProfile, atmosphere,
-                 env: Environment, to_date, end_s=None, extendable_drag: bool = False) -> list:
+                 env: Environment, to_date, end_s=None, extendable_drag: bool = False,
+                 density_scale: float = 1.0) -> list:
     """All forces for one satellite, in a fixed order (the order changes summation, so bits)."""
     from org.orekit.forces.gravity import ThirdBodyAttraction
 
@@ -153,7 +159,8 @@ def force_models(spec: ForceModelSpec, spacecraft: SpacecraftSpec, profile: Area
         forces.append(srp_force(spacecraft, env))
     forces = [jvm_helpers.fixed_parameters(f) for f in forces]
     if atmosphere is not None:
-        forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s, extendable_drag))
+        forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s, extendable_drag,
+                                 density_scale))
     return forces
 
 

@@ -57,7 +57,8 @@ class SatelliteJob:
 
 
 def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, profile: AreaProfile,
-                     atmosphere, env: Environment, to_date, end_s=None, extendable_drag: bool = False):
+                     atmosphere, env: Environment, to_date, end_s=None, extendable_drag: bool = False,
+                     density_scale: float = 1.0):
     from org.orekit.attitudes import FrameAlignedProvider
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
@@ -71,6 +72,7 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     # evaluation (~3 % of a replay, JFR profile).
     prop.setAttitudeProvider(FrameAlignedProvider(env.inertial))
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
-    for force in force_models(spec, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag):
+    for force in force_models(spec, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag,
+                              density_scale):
         prop.addForceModel(force)
     return prop

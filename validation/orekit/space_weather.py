@@ -4,6 +4,7 @@ its jumps, and whether the data cover a run (checked before propagating)."""
 from __future__ import annotations
 
 from datetime import datetime
+from pathlib import Path
 
 from ..config.errors import InputError
 from ..config.timeutil import iso_utc, to_absolute_date
@@ -18,24 +19,37 @@ _WEATHER_FILES = {
 }
 
 
-def _cssi():
+def _source(path: str):
+    """A file as an Orekit DataSource (read directly, not through the data providers)."""
+    from java.io import File
+    from org.orekit.data import DataSource
+
+    return DataSource(File(path))
+
+
+def _cssi(file: str | None):
     from org.orekit.models.earth.atmosphere.data import CssiSpaceWeatherData
 
+    if file is not None:
+        return CssiSpaceWeatherData(_source(file))
     return CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES)
 
 
-def _jb2008_data():
+def _jb2008_data(solfsmy: str | None, dtc: str | None):
     from org.orekit.models.earth.atmosphere.data import JB2008SpaceEnvironmentData as J
 
+    if solfsmy is not None:
+        return J(_source(solfsmy), _source(dtc))
     return J(J.DEFAULT_SUPPORTED_NAMES_SOLFSMY, J.DEFAULT_SUPPORTED_NAMES_DTC)
 
 
 def space_weather(density: DensitySpec):
-    """The space-weather provider a variable model reads, or None when it needs none."""
+    """The space-weather provider a variable model reads (the case's own files, else the
+    data's), or None when it needs none."""
     if density.model in ("nrlmsise00", "dtm2000"):
-        return _cssi()
+        return _cssi(density.cssi_file)
     if density.model == "jb2008":
-        return _jb2008_data()
+        return _jb2008_data(density.solfsmy_file, density.dtc_file)
     return None
 
 
@@ -72,12 +86,22 @@ def check_coverage(density: DensitySpec, start: datetime, end: datetime, field: 
     run leaves it."""
     from jpype import JException
 
+    def unreadable(what: str = "data Orekit can read"):
+        if density.weather_files:  # the scenario's own: its content is not quoted
+            names = " and ".join(f"'{Path(f).name}'" for f in density.weather_files)
+            kind = "CSSI space-weather" if density.cssi_file else "SOLFSMY/DTC"
+            key = "cssi_file" if density.cssi_file else "solfsmy_file/dtc_file"
+            return InputError(f"{field}.{key}", f"{names} is not {kind} {what}",
+                              f"give the {kind} file(s) in their published format, with the "
+                              "predictions that follow the observations")
+        item = _WEATHER_FILES[density.model]
+        return runtime.data_error(f"{item}, which {field} ({density.model}) needs",
+                                  fix=f"add it, or use another density model in {field}")
+
     try:
         weather = space_weather(density)
     except JException:  # no file of that name, or none Orekit could parse: its message says neither
-        item = _WEATHER_FILES[density.model]
-        raise runtime.data_error(f"{item}, which {field} ({density.model}) needs",
-                                 fix=f"add it, or use another density model in {field}") from None
+        raise unreadable() from None
     if weather is None:
         return
     first, last = weather.getMinDate(), weather.getMaxDate()
@@ -89,7 +113,13 @@ def check_coverage(density: DensitySpec, start: datetime, end: datetime, field: 
 
         utc = TimeScalesFactory.getUTC()
         span = f"{first.toString(utc)[:10]} … {last.toString(utc)[:10]}"
-        raise InputError(field, f"{density.model} space weather covers {span}, the run spans "
-                         f"{iso_utc(start)} … {iso_utc(end)}",
+        source = " and ".join(f"'{Path(f).name}'" for f in density.weather_files)
+        raise InputError(field, f"{density.model} space weather{' from ' + source if source else ''} "
+                         f"covers {span}, the run spans {iso_utc(start)} … {iso_utc(end)}",
                          "move epoch/duration_days inside the data (with 3 days margin) or use "
-                         "another model or OREKIT_DATA with newer data")
+                         "another model, newer files or OREKIT_DATA with newer data")
+    try:  # a reader may parse a file and still fail on its first question (CSSI without predictions)
+        date = to_absolute_date(start)
+        weather.getAp(date) if density.model in ("nrlmsise00", "dtm2000") else weather.getF10(date)
+    except JException:
+        raise unreadable("data Orekit can read at the run's dates") from None

@@ -14,14 +14,25 @@ VARIABLE_MODELS = ("nrlmsise00", "jb2008", "dtm2000", "harris-priester")
 @dataclass(frozen=True)
 class DensitySpec:
     """One density case: `model` "constant" (`rho_kg_m3` everywhere, co-rotating with the
-    Earth) or one of VARIABLE_MODELS driven by the data's space weather."""
+    Earth) or one of VARIABLE_MODELS driven by space weather: the data's, or the files named
+    (absolute paths: `cssi_file` for NRLMSISE-00 and DTM2000, `solfsmy_file` and `dtc_file`
+    for JB2008). The drag force sees `scale` times the model's density."""
 
     model: str
     rho_kg_m3: float | None = None
+    name: str | None = None  # the case's label; default the model
+    scale: float = 1.0
+    cssi_file: str | None = None
+    solfsmy_file: str | None = None
+    dtc_file: str | None = None
 
     @property
     def label(self) -> str:
-        return self.model
+        return self.name or self.model
+
+    @property
+    def weather_files(self) -> tuple[str, ...]:
+        return tuple(f for f in (self.cssi_file, self.solfsmy_file, self.dtc_file) if f)
 
     @property
     def constant(self) -> bool:

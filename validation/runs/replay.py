@@ -112,7 +112,7 @@ def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
     check_resources(scenario, allow_large)
     profiles = resolve_profiles(scenario, base, intervals)
     runtime.start()
-    for k, density in enumerate(density_specs(scenario)):
+    for k, density in enumerate(density_specs(scenario, base)):
         check_coverage(density, scenario.epoch_utc, scenario.end_utc, f"truth.density[{k}]")
     return profiles
 
@@ -178,7 +178,7 @@ def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, na
 def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
                         env: Environment, *, step_handlers=(), on_sampler=None,
                         weather_step_s: float | None = None,
-                        stop_altitude_m: float | None = None) -> np.ndarray:
+                        stop_altitude_m: float | None = None, density_scale: float = 1.0) -> np.ndarray:
     """Propagate one fleet member over the run span; rows of `sampling.COLUMNS`.
 
     `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
@@ -186,10 +186,11 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     propagation starts, so progress can be read while it runs. `weather_step_s` ends steps on
     the space-weather grid (space_weather.weather_step_s). `stop_altitude_m` ends the propagation
     when the geodetic altitude falls through it (decay runs); the rows end there.
+    `density_scale` multiplies the density the drag sees (DensitySpec.scale).
     """
     with runtime.jpype_lock:
         prop, sampler, end = _propagator(scenario, sat_index, profile, atmosphere, env, step_handlers,
-                                         on_sampler, weather_step_s, stop_altitude_m)
+                                         on_sampler, weather_step_s, stop_altitude_m, density_scale)
     # In parallel with the other threads: its argument's class is wrapped already and matches
     # exactly, so JPype needs no conversion hints here (runtime.jpype_lock says why that matters).
     prop.propagate(end)
@@ -198,7 +199,8 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
 
 
 def _propagator(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
-                env: Environment, step_handlers, on_sampler, weather_step_s, stop_altitude_m):
+                env: Environment, step_handlers, on_sampler, weather_step_s, stop_altitude_m,
+                density_scale):
     """propagate_satellite's propagator with its sampler and handlers, and the end date."""
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
@@ -207,7 +209,8 @@ def _propagator(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosp
     orbit = initial_orbit(member_orbit(scenario, sat_index), epoch, env)
     prop = build_propagator(force_model_spec(scenario.truth), spacecraft_spec(scenario.spacecraft),
                             orbit, profile, atmosphere, env,
-                            lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s)
+                            lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s,
+                            density_scale=density_scale)
     sampler = make_sampler(rt.compiled_helpers, epoch, env.inertial, env.earth, atmosphere, env.utc,
                            n_rows, scenario.truth.gravity.degree)
     prop.getMultiplexer().add(float(scenario.sample_step_s), sampler)
@@ -260,10 +263,10 @@ def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
     profiles = resolve_profiles(scenario, Path(base), intervals)
     runtime.start()
     env = _shared(("env", scenario.epoch_utc), environment)
-    density = next(d for d in density_specs(scenario) if d.label == case)
+    density = next(d for d in density_specs(scenario, Path(base)) if d.label == case)
     atm = _case_atmosphere(scenario, density, env)
     values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
-                                 weather_step_s=weather_step_s(density))
+                                 weather_step_s=weather_step_s(density), density_scale=density.scale)
     name = scenario.fleet.members()[sat_index].name
     return _table(values, scenario, case, sat_index, name, profiles[sat_index])
 
@@ -325,7 +328,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     with RunLock(out):
         staging = PartialRun(out, run_key(scenario, intervals), scenario.name)
         tasks = [_Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
-                 for d in density_specs(scenario) for k, m in enumerate(scenario.fleet.members())]
+                 for d in density_specs(scenario, base) for k, m in enumerate(scenario.fleet.members())]
         todo = _unfinished(staging, tasks, samples_per_satellite(scenario))
         started = datetime.now(timezone.utc)
         wall0 = time.perf_counter()
@@ -371,7 +374,7 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
     env = _shared(("env", scenario.epoch_utc), environment)
     tracker = _Progress(len(tasks) * scenario.duration_days, scenario.sample_step_s, progress)
     tracker.done_days = (len(tasks) - len(todo)) * scenario.duration_days
-    atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in density_specs(scenario)}
+    atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in density_specs(scenario, base)}
 
     def finish(task: _Task, frame: pd.DataFrame) -> None:
         write_parquet_atomic(staging.piece(task.piece), frame)
@@ -388,7 +391,8 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
 
         values = propagate_satellite(scenario, task.sat_index, profiles[task.sat_index],
                                      atmospheres[task.case], env, on_sampler=track,
-                                     weather_step_s=weather_step_s(task.density))
+                                     weather_step_s=weather_step_s(task.density),
+                                     density_scale=task.density.scale)
         finish(task, _table(values, scenario, task.case, task.sat_index, task.name,
                             profiles[task.sat_index]))
 

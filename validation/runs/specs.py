@@ -3,19 +3,35 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
-from ..config.scenario import Density, InitialOrbit, OrbitOffsets, Scenario, Spacecraft, Truth
+from ..config.scenario import (
+    Density,
+    InitialOrbit,
+    OrbitOffsets,
+    Scenario,
+    Spacecraft,
+    Truth,
+    input_file,
+)
 from ..orekit.spec import DensitySpec, ForceModelSpec, IntegratorSpec, OrbitSpec, SpacecraftSpec
 
 
-def density_spec(density: Density) -> DensitySpec:
+def density_spec(density: Density, base: Path | None = None, field: str = "truth.density") -> DensitySpec:
+    """The case as plain values; its own space-weather files are resolved inside the scenario
+    folder `base` (input_file's rules; errors name `field`.<file field>)."""
     if density.mode == "constant":
-        return DensitySpec("constant", density.rho_kg_m3)
-    return DensitySpec(density.model)
+        return DensitySpec("constant", density.rho_kg_m3, density.label, density.density_scale)
+    files = density.weather_files
+    if files and base is None:
+        raise ValueError(f"{field} names space-weather files: the scenario folder is needed")
+    paths = {k: str(input_file(v, base, f"{field}.{k}", "space-weather file"))
+             for k, v in files.items()}
+    return DensitySpec(density.model, None, density.label, density.density_scale, **paths)
 
 
-def density_specs(scenario: Scenario) -> list[DensitySpec]:
-    return [density_spec(d) for d in scenario.truth.density]
+def density_specs(scenario: Scenario, base: Path | None = None) -> list[DensitySpec]:
+    return [density_spec(d, base, f"truth.density[{k}]") for k, d in enumerate(scenario.truth.density)]
 
 
 def spacecraft_spec(spacecraft: Spacecraft) -> SpacecraftSpec:
