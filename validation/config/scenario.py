@@ -17,6 +17,7 @@ from typing import Annotated, Literal, Union
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic.json_schema import GenerateJsonSchema
 
 from .constants import WGS84_EQUATORIAL_RADIUS_M  # the reference of every altitude here
 from .errors import InputError
@@ -68,9 +69,11 @@ class _Strict(BaseModel):
 class Spacecraft(_Strict):
     """Defaults are Planet's Flock 1 Dove (Li & Mason 2014, appendix)."""
 
-    mass_kg: float = Field(4.9, ge=0.1, le=10_000, description="0.1 ... 10,000 kg")
-    drag_coefficient: float = Field(2.2, ge=0.5, le=10, description="C_D, 0.5 ... 10")
-    reflectivity_coefficient: float = Field(1.3, ge=0, le=2, description="C_R, 0 ... 2")
+    mass_kg: float = Field(4.9, ge=0.1, le=10_000, description="spacecraft mass, 0.1 ... 10,000 kg")
+    drag_coefficient: float = Field(2.2, ge=0.5, le=10,
+                                    description="drag coefficient C_D (dimensionless), 0.5 ... 10")
+    reflectivity_coefficient: float = Field(1.3, ge=0, le=2, description="SRP reflectivity "
+                                            "coefficient C_R (dimensionless), 0 ... 2")
     area_nominal_m2: float = Field(0.0371, gt=0, le=100,
                                    description="minimum (low-drag) drag area, at most 100 m²")
     area_max_m2: float = Field(0.225, gt=0, le=100,
@@ -91,11 +94,13 @@ class OrbitOffsets(_Strict):
     5000 km, inclination within 0 ... 180 deg."""
 
     altitude_km: float = Field(0.0, ge=-APOGEE_CEILING_KM, le=APOGEE_CEILING_KM,
-                               description="added to the semi-major axis, ±5000 km")
-    arg_latitude_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
-    raan_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
-    inclination_deg: float = Field(0.0, ge=-180, le=180,
-                                   description="±180 deg; with the fleet's within 0 ... 180 deg")
+                               description="added to the fleet orbit's semi-major axis, ±5000 km")
+    arg_latitude_deg: float = Field(0.0, ge=-360, le=360,
+                                    description="added to the argument of latitude, ±360 deg")
+    raan_deg: float = Field(0.0, ge=-360, le=360,
+                            description="added to the right ascension of the ascending node, ±360 deg")
+    inclination_deg: float = Field(0.0, ge=-180, le=180, description="added to the inclination, "
+                                   "±180 deg; with the fleet's within 0 ... 180 deg")
 
 
 class InitialOrbit(_Strict):
@@ -103,14 +108,20 @@ class InitialOrbit(_Strict):
     altitude is above the WGS84 equatorial radius (a = R_E + h). Perigee altitude a(1 - e) - R_E
     must be at least 120 km and apogee altitude a(1 + e) - R_E at most 5000 km, offsets included."""
 
-    altitude_km: float | None = Field(None, ge=PERIGEE_FLOOR_KM, lt=3000, description="120 ... 3000 km")
+    altitude_km: float | None = Field(None, ge=PERIGEE_FLOOR_KM, lt=3000, description=(
+        "semi-major axis minus the WGS84 equatorial radius (6378.137 km), 120 ... 3000 km; or give "
+        "semi_major_axis_km"))
     semi_major_axis_km: float | None = Field(None, ge=R_E_KM + PERIGEE_FLOOR_KM, lt=10000,
-                                             description="6498.137 ... 10000 km")
-    eccentricity: float = Field(0.0, ge=0, lt=0.1, description="0 ... 0.1")
-    inclination_deg: float = Field(51.6, ge=0, le=180, description="0 ... 180 deg")
-    raan_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
-    arg_perigee_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
-    arg_latitude_deg: float = Field(0.0, ge=-360, le=360, description="±360 deg")
+                                             description="osculating semi-major axis, 6498.137 ... "
+                                                         "10000 km; or give altitude_km")
+    eccentricity: float = Field(0.0, ge=0, lt=0.1, description="osculating eccentricity, 0 ... 0.1")
+    inclination_deg: float = Field(51.6, ge=0, le=180, description="inclination to the GCRF "
+                                   "equator, 0 ... 180 deg")
+    raan_deg: float = Field(0.0, ge=-360, le=360,
+                            description="right ascension of the ascending node, ±360 deg")
+    arg_perigee_deg: float = Field(0.0, ge=-360, le=360, description="argument of perigee, ±360 deg")
+    arg_latitude_deg: float = Field(0.0, ge=-360, le=360, description="true argument of latitude "
+                                    "(argument of perigee + true anomaly), ±360 deg")
 
     @model_validator(mode="after")
     def _one_size(self):
@@ -127,18 +138,23 @@ class InitialOrbit(_Strict):
 
 
 class Satellite(_Strict):
-    name: str = Field(..., min_length=1, pattern=r"^[A-Za-z0-9_.-]+$")
-    offsets: OrbitOffsets = OrbitOffsets()
+    name: str = Field(..., min_length=1, pattern=r"^[A-Za-z0-9_.-]+$",
+                      description="unique satellite name: letters, digits, ._-")
+    offsets: OrbitOffsets = Field(OrbitOffsets(), description="added to the fleet orbit's elements")
 
 
 class Fleet(_Strict):
     """Either `count` identical, co-located satellites (as when deployed together) or an explicit
     `satellites` list with optional per-satellite offsets."""
 
-    count: int | None = Field(None, ge=1, le=MAX_SATELLITES, description="1 ... 1000")
+    count: int | None = Field(None, ge=1, le=MAX_SATELLITES, description=(
+        "number of identical, co-located satellites (named sat0, sat1, ...), 1 ... 1000; or give "
+        "satellites"))
     satellites: list[Satellite] | None = Field(None, max_length=MAX_SATELLITES,
-                                               description="at most 1000")
-    orbit: InitialOrbit = InitialOrbit(altitude_km=400.0)
+                                               description="named satellites with their own "
+                                                           "offsets, at most 1000; or give count")
+    orbit: InitialOrbit = Field(InitialOrbit(altitude_km=400.0),
+                                description="the fleet's initial osculating orbit (GCRF, at the epoch)")
 
     @model_validator(mode="after")
     def _one_form(self):
@@ -192,10 +208,11 @@ class Fleet(_Strict):
 class Interval(_Strict):
     """One interval of non-nominal area. `satellite` is a 0-based index or a satellite name."""
 
-    satellite: int | str
-    start_utc: str = Field(..., description="UTC ISO-8601 with a trailing 'Z'")
-    end_utc: str = Field(..., description="UTC ISO-8601 with a trailing 'Z'")
-    area_m2: float | None = Field(None, gt=0, le=100, description="default: the spacecraft's area_max_m2")
+    satellite: int | str = Field(description="0-based fleet index or satellite name")
+    start_utc: str = Field(..., description="start, UTC ISO-8601 with a trailing 'Z'")
+    end_utc: str = Field(..., description="end (exclusive), UTC ISO-8601 with a trailing 'Z'")
+    area_m2: float | None = Field(None, gt=0, le=100, description="drag area held, within the "
+                                  "spacecraft's area bounds, m²; default its area_max_m2")
 
     @field_validator("start_utc", "end_utc")
     @classmethod
@@ -204,12 +221,17 @@ class Interval(_Strict):
 
 
 class NominalSchedule(_Strict):
-    kind: Literal["nominal"]
+    """Every satellite at its nominal area throughout."""
+
+    kind: Literal["nominal"] = Field(description="every satellite at area_nominal_m2")
 
 
 class IntervalSchedule(_Strict):
-    kind: Literal["intervals"]
-    intervals: list[Interval] = Field(..., max_length=MAX_INTERVALS, description="at most 100,000")
+    """Intervals of non-nominal area, inline."""
+
+    kind: Literal["intervals"] = Field(description="intervals listed in the YAML")
+    intervals: list[Interval] = Field(..., max_length=MAX_INTERVALS, description=(
+        "intervals of non-nominal area, at most 100,000; nominal area outside them"))
 
 
 _INSIDE = ("put the {what} in the scenario's folder tree and give its path relative to the YAML "
@@ -235,7 +257,7 @@ def _relative_inside(v: str | None, what: str) -> str | None:
 class CsvSchedule(_Strict):
     """A CSV file with header `satellite,start_utc,end_utc,area_m2`, path relative to the YAML."""
 
-    kind: Literal["csv"]
+    kind: Literal["csv"] = Field(description="intervals read from a CSV file")
     file: str = Field(..., min_length=1, max_length=1000,
                       description=_FILE_DESCRIPTION + " and 100,000 intervals")
 
@@ -248,7 +270,7 @@ class CsvSchedule(_Strict):
 class PlannerSchedule(_Strict):
     """The schedule comes from the scenario's `planner` block."""
 
-    kind: Literal["planner"]
+    kind: Literal["planner"] = Field(description="intervals planned by the planner block")
 
 
 Schedule = Annotated[Union[NominalSchedule, IntervalSchedule, CsvSchedule, PlannerSchedule],
@@ -263,25 +285,35 @@ class Planner(_Strict):
     `options` holds the method's own constants (e.g. `n_intervals` for optimal control,
     `epsilon_theta_deg` for the LP); unknown options are errors naming the option."""
 
-    method: Literal[PLANNER_METHODS]  # type: ignore[valid-type]
-    theta_target_deg: float | None = Field(None, gt=0, lt=360, description="default: 360/N (Sin) or 20 (Li & Mason)")
-    horizon_days: float | None = Field(None, gt=0, le=3650, description="default: duration_days")
-    density_kg_m3: float | None = Field(None, gt=0, lt=1e-6, description="planner's constant density (Li & Mason)")
-    options: dict[str, Union[float, int, str, bool]] = {}
+    method: Literal[PLANNER_METHODS] = Field(  # type: ignore[valid-type]
+        description="the planner: Li & Mason 2014 optimal control or SBB, Sin 2017 LP, MPC or NLP")
+    theta_target_deg: float | None = Field(None, gt=0, lt=360, description=(
+        "target successive separation in argument of latitude, 0 ... 360 deg; default 360/N (Sin) "
+        "or 20 (Li & Mason)"))
+    horizon_days: float | None = Field(None, gt=0, le=3650,
+                                       description="planning horizon, days; default duration_days")
+    density_kg_m3: float | None = Field(None, gt=0, lt=1e-6, description=(
+        "the planner's constant density (Li & Mason), kg/m³; default 2.5e-12"))
+    options: dict[str, Union[float, int, str, bool]] = Field({}, description=(
+        "the method's own constants, typed and bounded per method (units in their names), e.g. "
+        "n_intervals, rk4_substeps, step_s (Li & Mason); eps_theta_deg, eps_omega_rad_s, lp_method "
+        "(Sin 2017)"))
 
 
 class Utility(_Strict):
     """Li & Mason utility f(θ) (Eqs 9, 12, 13); `params` are the shape constants."""
 
-    kind: Literal["hbt", "linear", "inverse-parabolic"] = "hbt"
-    params: dict[str, float] = {}
+    kind: Literal["hbt", "linear", "inverse-parabolic"] = Field(
+        "hbt", description="utility shape: hyperbolic tangent, linear or inverse parabolic")
+    params: dict[str, float] = Field({}, description=(
+        "shape constants (dimensionless), e.g. steepness, centre_fraction for hbt"))
 
 
 class Lifetime(_Strict):
     """L(v) = c1 exp(c2 v) (Li & Mason Figure 1), v in m/s, L in s."""
 
-    c1_s: float = Field(..., gt=0)
-    c2_s_per_m: float = Field(..., lt=0)
+    c1_s: float = Field(..., gt=0, description="lifetime scale c1, s (> 0)")
+    c2_s_per_m: float = Field(..., lt=0, description="exponent c2, s/m (< 0), on v in m/s")
 
 
 class Comparison(_Strict):
@@ -298,8 +330,9 @@ class Comparison(_Strict):
 class Gravity(_Strict):
     """Holmes-Featherstone field from EIGEN-6S (degree 0: point mass only)."""
 
-    degree: int = Field(10, ge=0, le=120)
-    order: int = Field(10, ge=0, le=120)
+    degree: int = Field(10, ge=0, le=120, description="EIGEN-6S degree, 0 ... 120; below 2 point "
+                                                      "mass only")
+    order: int = Field(10, ge=0, le=120, description="EIGEN-6S order, 0 ... degree")
 
     @model_validator(mode="after")
     def _order(self):
@@ -311,12 +344,14 @@ class Gravity(_Strict):
 class Srp(_Strict):
     """Cannonball SRP with Earth's conical shadow (Orekit's eclipse model), when enabled."""
 
-    enabled: bool = True
+    enabled: bool = Field(True, description="solar radiation pressure on (cannonball, srp_area_m2)")
 
 
 class ThirdBodies(_Strict):
-    sun: bool = True
-    moon: bool = True
+    """Point-mass attraction of the Sun and Moon (DE-440)."""
+
+    sun: bool = Field(True, description="the Sun's attraction on")
+    moon: bool = Field(True, description="the Moon's attraction on")
 
 
 _CASE_NAME = r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,39}$"
@@ -416,8 +451,9 @@ class Integrator(_Strict):
         "equinoctial", description="state integrated: equinoctial elements make Kepler motion "
                                  "nearly linear, so the same accuracy needs fewer steps")
     position_tolerance_m: float = Field(1e-4, ge=1e-9, le=100, description="1e-9 ... 100 m")
-    min_step_s: float = Field(1e-3, gt=0)
-    max_step_s: float = Field(3000.0, gt=0, le=3000)
+    min_step_s: float = Field(1e-3, gt=0, description="smallest integrator step, s (> 0)")
+    max_step_s: float = Field(3000.0, gt=0, le=3000,
+                              description="largest integrator step, up to 3000 s")
 
     @model_validator(mode="after")
     def _steps(self):
@@ -427,13 +463,15 @@ class Integrator(_Strict):
 
 
 class Truth(_Strict):
-    gravity: Gravity = Gravity()
-    srp: Srp = Srp()
-    third_bodies: ThirdBodies = ThirdBodies()
+    """The Orekit truth model."""
+
+    gravity: Gravity = Field(Gravity(), description="Earth gravity field")
+    srp: Srp = Field(Srp(), description="solar radiation pressure")
+    third_bodies: ThirdBodies = Field(ThirdBodies(), description="Sun and Moon attraction")
     density: list[Density] = Field(
         default_factory=lambda: [ConstantDensity(mode="constant")],
         description="one density case or a list; each case is replayed separately")
-    integrator: Integrator = Integrator()
+    integrator: Integrator = Field(Integrator(), description="numerical integrator settings")
 
     @field_validator("density", mode="before")
     @classmethod
@@ -458,24 +496,27 @@ class Execution(_Strict):
 
 
 class Scenario(_Strict):
-    name: str = Field(..., pattern=r"^[A-Za-z0-9_.-]+$", max_length=100)
-    description: str = ""
-    tags: list[str] = []
+    name: str = Field(..., pattern=r"^[A-Za-z0-9_.-]+$", max_length=100, description=(
+        "run name (default run folder runs/<name>): letters, digits, ._-, at most 100"))
+    description: str = Field("", description="free text")
+    tags: list[str] = Field([], description="labels; `dragval nightly --tag` selects by them")
     epoch: str = Field(..., description="UTC ISO-8601 with a trailing 'Z', e.g. 2014-02-11T00:00:00Z; "
                                         "the run must lie within " + _SPAN_TEXT +
                                         " (the packaged Sun and Moon ephemerides)")
     duration_days: float = Field(..., gt=0, le=3650, description="replay span, at most 3650 days")
     sample_step_s: float = Field(60.0, ge=MIN_SAMPLE_STEP_S, le=86400,
                                  description="output cadence, 0.1 ... 86400 s")
-    spacecraft: Spacecraft = Spacecraft()
-    fleet: Fleet
-    schedule: Schedule = NominalSchedule(kind="nominal")
-    truth: Truth = Truth()
-    execution: Execution = Execution()
-    planner: Planner | None = None
-    utility: Utility | None = None
-    lifetime: Lifetime | None = None
-    comparison: Comparison = Comparison()
+    spacecraft: Spacecraft = Field(Spacecraft(), description="one spacecraft model for the fleet")
+    fleet: Fleet = Field(description="the satellites and their initial orbit")
+    schedule: Schedule = Field(NominalSchedule(kind="nominal"),
+                               description="drag-area schedule: nominal, intervals, csv or planner")
+    truth: Truth = Field(Truth(), description="the Orekit truth model and its density cases")
+    execution: Execution = Field(Execution(), description="how the replay runs")
+    planner: Planner | None = Field(None, description="a planner from the literature (with "
+                                    "schedule: {kind: planner})")
+    utility: Utility | None = Field(None, description="Li & Mason utility function")
+    lifetime: Lifetime | None = Field(None, description="Li & Mason lifetime model L(v)")
+    comparison: Comparison = Field(Comparison(), description="how planned and achieved are scored")
 
     @model_validator(mode="after")
     def _span(self):
@@ -667,8 +708,16 @@ def load_scenario(path: str | Path) -> tuple[Scenario, Path]:
     return scenario, path.parent.resolve()
 
 
+class _DescribedSchema(GenerateJsonSchema):
+    """The schema without pydantic's per-field titles ("Rho Kg M3"): editors then show the key
+    itself beside its description, which carries the units and bounds."""
+
+    def field_title_should_be_set(self, schema) -> bool:
+        return False
+
+
 def json_schema() -> dict:
-    return Scenario.model_json_schema()
+    return Scenario.model_json_schema(schema_generator=_DescribedSchema)
 
 
 _CSV_HEADER = ["satellite", "start_utc", "end_utc", "area_m2"]
