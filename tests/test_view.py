@@ -337,7 +337,14 @@ def test_legend_placement_free_corner_headroom_or_hidden():
     swap = (np.array([0.0, 50.0]), np.array([[5.0, 1.0], [1.0, 5.0]]), names)
     assert blueprint.free_corner(blueprint.Extent.of(span, *swap, steps=True)) is None
     assert blueprint.free_corner(blueprint.Extent.of(span, *swap)) == rrb.Corner2D.RightTop
-    # a legend taller than half the plot (a large fleet) is hidden, the range left automatic
+    # ten satellites: shown in a free corner, hidden rather than squeeze the data below it
+    ten = [f"sat{k}" for k in range(10)]
+    assert blueprint.legend_placement(blueprint.Extent.of(span, t, np.tile(t[:, None], 10), ten)) \
+        == blueprint.LegendPlacement(True, rrb.Corner2D.LeftTop, None)
+    flat = blueprint.Extent.of(span, t, np.tile(np.linspace(0, 1, 10), (len(t), 1)), ten)
+    assert blueprint.free_corner(flat) is None
+    assert not blueprint.legend_placement(flat).visible
+    # a legend taller than the plot (a large fleet) is hidden, the range left automatic
     many = blueprint.Extent.of(span, t, np.tile(t[:, None], 40), [f"sat{k}" for k in range(40)])
     assert blueprint.legend_placement(many) == blueprint.LegendPlacement(
         False, rrb.Corner2D.LeftTop, None)

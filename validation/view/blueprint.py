@@ -4,8 +4,9 @@ time series (a 2 × 2 grid: separations, mean altitude, drag area, density; util
 One case per tab, so no plot mixes the lines of two cases. Rerun draws a plot's legend inside
 the plot, over the data, and cuts off the entries that do not fit. So each plot's legend goes to
 a corner its lines leave empty (`Extent` keeps a coarse picture of them); where every corner has
-data, it goes top left and the plot's y range leaves that band empty, the data below it. A
-legend too tall for that (a large fleet) is hidden; hovering a line still names it.
+data, it goes top left and the plot's y range leaves that band empty, the data below it (for a
+legend up to half the plot's height). A legend that cannot be placed so (a large fleet) is
+hidden; hovering a line still names it.
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ LEGEND_MARKER_PX = 33.0
 PLOT_WIDTH_PX = 450.0
 PLOT_HEIGHT_PX = 350.0
 GAP_FRACTION = 0.04                  # between a legend and the nearest data
-MAX_LEGEND_FRACTION = 0.5            # beyond this the data would be squeezed: hide the legend
+MAX_LEGEND_FRACTION = 0.5            # room made above the data for a legend, at most
 CORNERS = (rrb.Corner2D.LeftTop, rrb.Corner2D.RightTop, rrb.Corner2D.LeftBottom,
            rrb.Corner2D.RightBottom)
 PICTURE_SAMPLES = 240                # instants of an Extent's picture, over the whole run
@@ -94,8 +95,9 @@ def legend_width_fraction(names: tuple[str, ...]) -> float:
     return min(1.0, (LEGEND_MARKER_PX + LEGEND_CHAR_PX * longest) / PLOT_WIDTH_PX)
 
 
-def legend_shown(entries: int) -> bool:
-    return legend_fraction(entries) <= MAX_LEGEND_FRACTION
+def legend_fits(entries: int) -> bool:
+    """Every entry inside the plot (the viewer cuts off the rest)."""
+    return legend_fraction(entries) <= 1.0 - GAP_FRACTION
 
 
 def _span(limits: tuple[float, float]) -> float:
@@ -132,12 +134,16 @@ class LegendPlacement:
 
 def legend_placement(extent: Extent) -> LegendPlacement:
     """A free corner when there is one; else the top left, above the data (y range stretched
-    so the data stay below the legend's band); hidden when that would squeeze the data."""
-    if not legend_shown(extent.entries):
-        return LegendPlacement(False, CORNERS[0], None)
+    so the data stay below the legend's band); hidden when it does not fit in the plot, or
+    when making room for it would squeeze the data into less than half the plot."""
+    hidden = LegendPlacement(False, CORNERS[0], None)
+    if not legend_fits(extent.entries):
+        return hidden
     corner = free_corner(extent)
     if corner is not None:
         return LegendPlacement(True, corner, None)
+    if legend_fraction(extent.entries) > MAX_LEGEND_FRACTION:
+        return hidden
     limits = extent.limits
     if limits is None:           # the data are not known yet (streaming): Rerun's defaults
         return LegendPlacement(True, CORNERS[0], None)
