@@ -1,7 +1,6 @@
 """`dragval schema`: every property described (units and bounds), no auto-titles."""
 
 import json
-import re
 
 from validation.cli import main
 
@@ -27,8 +26,11 @@ def test_every_property_has_a_description_and_no_auto_title(capsys):
     assert not [p for p, v in props if not v.get("description", "").strip()]
     assert not [p for p, v in props if "title" in v]  # no "Rho Kg M3"
     # a field whose name carries a unit says it (or its bounds) in the description
-    unit_words = {"_km": "km", "_m2": "m²", "_kg_m3": "kg/m³", "_deg": "deg", "_s": " s",
-                  "_days": "day", "_kg": "kg", "_m": " m"}
-    vague = [p for p, v in props for suffix, word in unit_words.items()
-             if re.search(re.escape(suffix) + "$", p) and word not in v["description"]]
+    unit_words = {"_m_s": "m/s", "_s_per_m": "s/m", "_kg_m3": "kg/m³", "_km": "km", "_m2": "m²",
+                  "_deg": "deg", "_days": "day", "_kg": "kg", "_s": " s", "_m": " m"}
+
+    def unit(path):  # the longest unit suffix of a property's name
+        return next((w for suffix, w in unit_words.items() if path.endswith(suffix)), None)
+
+    vague = [p for p, v in props if unit(p) and unit(p) not in v["description"]]
     assert not vague, vague

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import re
 from collections import deque
 from datetime import datetime, timedelta, timezone
@@ -19,7 +20,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
-from .constants import WGS84_EQUATORIAL_RADIUS_M  # the reference of every altitude here
+from .constants import EARTH_MU_M3_S2, WGS84_EQUATORIAL_RADIUS_M  # altitudes: above this radius
 from .errors import InputError
 from .timeutil import iso_utc, parse_utc
 
@@ -58,6 +59,26 @@ class _FieldError(ValueError):
 def _excerpt(text: str, limit: int = 40) -> str:
     """User text as a short, escaped quotation: it may come from any file or hold control bytes."""
     return repr(text[:limit]) + ("..." if len(text) > limit else "")
+
+
+_INSIDE = ("put the {what} in the scenario's folder tree and give its path relative to the YAML "
+           "(symlinks must stay inside too)")
+_FILE_DESCRIPTION = ("path relative to the scenario YAML that stays inside the YAML's folder "
+                     "(symlinks resolved), at most 20 MB")
+
+
+def _relative_inside(v: str | None, what: str) -> str | None:
+    """An input file's path as the YAML gives it: relative and without '..'. The rule is
+    re-checked on the resolved path when the file is read (symlinks, `input_file`); refusing the
+    obvious escapes here lets `parse_scenario` catch them without a folder."""
+    if v is None:
+        return v
+    if any(ord(c) < 32 for c in v):
+        raise _FieldError("", "holds a control character", _INSIDE.format(what=what))
+    if Path(v).is_absolute() or ".." in Path(v).parts:
+        raise _FieldError("", "must be a path relative to the scenario YAML, inside its folder "
+                          "(no absolute path, no '..')", _INSIDE.format(what=what))
+    return v
 
 
 class _Strict(BaseModel):
@@ -137,10 +158,130 @@ class InitialOrbit(_Strict):
         return WGS84_EQUATORIAL_RADIUS_M + (self.altitude_km + offsets.altitude_km) * 1e3
 
 
+def perigee_apogee_km(position_m, velocity_m_s) -> tuple[float, float]:
+    """Perigee and apogee altitudes (above the WGS84 equatorial radius, as everywhere here) of
+    the two-body orbit through a state; inf for an escape orbit's apogee."""
+    r = math.sqrt(sum(x * x for x in position_m))
+    v2 = sum(x * x for x in velocity_m_s)
+    rv = sum(a * b for a, b in zip(position_m, velocity_m_s))
+    energy = v2 / 2 - EARTH_MU_M3_S2 / r
+    # eccentricity vector ((v² - mu/r) r - (r.v) v) / mu, its norm
+    e_vec = [((v2 - EARTH_MU_M3_S2 / r) * p - rv * v) / EARTH_MU_M3_S2
+             for p, v in zip(position_m, velocity_m_s)]
+    e = math.sqrt(sum(x * x for x in e_vec))
+    if energy >= 0 or e >= 1:
+        h2 = r * r * v2 - rv * rv  # |r x v|²: perigee radius h²/(mu (1 + e))
+        return h2 / (EARTH_MU_M3_S2 * (1 + e)) / 1e3 - R_E_KM, math.inf
+    a = -EARTH_MU_M3_S2 / (2 * energy)
+    return a * (1 - e) / 1e3 - R_E_KM, a * (1 + e) / 1e3 - R_E_KM
+
+
+def check_flyable_state(position_m, velocity_m_s, field: str, who: str) -> None:
+    """The perigee and apogee bounds of every initial orbit, for a Cartesian state."""
+    perigee_km, apogee_km = perigee_apogee_km(position_m, velocity_m_s)
+    if perigee_km < PERIGEE_FLOOR_KM:
+        raise InputError(field, f"gives {who} a perigee altitude of {perigee_km:.1f} km, below "
+                         f"the {PERIGEE_FLOOR_KM:g} km floor", "give a state of a higher orbit")
+    if apogee_km > APOGEE_CEILING_KM:
+        raise InputError(field, f"gives {who} an apogee altitude of {apogee_km:.1f} km, above the "
+                         f"{APOGEE_CEILING_KM:g} km ceiling", "give a state of a lower orbit")
+
+
+class CartesianState(_Strict):
+    """A GCRF position and velocity at the scenario epoch."""
+
+    kind: Literal["cartesian"] = Field(description="a GCRF state at the epoch")
+    position_m: list[float] = Field(..., min_length=3, max_length=3,
+                                    description="GCRF position x, y, z at the epoch, m")
+    velocity_m_s: list[float] = Field(..., min_length=3, max_length=3,
+                                      description="GCRF velocity vx, vy, vz at the epoch, m/s")
+
+    @model_validator(mode="after")
+    def _flyable(self):
+        try:
+            check_flyable_state(self.position_m, self.velocity_m_s, "", "the state")
+        except InputError as exc:
+            raise _FieldError("", exc.problem, exc.fix) from None
+        return self
+
+
+def _tle_checksum_ok(line: str) -> bool:
+    digits = sum(int(c) if c.isdigit() else 1 if c == "-" else 0 for c in line[:68])
+    return line[68].isdigit() and digits % 10 == int(line[68])
+
+
+def tle_epoch(line1: str) -> datetime:
+    """A TLE's epoch (columns 19-32: two-digit year, 57-99 meaning 19xx, and day of year)."""
+    yy, day = int(line1[18:20]), float(line1[20:32])
+    year = 1900 + yy if yy >= 57 else 2000 + yy
+    return datetime(year, 1, 1, tzinfo=timezone.utc) + timedelta(days=day - 1)
+
+
+MAX_TLE_AGE_DAYS = 30.0  # SGP4 drifts by kilometres a day: an older TLE is a different orbit
+
+
+class TleState(_Strict):
+    """A two-line element set, propagated with SGP4 (Orekit's TLEPropagator) to the scenario
+    epoch; that state (TEME, turned into GCRF) starts the numerical truth as an osculating state.
+    """
+
+    kind: Literal["tle"] = Field(description="an SGP4 two-line element set")
+    line1: str = Field(..., min_length=69, max_length=69,
+                       description="TLE line 1, 69 characters with its checksum")
+    line2: str = Field(..., min_length=69, max_length=69,
+                       description="TLE line 2, 69 characters with its checksum")
+
+    @model_validator(mode="after")
+    def _format(self):
+        for k, line in ((1, self.line1), (2, self.line2)):
+            if not line.isascii() or not line.startswith(f"{k} "):
+                raise _FieldError(f"line{k}", f"does not start with '{k} '", "copy the TLE line whole")
+            if not _tle_checksum_ok(line):
+                raise _FieldError(f"line{k}", "fails its checksum (column 69)",
+                                  "copy the TLE line whole, from its source")
+        if self.line1[2:7] != self.line2[2:7]:
+            raise _FieldError("line2", "is of another satellite number than line1",
+                              "give the two lines of one TLE")
+        try:
+            tle_epoch(self.line1)
+        except ValueError:
+            raise _FieldError("line1", "has no readable epoch (columns 19-32)",
+                              "copy the TLE line whole") from None
+        return self
+
+
+class OemState(_Strict):
+    """The state at the scenario epoch of a CCSDS OEM file's only object, interpolated as the
+    file says (Orekit's OemParser), in GCRF."""
+
+    kind: Literal["oem"] = Field(description="a CCSDS OEM ephemeris")
+    file: str = Field(..., min_length=1, max_length=1000,
+                      description=_FILE_DESCRIPTION + "; one object, covering the epoch")
+
+    @field_validator("file")
+    @classmethod
+    def _inside(cls, v: str) -> str:
+        return _relative_inside(v, "OEM")
+
+
+InitialState = Annotated[Union[CartesianState, TleState, OemState], Field(discriminator="kind")]
+
+
 class Satellite(_Strict):
     name: str = Field(..., min_length=1, pattern=r"^[A-Za-z0-9_.-]+$",
                       description="unique satellite name: letters, digits, ._-")
     offsets: OrbitOffsets = Field(OrbitOffsets(), description="added to the fleet orbit's elements")
+    initial_state: InitialState | None = Field(None, description=(
+        "the satellite's own initial state instead of fleet.orbit and offsets: {kind: cartesian, "
+        "position_m, velocity_m_s}, {kind: tle, line1, line2} or {kind: oem, file}; not with a "
+        "planner"))
+
+    @model_validator(mode="after")
+    def _state_or_offsets(self):
+        if self.initial_state is not None and self.offsets != OrbitOffsets():
+            raise _FieldError("offsets", "is given with initial_state, which replaces the fleet "
+                              "orbit and its offsets", "drop one of them")
+        return self
 
 
 class Fleet(_Strict):
@@ -177,7 +318,7 @@ class Fleet(_Strict):
             flown = [("orbit", "the fleet", OrbitOffsets())]
         else:
             flown = [(f"satellites[{k}].offsets", f"satellite '{s.name}'", s.offsets)
-                     for k, s in enumerate(self.satellites)]
+                     for k, s in enumerate(self.satellites) if s.initial_state is None]
         for where, who, offsets in flown:
             a_km = orbit.semi_major_axis_m_with(offsets) / 1e3
             perigee_km = a_km * (1 - orbit.eccentricity) - R_E_KM
@@ -232,26 +373,6 @@ class IntervalSchedule(_Strict):
     kind: Literal["intervals"] = Field(description="intervals listed in the YAML")
     intervals: list[Interval] = Field(..., max_length=MAX_INTERVALS, description=(
         "intervals of non-nominal area, at most 100,000; nominal area outside them"))
-
-
-_INSIDE = ("put the {what} in the scenario's folder tree and give its path relative to the YAML "
-           "(symlinks must stay inside too)")
-_FILE_DESCRIPTION = ("path relative to the scenario YAML that stays inside the YAML's folder "
-                     "(symlinks resolved), at most 20 MB")
-
-
-def _relative_inside(v: str | None, what: str) -> str | None:
-    """An input file's path as the YAML gives it: relative and without '..'. The rule is
-    re-checked on the resolved path when the file is read (symlinks, `input_file`); refusing the
-    obvious escapes here lets `parse_scenario` catch them without a folder."""
-    if v is None:
-        return v
-    if any(ord(c) < 32 for c in v):
-        raise _FieldError("", "holds a control character", _INSIDE.format(what=what))
-    if Path(v).is_absolute() or ".." in Path(v).parts:
-        raise _FieldError("", "must be a path relative to the scenario YAML, inside its folder "
-                          "(no absolute path, no '..')", _INSIDE.format(what=what))
-    return v
 
 
 class CsvSchedule(_Strict):
@@ -533,6 +654,22 @@ class Scenario(_Strict):
         return self
 
     @model_validator(mode="after")
+    def _initial_states(self):
+        for k, sat in enumerate(self.fleet.members()):
+            state, field = sat.initial_state, f"fleet.satellites[{k}].initial_state"
+            if state is not None and self.planner is not None:
+                raise _FieldError(field, "is given in a planner scenario: the planners model the "
+                                  "fleet's circular fleet.orbit", "drop initial_state, or replay "
+                                  "the planned schedule as intervals or csv")
+            if isinstance(state, TleState):
+                age = abs((self.epoch_utc - tle_epoch(state.line1)).total_seconds()) / 86400
+                if age > MAX_TLE_AGE_DAYS:
+                    raise _FieldError(f"{field}.line1", f"has its epoch {age:.1f} days from the "
+                                      f"scenario epoch, more than {MAX_TLE_AGE_DAYS:g}",
+                                      "use a TLE issued near the epoch")
+        return self
+
+    @model_validator(mode="after")
     def _planner_schedule(self):
         if isinstance(self.schedule, PlannerSchedule) and self.planner is None:
             raise ValueError("schedule.kind is 'planner' but there is no planner block")
@@ -568,7 +705,7 @@ class Scenario(_Strict):
         return hashlib.sha256(text.encode()).hexdigest()
 
 
-_TAGS = {"nominal", "intervals", "csv", "planner", "constant", "variable"}
+_TAGS = {"nominal", "intervals", "csv", "planner", "constant", "variable", "cartesian", "tle", "oem"}
 _UNION_MEMBERS = {"int", "str", "float", "bool"}
 
 
@@ -582,8 +719,8 @@ def _field_path(loc: tuple) -> str:
         items.pop()
     for k, item in enumerate(items):
         prev = items[k - 1] if k else None
-        is_tag = item in _TAGS and (prev == "schedule" or (isinstance(prev, int) and k >= 2
-                                                           and items[k - 2] == "density"))
+        is_tag = item in _TAGS and (prev in ("schedule", "initial_state") or (
+            isinstance(prev, int) and k >= 2 and items[k - 2] == "density"))
         if is_tag:
             continue
         if isinstance(item, int):

@@ -128,3 +128,21 @@ def read_oem(text: str, epoch_utc: datetime, name: str = "OEM") -> list[OemEphem
         found.append(OemEphemeris(str(segment.getMetadata().getObjectName()), values[:, 0],
                                   values[:, 1:4], values[:, 4:7]))
     return found
+
+
+def oem_state_at(text: str, epoch_utc: datetime, name: str = "OEM") -> tuple[np.ndarray, np.ndarray]:
+    """The GCRF state (m, m/s) at `epoch_utc` of an OEM's only object, interpolated as its
+    metadata says (Orekit's OEM ephemeris). ValueError when the file holds another number of
+    objects or does not cover the epoch; Orekit's exception when it cannot parse it."""
+    from org.orekit.frames import FramesFactory
+
+    satellites = list(_parse(text, name).getSatellites().values())
+    if len(satellites) != 1:
+        raise ValueError(f"holds {len(satellites)} objects, not one")
+    ephemeris = satellites[0]
+    date = to_absolute_date(epoch_utc)
+    if date.isBefore(ephemeris.getStart()) or date.isAfter(ephemeris.getStop()):
+        raise ValueError("does not cover the scenario epoch")
+    pv = ephemeris.getPropagator().getPVCoordinates(date, FramesFactory.getGCRF())
+    p, v = pv.getPosition(), pv.getVelocity()
+    return np.array([p.getX(), p.getY(), p.getZ()]), np.array([v.getX(), v.getY(), v.getZ()])

@@ -3,21 +3,44 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from datetime import datetime
+
+import numpy as np
 
 from ..config.schedule import AreaProfile
+from ..config.timeutil import to_absolute_date
 from . import helpers as jvm_helpers
 from .forces import Environment, force_models
-from .spec import ForceModelSpec, IntegratorSpec, OrbitSpec, SpacecraftSpec
+from .spec import CartesianStateSpec, ForceModelSpec, IntegratorSpec, OrbitSpec, SpacecraftSpec
 
 
-def initial_orbit(orbit: OrbitSpec, date, env: Environment):
-    """The Orekit orbit of `orbit` (GCRF, true anomaly) at `date`."""
-    from org.orekit.orbits import KeplerianOrbit, PositionAngleType
+def initial_orbit(orbit: OrbitSpec | CartesianStateSpec, date, env: Environment):
+    """The Orekit orbit of `orbit` (Keplerian elements: GCRF, true anomaly; or a GCRF state)
+    at `date`."""
+    from org.orekit.orbits import CartesianOrbit, KeplerianOrbit, PositionAngleType
 
+    if isinstance(orbit, CartesianStateSpec):
+        from org.hipparchus.geometry.euclidean.threed import Vector3D
+        from org.orekit.utils import PVCoordinates
+
+        pv = PVCoordinates(Vector3D(*orbit.position_m), Vector3D(*orbit.velocity_m_s))
+        return CartesianOrbit(pv, env.inertial, date, env.mu_m3_s2)
     w = orbit.arg_perigee_rad
     return KeplerianOrbit(
         orbit.sma_m, orbit.eccentricity, orbit.inclination_rad, w, orbit.raan_rad,
         orbit.arg_latitude_rad - w, PositionAngleType.TRUE, env.inertial, date, env.mu_m3_s2)
+
+
+def tle_state_at(line1: str, line2: str, epoch_utc: datetime) -> tuple[np.ndarray, np.ndarray]:
+    """SGP4's state (Orekit's TLEPropagator) of a TLE at `epoch_utc`, in GCRF: position (m) and
+    velocity (m/s). SGP4 works in TEME; Orekit's frames turn that into GCRF."""
+    from org.orekit.frames import FramesFactory
+    from org.orekit.propagation.analytical.tle import TLE, TLEPropagator
+
+    pv = TLEPropagator.selectExtrapolator(TLE(line1, line2)).getPVCoordinates(
+        to_absolute_date(epoch_utc), FramesFactory.getGCRF())
+    p, v = pv.getPosition(), pv.getVelocity()
+    return np.array([p.getX(), p.getY(), p.getZ()]), np.array([v.getX(), v.getY(), v.getZ()])
 
 
 def _orbit_type(settings: IntegratorSpec):

@@ -79,3 +79,11 @@ class OrbitSpec:
     raan_rad: float
     arg_perigee_rad: float
     arg_latitude_rad: float
+
+
+@dataclass(frozen=True)
+class CartesianStateSpec:
+    """A GCRF state at the epoch: position (m) and velocity (m/s), osculating."""
+
+    position_m: tuple[float, float, float]
+    velocity_m_s: tuple[float, float, float]

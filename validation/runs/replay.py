@@ -47,7 +47,13 @@ from .folder import (
     check_out,
     write_comparison,
 )
-from .specs import density_specs, force_model_spec, member_orbit, spacecraft_spec
+from .specs import (
+    check_initial_states,
+    density_specs,
+    force_model_spec,
+    member_orbit,
+    spacecraft_spec,
+)
 from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
 
 # What one trajectory row costs, rounded up from the demo run (144,010 rows): 140 B in
@@ -112,6 +118,7 @@ def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
     check_resources(scenario, allow_large)
     profiles = resolve_profiles(scenario, base, intervals)
     runtime.start()
+    check_initial_states(scenario, base)
     for k, density in enumerate(density_specs(scenario, base)):
         check_coverage(density, scenario.epoch_utc, scenario.end_utc, f"truth.density[{k}]")
     return profiles
@@ -178,7 +185,8 @@ def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, na
 def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
                         env: Environment, *, step_handlers=(), on_sampler=None,
                         weather_step_s: float | None = None,
-                        stop_altitude_m: float | None = None, density_scale: float = 1.0) -> np.ndarray:
+                        stop_altitude_m: float | None = None, density_scale: float = 1.0,
+                        base: Path | None = None) -> np.ndarray:
     """Propagate one fleet member over the run span; rows of `sampling.COLUMNS`.
 
     `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
@@ -186,11 +194,13 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     propagation starts, so progress can be read while it runs. `weather_step_s` ends steps on
     the space-weather grid (space_weather.weather_step_s). `stop_altitude_m` ends the propagation
     when the geodetic altitude falls through it (decay runs); the rows end there.
-    `density_scale` multiplies the density the drag sees (DensitySpec.scale).
+    `density_scale` multiplies the density the drag sees (DensitySpec.scale). `base`, the
+    scenario folder, is where an initial state's OEM file is read.
     """
     with runtime.jpype_lock:
         prop, sampler, end = _propagator(scenario, sat_index, profile, atmosphere, env, step_handlers,
-                                         on_sampler, weather_step_s, stop_altitude_m, density_scale)
+                                         on_sampler, weather_step_s, stop_altitude_m, density_scale,
+                                         base)
     # In parallel with the other threads: its argument's class is wrapped already and matches
     # exactly, so JPype needs no conversion hints here (runtime.jpype_lock says why that matters).
     prop.propagate(end)
@@ -200,13 +210,13 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
 
 def _propagator(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
                 env: Environment, step_handlers, on_sampler, weather_step_s, stop_altitude_m,
-                density_scale):
+                density_scale, base):
     """propagate_satellite's propagator with its sampler and handlers, and the end date."""
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
     duration_s = scenario.duration_days * 86400.0
     n_rows = samples_per_satellite(scenario)
-    orbit = initial_orbit(member_orbit(scenario, sat_index), epoch, env)
+    orbit = initial_orbit(member_orbit(scenario, sat_index, base), epoch, env)
     prop = build_propagator(force_model_spec(scenario.truth), spacecraft_spec(scenario.spacecraft),
                             orbit, profile, atmosphere, env,
                             lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s,
@@ -266,7 +276,8 @@ def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
     density = next(d for d in density_specs(scenario, Path(base)) if d.label == case)
     atm = _case_atmosphere(scenario, density, env)
     values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
-                                 weather_step_s=weather_step_s(density), density_scale=density.scale)
+                                 weather_step_s=weather_step_s(density), density_scale=density.scale,
+                                 base=Path(base))
     name = scenario.fleet.members()[sat_index].name
     return _table(values, scenario, case, sat_index, name, profiles[sat_index])
 
@@ -392,7 +403,7 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
         values = propagate_satellite(scenario, task.sat_index, profiles[task.sat_index],
                                      atmospheres[task.case], env, on_sampler=track,
                                      weather_step_s=weather_step_s(task.density),
-                                     density_scale=task.density.scale)
+                                     density_scale=task.density.scale, base=base)
         finish(task, _table(values, scenario, task.case, task.sat_index, task.name,
                             profiles[task.sat_index]))
 

@@ -5,16 +5,30 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from ..config.errors import InputError
 from ..config.scenario import (
+    CartesianState,
     Density,
     InitialOrbit,
+    OemState,
     OrbitOffsets,
     Scenario,
     Spacecraft,
+    TleState,
     Truth,
+    check_flyable_state,
     input_file,
 )
-from ..orekit.spec import DensitySpec, ForceModelSpec, IntegratorSpec, OrbitSpec, SpacecraftSpec
+from ..orekit.oem import oem_state_at
+from ..orekit.propagation import tle_state_at
+from ..orekit.spec import (
+    CartesianStateSpec,
+    DensitySpec,
+    ForceModelSpec,
+    IntegratorSpec,
+    OrbitSpec,
+    SpacecraftSpec,
+)
 
 
 def density_spec(density: Density, base: Path | None = None, field: str = "truth.density") -> DensitySpec:
@@ -58,5 +72,46 @@ def orbit_spec(orbit: InitialOrbit, offsets: OrbitOffsets) -> OrbitSpec:
         arg_latitude_rad=math.radians(orbit.arg_latitude_deg + offsets.arg_latitude_deg))
 
 
-def member_orbit(scenario: Scenario, sat_index: int) -> OrbitSpec:
-    return orbit_spec(scenario.fleet.orbit, scenario.fleet.members()[sat_index].offsets)
+def member_orbit(scenario: Scenario, sat_index: int,
+                 base: Path | None = None) -> OrbitSpec | CartesianStateSpec:
+    """A fleet member's initial state: the fleet orbit with its offsets, or its own
+    initial_state as a GCRF state at the epoch (a TLE through SGP4, an OEM interpolated; an OEM
+    file is read inside the scenario folder `base`)."""
+    sat = scenario.fleet.members()[sat_index]
+    state, field = sat.initial_state, f"fleet.satellites[{sat_index}].initial_state"
+    if state is None:
+        return orbit_spec(scenario.fleet.orbit, sat.offsets)
+    if isinstance(state, CartesianState):
+        return CartesianStateSpec(tuple(state.position_m), tuple(state.velocity_m_s))
+    from jpype import JException
+
+    if isinstance(state, TleState):
+        try:
+            p, v = tle_state_at(state.line1, state.line2, scenario.epoch_utc)
+        except JException:
+            raise InputError(field, "is a TLE Orekit cannot read or SGP4 cannot propagate to the "
+                             "epoch", "give a valid TLE issued near the epoch") from None
+    else:
+        if base is None:
+            raise ValueError(f"{field} names an OEM file: the scenario folder is needed")
+        path = input_file(state.file, base, f"{field}.file", "OEM")
+        try:
+            p, v = oem_state_at(path.read_text(encoding="utf-8-sig", errors="replace"),
+                                scenario.epoch_utc, path.name)
+        except ValueError as exc:
+            raise InputError(f"{field}.file", f"'{path.name}' {exc}", "give a one-object OEM "
+                             "whose span holds the epoch") from None
+        except JException:
+            raise InputError(f"{field}.file", f"'{path.name}' is not an OEM Orekit can read",
+                             "give a CCSDS OEM (KVN or XML)") from None
+    return CartesianStateSpec(tuple(float(x) for x in p), tuple(float(x) for x in v))
+
+
+def check_initial_states(scenario: Scenario, base: Path) -> None:
+    """The checks an initial state needs Orekit for (a TLE's or an OEM's state at the epoch),
+    the perigee and apogee bounds on it; the others are the schema's."""
+    for k, sat in enumerate(scenario.fleet.members()):
+        if isinstance(sat.initial_state, (TleState, OemState)):
+            state = member_orbit(scenario, k, base)
+            check_flyable_state(state.position_m, state.velocity_m_s,
+                                f"fleet.satellites[{k}].initial_state", f"satellite '{sat.name}'")
