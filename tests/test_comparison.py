@@ -391,3 +391,28 @@ def test_case_metrics_put_planned_beside_achieved_and_drop_what_is_not_a_number(
                                            Scoring(math.nan)).summary.iloc[0])
     assert none["has_plan"] is False and "planned" not in none and "target_deg" not in none
     assert set(none["achieved"]) == {"altitude_spent_km"}
+
+
+def test_a_ring_target_scores_the_closing_pair_too(plans):
+    scenario, result = plans["sin2017-lp"]
+    scoring = scoring_for(scenario)
+    assert scoring.ring and scoring.target_deg == 72.0
+    run = _run_from(result.trajectory)
+    # move the last satellite 10 deg back: the last successive pair opens by 10 deg and the
+    # closing pair (last -> first) closes by 10 deg, both off target by 10
+    last = run["sat_index"] == run["sat_index"].max()
+    final = run["elapsed_s"] == run["elapsed_s"].max()
+    run.loc[last & final, "arglat_mean_deg"] -= 10.0
+    row = compare(run, result.trajectory, scoring).summary.iloc[0]
+    planned_closing = 360.0 - successive_separations_deg(
+        plan_module.check_planned_trajectory(result.trajectory).pivot(
+            index="elapsed_s", columns="satellite", values="arglat_deg")[
+                [m.name for m in scenario.fleet.members()]]).iloc[-1].sum()
+    assert row["planned_final_error_max_deg"] == pytest.approx(abs(planned_closing - 72.0), abs=0.2)
+    errors = row["achieved_final_error_max_deg"], row["achieved_final_error_rms_deg"]
+    assert errors[0] >= 10.0 - 0.2  # the moved pair and the closing one
+    n = len(scenario.fleet.members())  # n pairs on a ring of n satellites
+    assert errors[1] == pytest.approx(np.sqrt((2 * 10.0**2) / n), abs=0.2)
+    line = scoring_for(scenario.model_copy(update={"comparison": type(scenario.comparison)(
+        target_deg=50.0)}))
+    assert not line.ring  # 5 x 50 deg is no ring

@@ -69,6 +69,7 @@ class Scoring:
     utility: Callable = field(default_factory=HyperbolicTangentUtility)
     lifetime: Callable = field(default_factory=LifetimeModel)
     tolerance_deg: float = DEFAULT_TOLERANCE_DEG
+    ring: bool = False  # the target closes a ring (N x target = 360): score the closing pair too
 
 
 @dataclass(frozen=True)
@@ -95,8 +96,10 @@ def scoring_for(scenario, tolerance_deg: float | None = None) -> Scoring:
         ring = 360.0 / len(scenario.fleet.members())
         target = planner.theta_target_deg or (ring if planner.method in SIN2017_METHODS else 20.0)
     tolerance = scenario.comparison.tolerance_deg if tolerance_deg is None else tolerance_deg
+    n = len(scenario.fleet.members())
+    ring = target is not None and n > 2 and abs(n * target - 360.0) < 1e-6
     return Scoring(math.nan if target is None else float(target), li_mason_utility(scenario),
-                   li_mason_lifetime(scenario), tolerance)
+                   li_mason_lifetime(scenario), tolerance, ring)
 
 
 # --- separations ------------------------------------------------------------------------------
@@ -154,6 +157,15 @@ class _Half:
         return total_utility(self.t, np.radians(self.seps.T), _speed_m_s(self.sma_km[-1, 0]),
                              scoring.utility, math.radians(scoring.target_deg), scoring.lifetime)
 
+    def spacing_deg(self, scoring: Scoring) -> np.ndarray:
+        """The separations the target applies to: the successive ones and, for a ring, the
+        closing pair last -> first, 360 - sum (a fleet spaced by the successive pairs alone
+        can still leave one wide gap: Sin 2017's MPC in constant density misses by 5.1 deg on
+        the successive pairs and 18.0 deg on the closing one)."""
+        if not scoring.ring:
+            return self.seps
+        return np.hstack([self.seps, 360.0 - self.seps.sum(axis=1, keepdims=True)])
+
     def scores(self, scoring: Scoring, prefix: str) -> dict:
         spent = float(np.max(self.sma_km[0] - self.sma_km[-1]))
         if self.seps.shape[1] == 0:  # one satellite: no separation to score
@@ -162,13 +174,14 @@ class _Half:
                     f"{prefix}_final_error_max_deg": nan, f"{prefix}_final_error_rms_deg": nan,
                     f"{prefix}_time_to_target_days": nan, f"{prefix}_altitude_spent_km": spent}
         u = self.utility(scoring)
-        err = self.seps[-1] - scoring.target_deg
+        spacing = self.spacing_deg(scoring)
+        err = spacing[-1] - scoring.target_deg
         return {f"{prefix}_utility_deg_days": u.total_deg_days,
                 f"{prefix}_acquisition_deg_days": u.acquisition_deg_days,
                 f"{prefix}_final_error_max_deg": float(np.max(np.abs(err))),
                 f"{prefix}_final_error_rms_deg": float(np.sqrt(np.mean(err**2))),
                 f"{prefix}_time_to_target_days": time_to_target_s(
-                    self.t, self.seps, scoring.target_deg, scoring.tolerance_deg) / _DAY,
+                    self.t, spacing, scoring.target_deg, scoring.tolerance_deg) / _DAY,
                 f"{prefix}_altitude_spent_km": spent}
 
 
@@ -280,8 +293,9 @@ def summary(trajectories: pd.DataFrame, planned: pd.DataFrame | None, scoring: S
 
     * utility (Eq 12, deg*days) planned and achieved, their ratio achieved / planned, and the
       acquisition part of each;
-    * worst and RMS final spacing error |theta_i(W) - target| (deg);
-    * time to target (days): first time from which every pair stays within
+    * worst and RMS final spacing error |theta_i(W) - target| (deg), over the successive pairs
+      and, when the target closes a ring (`Scoring.ring`), the closing pair;
+    * time to target (days): first time from which every scored pair stays within
       `scoring.tolerance_deg` of the target to W, NaN if off target at W;
     * altitude spent (km): the largest drop of the mean semi-major axis in the fleet;
     * final_raan_spread_deg: achieved RAAN spread (max - min) at W (NaN without `raan_deg`;
