@@ -80,7 +80,8 @@ def test_sin_orekit_columns_are_the_comparison_layers():
     for case, prefix in (("constant", "orekit_const"), ("nrlmsise00", "orekit_var")):
         assert cells[f"{prefix}_drop_km"] == summary.loc[case, "achieved_altitude_spent_km"] == 8.0
         last = result.separations[result.separations.case == case].groupby("pair", sort=False).last()
-        assert cells[f"{prefix}_spacing_err_deg"] == ring_spacing_error_deg(last["achieved_sep_deg"])
+        assert cells[f"{prefix}_spacing_err_deg"] == pytest.approx(
+            ring_spacing_error_deg(last["achieved_sep_deg"]), rel=1e-12, abs=1e-12)
     assert cells["orekit_const_spacing_err_deg"] == pytest.approx(3.0)  # 75 deg against 72
     assert cells["orekit_var_spacing_err_deg"] == pytest.approx(abs(360 - 1.1 * 288 - 72))  # closing pair
     assert set(_orekit_cells(_fake_run([72.0], [1.0, 2.0], ("constant",)))) == {

@@ -84,8 +84,8 @@ SIN_REPLAYED_N105 = {"lp_relaxed_n105", "mpc_highs_n105", "nlp_n105"}
 
 def ring_spacing_error_deg(final_successive_deg) -> float:
     """Worst deviation from the even ring 360/N, closing pair included (N−1 successive
-    separations given; the closing one is what is left of 360°). The papers' spacing error; the
-    comparison layer's final error covers the N−1 successive pairs only."""
+    separations given; the closing one is what is left of 360°), for a planner's own arrays;
+    a run's is the comparison summary's final error with `Scoring(ring=True)`."""
     seps = list(final_successive_deg)
     n = len(seps) + 1
     closing = 360.0 - sum(seps)
@@ -96,11 +96,9 @@ def _orekit_cells(run: Run) -> dict:
     """The Sin 2017 tables' Orekit columns of one replay, per density case that was replayed,
     from `runs.comparison` over the whole run (no planned trajectory: the report's planner cases
     are not `PlanResult`s): the altitude spent (largest drop of the mean semi-major axis) and
-    the worst ring spacing error of the final successive separations."""
-    from .li_mason_2014 import final_separations_deg
-
+    the worst ring spacing error at the end, closing pair included (`Scoring.ring`)."""
     n = run.trajectories["satellite"].nunique()
-    result = compare(run.trajectories, None, Scoring(target_deg=360.0 / n))
+    result = compare(run.trajectories, None, Scoring(target_deg=360.0 / n, ring=True))
     summary = result.summary.set_index("case")
     cells = {}
     for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
@@ -109,8 +107,7 @@ def _orekit_cells(run: Run) -> dict:
         except KeyError:  # that density case was not replayed
             continue
         cells[f"{prefix}_drop_km"] = float(summary.loc[case, "achieved_altitude_spent_km"])
-        cells[f"{prefix}_spacing_err_deg"] = ring_spacing_error_deg(
-            final_separations_deg(result, case, "achieved"))
+        cells[f"{prefix}_spacing_err_deg"] = float(summary.loc[case, "achieved_final_error_max_deg"])
     return cells
 
 
