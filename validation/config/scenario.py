@@ -583,6 +583,13 @@ class Integrator(_Strict):
         return self
 
 
+def _one_or_a_list(schema: dict) -> None:
+    """The schema of a field that takes one item or a list of them (Truth._one_or_many), so
+    that editors accept `density: {mode: constant}` as the loader does."""
+    array = {k: schema.pop(k) for k in list(schema) if k != "description"}
+    schema["anyOf"] = [array["items"], array]
+
+
 class Truth(_Strict):
     """The Orekit truth model."""
 
@@ -591,7 +598,8 @@ class Truth(_Strict):
     third_bodies: ThirdBodies = Field(ThirdBodies(), description="Sun and Moon attraction")
     density: list[Density] = Field(
         default_factory=lambda: [ConstantDensity(mode="constant")],
-        description="one density case or a list; each case is replayed separately")
+        description="one density case or a list; each case is replayed separately",
+        json_schema_extra=_one_or_a_list)
     integrator: Integrator = Field(Integrator(), description="numerical integrator settings")
 
     @field_validator("density", mode="before")
