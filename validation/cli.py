@@ -1,7 +1,6 @@
 """`dragval`: a thin command line over the library API.
 
-Exit status: 0 success, 1 a failure of the run itself, 2 bad input (one line on stderr naming
-the field and the fix).
+Exit status: EXIT_STATUS below, also the epilog of `dragval --help`.
 """
 
 from __future__ import annotations
@@ -14,6 +13,12 @@ from pathlib import Path
 
 from . import cliargs
 from .config.errors import InputError
+
+EXIT_STATUS = """exit status:
+  0    success
+  1    the run failed; nightly: a metric regressed or a scenario failed
+  2    bad input: one line on stderr naming the field and the fix, nothing written
+  130  interrupted (Ctrl-C): one line; finished satellites are kept and resumed"""
 
 
 def _cmd_schema(args) -> int:
@@ -53,32 +58,18 @@ def _cmd_validate(args) -> int:
     return 0
 
 
-def _progress_bar(description: str):
-    from tqdm import tqdm
-
-    bar = tqdm(total=1.0, unit="sat-day", desc=description, disable=None, dynamic_ncols=True,
-               bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.0f} sat-days "
-                          "[{elapsed}<{remaining}]")
-
-    def update(done: float, total: float) -> None:
-        bar.total = total
-        bar.n = done
-        bar.refresh()
-
-    return bar, update
-
-
 def _cmd_run(args) -> int:
     from .runs.folder import load_run
     from .runs.pipeline import run_scenario
+    from .runs.progress import Progress
     from .view import streamer_from_args
 
     scenario, base, out, size, plan = _checked(args)  # bad input: exit 2, nothing written
     print(f"{scenario.name}: {size.line()} -> {out}", flush=True)
     streamer = streamer_from_args(args, scenario, out)  # None without --rerun
-    bar, update = _progress_bar(scenario.name)
+    progress = Progress(scenario.name)
     try:
-        run_dir = run_scenario(scenario, base, out, progress=update, threads=args.threads,
+        run_dir = run_scenario(scenario, base, out, progress=progress, threads=args.threads,
                                on_piece=streamer.on_piece if streamer else None,
                                allow_large=args.yes_large, plan=plan)
     except BaseException:
@@ -86,7 +77,7 @@ def _cmd_run(args) -> int:
             streamer.close()
         raise
     finally:
-        bar.close()
+        progress.close()
     if streamer:
         streamer.close(run_dir)
     run = load_run(run_dir)
@@ -123,12 +114,13 @@ def _print_comparison(run_dir: Path) -> None:
 
 def _cmd_tables(args) -> int:
     from .reports import tables
+    from .runs.progress import Progress
 
-    bar, update = _progress_bar(args.paper)
+    progress = Progress(args.paper)
     try:
         if args.paper == "li-mason-2014":
             out = Path(args.out or "reports/li_mason_2014")
-            table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=update,
+            table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=progress,
                                          threads=args.threads)
         elif args.mpc_orekit:
             out = Path(args.out or "reports/sin_2017")
@@ -138,11 +130,11 @@ def _cmd_tables(args) -> int:
             table = tables.sin_2017_n105_from_runs(out, Path(args.runs))
         else:
             out = Path(args.out or "reports/sin_2017")
-            table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=update,
+            table = tables.sin_2017(Path(args.scenarios), out, Path(args.runs), progress=progress,
                                     threads=args.threads, full=args.full,
                                     n105_mpc_constant=args.n105_mpc_constant)
     finally:
-        bar.close()
+        progress.close()
     print(table.to_string(index=False))
     print(f"-> {out}")
     return 0
@@ -151,9 +143,10 @@ def _cmd_tables(args) -> int:
 def _cmd_lifetime_fit(args) -> int:
     from .planners.li_mason.lifetime import LifetimeModel
     from .reports.li_mason_2014 import plot_lifetime_figure
-    from .reports.lifetime_fit import decay_lifetimes, fit_samples
+    from .reports.lifetime_fit import FIT_FIGURE, FIT_JSON, check_out, decay_lifetimes, fit_samples
     from .runs.storage import write_json_atomic
 
+    out = check_out(Path(args.out))  # before the decay runs: bad input costs nothing
     density = ({"mode": "constant", "rho_kg_m3": args.rho_kg_m3} if args.rho_kg_m3
                else {"mode": "variable", "model": args.model})
     samples = decay_lifetimes(args.altitudes_km, epoch=args.epoch, floor_km=args.floor_km,
@@ -165,32 +158,82 @@ def _cmd_lifetime_fit(args) -> int:
         c1, c2 = fit_samples(samples)
     except ValueError as exc:
         raise InputError("--max-days", str(exc), "raise --max-days or lower the altitudes") from None
-    out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(out / "lifetime_fit.json", {
+    write_json_atomic(out / FIT_JSON, {
         "c1_s": c1, "c2_s_per_m": c2, "floor_km": args.floor_km, "epoch": args.epoch,
         "density": density, "samples": [s.__dict__ for s in samples],
         "command": "dragval lifetime-fit " + " ".join(sys.argv[2:])})
     ok = [s for s in samples if s.reached_floor]
     plot_lifetime_figure([s.speed_m_s for s in ok], [s.lifetime_days * 86400 for s in ok],
-                         LifetimeModel(c1, c2), out / "fig1_lifetime_orekit.png",
+                         LifetimeModel(c1, c2), out / FIT_FIGURE,
                          f"Lifetime to {args.floor_km:g} km from Orekit decay runs ({density.get('model', 'constant')})")
     print(f"lifetime: {{c1_s: {c1:.6e}, c2_s_per_m: {c2:.8g}}}   -> {out}")
     return 0
 
 
+def _own_version() -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version("dragval")
+    except metadata.PackageNotFoundError:
+        return "(not installed)"
+
+
+def runtime_lines() -> list[str]:
+    """The Orekit and Java versions and the Orekit data `dragval --version` names; this starts
+    the JVM (a few seconds)."""
+    from .orekit import runtime
+
+    rt = runtime.start()
+    helpers = "Java helpers " + ("on" if rt.compiled_helpers else "off (plain Orekit)")
+    return [f"Orekit {rt.orekit_version} (orekit-jpype {rt.orekit_jpype_version}), "
+            f"Java {rt.java_version}, {helpers}",
+            f"Orekit data: {rt.data_kind}, fingerprint {rt.data_fingerprint} ({rt.data_source})"]
+
+
+def _progress_help() -> str:
+    from .runs import progress as p
+
+    return (f"progress (stderr): a bar on a terminal; elsewhere a line after {p.EVERY_S:g} s, then "
+            f"at every {100 * p.STEP_FRACTION:g} %\n  (at least every "
+            f"{p.SILENCE_FACTOR * p.EVERY_S / 60:g} min), ETA after warm-up; "
+            f"{p.EVERY_ENV}=SECONDS sets the {p.EVERY_S:g} s")
+
+
+class _Version(argparse.Action):
+    """--version: the JVM starts only when asked, not for every command line parsed."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(f"dragval {_own_version()}", flush=True)
+        try:
+            lines = runtime_lines()
+        except InputError as exc:  # e.g. OREKIT_DATA pointing at nothing usable
+            parser.exit(exc.exit_code, f"dragval: error: {exc.one_line()}\n")
+        print("\n".join(lines), flush=True)
+        parser.exit(0)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="dragval",
+        prog="dragval", epilog=f"{EXIT_STATUS}\n\n{_progress_help()}",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
         description="High-fidelity Orekit validation of differential-drag phasing schedules.")
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser.add_argument("--version", action=_Version,
+                        help="print the versions of dragval, Orekit and Java and the Orekit data "
+                             "in use, and exit")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                                help="one of the commands below; `dragval COMMAND -h` for its options")
 
     p = sub.add_parser("run", help="replay a scenario in Orekit and write a run folder")
     p.add_argument("scenario", help="scenario YAML file")
     p.add_argument("--out", help="run folder (default: runs/<scenario name>); an existing one must "
                                  "be a run folder of the same scenario")
     p.add_argument("--threads", type=cliargs.threads,
-                   help="propagation threads (default: execution.threads)")
+                   help="propagation threads (default: the scenario's execution.threads)")
     cliargs.add_yes_large(p)
     from .view import add_run_options
     from .view import register as register_view
@@ -200,16 +243,20 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("validate", help="make every check `run` makes, without propagating")
     p.add_argument("scenario", help="scenario YAML file")
-    p.add_argument("--out", help="the run folder `run --out` would write (default: runs/<name>)")
+    p.add_argument("--out", help="the run folder `run --out` would write (default: "
+                                 "runs/<scenario name>); checked, not written")
     cliargs.add_yes_large(p)
     p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("tables", help="regenerate a paper's tables and figures (plan, replay, compare)")
-    p.add_argument("paper", choices=["li-mason-2014", "sin-2017"])
-    p.add_argument("--scenarios", default="scenarios", help="folder of the paper's scenario files")
-    p.add_argument("--out", help="report folder (default reports/<paper>)")
-    p.add_argument("--runs", default="runs", help="where the replay run folders go (reused when unchanged)")
-    p.add_argument("--threads", type=cliargs.threads, help="propagation threads")
+    p.add_argument("paper", choices=["li-mason-2014", "sin-2017"], help="the paper: %(choices)s")
+    p.add_argument("--scenarios", default="scenarios",
+                   help="folder of the paper's scenario files (default: %(default)s)")
+    p.add_argument("--out", help="report folder (default: reports/li_mason_2014 or reports/sin_2017)")
+    p.add_argument("--runs", default="runs",
+                   help="where the replay run folders go, reused when unchanged (default: %(default)s)")
+    p.add_argument("--threads", type=cliargs.threads,
+                   help="propagation threads (default: each scenario's execution.threads)")
     p.add_argument("--full", action="store_true",
                    help="sin-2017: also replay the N = 105 LP (relaxed), MPC and NLP plans in both densities "
                         "(3 × 14,910 satellite-days, ~1 h on 2 cores: 17.6 min measured per plan)")
@@ -222,15 +269,28 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
     p.set_defaults(func=_cmd_tables)
 
+    from .reports.lifetime_fit import DEFAULT_OUT as LIFETIME_OUT
+
     p = sub.add_parser("lifetime-fit", help="fit L(v) = c1 exp(c2 v) to Orekit decay runs (Li & Mason Fig. 1)")
-    p.add_argument("--altitudes-km", type=float, nargs="+", default=[350, 375, 400, 425, 450])
-    p.add_argument("--floor-km", type=float, default=150.0, help="lifetime ends at this geodetic altitude")
-    p.add_argument("--max-days", type=float, default=3650.0)
-    p.add_argument("--model", default="nrlmsise00", choices=["nrlmsise00", "dtm2000", "jb2008", "harris-priester"])
-    p.add_argument("--rho-kg-m3", type=float, help="constant density instead of a model")
-    p.add_argument("--epoch", default="2014-02-11T00:00:00Z")
-    p.add_argument("--threads", type=cliargs.threads, default=2, help="propagation threads")
-    p.add_argument("--out", default="reports/li_mason_2014")
+    p.add_argument("--altitudes-km", type=float, nargs="+", default=[350, 375, 400, 425, 450],
+                   metavar="KM", help="initial circular altitudes, one decay run each "
+                                      "(default: %(default)s)")
+    p.add_argument("--floor-km", type=float, default=150.0,
+                   help="lifetime ends at this geodetic altitude (default: %(default)s)")
+    p.add_argument("--max-days", type=float, default=3650.0,
+                   help="longest decay run; one that lasts longer does not count in the fit "
+                        "(default: %(default)s)")
+    p.add_argument("--model", default="nrlmsise00", choices=["nrlmsise00", "dtm2000", "jb2008", "harris-priester"],
+                   help="thermosphere model: %(choices)s (default: %(default)s)")
+    p.add_argument("--rho-kg-m3", type=float,
+                   help="constant density instead of a model (default: none, use --model)")
+    p.add_argument("--epoch", default="2014-02-11T00:00:00Z",
+                   help="start of the decay runs, UTC (default: %(default)s)")
+    p.add_argument("--threads", type=cliargs.threads, default=2,
+                   help="propagation threads (default: %(default)s)")
+    p.add_argument("--out", default=str(LIFETIME_OUT),
+                   help="folder for lifetime_fit.json and the figure; an existing one must hold "
+                        "only those (default: %(default)s)")
     p.set_defaults(func=_cmd_lifetime_fit)
 
     p = sub.add_parser("compare", help="rebuild a finished run folder's planned-beside-achieved "

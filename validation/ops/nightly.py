@@ -31,6 +31,7 @@ from ..orekit import runtime
 from ..planners.adapters import PlanResult, check_planner
 from ..runs.folder import DamagedRun, check_plain_name, load_run
 from ..runs.pipeline import run_scenario
+from ..runs.progress import Progress
 from ..runs.replay import check_scenario, run_key
 from ..runs.storage import write_bytes_atomic, write_json_atomic, write_text_atomic
 from . import baseline
@@ -117,34 +118,35 @@ class Result:
 
 
 class _Progress:
-    """One bar over the whole nightly: scenarios done in the label, satellite-days in the bar."""
+    """One progress over the whole nightly: scenarios done in the label, satellite-days in the
+    count; cached scenarios and resumed satellites count as done, not towards the rate."""
 
     def __init__(self, items: list[Selected]):
-        from tqdm import tqdm
-
         self.count = len(items)
         self.done = 0
         self.before = 0.0  # satellite-days of the scenarios already through
-        self.bar = tqdm(total=sum(i.sat_days for i in items), disable=None, dynamic_ncols=True,
-                        desc=self._label(), unit="sat-day",
-                        bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} "
-                                   "sat-days [{elapsed}<{remaining}]")
+        self.fresh = True  # the next report is a scenario's first: its resumed work
+        self.reporter = Progress(self._label(), total=sum(i.sat_days for i in items))
 
     def _label(self) -> str:
         return f"nightly {self.done}/{self.count} scenarios"
 
     def within(self, done: float, total: float) -> None:
-        self.bar.n = self.before + done
-        self.bar.refresh()
+        if self.fresh:
+            self.fresh = False
+            self.reporter.skip_to(self.before + done)
+        else:
+            self.reporter(self.before + done, self.reporter.pace.total)
 
     def finished(self, item: Selected) -> None:
         self.done += 1
         self.before += item.sat_days
-        self.bar.n = self.before
-        self.bar.set_description_str(self._label())
+        self.fresh = True
+        self.reporter.set_label(self._label())
+        self.reporter.skip_to(self.before)
 
     def close(self) -> None:
-        self.bar.close()
+        self.reporter.close()
 
 
 def _finished_run(out: Path):

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
+from ..config.errors import InputError
 from ..config.scenario import parse_scenario
 from ..config.schedule import resolve_profiles
 from ..orekit import runtime
@@ -24,8 +25,46 @@ from ..orekit.atmosphere import build_atmosphere
 from ..orekit.forces import environment
 from ..orekit.sampling import COLUMNS
 from ..orekit.space_weather import weather_step_s
+from ..runs.folder import check_plain_name
+from ..runs.progress import interruptible_result
 from ..runs.replay import propagate_satellite
 from ..runs.specs import density_specs
+from ..runs.storage import TMP_NAME
+
+# `dragval lifetime-fit` writes these two files into its own folder, beside the run folders
+# rather than into reports/ (whose figures are the papers' record: a refit replaces them only
+# when copied there on purpose).
+DEFAULT_OUT = Path("runs") / "lifetime_fit"
+FIT_JSON = "lifetime_fit.json"
+FIT_FIGURE = "fig1_lifetime_orekit.png"
+
+
+def check_out(out: Path) -> Path:
+    """Refuse `out` unless it is new, empty, or holds only what lifetime-fit writes (the
+    run-folder rule: never touch what dragval did not create). Nothing is written."""
+    out = Path(out)
+    check_plain_name(out.name, "--out")
+    fix = "give a new folder, or one lifetime-fit wrote"
+    above = next((p for p in out.absolute().parents if p.exists() or p.is_symlink()), None)
+    if above is not None and not above.is_dir():
+        raise InputError("--out", f"'{out}' cannot be made: '{above}' is not a folder", fix)
+    if out.is_symlink() or (out.exists() and not out.is_dir()):
+        raise InputError("--out", f"not a lifetime-fit folder: '{out}' is "
+                         f"{'a symbolic link' if out.is_symlink() else 'a file'}", fix)
+    if out.is_dir():
+        ours = {FIT_JSON, FIT_FIGURE}
+
+        def is_ours(e: Path) -> bool:
+            tmp = TMP_NAME.match(e.name)  # what an interrupted atomic write leaves
+            return (e.is_file() and not e.is_symlink()
+                    and (e.name in ours or (tmp is not None and tmp["name"] in ours)))
+
+        foreign = sorted(e.name for e in out.iterdir() if not is_ours(e))
+        if foreign:
+            raise InputError("--out", f"not a lifetime-fit folder: '{out}' holds "
+                             f"{', '.join(repr(n)[1:-1] for n in foreign[:3])}"
+                             f"{' …' if len(foreign) > 3 else ''}", fix)
+    return out
 
 
 @dataclass(frozen=True)
@@ -69,8 +108,18 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
         return LifetimeSample(altitude_km, math.sqrt(env.mu_m3_s2 / a0),
                               float(rows[-1, t_col] / 86400.0) if reached else math.nan, bool(reached))
 
-    with ThreadPoolExecutor(max_workers=threads) as pool:
-        return list(pool.map(one, altitudes_km))
+    pool = ThreadPoolExecutor(max_workers=threads)
+    try:
+        futures = [pool.submit(one, h) for h in altitudes_km]
+        samples = [interruptible_result(f) for f in futures]
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)  # the CLI exits at once
+        raise
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown()
+    return samples
 
 
 def fit_samples(samples: list[LifetimeSample]):

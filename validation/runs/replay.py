@@ -47,6 +47,7 @@ from .folder import (
     check_out,
     write_comparison,
 )
+from .progress import interruptible_result
 from .specs import (
     check_initial_states,
     density_specs,
@@ -410,6 +411,7 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
     stop = threading.Event()
 
     def poll():
+        tracker.report()  # at once: the resumed work, before any is computed, is the baseline
         while not stop.wait(0.5):
             tracker.report()
 
@@ -420,7 +422,7 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
             pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop")
             try:
                 for future in [pool.submit(work, t) for t in todo]:
-                    future.result()
+                    interruptible_result(future)
             except KeyboardInterrupt:
                 # Running propagations cannot be interrupted: do not wait for them (the CLI
                 # exits at once); finished pieces are on disk.
