@@ -369,3 +369,23 @@ def test_a_staging_file_that_vanishes_while_it_is_checked_was_dragvals(tmp_path,
                         real(p) + listed[1:] if p == staging else real(p))
     assert folder.PartialRun.foreign_entries(staging) == []
     folder.check_out(tmp_path / "tiny", "tiny")  # no error
+
+
+def test_the_run_key_digests_the_files_a_scenario_names(tmp_path, orekit):
+    """A CSV schedule (or a space-weather or OEM file) edited under the same name changes the
+    bits, so it must change the key: a cached or resumed result is never reused for it."""
+    from validation.config.scenario import load_scenario
+    from validation.runs.replay import run_key
+
+    csv = tmp_path / "schedule.csv"
+    csv.write_text("satellite,start_utc,end_utc,area_m2\n0,2014-02-11T01:00:00Z,2014-02-11T03:00:00Z,0.225\n")
+    path = _write(tmp_path / "csv.yaml", _doc(schedule={"kind": "csv", "file": "schedule.csv"}))
+    scenario, base = load_scenario(path)
+    first = run_key(scenario, base)
+    assert first.inputs_digest is not None
+    assert run_key(scenario, base) == first  # the same file, the same key
+    csv.write_text(csv.read_text().replace("03:00:00Z", "04:00:00Z"))
+    second = run_key(scenario, base)
+    assert second.inputs_digest != first.inputs_digest and not first.same_scenario_run(second)
+    plain, plain_base = load_scenario(_write(tmp_path / "plain.yaml", _doc()))
+    assert run_key(plain, plain_base).inputs_digest is None  # nothing named: no digest

@@ -712,6 +712,19 @@ class Scenario(_Strict):
         text = json.dumps(self.resolved_dict(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
 
+    def input_files(self) -> dict[str, str]:
+        """Every file the scenario names, by field path (relative to the scenario's folder): the
+        CSV schedule, each case's space weather, each satellite's OEM. Their contents change a
+        run's bits as much as the YAML does, so the run key digests them (runs.replay.run_key)."""
+        files = {"schedule.file": self.schedule.file} if isinstance(self.schedule, CsvSchedule) else {}
+        for k, case in enumerate(self.truth.density):
+            files.update({f"truth.density[{k}].{f}": v
+                          for f, v in getattr(case, "weather_files", {}).items()})
+        for k, sat in enumerate(self.fleet.satellites or []):
+            if isinstance(sat.initial_state, OemState):
+                files[f"fleet.satellites[{k}].initial_state.file"] = sat.initial_state.file
+        return files
+
 
 _TAGS = {"nominal", "intervals", "csv", "planner", "constant", "variable", "cartesian", "tle", "oem"}
 _UNION_MEMBERS = {"int", "str", "float", "bool"}

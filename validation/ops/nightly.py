@@ -163,7 +163,7 @@ def _run_one(item: Selected, out: Path, entries: dict[str, baseline.Entry], thre
              executor, progress: _Progress, allow_large: bool) -> Result:
     scenario = item.scenario
     run_dir = out / scenario.name  # a plain name: select() checked it
-    key = run_key(scenario)
+    key = run_key(scenario, item.base)
     result = Result(scenario.name, str(item.path), str(run_dir), "cached", key.text())
     wall0 = time.perf_counter()
     try:

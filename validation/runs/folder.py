@@ -129,6 +129,7 @@ class RunKey:
     data_fingerprint: str
     helpers: str  # which Java helper set propagated: they change the bits ("java" | "none")
     schedule_digest: str | None = None  # a schedule replacing the scenario's own (a planner's)
+    inputs_digest: str | None = None  # the files the scenario names (Scenario.input_files)
 
     def as_dict(self) -> dict:
         return dataclasses.asdict(self)

@@ -141,20 +141,31 @@ def code_digest() -> str:
     return h.hexdigest()[:16]
 
 
-def run_key(scenario: Scenario, intervals=None) -> RunKey:
+def run_key(scenario: Scenario, base: Path, intervals=None) -> RunKey:
     """What a result depends on: the resolved scenario (and a schedule that replaces its own),
-    the code, the Orekit data and which Java helpers propagate."""
+    the contents of the files it names (read from its folder `base`), the code, the Orekit data
+    and which Java helpers propagate."""
     import hashlib
 
+    from ..config.scenario import input_file
+
     rt = runtime.start()
-    schedule = None
+    schedule = inputs = None
     if intervals is not None:
         text = json.dumps([iv.model_dump(mode="json") for iv in intervals], sort_keys=True)
         schedule = hashlib.sha256(text.encode()).hexdigest()[:16]
+    files = scenario.input_files()
+    if files:
+        digest = hashlib.sha256()
+        for field, name in sorted(files.items()):
+            digest.update(f"{field}\0{name}\0".encode())
+            digest.update(input_file(name, base, field, "input").read_bytes())
+        inputs = digest.hexdigest()[:16]
     return RunKey(scenario_digest=scenario.digest(), dragval_version=metadata.version("dragval"),
                   code_digest=code_digest(), orekit_version=rt.orekit_version,
                   data_fingerprint=rt.data_fingerprint,
-                  helpers="java" if rt.compiled_helpers else "none", schedule_digest=schedule)
+                  helpers="java" if rt.compiled_helpers else "none", schedule_digest=schedule,
+                  inputs_digest=inputs)
 
 
 def _table(values: np.ndarray, scenario: Scenario, case: str, sat_index: int, name: str,
@@ -338,7 +349,7 @@ def replay(scenario: Scenario, base: Path, out: Path, *,
     check_out(out, scenario.name)
     profiles = check_scenario(scenario, base, intervals, allow_large=allow_large)
     with RunLock(out):
-        staging = PartialRun(out, run_key(scenario, intervals), scenario.name)
+        staging = PartialRun(out, run_key(scenario, base, intervals), scenario.name)
         tasks = [_Task(d.label, d, k, m.name, f"{d.label}__{k:04d}")
                  for d in density_specs(scenario, base) for k, m in enumerate(scenario.fleet.members())]
         todo = _unfinished(staging, tasks, samples_per_satellite(scenario))
