@@ -489,7 +489,13 @@ class _DensityCase(_Strict):
     def _default_label(self, model: str) -> str:
         if self.name is not None:
             return self.name
+        if not getattr(self, "co_rotating", True):
+            model += "_inertial"
         return model if self.density_scale == 1 else f"{model}_x{self.density_scale:g}"
+
+
+_CO_ROTATING = ("the air co-rotates with the Earth (drag sees v - omega_E x r); false: it is "
+                "still in GCRF (drag sees the inertial v, as Li & Mason's Taylor model assumes)")
 
 
 class ConstantDensity(_DensityCase):
@@ -497,10 +503,43 @@ class ConstantDensity(_DensityCase):
 
     mode: Literal["constant"] = Field(description="one density everywhere")
     rho_kg_m3: float = Field(2.5e-12, gt=0, lt=1e-6, description="the density, 0 ... 1e-6 kg/m³")
+    co_rotating: bool = Field(True, description=_CO_ROTATING)
 
     @property
     def label(self) -> str:
         return self._default_label("constant")
+
+
+class ExponentialDensity(_DensityCase):
+    """Li & Mason's exponential law (their Figure 2 variant, `planners.li_mason.taylor.
+    ExponentialDensity`): rho0 exp(-(h - h0) / H), h the altitude above the 6378.137 km sphere
+    (|r| - R_E: the Taylor model's spherical Earth, not the ellipsoid)."""
+
+    mode: Literal["exponential"] = Field(description="rho0 exp(-(h - h0) / H) above a sphere")
+    rho0_kg_m3: float = Field(2.5e-12, gt=0, lt=1e-6,
+                              description="the density at altitude_ref_km, 0 ... 1e-6 kg/m³")
+    altitude_ref_km: float = Field(400.0, ge=0, le=APOGEE_CEILING_KM, description=(
+        "h0, above the 6378.137 km sphere, 0 ... 5000 km"))
+    scale_height_km: float = Field(55.0, ge=1, le=1e4, description="H, 1 ... 10,000 km")
+    co_rotating: bool = Field(True, description=_CO_ROTATING)
+
+    @property
+    def label(self) -> str:
+        return self._default_label("exponential")
+
+
+class HarrisPriesterMinDensity(_DensityCase):
+    """Sin 2017's density as its 2018 recreation has it (`planners.sin2017.density`): the
+    minimum column of the Harris-Priester table, no diurnal bulge, ln rho linear in altitude
+    between rows, altitude above the recreation's 6371 km sphere; 100 ... 1000 km."""
+
+    mode: Literal["harris-priester-min"] = Field(
+        description="the Harris-Priester minimum column against altitude above a 6371 km sphere")
+    co_rotating: bool = Field(True, description=_CO_ROTATING)
+
+    @property
+    def label(self) -> str:
+        return self._default_label("harris-priester-min")
 
 
 _CSSI_MODELS = ("nrlmsise00", "dtm2000")
@@ -555,7 +594,8 @@ class VariableDensity(_DensityCase):
         return self._default_label(self.model)
 
 
-Density = Annotated[Union[ConstantDensity, VariableDensity], Field(discriminator="mode")]
+Density = Annotated[Union[ConstantDensity, VariableDensity, ExponentialDensity,
+                          HarrisPriesterMinDensity], Field(discriminator="mode")]
 
 
 class Integrator(_Strict):
@@ -726,7 +766,8 @@ class Scenario(_Strict):
         return files
 
 
-_TAGS = {"nominal", "intervals", "csv", "planner", "constant", "variable", "cartesian", "tle", "oem"}
+_TAGS = {"nominal", "intervals", "csv", "planner", "constant", "variable", "exponential",
+         "harris-priester-min", "cartesian", "tle", "oem"}
 _UNION_MEMBERS = {"int", "str", "float", "bool"}
 
 

@@ -9,14 +9,22 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 VARIABLE_MODELS = ("nrlmsise00", "jb2008", "dtm2000", "harris-priester")
+# the planners' own laws, of altitude alone above a sphere (`sphere_radius_m`)
+PLANNER_MODELS = ("exponential", "harris-priester-min")
 
 
 @dataclass(frozen=True)
 class DensitySpec:
-    """One density case: `model` "constant" (`rho_kg_m3` everywhere, co-rotating with the
-    Earth) or one of VARIABLE_MODELS driven by space weather: the data's, or the files named
+    """One density case: `model` "constant" (`rho_kg_m3` everywhere), one of PLANNER_MODELS
+    or one of VARIABLE_MODELS driven by space weather: the data's, or the files named
     (absolute paths: `cssi_file` for NRLMSISE-00 and DTM2000, `solfsmy_file` and `dtc_file`
-    for JB2008). The drag force sees `scale` times the model's density."""
+    for JB2008). The drag force sees `scale` times the model's density.
+
+    "exponential": `rho_kg_m3` exp(-(h - `altitude_ref_m`) / `scale_height_m`);
+    "harris-priester-min": ln rho linear in h between the rows (`table_altitude_m`,
+    `table_rho_kg_m3`); h = |r| - `sphere_radius_m` for both. The constant and planner models
+    co-rotate with the Earth unless `co_rotating` is False (the air then rests in GCRF); the
+    variable models always co-rotate."""
 
     model: str
     rho_kg_m3: float | None = None
@@ -25,6 +33,12 @@ class DensitySpec:
     cssi_file: str | None = None
     solfsmy_file: str | None = None
     dtc_file: str | None = None
+    co_rotating: bool = True
+    altitude_ref_m: float | None = None
+    scale_height_m: float | None = None
+    sphere_radius_m: float | None = None
+    table_altitude_m: tuple[float, ...] = ()
+    table_rho_kg_m3: tuple[float, ...] = ()
 
     @property
     def label(self) -> str:

@@ -29,13 +29,30 @@ from ..orekit.spec import (
     OrbitSpec,
     SpacecraftSpec,
 )
+from ..planners.li_mason.taylor import EARTH_RADIUS_M as LI_MASON_RADIUS_M
+from ..planners.sin2017 import density as sin2017_density
+from ..planners.sin2017.model import Sin2017Params
 
 
 def density_spec(density: Density, base: Path | None = None, field: str = "truth.density") -> DensitySpec:
     """The case as plain values; its own space-weather files are resolved inside the scenario
     folder `base` (input_file's rules; errors name `field`.<file field>)."""
     if density.mode == "constant":
-        return DensitySpec("constant", density.rho_kg_m3, density.label, density.density_scale)
+        return DensitySpec("constant", density.rho_kg_m3, density.label, density.density_scale,
+                           co_rotating=density.co_rotating)
+    if density.mode == "exponential":  # Li & Mason's law, above their sphere (taylor.py)
+        return DensitySpec("exponential", density.rho0_kg_m3, density.label, density.density_scale,
+                           co_rotating=density.co_rotating,
+                           altitude_ref_m=density.altitude_ref_km * 1e3,
+                           scale_height_m=density.scale_height_km * 1e3,
+                           sphere_radius_m=LI_MASON_RADIUS_M)
+    if density.mode == "harris-priester-min":  # the recreation's table, radius and rule
+        altitude_m, rho_kg_m3 = sin2017_density.table()
+        return DensitySpec("harris-priester-min", None, density.label, density.density_scale,
+                           co_rotating=density.co_rotating,
+                           sphere_radius_m=Sin2017Params().r_earth_m,
+                           table_altitude_m=tuple(map(float, altitude_m)),
+                           table_rho_kg_m3=tuple(map(float, rho_kg_m3)))
     files = density.weather_files
     if files and base is None:
         raise ValueError(f"{field} names space-weather files: the scenario folder is needed")
