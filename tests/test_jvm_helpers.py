@@ -19,7 +19,7 @@ SPAN = ("2014-02-09T00:00:00Z", "2014-02-14T00:00:00Z")
 @pytest.fixture(scope="module")
 def helpers(orekit):
     if not orekit.compiled_helpers:
-        pytest.skip("no javac: the Java helpers are not compiled here")
+        pytest.skip("the Java helpers are off here (runtime.py: stale jar and no javac)")
     return orekit
 
 
