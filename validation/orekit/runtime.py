@@ -281,7 +281,9 @@ def start() -> Runtime:
                 jpype.addClassPath(str(path))
             # Started here rather than by orekit_jpype.initVM, which cannot pass interrupt=False:
             # with JPype's default the JVM takes ^C and shuts itself down under the running
-            # threads (a JVMNotRunning traceback); now ^C is Python's KeyboardInterrupt.
+            # threads (a JVMNotRunning traceback); now ^C is Python's KeyboardInterrupt. The
+            # JVM's signal thread sets Python's flag, which only a wait with a timeout notices:
+            # long waits go through runs.progress.interruptible_result.
             jpype.startJVM(*[a.strip() for a in ["--enable-native-access=ALL-UNNAMED", *extra] if a.strip()],
                            convertStrings=True, jvmpath=str(jvm) if jvm.exists() else None,
                            interrupt=False)
