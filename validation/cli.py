@@ -118,7 +118,15 @@ def _cmd_tables(args) -> int:
 
     progress = Progress(args.paper)
     try:
-        if args.paper == "li-mason-2014":
+        if args.paper == "error-budget":
+            from .reports import error_budget
+
+            out = Path(args.out or error_budget.DEFAULT_OUT)
+            table = error_budget.error_budget(
+                Path(args.scenarios), out, Path(args.runs) / error_budget.DEFAULT_RUNS.name,
+                n105=args.n105, progress=progress, threads=args.threads)
+            table = table[["plan", "rung", "term", *error_budget.SCORES]]
+        elif args.paper == "li-mason-2014":
             out = Path(args.out or "reports/li_mason_2014")
             table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=progress,
                                          threads=args.threads)
@@ -249,12 +257,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("tables", help="regenerate a paper's tables and figures (plan, replay, compare)")
-    p.add_argument("paper", choices=["li-mason-2014", "sin-2017"], help="the paper: %(choices)s")
+    p.add_argument("paper", choices=["li-mason-2014", "sin-2017", "error-budget"],
+                   help="the paper, or the truth ladder of every plan (issue #17): %(choices)s")
     p.add_argument("--scenarios", default="scenarios",
                    help="folder of the paper's scenario files (default: %(default)s)")
-    p.add_argument("--out", help="report folder (default: reports/li_mason_2014 or reports/sin_2017)")
+    p.add_argument("--out", help="report folder (default: reports/li_mason_2014, reports/sin_2017 "
+                                 "or reports/error_budget)")
     p.add_argument("--runs", default="runs",
-                   help="where the replay run folders go, reused when unchanged (default: %(default)s)")
+                   help="where the replay run folders go, reused when unchanged (default: %(default)s; "
+                        "error-budget: RUNS/error_budget)")
     p.add_argument("--threads", type=cliargs.threads,
                    help="propagation threads (default: each scenario's execution.threads)")
     p.add_argument("--full", action="store_true",
@@ -267,6 +278,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "without planning or propagating")
     p.add_argument("--mpc-orekit", action="store_true",
                    help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
+    p.add_argument("--n105", action="store_true",
+                   help="error-budget: also the three N = 105 Sin 2017 plans (hours on 2 cores)")
     p.set_defaults(func=_cmd_tables)
 
     from .reports.lifetime_fit import DEFAULT_OUT as LIFETIME_OUT
