@@ -172,10 +172,14 @@ def _scores(run, planned: pd.DataFrame, scenario: Scenario) -> dict:
     final = last[last["elapsed_s"] == last["elapsed_s"].max()]["error_deg"].to_numpy()
     if scoring.ring:
         final = np.append(final, -final.sum())
+    start = run.trajectories[run.trajectories["elapsed_s"] == 0.0]
     return {"worst_error_deg": row["achieved_final_error_max_deg"],
             "rms_error_deg": row["achieved_final_error_rms_deg"],
             "worst_vs_plan_deg": float(np.max(np.abs(final))),
             "altitude_spent_km": row["achieved_altitude_spent_km"],
+            # where the fleet really starts: under J2 the osculating start's mean
+            # semi-major axis is not the planner's radius
+            "start_mean_sma_km": float(start["sma_mean_km"].mean()),
             "planned_worst_error_deg": row["planned_final_error_max_deg"],
             "planned_rms_error_deg": row["planned_final_error_rms_deg"],
             "planned_altitude_spent_km": row["planned_altitude_spent_km"]}
@@ -192,7 +196,8 @@ def budget_rows(plan_id: str, path: Path, runs: Path, *, progress=None,
         variant = rung_scenario(scenario, rung)
         folder = runs / variant.name
         run = _cached(folder, variant, base)
-        if run is None:
+        computed = run is None
+        if computed:
             if plan is None:
                 plan = plan_scenario(scenario)
             run_scenario(variant, base, folder, plan=plan, progress=progress, threads=threads)
@@ -205,10 +210,13 @@ def budget_rows(plan_id: str, path: Path, runs: Path, *, progress=None,
                          "worst_error_deg": scores["planned_worst_error_deg"],
                          "rms_error_deg": scores["planned_rms_error_deg"], "worst_vs_plan_deg": 0.0,
                          "altitude_spent_km": scores["planned_altitude_spent_km"],
-                         "sat_days": 0.0, "wall_s": 0.0})
+                         "start_mean_sma_km": float(planned.loc[planned["elapsed_s"] == 0.0,
+                                                                "sma_km"].mean()),
+                         "sat_days": 0.0, "wall_s": 0.0, "computed": False})
         rows.append({"plan": plan_id, "rung": rung.key, "term": rung.term, "base": rung.base or "plan",
                      "title": rung.title, **{k: v for k, v in scores.items() if not k.startswith("planned_")},
-                     "sat_days": run.manifest["sat_days_total"], "wall_s": run.manifest["wall_s"]})
+                     "sat_days": run.manifest["sat_days_total"], "wall_s": run.manifest["wall_s"],
+                     "computed": computed})
         used[f"{plan_id}.r{rung.key}"] = run
     return rows, used
 
@@ -228,8 +236,8 @@ def with_increments(table: pd.DataFrame) -> pd.DataFrame:
 
 def _markdown(table: pd.DataFrame) -> str:
     head = ("| plan | rung | adds | worst err (deg) | RMS err (deg) | worst vs plan (deg) | "
-            "altitude spent (km) | Δ worst | Δ RMS | Δ vs plan | Δ altitude |")
-    lines = [head, "|" + "---|" * 11]
+            "altitude spent (km) | Δ worst | Δ RMS | Δ vs plan | Δ altitude | start mean a (km) |")
+    lines = [head, "|" + "---|" * 12]
 
     def f(x, fmt):
         return "" if pd.isna(x) else format(x, fmt)
@@ -239,7 +247,7 @@ def _markdown(table: pd.DataFrame) -> str:
                      f"{f(r.rms_error_deg, '.3f')} | {f(r.worst_vs_plan_deg, '.3f')} | "
                      f"{f(r.altitude_spent_km, '.3f')} | {f(r.d_worst_error_deg, '+.3f')} | "
                      f"{f(r.d_rms_error_deg, '+.3f')} | {f(r.d_worst_vs_plan_deg, '+.3f')} | "
-                     f"{f(r.d_altitude_spent_km, '+.3f')} |")
+                     f"{f(r.d_altitude_spent_km, '+.3f')} | {f(r.start_mean_sma_km, '.3f')} |")
     return "\n".join(lines) + "\n"
 
 
@@ -277,7 +285,7 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     keys), timing.json (this call's wall time)."""
     from .tables import _replay_manifest
 
-    wall0 = time.perf_counter()
+    wall0, cpu0 = time.perf_counter(), time.process_time()
     plans = {**N5_PLANS, **(N105_PLANS if n105 else {})}
     rows, used = [], {}
     for plan_id, name in plans.items():
@@ -292,9 +300,14 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     for plan_id, group in table.groupby("plan", sort=False):
         plot_plan(out / f"budget_{plan_id}.png", group.reset_index(drop=True))
     _replay_manifest(out, used)
+    # the process's CPU time (every JVM thread's included) beside the wall time: on a shared
+    # machine the wall time says as much about the other jobs as about this one
+    computed = table[table["computed"].astype(bool)]
     (out / "timing.json").write_text(json.dumps({
         "plans": list(plans), "wall_s": time.perf_counter() - wall0,
-        "sat_days_computed_or_cached": float(table["sat_days"].sum())}, indent=1) + "\n")
+        "cpu_s": time.process_time() - cpu0, "rungs_computed": len(computed),
+        "rungs_reused": int((table["rung"] != "plan").sum()) - len(computed),
+        "sat_days_computed": float(computed["sat_days"].sum())}, indent=1) + "\n")
     return table
 
 
