@@ -44,7 +44,7 @@ def test_each_rung_adds_one_term(path):
     scenario, _ = load_scenario(path)
     rungs = {r.key: r for r in eb.ladder(scenario)}
     sin = scenario.planner.method.startswith("sin2017")
-    assert list(rungs) == ["0", "1", "2", "3", "4", "5"] + ([eb.BRANCH] if sin else [])
+    assert list(rungs) == ["0", "1", "2", "3", "4", "5"] + (list(eb.BRANCHES) if sin else [])
     for rung in rungs.values():
         (case,) = rung.truth.density
         if rung.base is not None:
@@ -65,8 +65,10 @@ def test_each_rung_adds_one_term(path):
     constant, variable = eb._full_cases(scenario.truth)
     assert rungs["5"].truth == scenario.truth.model_copy(update={"density": [variable]})
     if sin:
-        assert rungs[eb.BRANCH].truth == scenario.truth.model_copy(update={"density": [constant]})
-        assert _terms_changed(rungs["4"].truth, rungs[eb.BRANCH].truth) == {"density law"}
+        assert rungs["4c"].truth == scenario.truth.model_copy(update={"density": [constant]})
+        for key, of in eb.BRANCHES.items():
+            assert rungs[key].base == of
+            assert _terms_changed(rungs[of].truth, rungs[key].truth) == {"density law"}
 
 
 SHORT = {"name": "lm_short", "epoch": "2014-02-11T00:00:00Z", "duration_days": 10,

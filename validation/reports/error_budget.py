@@ -11,8 +11,9 @@ assumptions to the scenario's full truth model:
     4  + SRP, Sun and Moon
     5  + the real thermosphere (the scenario's variable case, NRLMSISE-00; co-rotating)
 
-and, where the planner's law is not the scenario's constant density, a branch off rung 4 that
-swaps the planner's law for that constant density (the paper replays' truth): "4c". Rung 1 is
+and, where the planner's law is not the scenario's constant density, two branches that swap
+the planner's law for that constant density (the paper replays' density): "1c" off rung 1
+(the density law alone, without J2) and "4c" off rung 4 (the paper replays' truth). Rung 1 is
 the Sin 2017 planner's own drag velocity (its v_rel = r (omega - omega_E cos i) is the
 along-track part of v - omega_E x r); rung 0 is Li & Mason's.
 
@@ -70,7 +71,8 @@ N105_PLANS = {
     "sin_mpc_n105": "sin_2017_n105_mpc.yaml",
     "sin_nlp_n105": "sin_2017_n105_nlp.yaml",
 }
-BRANCH = "4c"
+# branch -> the rung whose density law it swaps for the scenario's constant density
+BRANCHES = {"1c": "1", "4c": "4"}
 
 
 @dataclass(frozen=True)
@@ -114,8 +116,8 @@ def _full_cases(truth: Truth):
 
 
 def ladder(scenario: Scenario) -> list[Rung]:
-    """The rungs of `scenario`'s plan, each the one before with one term added (the branch:
-    rung 4 with its density swapped for the scenario's constant case)."""
+    """The rungs of `scenario`'s plan, each the one before with one term added (the
+    BRANCHES: a rung with its density swapped for the scenario's constant case)."""
     full = scenario.truth
     still = planner_density(scenario)
     rotating = still.model_copy(update={"co_rotating": True})
@@ -141,9 +143,11 @@ def ladder(scenario: Scenario) -> list[Rung]:
         Rung("5", variable.label, f"+ {variable.label} (co-rotating)", t5, "4"),
     ]
     if constant is not None and constant.model_dump() != rotating.model_dump():
-        rungs.append(Rung(BRANCH, "planner's density -> constant",
-                          f"rung 4 in the constant {constant.rho_kg_m3:g} kg/m³", truth(t4, density=[constant]),
-                          "4"))
+        by_key = {r.key: r for r in rungs}
+        rungs += [Rung(key, "planner's density -> constant",
+                       f"rung {of} in the constant {constant.rho_kg_m3:g} kg/m³",
+                       truth(by_key[of].truth, density=[constant]), of)
+                  for key, of in BRANCHES.items()]
     return rungs
 
 
@@ -261,14 +265,22 @@ def plot_plan(path: Path, rows: pd.DataFrame) -> None:
     labels = [r if r == "plan" else f"{r}: {term or title}"
               for r, term, title in zip(rows["rung"], rows["term"], rows["title"])]
     x = np.arange(len(rows))
+    chain = ~rows["rung"].isin(list(BRANCHES)).to_numpy()  # the branches are points, not a line
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    for score, style in (("worst_error_deg", "o-"), ("rms_error_deg", "s--"), ("worst_vs_plan_deg", "^:")):
-        ax.plot(x, rows[score], style, label=score.replace("_deg", " (deg)").replace("_", " "))
+    for k, (score, marker, line) in enumerate((("worst_error_deg", "o", "-"),
+                                               ("rms_error_deg", "s", "--"),
+                                               ("worst_vs_plan_deg", "^", ":"))):
+        ax.plot(x[chain], rows[score][chain], marker + line, color=f"C{k}",
+                label=score.replace("_deg", " (deg)").replace("_", " "))
+        ax.plot(x[~chain], rows[score][~chain], marker, color=f"C{k}", mfc="none")
+    # from 1e-4 deg (rung 0) to hundreds (NRLMSISE-00): logarithmic, with 0 (the plan itself)
+    ax.set_yscale("symlog", linthresh=1e-4)
     ax.set_ylabel("final spacing error (deg)")
-    ax.set_title(f"{rows['plan'].iloc[0]}: error against rung")
+    ax.set_title(f"{rows['plan'].iloc[0]}: error against rung (hollow: constant-density branches)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    ax2.plot(x, rows["altitude_spent_km"], "o-", color="C3")
+    ax2.plot(x[chain], rows["altitude_spent_km"][chain], "o-", color="C3")
+    ax2.plot(x[~chain], rows["altitude_spent_km"][~chain], "o", color="C3", mfc="none")
     ax2.set_ylabel("altitude spent (km)")
     ax2.grid(alpha=0.3)
     ax2.set_xticks(x, labels, rotation=30, ha="right", fontsize=8)
@@ -311,5 +323,5 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     return table
 
 
-__all__ = ["BRANCH", "N105_PLANS", "N5_PLANS", "Rung", "error_budget", "ladder", "planner_density",
+__all__ = ["BRANCHES", "N105_PLANS", "N5_PLANS", "Rung", "error_budget", "ladder", "planner_density",
            "rung_scenario", "with_increments"]
