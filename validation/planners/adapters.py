@@ -20,6 +20,7 @@ from typing import Callable
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 from ..config.errors import InfeasiblePlan, InputError
 from ..config.scenario import Scenario
+from .corrections import mean_start_radius_m
 from .plan import PlanResult
 from .registry import (
     LI_MASON_METHODS,
@@ -73,16 +74,22 @@ def li_mason_problem(scenario: Scenario):
     opts = planner_options(p.method, dict(p.options))
     if len(scenario.fleet.members()) < 2:
         raise InputError("fleet.count", "phasing needs at least 2 satellites", "use fleet.count >= 2")
+    altitude_m = _altitude_m(scenario)
+    if opts["j2_mean_start"]:
+        altitude_m = mean_start_radius_m(scenario.fleet.orbit, altitude_m + WGS84_EQUATORIAL_RADIUS_M) \
+            - WGS84_EQUATORIAL_RADIUS_M
     return PhasingProblem(
         spacecraft=Spacecraft(mass_kg=sc.mass_kg, drag_coefficient=sc.drag_coefficient,
                               area_min_m2=sc.area_nominal_m2, area_max_m2=sc.area_max_m2),
         n_sat=len(scenario.fleet.members()),
         theta_target_deg=p.theta_target_deg or 20.0,
-        initial_altitude_m=_altitude_m(scenario),
+        initial_altitude_m=altitude_m,
         inclination_deg=scenario.fleet.orbit.inclination_deg,
         horizon_days=horizon_days(scenario),
         density=ConstantDensity(p.density_kg_m3 or 2.5e-12),
         step_s=opts["step_s"],
+        corotating_atmosphere=opts["corotating_atmosphere"],
+        j2_drift=opts["j2_drift"],
     ), opts
 
 

@@ -25,9 +25,9 @@ PLANNER_METHODS = LI_MASON_METHODS + SIN2017_METHODS
 
 @dataclass(frozen=True)
 class Option:
-    """One planner option: its default, type (int, float or str) and admissible values."""
+    """One planner option: its default, type (int, float, str or bool) and admissible values."""
 
-    default: int | float | str
+    default: int | float | str | bool
     kind: type
     low: float | None = None
     high: float | None = None
@@ -35,6 +35,8 @@ class Option:
     choices: tuple[str, ...] = ()
 
     def describe(self) -> str:
+        if self.kind is bool:
+            return "true or false"
         if self.choices:
             return "one of " + ", ".join(self.choices)
         what = "a whole number" if self.kind is int else "a number"
@@ -46,6 +48,11 @@ class Option:
                          f"give {name} as {self.describe()} (default {self.default})")
         if self.kind is str:
             if not isinstance(value, str) or value not in self.choices:
+                raise bad
+            return value
+        if self.kind is bool:
+            # YAML true/false only: 0/1 or "yes" would hide a typo in a physics switch
+            if not isinstance(value, bool):
                 raise bad
             return value
         # bool is an int to Python but never a count or a tolerance
@@ -66,6 +73,23 @@ def _excerpt(value, limit: int = 24) -> str:
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
+# Planning-model corrections (issue #17 item 3; equations and sources in `corrections.py` and
+# reports/planning_model.md), both families, default off so the paper reproductions stay as
+# published:
+# - corotating_atmosphere: drag with the orbit-averaged along-track factor of the velocity
+#   relative to the co-rotating air, F = (1 - eps)^2 M(beta^2) (0.922 at 400 km, 51.6 deg);
+#   Sin 2017 already carry the first-order (1 - eps)^2 and gain M(beta^2).
+# - j2_drift: the argument of latitude advances at the J2 secular rate n g(a) (Vallado Eqs 9-41,
+#   9-42, e = 0), so the drift per unit of semi-major axis is (dn/da) G(a).
+# - j2_mean_start: the planner starts from the J2 mean semi-major axis of the scenario's
+#   osculating circular orbit, a - (3/2) J2 R_E^2 / a sin^2 i cos 2u (Kozai 1959), not from the
+#   osculating one (6.0 km lower at 400 km, 51.6 deg, u = 0; 9.6 km at 475 km polar).
+PLANNING_MODEL_OPTIONS = {
+    "corotating_atmosphere": Option(False, bool),
+    "j2_drift": Option(False, bool),
+    "j2_mean_start": Option(False, bool),
+}
+
 # Li & Mason: n_intervals is the optimal-control grid (IPOPT's problem grows as n_sat x
 # n_intervals; the paper's 150 solves in ~15 s, 5000 is far past any accuracy gain) and step_s
 # the Taylor step (the paper's one orbit, 5550 s; below a minute the SBB root solves take hours,
@@ -75,6 +99,7 @@ LI_MASON_OPTIONS = {
     "n_intervals": Option(150, int, 10, 5000),
     "rk4_substeps": Option(2, int, 1, 64),
     "step_s": Option(5550.0, float, 60.0, 86400.0),
+    **PLANNING_MODEL_OPTIONS,
 }
 
 # Sin 2017: eps_theta_deg is the terminal spacing tolerance (the ring spacing itself is 360/N);
@@ -86,6 +111,7 @@ SIN2017_OPTIONS = {
     "eps_theta_deg": Option(0.1, float, 0.0, 180.0, low_open=True),
     "eps_omega_rad_s": Option(1e-18, float, 1e-19, 1e-6),
     "lp_method": Option("highs", str, choices=("highs", "highs-ds", "highs-ipm")),
+    **PLANNING_MODEL_OPTIONS,
 }
 
 METHOD_OPTIONS = {**{m: LI_MASON_OPTIONS for m in LI_MASON_METHODS},

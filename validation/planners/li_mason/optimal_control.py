@@ -27,6 +27,7 @@ import casadi as ca
 import numpy as np
 
 from ...config.errors import InfeasiblePlan
+from ..corrections import j2_arglat_coefficient_m2
 from .sbb import differential_acceleration, plan_sbb
 from .schedule import Plan
 from .taylor import MU_EARTH_M3_S2, ConstantDensity, PhasingProblem, eq4_speed
@@ -74,9 +75,16 @@ def _dynamics(problem: PhasingProblem, utility):
     area = sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2)
     # Eq 8, dv/dt = C_D rho A v^2 / (2 m), in tau and omega
     domega = TIME_SCALE_S * SPEED_SCALE_M_S * sc.drag_coefficient * rho * area * omega**2 / (2 * sc.mass_kg)
+    if problem.corotating_atmosphere:
+        domega = domega * problem.drag_factor(SPEED_SCALE_M_S * omega)
     # Eq 8, dtheta_i/dt = (v_i^3 - v_{i+1}^3) / mu, in tau and degrees
     a, b = omega[:-1], omega[1:]
     dtheta = (TIME_SCALE_S * DEG * SPEED_SCALE_M_S**3 / MU_EARTH_M3_S2) * (a - b) * (a * a + a * b + b * b)
+    if problem.j2_drift:
+        # N(v) - n(v) = K v^7, K = (3/2) J2 R_E^2 (4 cos^2 i - 1) / mu^3 (`corrections`)
+        k = j2_arglat_coefficient_m2(problem.inclination_rad) / MU_EARTH_M3_S2**3
+        a7_b7 = (a - b) * sum(a**(6 - j) * b**j for j in range(7))
+        dtheta = dtheta + (TIME_SCALE_S * DEG * SPEED_SCALE_M_S**7 * k) * a7_b7
     theta_t = problem.theta_target_rad
     dq = ca.sum1(DEG * utility(x[n:2 * n - 1] / DEG, theta_t, xp=ca))  # deg per tau
     return ca.Function("xdot", [x, u], [ca.vertcat(domega, dtheta, dq)])
@@ -171,7 +179,10 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     f_max_deg = DEG * utility.f_max(theta_t)
     v_final = problem.initial_speed_m_s + SPEED_SCALE_M_S * X[0, N]
     coast_s = (tau_h - tau_f) * TIME_SCALE_S
-    v_horizon = eq4_speed(v_final, coast_s, sc.area_min_m2, problem.density.density_kg_m3,
+    rho_coast = problem.density.density_kg_m3
+    if problem.corotating_atmosphere:  # F at the coast's start speed (~6e-5 less after 20 days)
+        rho_coast = rho_coast * problem.drag_factor(v_final)
+    v_horizon = eq4_speed(v_final, coast_s, sc.area_min_m2, rho_coast,
                           sc.drag_coefficient, sc.mass_kg)
     objective = (X[2 * n - 1, N] + (n - 1) * f_target_deg * (tau_h - tau_f)
                  + (n - 1) * f_max_deg * lifetime(v_horizon, xp=ca) / TIME_SCALE_S)  # deg*tau

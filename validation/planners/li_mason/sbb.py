@@ -31,6 +31,10 @@ The leading order is d = theta_target / (alpha t1), alpha = 3 dk v0^4 / mu (the 
 along-track acceleration at maximum area); (*) corrects it by ~1e-3 and is good to ~1e-6.
 Drift times are d_i - t1 and the time to target is sum(d_i) + t1. Requiring drift >= 0 bounds
 t1 <= sqrt(theta_target / alpha) (back-to-back manoeuvres); the horizon bounds t1 from below.
+
+With the planning-model corrections (`taylor.PhasingProblem`) kappa carries the co-rotation
+factor F(v0) and alpha the J2 drift gradient G(v0), both at the initial orbit: the closed form
+stays the root solve's first guess, which uses the corrected Taylor model itself.
 """
 
 from __future__ import annotations
@@ -81,6 +85,8 @@ def drag_rates(problem: PhasingProblem) -> tuple[float, float]:
     sc = problem.spacecraft
     altitude = np.array([problem.initial_altitude_m])
     rho = float(problem.density(altitude, 0.0)[0])
+    if problem.corotating_atmosphere:
+        rho *= problem.drag_factor(problem.initial_speed_m_s)
     kappa_min = sc.drag_coefficient * rho * sc.area_min_m2 / (2 * sc.mass_kg)
     dk = sc.drag_coefficient * rho * (sc.area_max_m2 - sc.area_min_m2) / (2 * sc.mass_kg)
     return kappa_min, dk
@@ -88,9 +94,11 @@ def drag_rates(problem: PhasingProblem) -> tuple[float, float]:
 
 def differential_acceleration(problem: PhasingProblem) -> float:
     """alpha = 3 dk v0^4 / mu (rad/s^2): leading-order along-track acceleration of a satellite at
-    maximum area relative to one at nominal area (from Eq 7)."""
+    maximum area relative to one at nominal area (from Eq 7; times G with `j2_drift`)."""
     _, dk = drag_rates(problem)
-    return 3 * dk * problem.initial_speed_m_s * mean_motion(problem.initial_speed_m_s)
+    v0 = problem.initial_speed_m_s
+    alpha = 3 * dk * v0 * mean_motion(v0)
+    return alpha * problem.drift_gradient(v0) if problem.j2_drift else alpha
 
 
 def closed_form(problem: PhasingProblem, t1_s: float, second_order: bool = True) -> SbbTimes:

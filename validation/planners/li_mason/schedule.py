@@ -17,6 +17,7 @@ from .taylor import (
     TaylorTrajectory,
     altitude_from_speed,
     eq4_phase,
+    eq4_phase_j2,
     eq4_speed,
     propagate,
     radius_from_speed,
@@ -144,6 +145,10 @@ def planned_states(plan: Plan, problem: PhasingProblem, samples_per_interval: in
     trapezoid on the nodes alone misses it by 1e-5 at 30 intervals; on 16 samples per interval
     the two agree to the planner's own RK4 error (3e-10 at the paper's 150 intervals, 2 RK4
     steps each). Only differences of phases enter any score; satellite 0's starts at 0.
+
+    With the planning-model corrections the exact solutions hold the co-rotation factor F at
+    each interval's start speed (IPOPT's RK4 follows F(v): they differ by F's change over an
+    interval, ~1e-6 of the drag) and add the J2 phase `eq4_phase_j2` (exact).
     """
     sc = problem.spacecraft
     if not (plan.method == "optimal" and "node_times_s" in plan.info):
@@ -156,12 +161,21 @@ def planned_states(plan: Plan, problem: PhasingProblem, samples_per_interval: in
     node_areas = np.atleast_2d(np.asarray(plan.areas_m2, dtype=float))
     t_f = float(nodes[-1])
     rho = float(problem.density(np.array([problem.initial_altitude_m]), t_f)[0])
-    model = (rho, sc.drag_coefficient, sc.mass_kg)
+
+    def model(v0):  # (rho, C_D, m) of Eq 4 from a state: F(v0) on rho with the co-rotation
+        return (rho * problem.drag_factor(v0) if problem.corotating_atmosphere else rho,
+                sc.drag_coefficient, sc.mass_kg)
+
+    def phase_swept(v0, dt, area):
+        phase = eq4_phase(v0, dt, area, *model(v0))
+        if problem.j2_drift:
+            phase = phase + eq4_phase_j2(v0, dt, area, *model(v0), problem.inclination_rad)
+        return phase
 
     def swept(v0, dt, area):  # (speeds, angles swept) of every satellite dt >= 0 after a state
-        v = eq4_speed(v0, dt, area, *model)
+        v = eq4_speed(v0, dt, area, *model(v0))
         v[:, 0] = v0[:, 0]  # the state itself, not Eq 4's rounding of it at dt = 0
-        return v, eq4_phase(v0, dt, area, *model)
+        return v, phase_swept(v0, dt, area)
 
     def separations(theta0, phase):  # successive separations from theta0 plus the angles swept
         return theta0 + phase[:-1] - phase[1:]
@@ -177,7 +191,7 @@ def planned_states(plan: Plan, problem: PhasingProblem, samples_per_interval: in
         thetas.append(separations(node_thetas[:, k:k + 1], phase))
         phase0.append(start_phase0 + phase[0])
         areas.append(np.repeat(area, dt.size, axis=1))
-        start_phase0 += float(eq4_phase(node_speeds[0, k], nodes[k + 1] - nodes[k], area[0, 0], *model))
+        start_phase0 += float(phase_swept(node_speeds[0, k], nodes[k + 1] - nodes[k], area[0, 0]))
     coast = time_grid([], problem.horizon_s, problem.step_s)
     coast = np.concatenate([[t_f], coast[coast > t_f + 1e-6]])
     v, phase = swept(node_speeds[:, -1:], coast[None, :] - t_f, sc.area_min_m2)

@@ -12,6 +12,12 @@ Eqs 6 and 7 are printed for a pair of satellites. Both are linear in the per-sat
 Densities are callables ``rho(altitude_m, t_s)`` that accept a numpy array of altitudes; the three
 Figure 2 variants are `ConstantDensity`, any atmosphere callable (evaluated once per step at the
 step's start state), and `ExponentialDensity` (which is one such callable).
+
+Planning-model corrections (`PhasingProblem.corotating_atmosphere`, `.j2_drift`; default off,
+equations in `planners.corrections`): the drag of Eq 8 is multiplied by the co-rotating
+atmosphere's orbit-averaged factor F(v), and the phase advances at the J2 secular rate of the
+mean argument of latitude N(v) = n g(a) instead of n = v^3 / mu (Eq 2), so Eq 7's rate is
+dN/dt = (dn/dt) G(a). Both are evaluated at each satellite's state (r = mu / v^2).
 """
 
 from __future__ import annotations
@@ -24,9 +30,13 @@ import numpy as np
 
 from ...config.constants import EARTH_MU_M3_S2 as MU_EARTH_M3_S2
 from ...config.constants import WGS84_EQUATORIAL_RADIUS_M as EARTH_RADIUS_M
-
-J2_EARTH = 1.08262668e-3  # unnormalised, EGM96
-
+from ..corrections import (  # noqa: F401  (J2_EARTH: its old home)
+    J2_EARTH,
+    corotation_drag_factor,
+    j2_arglat_coefficient_m2,
+    j2_arglat_rate_factor,
+    j2_drift_gradient_factor,
+)
 
 # --- circular-orbit relations (Eq 2) --------------------------------------------------------
 
@@ -91,6 +101,19 @@ def eq4_phase(v0_m_s, t_s, area_m2, density_kg_m3, drag_coefficient, mass_kg):
     """
     cvt = 0.5 * drag_coefficient * area_m2 * density_kg_m3 * v0_m_s * t_s / mass_kg
     return np.power(v0_m_s, 3) * t_s * (2 - cvt) / (2 * MU_EARTH_M3_S2 * np.square(1 - cvt))
+
+
+def eq4_phase_j2(v0_m_s, t_s, area_m2, density_kg_m3, drag_coefficient, mass_kg, inclination_rad):
+    """The J2 part of the phase swept in t under Eq 4 (rad): int n (g(a) - 1) dt, exact.
+
+    n (g - 1) = K v^7 with K = (3/2) J2 R_E^2 (4 cos^2 i - 1) / mu^3 (`corrections`), and with
+    x = 1 - c v0 t, int v^7 dt = v0^7 t (1 + x + ... + x^5) / (6 x^6), as `eq4_phase` free of
+    cancellation; c = 0 gives K v0^7 t.
+    """
+    k = j2_arglat_coefficient_m2(inclination_rad) / MU_EARTH_M3_S2**3
+    x = 1 - 0.5 * drag_coefficient * area_m2 * density_kg_m3 * v0_m_s * t_s / mass_kg
+    return k * np.power(v0_m_s, 7) * t_s * (
+        1 + x * (1 + x * (1 + x * (1 + x * (1 + x))))) / (6 * np.power(x, 6))
 
 
 def eq5_speed_step(speed_m_s, area_m2, density_kg_m3, dt_s, drag_coefficient, mass_kg):
@@ -206,10 +229,12 @@ class PhasingProblem:
     n_sat: int = 5
     theta_target_deg: float = 20.0
     initial_altitude_m: float = 400e3
-    inclination_deg: float = 51.6  # ISS deployment; enters only the RAAN-spread estimate
+    inclination_deg: float = 51.6  # ISS deployment; the RAAN-spread estimate and the corrections
     horizon_days: float = 60.0
     density: Callable = field(default_factory=ConstantDensity)
     step_s: float = 5550.0
+    corotating_atmosphere: bool = False  # drag x F(v), `corrections.corotation_drag_factor`
+    j2_drift: bool = False  # phase rate n g(a), `corrections.j2_arglat_rate_factor`
 
     def __post_init__(self):
         if self.n_sat < 2:
@@ -228,6 +253,37 @@ class PhasingProblem:
     @property
     def initial_speed_m_s(self) -> float:
         return float(speed_from_altitude(self.initial_altitude_m))
+
+    @property
+    def inclination_rad(self) -> float:
+        return math.radians(self.inclination_deg)
+
+    def drag_factor(self, speed_m_s):
+        """F(v) with `corotating_atmosphere`, else 1: the factor on Eq 8's drag. Arithmetic
+        only (r = mu / v^2), so CasADi speeds work too."""
+        if not self.corotating_atmosphere:
+            return 1.0
+        return corotation_drag_factor(speed_m_s, MU_EARTH_M3_S2 / speed_m_s**2, self.inclination_rad)
+
+    def phase_rate(self, speed_m_s):
+        """The phase rate: Eq 2's n = v^3 / mu, times g(a) with `j2_drift`."""
+        n = mean_motion(speed_m_s)
+        if not self.j2_drift:
+            return n
+        return n * j2_arglat_rate_factor(MU_EARTH_M3_S2 / speed_m_s**2, self.inclination_rad)
+
+    def drift_gradient(self, speed_m_s):
+        """G(a) with `j2_drift`, else 1: the factor on Eq 7's dn/dt (dN/dv = (dn/dv) G)."""
+        if not self.j2_drift:
+            return 1.0
+        return j2_drift_gradient_factor(MU_EARTH_M3_S2 / speed_m_s**2, self.inclination_rad)
+
+    def effective_density(self, speed_m_s, t_s):
+        """rho F(v): the model's density at the satellites' altitudes times the drag factor."""
+        rho = self.density(altitude_from_speed(speed_m_s), t_s)
+        if not self.corotating_atmosphere:
+            return rho
+        return rho * self.drag_factor(speed_m_s)
 
 
 @dataclass(frozen=True)
@@ -287,13 +343,15 @@ def propagate(problem: PhasingProblem, breaks_s, areas_m2, until_s: float) -> Ta
     nn = np.empty_like(v)
     v[:, 0] = problem.initial_speed_m_s
     phi[:, 0] = 0.0
-    nn[:, 0] = mean_motion(v[:, 0])
+    nn[:, 0] = problem.phase_rate(v[:, 0])
     dts = np.diff(times)
     cd, m = sc.drag_coefficient, sc.mass_kg
     for k, dt in enumerate(dts):
         vk = v[:, k]
-        rho = problem.density(altitude_from_speed(vk), times[k])
+        rho = problem.effective_density(vk, times[k])
         ndot = mean_motion_rate(vk, areas[:, k], rho, cd, m)
+        if problem.j2_drift:
+            ndot = ndot * problem.drift_gradient(vk)
         v[:, k + 1] = eq5_speed_step(vk, areas[:, k], rho, dt, cd, m)
         phi[:, k + 1] = eq6_phase_step(phi[:, k], nn[:, k], ndot, dt)
         nn[:, k + 1] = eq7_rate_step(nn[:, k], ndot, dt)

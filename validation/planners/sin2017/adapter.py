@@ -10,6 +10,10 @@ plan in (the MPC's plant). arglat_deg = the
 fleet's initial argument of latitude + omega_base t + dtheta_i (the model's absolute angle
 theta_i), sma_km = r_earth + altitude on the model's own sphere, i.e. (r0 + dr_i) / 1000 with r0
 the scenario's semi-major axis, so the planned drop is the model's.
+
+`planner.density_kg_m3`, when given, replaces the Harris-Priester table by that one density (the
+atmosphere of a constant-density replay); `planner.options` `corotating_atmosphere`, `j2_drift`,
+`j2_mean_start` are the planning-model corrections (`planners.corrections`), default off.
 """
 
 from __future__ import annotations
@@ -50,14 +54,25 @@ def sin2017_params(scenario: Scenario):
             duration_days=horizon_days(scenario),
             eps_theta_deg=float(opts["eps_theta_deg"]),
             eps_omega_rad_s=float(opts["eps_omega_rad_s"]),
-            altitude0_m=orbit.semi_major_axis_km * 1e3 - base.r_earth_m,
+            altitude0_m=_start_radius_m(scenario, opts) - base.r_earth_m,
             inclination_rad=math.radians(orbit.inclination_deg),
             cd=sc.drag_coefficient, mass_kg=sc.mass_kg,
-            area_min_m2=sc.area_nominal_m2, area_max_m2=sc.area_max_m2)
+            area_min_m2=sc.area_nominal_m2, area_max_m2=sc.area_max_m2,
+            corotating_atmosphere=opts["corotating_atmosphere"], j2_drift=opts["j2_drift"],
+            density_constant_kg_m3=scenario.planner.density_kg_m3)
     except ValueError as exc:
         raise InputError("planner", str(exc), "use a whole number of days and valid tolerances") from None
     _check_model_range(p)
     return p, opts
+
+
+def _start_radius_m(scenario: Scenario, opts: dict) -> float:
+    """The model's start radius: the scenario's semi-major axis, or its J2 mean value with
+    `j2_mean_start` (`corrections.mean_start_radius_m`)."""
+    from ..corrections import mean_start_radius_m
+
+    radius_m = scenario.fleet.orbit.semi_major_axis_km * 1e3
+    return mean_start_radius_m(scenario.fleet.orbit, radius_m) if opts["j2_mean_start"] else radius_m
 
 
 def _check_model_range(p) -> None:

@@ -18,6 +18,16 @@ spare, and the common part ``w_base * t`` never enters a difference.
 
 All functions are pure; `drag_sensitivities` and `step_deviations` use arithmetic only so the NLP
 can call them with CasADi symbols.
+
+Planning-model options (`Sin2017Params`, default off; equations in `planners.corrections`), all
+in `drag_sensitivities` and the base rate, so the LP, MPC and NLP share them:
+`corotating_atmosphere` replaces the first-order v_rel^2 = r^2 (w - w_E cos i)^2 by the
+orbit-averaged v^2 F (which adds the latitude variation of |w_E x r|^2: +1.1e-3 at 475 km polar,
+where the first-order term vanishes); `j2_drift` makes w the J2 secular rate of the mean argument
+of latitude, n g(r), so S^W = (dw/dr) S^R gains G(r) (-3.3e-3 there); drag then uses the
+two-body speed sqrt(mu / r) rather than r w. `density_constant_kg_m3` replaces the
+Harris-Priester table by one density (`planner.density_kg_m3`), the atmosphere of a
+constant-density replay.
 """
 
 from __future__ import annotations
@@ -30,6 +40,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ...config.constants import EARTH_MU_M3_S2
+from ..corrections import corotation_drag_factor, j2_arglat_rate_factor, j2_drift_gradient_factor
 from .density import density_kg_m3, scale_height_m, table
 
 
@@ -51,6 +62,9 @@ class Sin2017Params:
     mu_m3_s2: float = EARTH_MU_M3_S2
     r_earth_m: float = 6371e3
     omega_earth_rad_s: float = 7.2921150e-5
+    corotating_atmosphere: bool = False
+    j2_drift: bool = False
+    density_constant_kg_m3: float | None = None  # None: the simplified Harris-Priester table
 
     def __post_init__(self):
         if self.n_sat < 2:
@@ -83,18 +97,36 @@ class Sin2017Params:
 
     @property
     def omega0_rad_s(self) -> float:
-        return math.sqrt(self.mu_m3_s2 / self.r0_m**3)
+        n = math.sqrt(self.mu_m3_s2 / self.r0_m**3)
+        return n * j2_arglat_rate_factor(self.r0_m, self.inclination_rad) if self.j2_drift else n
+
+    def density_kg_m3(self, altitude_m):
+        """The model's density at altitude(s) above its sphere: the table, or the constant."""
+        if self.density_constant_kg_m3 is None:
+            return density_kg_m3(altitude_m)
+        return np.full(np.shape(altitude_m), self.density_constant_kg_m3)
 
 
 def drag_sensitivities(r_m, omega_rad_s, rho_kg_m3, p: Sin2017Params):
     """(S^R, S^W): rates of r [m/s] and w [rad/s^2] per m^2 of area (Sin 2017, from Vallado).
 
-    Works on floats, numpy arrays and CasADi expressions alike.
+    Works on floats, numpy arrays and CasADi expressions alike. Options: module docstring.
     """
-    v_rel = r_m * (omega_rad_s - p.omega_earth_rad_s * math.cos(p.inclination_rad))
-    k = (p.cd / p.mass_kg) * rho_kg_m3 * v_rel**2
+    if not (p.corotating_atmosphere or p.j2_drift):
+        v_rel = r_m * (omega_rad_s - p.omega_earth_rad_s * math.cos(p.inclination_rad))
+        v_rel2 = v_rel**2
+    else:
+        # w carries g(r) with j2_drift; the drag's speed is the two-body one
+        v = (p.mu_m3_s2 / r_m) ** 0.5
+        if p.corotating_atmosphere:
+            v_rel2 = v**2 * corotation_drag_factor(v, r_m, p.inclination_rad, p.omega_earth_rad_s)
+        else:
+            v_rel2 = (v - r_m * p.omega_earth_rad_s * math.cos(p.inclination_rad)) ** 2
+    k = (p.cd / p.mass_kg) * rho_kg_m3 * v_rel2
     s_r = -k * (r_m**3 / p.mu_m3_s2) ** 0.5
     s_w = 1.5 * k / r_m
+    if p.j2_drift:
+        s_w = s_w * j2_drift_gradient_factor(r_m, p.inclination_rad)
     return s_r, s_w
 
 
@@ -163,7 +195,7 @@ def plant_step(state: FleetState, u_m2, p: Sin2017Params) -> FleetState:
     """The discrete nonlinear model as a plant: apply one day of areas u (one per satellite)."""
     dr, dw, dth, _, _ = step_deviations(state.dr_m, state.domega_rad_s, state.dtheta_rad,
                                         np.asarray(u_m2, float), state.r_base_m,
-                                        state.omega_base_rad_s, density_kg_m3, p)
+                                        state.omega_base_rad_s, p.density_kg_m3, p)
     return replace(state, dr_m=dr, domega_rad_s=dw, dtheta_rad=dth,
                    elapsed_s=state.elapsed_s + p.dt_s)
 
@@ -191,7 +223,7 @@ def propagate(state: FleetState, u_m2: np.ndarray, p: Sin2017Params) -> Trajecto
         (out["dr"][:, k + 1], out["dw"][:, k + 1], out["dth"][:, k + 1],
          s_r[:, k], s_w[:, k]) = step_deviations(out["dr"][:, k], out["dw"][:, k],
                                                  out["dth"][:, k], u[:, k], state.r_base_m,
-                                                 state.omega_base_rad_s, density_kg_m3, p)
+                                                 state.omega_base_rad_s, p.density_kg_m3, p)
     return Trajectory(out["dr"], out["dw"], out["dth"], s_r, s_w)
 
 

@@ -58,9 +58,12 @@ def _daily_step(p: Sin2017Params, r_base_m: float, omega_base_rad_s: float,
     """
     h, log_rho = log_density_knots()
     xr, xw, xt, u = (ca.SX.sym(name) for name in ("xr", "xw", "xt", "u"))
+    if p.density_constant_kg_m3 is None:
+        density = lambda alt: ca.exp(ca.pw_lin(alt, ca.DM(h), ca.DM(log_rho)))  # noqa: E731
+    else:
+        density = lambda alt: p.density_constant_kg_m3  # noqa: E731
     nr, nw, nt, _, _ = step_deviations(
-        xr * DR_UNIT_M, xw * DW_UNIT_RAD_S, xt, u, r_base_m, omega_base_rad_s,
-        lambda alt: ca.exp(ca.pw_lin(alt, ca.DM(h), ca.DM(log_rho))), p)
+        xr * DR_UNIT_M, xw * DW_UNIT_RAD_S, xt, u, r_base_m, omega_base_rad_s, density, p)
     one = ca.Function("step", [xr, xw, xt, u], [nr / DR_UNIT_M, nw / DW_UNIT_RAD_S, nt])
     return one.map(n_sat)
 
