@@ -90,7 +90,7 @@ def test_every_option_of_every_command_has_help_stating_its_default():
 
 def test_help_names_the_exit_codes():
     text = cli.build_parser().format_help()
-    for code in ("0", "1", "2", "130"):
+    for code in ("0", "1", "2", "130", "141", "143"):
         assert re.search(rf"^  {code} +\S", text, re.M), text
 
 
@@ -328,3 +328,41 @@ def test_ctrl_c_in_a_nightly_prints_one_line_and_exits_130(tmp_path):
                      "them"], err
     assert (out / "long.partial" / "key.json").is_file()  # resumable
     assert not (out / "summary.json").exists()
+
+
+# --- signals and pipes ---------------------------------------------------------------------
+
+def test_sigterm_is_an_interruption_not_a_jvm_crash(tmp_path):
+    """`kill` or `timeout` used to crash the JVM's signal thread (JPype calling into Python
+    without the GIL): exit 134 and an hs_err_pid*.log in the user's folder."""
+    scenario = _scenario(tmp_path / "long.yaml", duration_days=365, sample_step_s=600,
+                         execution={"threads": 1})
+    proc = subprocess.Popen([sys.executable, "-m", "validation", "run", str(scenario), "--out",
+                             str(tmp_path / "long")], cwd=tmp_path, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, env=_env())
+    try:
+        key = tmp_path / "long.partial" / "key.json"
+        deadline = time.monotonic() + 120
+        while not key.is_file() and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.2)
+        time.sleep(2)  # the JVM's signal thread is up and satellites propagate
+        proc.send_signal(signal.SIGTERM)
+        code = proc.wait(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    err = proc.stderr.read()
+    assert code == 143, err
+    assert [ln for ln in err.splitlines() if ln.strip()] == [
+        "dragval: terminated; finished pieces are kept and the next run resumes them"], err
+    assert not list(tmp_path.glob("hs_err_pid*.log"))
+    assert key.is_file() and not (tmp_path / "long").exists()
+
+
+def test_a_reader_that_leaves_early_gets_no_traceback():
+    proc = subprocess.Popen([sys.executable, "-m", "validation", "schema"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, env=_env())
+    proc.stdout.close()  # before dragval writes: its first write meets a closed pipe
+    code = proc.wait(timeout=60)
+    err = proc.stderr.read().decode()
+    assert code == 141 and "Traceback" not in err and "BrokenPipe" not in err, (code, err)

@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -18,7 +19,9 @@ EXIT_STATUS = """exit status:
   0    success
   1    the run failed; nightly: a metric regressed or a scenario failed
   2    bad input: one line on stderr naming the field and the fix, nothing written
-  130  interrupted (Ctrl-C): one line; finished satellites are kept and resumed"""
+  130  interrupted (Ctrl-C): one line; finished satellites are kept and resumed
+  143  terminated (SIGTERM: kill, timeout, a scheduler): the same as 130
+  141  the output pipe closed early (e.g. `| head`): no traceback"""
 
 
 def _cmd_schema(args) -> int:
@@ -324,17 +327,37 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM (a scheduler, `timeout`, `kill`), handled like ^C."""
+
+
+def _on_sigterm(signum, frame):
+    raise _Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if argv is None:  # the real command: its process, its signals
+        # Without a Python handler the JVM's signal thread met SIGTERM by calling into Python
+        # without the GIL (JPype's interruptPy) and crashed the process with an hs_err file
+        # in the user's folder; with one, SIGTERM is an interruption like ^C.
+        signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         return args.func(args)
     except InputError as exc:
         print(f"dragval: error: {exc.one_line()}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
-        print("dragval: interrupted; finished pieces are kept and the next run resumes them",
-              file=sys.stderr, flush=True)
+    except BrokenPipeError:
+        # `dragval schema | head`: the reader left; no traceback, and no second error when
+        # Python flushes stdout at exit
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
+    except KeyboardInterrupt as exc:
+        terminated = isinstance(exc, _Terminated)
+        print(f"dragval: {'terminated' if terminated else 'interrupted'}; finished pieces are "
+              "kept and the next run resumes them", file=sys.stderr, flush=True)
+        code = 128 + (signal.SIGTERM if terminated else signal.SIGINT)
         if argv is None:  # the real command, not a caller in this process
             # Propagation threads are inside the JVM and cannot be interrupted; a normal exit
             # would wait for them and then shut the JVM down under them (and under the progress
@@ -344,8 +367,8 @@ def main(argv: list[str] | None = None) -> int:
 
             RunLock.release_all()
             sys.stdout.flush()
-            os._exit(130)
-        return 130
+            os._exit(code)
+        return code
 
 
 if __name__ == "__main__":
