@@ -8,6 +8,7 @@ numerical quadrature), the options-off behaviour bit for bit against the code be
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -274,3 +275,21 @@ def test_exact_solutions_with_corrections_follow_the_optimal_control_model():
     # F is held at v0 over the interval (it moves by ~4e-5 of itself in two days at maximum area)
     np.testing.assert_allclose(speeds - v0, SPEED_SCALE_M_S * x1[:2], rtol=1e-4)
     assert np.degrees(phases[0] - phases[1]) == pytest.approx(x1[2], rel=1e-4)
+
+
+def test_adapters_pass_the_options_and_the_mean_start():
+    from validation import load_scenario
+    from validation.planners.adapters import li_mason_problem
+    from validation.planners.sin2017.adapter import sin2017_params
+
+    scenarios = Path(__file__).resolve().parents[2] / "scenarios"
+    paper, _ = li_mason_problem(load_scenario(scenarios / "li_mason_2014_sbb_hbt.yaml")[0])
+    landing, _ = li_mason_problem(load_scenario(scenarios / "li_mason_2014_sbb_hbt_landing.yaml")[0])
+    assert (paper.corotating_atmosphere, paper.j2_drift, paper.initial_altitude_m) == (False, False, 400e3)
+    assert landing.corotating_atmosphere and landing.j2_drift
+    assert paper.initial_altitude_m - landing.initial_altitude_m == pytest.approx(5986.0, abs=1.0)
+    p, _ = sin2017_params(load_scenario(scenarios / "sin_2017_n5_lp.yaml")[0])
+    q, _ = sin2017_params(load_scenario(scenarios / "sin_2017_n5_lp_landing.yaml")[0])
+    assert p.density_constant_kg_m3 is None and not (p.corotating_atmosphere or p.j2_drift)
+    assert q.density_constant_kg_m3 == 5.9616e-13 and q.corotating_atmosphere and q.j2_drift
+    assert p.r0_m - q.r0_m == pytest.approx(9649.85, abs=0.01)

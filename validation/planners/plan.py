@@ -21,9 +21,10 @@ to [0, 360). It is the fleet's common initial argument of latitude (`fleet.orbit
 arg_latitude_deg`) plus the along-track angle the planner's model integrates, mean motion
 included (Li & Mason: the Taylor phase phi_k, or the optimal-control separations theta_i =
 phi_i - phi_{i+1} summed below satellite 0's integrated mean motion; Sin 2017: theta_i =
-omega_base t + dtheta_i). The models are Keplerian: beside a replay the absolute angle drifts by
-the J2 secular rate they ignore (degrees per day, the same for every satellite), so compare
-*differences* between satellites (successive separations), as `runs.comparison` does.
+omega_base t + dtheta_i). The papers' models are Keplerian: beside a replay the absolute angle
+drifts by the J2 secular rate they ignore (degrees per day, the same for every satellite; with
+`planner.options.j2_drift` the models carry it), so compare *differences* between satellites
+(successive separations), as `runs.comparison` does.
 
 `sma_km` is the radius of the model's circular orbit: Li & Mason's mu / v^2; Sin 2017's
 r_earth + altitude on its own 6371 km sphere, which starts at the scenario's semi-major axis, so
