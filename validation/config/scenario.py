@@ -414,7 +414,8 @@ class Planner(_Strict):
     horizon_days: float | None = Field(None, gt=0, le=3650,
                                        description="planning horizon, days; default duration_days")
     density_kg_m3: float | None = Field(None, gt=0, lt=1e-6, description=(
-        "the planner's constant density (Li & Mason), kg/m³; default 2.5e-12"))
+        "the planner's constant density, kg/m³; default: Li & Mason 2.5e-12, Sin 2017 its "
+        "Harris-Priester minimum column"))
     options: dict[str, Union[float, int, str, bool]] = Field({}, description=(
         "the method's own constants, typed and bounded per method (units in their names), e.g. "
         "n_intervals, rk4_substeps, step_s (Li & Mason); eps_theta_deg, eps_omega_rad_s, lp_method "
