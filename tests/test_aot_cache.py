@@ -54,6 +54,15 @@ def test_a_missing_cache_is_not_built_from_a_test_session(monkeypatch, tmp_path)
     assert not list(tmp_path.iterdir())
 
 
+def test_the_training_scenario_is_a_valid_scenario(tmp_path):
+    # the builder's training run fails silently, and then never again for that key
+    from validation import load_scenario
+
+    (tmp_path / "train.yaml").write_text(runtime.AOT_TRAINING_SCENARIO)
+    scenario, _ = load_scenario(tmp_path / "train.yaml")
+    assert [d.label for d in scenario.truth.density] == ["constant", "nrlmsise00"]
+
+
 def _env(cache: Path, **extra) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in ("DRAGVAL_AOT", runtime.AOT_OUTPUT_ENV)}
     return {**env, "XDG_CACHE_HOME": str(cache), **extra}
@@ -100,3 +109,10 @@ def test_the_cache_changes_no_bit_and_a_corrupt_one_is_dropped_silently(tmp_path
                           capture_output=True, text=True)
     assert done.returncode == 0 and "aot" not in (done.stdout + done.stderr).lower()
     assert "sharing" not in done.stderr  # vm.info, which _aot_check reads: not mapped
+
+
+def test_a_failed_training_leaves_no_cache_and_marks_the_key(tmp_path, monkeypatch):
+    monkeypatch.setenv("OREKIT_DATA", str(tmp_path / "missing"))  # the training run exits 2
+    target = tmp_path / "k.aot"
+    assert runtime.build_aot_cache(target) is False
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["k.refused"]

@@ -504,12 +504,14 @@ def _spawn_builder(path: Path, lock: Path, parent: int) -> None:
 def build_aot_cache(target: str | Path, lock: str | Path | None = None, wait_pid: int | None = None,
                     timeout_s: float = 1800.0) -> bool:
     """Train and write the AOT cache `target` (atomically: a run sees it whole or not at all);
-    True when written. Waits for process `wait_pid` to end first. Runs niced, in the background."""
+    True when written; otherwise marks the key refused. The background builder (`wait_pid`, the
+    run that started it) waits for that run to end and trains niced."""
     target, lock = Path(target), Path(lock) if lock else None
-    try:
-        os.nice(10)
-    except OSError:
-        pass
+    if wait_pid:
+        try:
+            os.nice(10)
+        except OSError:
+            pass
     tmp = target.with_name(f"{target.name}.tmp{os.getpid()}")
     work = Path(tempfile.mkdtemp(prefix="dragval-aot-"))
     try:
@@ -524,14 +526,21 @@ def build_aot_cache(target: str | Path, lock: str | Path | None = None, wait_pid
         if tmp.is_file() and tmp.stat().st_size > 0:
             os.replace(tmp, target)
             return True
-        return False
     except (OSError, subprocess.SubprocessError):
-        return False
+        pass
     finally:
         tmp.unlink(missing_ok=True)
+        tmp.with_name(tmp.name + ".config").unlink(missing_ok=True)  # the JVM's, if killed
         shutil.rmtree(work, ignore_errors=True)
         if lock is not None:
             lock.unlink(missing_ok=True)
+    # A training that fails would fail again: mark the key so that runs stop starting builders
+    # for it (any change to the JVM, the jars or the options makes a new key).
+    try:
+        target.with_suffix(".refused").touch()
+    except OSError:
+        pass
+    return False
 
 
 def _alive(pid: int) -> bool:
