@@ -238,7 +238,8 @@ def with_increments(table: pd.DataFrame) -> pd.DataFrame:
     return table
 
 
-def _markdown(table: pd.DataFrame) -> str:
+def markdown(table: pd.DataFrame) -> str:
+    """budget.md from the budget table (budget.csv's columns)."""
     head = ("| plan | rung | adds | worst err (deg) | RMS err (deg) | worst vs plan (deg) | "
             "altitude spent (km) | Δ worst | Δ RMS | Δ vs plan | Δ altitude | start mean a (km) |")
     lines = [head, "|" + "---|" * 12]
@@ -247,10 +248,11 @@ def _markdown(table: pd.DataFrame) -> str:
         return "" if pd.isna(x) else format(x, fmt)
 
     for r in table.itertuples(index=False):
-        lines.append(f"| {r.plan} | {r.rung} | {r.term or r.title} | {f(r.worst_error_deg, '.3f')} | "
-                     f"{f(r.rms_error_deg, '.3f')} | {f(r.worst_vs_plan_deg, '.3f')} | "
-                     f"{f(r.altitude_spent_km, '.3f')} | {f(r.d_worst_error_deg, '+.3f')} | "
-                     f"{f(r.d_rms_error_deg, '+.3f')} | {f(r.d_worst_vs_plan_deg, '+.3f')} | "
+        # angles to 4 significant digits: rung 0 is 1e-4 deg from the plan, rung 5 hundreds
+        lines.append(f"| {r.plan} | {r.rung} | {r.term or r.title} | {f(r.worst_error_deg, '.4g')} | "
+                     f"{f(r.rms_error_deg, '.4g')} | {f(r.worst_vs_plan_deg, '.4g')} | "
+                     f"{f(r.altitude_spent_km, '.3f')} | {f(r.d_worst_error_deg, '+.4g')} | "
+                     f"{f(r.d_rms_error_deg, '+.4g')} | {f(r.d_worst_vs_plan_deg, '+.4g')} | "
                      f"{f(r.d_altitude_spent_km, '+.3f')} | {f(r.start_mean_sma_km, '.3f')} |")
     return "\n".join(lines) + "\n"
 
@@ -308,7 +310,7 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     table = with_increments(pd.DataFrame(rows))
     out.mkdir(parents=True, exist_ok=True)
     table.to_csv(out / "budget.csv", index=False)
-    (out / "budget.md").write_text(_markdown(table))
+    (out / "budget.md").write_text(markdown(table))
     for plan_id, group in table.groupby("plan", sort=False):
         plot_plan(out / f"budget_{plan_id}.png", group.reset_index(drop=True))
     _replay_manifest(out, used)
