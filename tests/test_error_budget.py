@@ -71,6 +71,16 @@ def test_each_rung_adds_one_term(path):
             assert _terms_changed(rungs[of].truth, rungs[key].truth) == {"density law"}
 
 
+def test_a_sin_plan_in_constant_density_starts_from_it():
+    scenario, _ = load_scenario(ROOT / "scenarios" / "sin_2017_n5_mpc.yaml")
+    planner = scenario.planner.model_copy(update={"density_kg_m3": 5.9616e-13})
+    rungs = eb.ladder(scenario.model_copy(update={"planner": planner}))
+    (law,) = rungs[0].truth.density
+    assert (law.mode, law.rho_kg_m3, law.co_rotating) == ("constant", 5.9616e-13, False)
+    # the scenario's constant case is then the planner's law: no branch to swap it in
+    assert [r.key for r in rungs] == ["0", "1", "2", "3", "4", "5"]
+
+
 SHORT = {"name": "lm_short", "epoch": "2014-02-11T00:00:00Z", "duration_days": 10,
          # the Taylor step: Orekit's samples fall on the plan's regular nodes
          "sample_step_s": 5550,

@@ -92,8 +92,14 @@ def planner_density(scenario: Scenario):
 
     Li & Mason: the Taylor model's callable (its constant rho, or an exponential law, above the
     6378.137 km sphere); Sin 2017: the simplified Harris-Priester minimum column above the
-    recreation's 6371 km sphere."""
+    recreation's 6371 km sphere, or `planner.density_kg_m3` where given (it replaces the table).
+    Planning-model corrections (`planner.options` corotating_atmosphere, j2_drift,
+    j2_mean_start) put a term of a later rung into the plan: rung 0 then no longer reproduces
+    it, and the ladder shows by how much."""
     if scenario.planner.method not in LI_MASON_METHODS:
+        if scenario.planner.density_kg_m3 is not None:
+            return ConstantDensity(mode="constant", rho_kg_m3=scenario.planner.density_kg_m3,
+                                   co_rotating=False)
         return HarrisPriesterMinDensity(mode="harris-priester-min", co_rotating=False)
     law = li_mason_problem(scenario)[0].density
     if isinstance(law, taylor.ConstantDensity):
