@@ -2,7 +2,7 @@
 case, dragval at the reference's integrator against benchmarks/crosscheck_orekit.py, a
 plain-Orekit propagation that shares no code with dragval, compared through their OEM files.
 
-~35 s on an idle machine (33 s CPU): two JVM starts, one satellite-day on each side."""
+46 s on the shared 2-core machine (30 s CPU): two JVM starts, one satellite-day on each side."""
 
 import json
 import subprocess
