@@ -77,7 +77,7 @@ BRANCHES = {"1c": "1", "4c": "4"}
 
 @dataclass(frozen=True)
 class Rung:
-    """One truth model of the ladder: `key` names it ("0" ... "5", or BRANCH), `term` is what
+    """One truth model of the ladder: `key` names it ("0" ... "5", or one of BRANCHES), `term` is what
     it adds to the rung before it (`base`), `title` the whole model in words."""
 
     key: str
