@@ -179,7 +179,7 @@ def one_repeat(mode: str, work: Path) -> dict:
     if mode == "off":
         env["DRAGVAL_AOT"] = "0"
     else:
-        env.pop("DRAGVAL_AOT", None)
+        env["DRAGVAL_AOT"] = "1"  # opt-in
     res: dict = {"mode": mode}
     out = work / f"fresh_{mode}"
     load = _load()

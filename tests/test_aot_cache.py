@@ -1,6 +1,7 @@
-"""The JVM's ahead-of-time cache (runtime.py): keyed by the JVM, class path and options; off with
-DRAGVAL_AOT=0; a cache the JVM refuses (corrupt, garbage) costs nothing but itself; and a run
-with the cache writes the same trajectories, bit for bit, as a run without it."""
+"""The JVM's ahead-of-time cache (runtime.py): keyed by the JVM, class path and options; opt-in
+with DRAGVAL_AOT=1 (off when unset or 0); a cache the JVM refuses (corrupt, garbage) costs
+nothing but itself; and a run with the cache writes the same trajectories, bit for bit, as a
+run without it."""
 
 import json
 import os
@@ -41,8 +42,8 @@ def test_the_key_changes_with_the_jar_set_the_jvm_options_and_a_rebuilt_jar(tmp_
     assert runtime.aot_key(home, jars, ["-Xmx1g"]) != runtime.aot_key(home, jars[:1], ["-Xmx1g"])
 
 
-@pytest.mark.parametrize("value", ["0", "off", "no"])
-def test_dragval_aot_0_passes_no_cache_option(monkeypatch, value):
+@pytest.mark.parametrize("value", ["0", "off", "no", ""])
+def test_dragval_aot_0_passes_no_cache_option(monkeypatch, value):  # "" = unset: opt-in
     monkeypatch.setenv("DRAGVAL_AOT", value)
     monkeypatch.delenv(runtime.AOT_OUTPUT_ENV, raising=False)
     assert runtime._aot_options(None, runtime.jvm_args()) == ("off", None, [])
@@ -65,7 +66,7 @@ def test_the_training_scenario_is_a_valid_scenario(tmp_path):
 
 def _env(cache: Path, **extra) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in ("DRAGVAL_AOT", runtime.AOT_OUTPUT_ENV)}
-    return {**env, "XDG_CACHE_HOME": str(cache), **extra}
+    return {**env, "XDG_CACHE_HOME": str(cache), "DRAGVAL_AOT": "1", **extra}
 
 
 def _run(scenario: Path, out: Path, env: dict) -> tuple[bytes, dict, str]:

@@ -31,7 +31,7 @@ profiles, from a training run) takes part of that away. It lives in ``~/.cache/d
 options. When it is missing, a run's exit starts a detached background process that trains on a
 small built-in scenario and writes it; no run waits for it. A cache the JVM refuses (corrupt,
 another class path) is dropped with one debug line and the run goes on without it (the JVM
-checks the file's checksums: VerifySharedSpaces). ``DRAGVAL_AOT=0`` turns it off. The cache
+checks the file's checksums: VerifySharedSpaces). It is opt-in: ``DRAGVAL_AOT=1``. The cache
 changes no bit of a result: it holds class metadata and profiles, not arithmetic, and Java 17+
 arithmetic is strict whatever the JIT does. The manifest's ``runtime.aot`` says "used",
 "building", "refused" or "off", and ``runtime.startup_s`` what the start's phases cost.
@@ -384,7 +384,10 @@ _log = logging.getLogger(__name__)
 
 
 def aot_disabled() -> bool:
-    return os.environ.get("DRAGVAL_AOT", "").strip().lower() in ("0", "off", "no", "false")
+    # Opt-in: building the cache takes a detached background process after the user's run
+    # (a minute of CPU nobody asked for on a laptop or a CI runner) for ~5 % less CPU per fresh
+    # run and no better fresh/warm ratio (reports/benchmarks.md, "Cold start").
+    return os.environ.get("DRAGVAL_AOT", "").strip().lower() not in ("1", "on", "yes", "true")
 
 
 def _jpype_jar() -> Path:
