@@ -330,34 +330,7 @@ def test_ctrl_c_in_a_nightly_prints_one_line_and_exits_130(tmp_path):
     assert not (out / "summary.json").exists()
 
 
-# --- signals and pipes ---------------------------------------------------------------------
-
-def test_sigterm_is_an_interruption_not_a_jvm_crash(tmp_path):
-    """`kill` or `timeout` used to crash the JVM's signal thread (JPype calling into Python
-    without the GIL): exit 134 and an hs_err_pid*.log in the user's folder."""
-    scenario = _scenario(tmp_path / "long.yaml", duration_days=365, sample_step_s=600,
-                         execution={"threads": 1})
-    proc = subprocess.Popen([sys.executable, "-m", "validation", "run", str(scenario), "--out",
-                             str(tmp_path / "long")], cwd=tmp_path, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True, env=_env())
-    try:
-        key = tmp_path / "long.partial" / "key.json"
-        deadline = time.monotonic() + 120
-        while not key.is_file() and time.monotonic() < deadline and proc.poll() is None:
-            time.sleep(0.2)
-        time.sleep(2)  # the JVM's signal thread is up and satellites propagate
-        proc.send_signal(signal.SIGTERM)
-        code = proc.wait(timeout=60)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    err = proc.stderr.read()
-    assert code == 143, err
-    assert [ln for ln in err.splitlines() if ln.strip()] == [
-        "dragval: terminated; finished pieces are kept and the next run resumes them"], err
-    assert not list(tmp_path.glob("hs_err_pid*.log"))
-    assert key.is_file() and not (tmp_path / "long").exists()
-
+# --- pipes (signals: tests/test_run_folder.py) ---------------------------------------------
 
 def test_a_reader_that_leaves_early_gets_no_traceback():
     proc = subprocess.Popen([sys.executable, "-m", "validation", "schema"], stdout=subprocess.PIPE,

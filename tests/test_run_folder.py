@@ -248,7 +248,11 @@ def test_bad_thread_count_exits_2_before_anything_is_written(tmp_path, capsys, t
     assert sorted(os.listdir(tmp_path)) == ["tiny.yaml"]
 
 
-def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
+@pytest.mark.parametrize("sig, code, word", [(signal.SIGINT, 130, "interrupted"),
+                                             (signal.SIGTERM, 143, "terminated")])
+def test_ctrl_c_or_sigterm_prints_one_line_and_exits(tmp_path, sig, code, word):
+    """^C, and SIGTERM (kill, timeout, a scheduler), which used to crash the JVM's signal thread
+    (JPype calling into Python without the GIL: exit 134 and an hs_err_pid*.log here)."""
     # ~2 min of propagation with the helpers: far longer than the wait below, on any machine
     doc = _doc(duration_days=365, sample_step_s=600)
     scenario = _write(tmp_path / "long.yaml", doc)
@@ -263,18 +267,19 @@ def test_ctrl_c_prints_one_line_and_exits_130(tmp_path):
         while not key.is_file() and time.monotonic() < deadline:  # staged: JVM up, run keyed
             time.sleep(0.2)
         time.sleep(2)  # satellites propagating
-        proc.send_signal(signal.SIGINT)
-        code = proc.wait(timeout=120)
+        proc.send_signal(sig)
+        got = proc.wait(timeout=120)
     finally:
         if proc.poll() is None:
             proc.kill()
     err = proc.stderr.read()
-    assert code == 130, err
+    assert got == code, err
     lines = [ln for ln in err.splitlines() if ln.strip() and "%|" not in ln]
-    assert lines == ["dragval: interrupted; finished pieces are kept and the next run resumes "
+    assert lines == [f"dragval: {word}; finished pieces are kept and the next run resumes "
                      "them"], err
     assert not (tmp_path / "long").exists()
     assert not (tmp_path / ".long.lock").exists()
+    assert not list(tmp_path.glob("hs_err_pid*.log"))
     assert (tmp_path / "long.partial" / "key.json").is_file()  # resumable
 
 
