@@ -199,10 +199,11 @@ def test_positions_round_trip_in_km_within_float32(tiny, saved):
         assert 6600 < np.linalg.norm(got, axis=-1).min() < 6800   # in km, not metres
 
 
-def _blueprint(path, sent=1):
-    """The last of the `sent` default blueprints saved: views {id: {kind, name, origin,
-    corner, legend, y_range}}, containers {id: {kind, name, contents}} (ids 'view/…',
-    'container/…') and the entities with a visible time range."""
+def _blueprint(path, sent=1, which=-1):
+    """Blueprint `which` of the `sent` default blueprints saved (the file lists them in no
+    fixed order): views {id: {kind, name, origin, corner, legend, y_range}}, containers
+    {id: {kind, name, contents}} (ids 'view/…', 'container/…') and the entities with a visible
+    time range."""
     reader = RrdReader(path)
     assert len(reader.blueprints()) == sent
     views, containers, ranges = {}, {}, []
@@ -212,7 +213,7 @@ def _blueprint(path, sent=1):
                "ContainerBlueprint:display_name": "name",
                "ContainerBlueprint:container_kind": "kind",
                "ContainerBlueprint:contents": "contents"}
-    for ch in reader.stream(store=reader.blueprints()[-1]):
+    for ch in reader.stream(store=reader.blueprints()[which]):
         batch = ch.to_record_batch()
         entity = str(ch.entity_path).strip("/")
         if "VisibleTimeRanges:ranges" in batch.schema.names:
@@ -236,9 +237,9 @@ def _views_under(containers, views, item):
             _views_under(containers, views, child)]
 
 
-def _tabs(path, sent=1):
+def _tabs(path, sent=1, which=-1):
     """{tab name: [views inside]} of the one Tabs container."""
-    views, containers, _ = _blueprint(path, sent)
+    views, containers, _ = _blueprint(path, sent, which)
     tabs = [c for c in containers.values() if c["kind"] == 1]           # ContainerKind.Tabs
     assert len(tabs) == 1
     return {containers[c]["name"]: [views[v] for v in _views_under(containers, views, c)]
@@ -628,8 +629,12 @@ def test_streamed_planned_run_gets_its_plan_at_close(tiny, planned_dir, tmp_path
     for case in CASES:
         assert _ghosts(store, case).shape == (len(range(0, int(PLAN_END_S // 300) + 1, 2)), 2, 3)
     # the layout sent first (before any data) and the one sent at close, which the viewer shows
-    tabs, _ = _tabs(path, sent=2)
-    assert all(any("planned" in v["name"] for v in inside) for inside in tabs.values())
+    # (the rrd lists the two in no fixed order: the one naming the plan is the one from close)
+    layouts = [_tabs(path, sent=2, which=k)[0] for k in (0, 1)]
+    with_plan = [all(any("planned" in v["name"] for v in inside) for inside in t.values())
+                 for t in layouts]
+    assert sorted(with_plan) == [False, True]
+    tabs = layouts[with_plan.index(True)]
     # ... laid out as `dragval view` lays out the same data
     viewed = tmp_path / "viewed.rrd"
     view(planned_dir, save=viewed, decimate=2)
