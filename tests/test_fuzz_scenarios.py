@@ -227,8 +227,10 @@ def _check_one(folder: Path, example) -> None:
         COUNTS["malformed"] += 1
         message = "\n".join(lines)
         _assert_names_a_field(message, path, loaded)
-        if isinstance(direct, InputError) and loaded == content:
-            # the file says what the mapping said (when YAML gave the mapping back unchanged)
+        if isinstance(direct, InputError) and loaded == content and repr(loaded) == repr(content):
+            # the file says what the mapping said (when YAML gave the mapping back unchanged:
+            # equal is not enough, a datetime's fold=1 compares equal but YAML drops it and
+            # the message quotes the value)
             assert message == f"dragval: error: {direct.one_line()}"
         return
     assert code == 0, (code, lines)
