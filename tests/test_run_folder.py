@@ -394,3 +394,15 @@ def test_the_run_key_digests_the_files_a_scenario_names(tmp_path, orekit):
     assert second.inputs_digest != first.inputs_digest and not first.same_scenario_run(second)
     plain, plain_base = load_scenario(_write(tmp_path / "plain.yaml", _doc()))
     assert run_key(plain, plain_base).inputs_digest is None  # nothing named: no digest
+
+
+def test_a_jvm_crash_log_goes_to_the_temporary_folder_not_the_users(orekit):
+    """The JVM writes hs_err_pid<N>.log into the working directory unless told otherwise."""
+    import tempfile
+
+    from java.lang.management import ManagementFactory
+
+    args = [str(a) for a in ManagementFactory.getRuntimeMXBean().getInputArguments()]
+    (error_file,) = [a.split("=", 1)[1] for a in args if a.startswith("-XX:ErrorFile=")]
+    assert Path(error_file).parent == Path(tempfile.gettempdir())
+    assert "%p" in Path(error_file).name  # one file per process

@@ -420,7 +420,11 @@ def jvm_args() -> list[str]:
     itself; saying so up front silences Java 25's restricted-method warning on every start.
     DRAGVAL_JVM_ARGS (comma-separated) adds more, e.g. a garbage collector for benchmarking."""
     extra = os.environ.get("DRAGVAL_JVM_ARGS", "").split(",")
-    return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", *extra] if a.strip()]
+    # A JVM crash writes hs_err_pid<N>.log into the working directory by default: the user's
+    # folder, which a run must not touch. The system's temporary folder takes it instead.
+    crash_log = f"-XX:ErrorFile={Path(tempfile.gettempdir()) / 'dragval_hs_err_pid%p.log'}"
+    return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *extra]
+            if a.strip()]
 
 
 def aot_cache_path(helpers: Path | None, args: list[str] | None = None) -> Path:
