@@ -9,11 +9,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
 import pandas as pd
 
 from ..config.scenario import NominalSchedule, load_scenario
 from ..planners.adapters import li_mason_problem, plan_scenario
-from ..runs.comparison import Scoring, compare, scoring_for, separation_series
+from ..runs.comparison import Scoring, compare, ring_spacings_deg, scoring_for, separation_series
 from ..runs.folder import Run, load_run
 from ..runs.pipeline import run_scenario
 
@@ -86,10 +87,8 @@ def ring_spacing_error_deg(final_successive_deg) -> float:
     """Worst deviation from the even ring 360/N, closing pair included (N−1 successive
     separations given; the closing one is what is left of 360°), for a planner's own arrays;
     a run's is the comparison summary's final error with `Scoring(ring=True)`."""
-    seps = list(final_successive_deg)
-    n = len(seps) + 1
-    closing = 360.0 - sum(seps)
-    return max(abs(s - 360.0 / n) for s in seps + [closing])
+    spacings = ring_spacings_deg(np.asarray(list(final_successive_deg), dtype=float))
+    return float(np.max(np.abs(spacings - 360.0 / spacings.size)))
 
 
 def _orekit_cells(run: Run) -> dict:
@@ -173,8 +172,6 @@ def sin_2017_mpc_orekit(scenarios: Path, out: Path, *, eps_omega_rad_s: float = 
     mean elements whose rate noise is ~1e-10 rad/s, so the planners' 1e-18 cannot be met."""
     import math
     import time
-
-    import numpy as np
 
     from ..planners.sin2017.adapter import sin2017_params
     from ..planners.sin2017.mpc import run_mpc

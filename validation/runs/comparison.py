@@ -91,12 +91,11 @@ def scoring_for(scenario, tolerance_deg: float | None = None) -> Scoring:
     from ..planners.adapters import li_mason_lifetime, li_mason_utility
 
     planner = scenario.planner
+    n = len(scenario.fleet.members())
     target = scenario.comparison.target_deg
     if target is None and planner is not None:
-        ring = 360.0 / len(scenario.fleet.members())
-        target = planner.theta_target_deg or (ring if planner.method in SIN2017_METHODS else 20.0)
+        target = planner.theta_target_deg or (360.0 / n if planner.method in SIN2017_METHODS else 20.0)
     tolerance = scenario.comparison.tolerance_deg if tolerance_deg is None else tolerance_deg
-    n = len(scenario.fleet.members())
     ring = target is not None and n > 2 and abs(n * target - 360.0) < 1e-6
     return Scoring(math.nan if target is None else float(target), li_mason_utility(scenario),
                    li_mason_lifetime(scenario), tolerance, ring)
@@ -145,6 +144,13 @@ def _speed_m_s(sma_km: float) -> float:
     return math.sqrt(EARTH_MU_M3_S2 / (sma_km * 1e3))
 
 
+def ring_spacings_deg(successive_deg: np.ndarray) -> np.ndarray:
+    """The N - 1 successive separations (last axis) and the ring's closing pair, last -> first:
+    360 minus their sum."""
+    seps = np.asarray(successive_deg, dtype=float)
+    return np.concatenate([seps, 360.0 - seps.sum(axis=-1, keepdims=True)], axis=-1)
+
+
 @dataclass(frozen=True)
 class _Half:
     """One side (planned or achieved) of a case, cut to the window."""
@@ -162,9 +168,7 @@ class _Half:
         closing pair last -> first, 360 - sum (a fleet spaced by the successive pairs alone
         can still leave one wide gap: Sin 2017's MPC in constant density misses by 5.1 deg on
         the successive pairs and 18.0 deg on the closing one)."""
-        if not scoring.ring:
-            return self.seps
-        return np.hstack([self.seps, 360.0 - self.seps.sum(axis=1, keepdims=True)])
+        return ring_spacings_deg(self.seps) if scoring.ring else self.seps
 
     def scores(self, scoring: Scoring, prefix: str) -> dict:
         spent = float(np.max(self.sma_km[0] - self.sma_km[-1]))
@@ -433,4 +437,4 @@ def summary_lines(table: pd.DataFrame) -> list[str]:
 __all__ = ["Scoring", "Comparison", "scoring_for", "compare", "compare_scenario",
            "separation_series", "altitude_spent", "summary", "summary_lines", "case_metrics",
            "planned_utility",
-           "successive_separations_deg", "time_to_target_s"]
+           "successive_separations_deg", "ring_spacings_deg", "time_to_target_s"]
