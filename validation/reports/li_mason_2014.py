@@ -17,7 +17,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..planners.li_mason.lifetime import LifetimeModel
+from ..planners.adapters import li_mason_problem
+from ..planners.li_mason.lifetime import OREKIT_FIT, LifetimeModel
 from ..planners.li_mason.optimal_control import solve_optimal_control
 from ..planners.li_mason.sbb import SbbResult, plan_sbb
 from ..planners.li_mason.schedule import (
@@ -27,6 +28,7 @@ from ..planners.li_mason.schedule import (
     schedule_dataframe,
 )
 from ..planners.li_mason.taylor import (
+    EARTH_RADIUS_M,
     ConstantDensity,
     ExponentialDensity,
     PhasingProblem,
@@ -34,6 +36,7 @@ from ..planners.li_mason.taylor import (
     j2_nodal_rate,
     propagate,
     separation_rate,
+    speed_from_altitude,
 )
 from ..planners.li_mason.utility import HyperbolicTangentUtility
 from ..planners.plan import wide
@@ -110,10 +113,23 @@ def _fmt_list(values) -> str:
     return ", ".join(f"{v:.2f}" for v in values)
 
 
+def lifetime_label(model: LifetimeModel) -> str:
+    """A lifetime model's name in Table 1: provisional (the analytic fit the scenarios carry),
+    the Orekit fit, or its constants."""
+    if model == LifetimeModel():
+        return "provisional"
+    if model == OREKIT_FIT:
+        return "Orekit fit"
+    return f"c1 = {model.c1_s:.4g} s, c2 = {model.c2_s_per_m:.6g} s/m"
+
+
 def _row(method: str, evaluation: str, metrics: dict | None, reference: float | None,
-         raan_column: str) -> dict:
-    paper = PAPER_TABLE1.get((method, evaluation))
-    row = {"method": f"{'optimal' if method == 'optimal' else 'SBB'}/HBT", "evaluation": evaluation}
+         raan_column: str, planned_with: str, scored_with: str) -> dict:
+    # the paper's numbers belong to its own utility: beside the provisional rows only
+    paper = PAPER_TABLE1.get((method, evaluation)) if planned_with == scored_with == "provisional" \
+        else None
+    row = {"method": f"{'optimal' if method == 'optimal' else 'SBB'}/HBT", "evaluation": evaluation,
+           "L(v) planned with": planned_with, "L(v) in Eq 12": scored_with}
     if metrics is None:
         row.update({k: "not run" for k in ("total utility [deg*days]", "acquisition part",
                                            "lifetime part", "relative performance [%]",
@@ -142,40 +158,13 @@ def _markdown(df: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def build_table1(out_dir, replays: dict | None = None, problem: PhasingProblem | None = None,
-                 utility=None, lifetime=None, epoch_utc: str = DEFAULT_EPOCH_UTC,
-                 plans: dict | None = None, tolerance_deg: float = comparison.DEFAULT_TOLERANCE_DEG,
-                 planned: dict | None = None) -> pd.DataFrame:
-    """Table 1 as table1.md / .csv / .tex in `out_dir`; returns the DataFrame.
-
-    `plans` = {"optimal": Plan, "sbb": Plan} (HBT) if already computed, else both are planned;
-    `planned` their tidy planned trajectories ({method: DataFrame}, e.g. `PlanResult.
-    trajectory`; default `plan_trajectory`). `replays` = {method: {"constant": trajectories,
-    "variable": trajectories}}, one density case of a run each (a density left out reads "not
-    run"). Rows: each method's planned side ("Taylor") and each replay, all from
-    `comparison.compare(replay, planned, scoring, window_s=horizon)`; relative performance is
-    against the Taylor optimal row. Also writes each plan's schedule and planner series as CSV.
-    """
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    problem = problem or PhasingProblem()
-    utility = utility or HyperbolicTangentUtility()
-    lifetime = lifetime or LifetimeModel()
-    if plans is None:
-        plans = {"sbb": plan_sbb(problem, utility, lifetime).plan}
-        plans["optimal"] = solve_optimal_control(problem, utility, lifetime, initial_guess=plans["sbb"])
-    planned = planned or {m: plan_trajectory(p, problem, epoch_utc) for m, p in plans.items()}
-    scoring = comparison.Scoring(problem.theta_target_deg, utility, lifetime, tolerance_deg)
+def _block_metrics(planned: dict, replays: dict | None, scoring: comparison.Scoring,
+                   problem: PhasingProblem) -> dict:
+    """Table 1's metrics of one block (one pair of plans, one scoring): each method's planned
+    side ("Taylor") and each replay, {(method, evaluation): metrics or None (not run)}."""
     window_s = problem.horizon_s
-    raan_column = f"RAAN spread at {problem.horizon_days:g} d [deg]"
-    sc = problem.spacecraft
     metrics = {}
-    for method, plan in plans.items():
-        sched = schedule_dataframe(plan, epoch_utc, problem.horizon_s, sc.area_min_m2)
-        sched.to_csv(out / f"schedule_{method}_{utility.name}.csv", index=False)
-        planned_timeseries(plan, problem, utility, epoch_utc).to_csv(
-            out / f"planned_{method}_{utility.name}.csv", index=False)
-        plan_df = planned[method]
+    for method, plan_df in planned.items():
         taylor = comparison.compare(as_replay(plan_df), plan_df, scoring, window_s)
         metrics[(method, "Taylor")] = {**table1_metrics(taylor, "Taylor", "planned"),
                                        "raan_spread_deg": planned_raan_spread_deg(
@@ -188,18 +177,85 @@ def build_table1(out_dir, replays: dict | None = None, problem: PhasingProblem |
             result = comparison.compare(traj, plan_df, scoring, window_s)
             (case,) = result.summary["case"]
             metrics[(method, label)] = table1_metrics(result, case, "achieved")
-    reference = metrics[("optimal", "Taylor")]["total_deg_days"]
-    rows = [_row(m, e, v, reference, raan_column) for (m, e), v in metrics.items()]
+    return metrics
+
+
+def build_table1(out_dir, replays: dict | None = None, problem: PhasingProblem | None = None,
+                 utility=None, lifetime=None, epoch_utc: str = DEFAULT_EPOCH_UTC,
+                 plans: dict | None = None, tolerance_deg: float = comparison.DEFAULT_TOLERANCE_DEG,
+                 planned: dict | None = None, rescore_lifetime: LifetimeModel | None = OREKIT_FIT,
+                 replanned: dict | None = None) -> pd.DataFrame:
+    """Table 1 as table1.md / .csv / .tex in `out_dir`; returns the DataFrame.
+
+    `plans` = {"optimal": Plan, "sbb": Plan} (HBT) if already computed, else both are planned;
+    `planned` their tidy planned trajectories ({method: DataFrame}, e.g. `PlanResult.
+    trajectory`; default `plan_trajectory`). `replays` = {method: {"constant": trajectories,
+    "variable": trajectories}}, one density case of a run each (a density left out reads "not
+    run"). Rows: each method's planned side ("Taylor") and each replay, all from
+    `comparison.compare(replay, planned, scoring, window_s=horizon)`, in blocks:
+
+    1. planned and scored with `lifetime` (the paper's columns beside them);
+    2. the same plans and replays scored with `rescore_lifetime` (default the Orekit fit;
+       None leaves the block out): the planners did not see it;
+    3. with `replanned` = {"lifetime": LifetimeModel, "planned": {...}, "replays": {...}}, plans
+       made with that lifetime (e.g. scenarios li_mason_2014_*_fitted.yaml), scored with it.
+
+    Relative performance is against the Taylor optimal row of the row's block. Also writes each
+    plan's schedule and planner series as CSV.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    problem = problem or PhasingProblem()
+    utility = utility or HyperbolicTangentUtility()
+    lifetime = lifetime or LifetimeModel()
+    if plans is None:
+        plans = {"sbb": plan_sbb(problem, utility, lifetime).plan}
+        plans["optimal"] = solve_optimal_control(problem, utility, lifetime, initial_guess=plans["sbb"])
+    planned = planned or {m: plan_trajectory(p, problem, epoch_utc) for m, p in plans.items()}
+    raan_column = f"RAAN spread at {problem.horizon_days:g} d [deg]"
+    sc = problem.spacecraft
+    for method, plan in plans.items():
+        sched = schedule_dataframe(plan, epoch_utc, problem.horizon_s, sc.area_min_m2)
+        sched.to_csv(out / f"schedule_{method}_{utility.name}.csv", index=False)
+        planned_timeseries(plan, problem, utility, epoch_utc).to_csv(
+            out / f"planned_{method}_{utility.name}.csv", index=False)
+
+    def scoring(model):
+        return comparison.Scoring(problem.theta_target_deg, utility, model, tolerance_deg)
+
+    blocks = [(lifetime, lifetime, planned, replays)]
+    if rescore_lifetime is not None and rescore_lifetime != lifetime:
+        blocks.append((lifetime, rescore_lifetime, planned, replays))
+    if replanned is not None:
+        blocks.append((replanned["lifetime"], replanned["lifetime"], replanned["planned"],
+                       replanned.get("replays")))
+    rows = []
+    for planned_with, scored_with, block_planned, block_replays in blocks:
+        metrics = _block_metrics(block_planned, block_replays, scoring(scored_with), problem)
+        reference = metrics[("optimal", "Taylor")]["total_deg_days"]
+        rows += [_row(m, e, v, reference, raan_column, lifetime_label(planned_with),
+                      lifetime_label(scored_with)) for (m, e), v in metrics.items()]
     df = pd.DataFrame(rows)
     df.to_csv(out / "table1.csv", index=False)
     note = (f"\nHorizon {problem.horizon_days:g} days (every score over [0, horizon], "
             f"`runs.comparison`); Eq 12's lifetime term at the speed of satellite 0; time to "
             f"target: all successive separations within {tolerance_deg:g} deg of "
             f"{problem.theta_target_deg:g} deg; altitude lost: fleet mean at the horizon; Taylor "
-            f"RAAN: J2 secular rate on the planned altitudes.\n")
+            f"RAAN: J2 secular rate on the planned altitudes. Lifetime L(v) = c1 exp(c2 v): "
+            f"{_lifetime_note(m for b in blocks for m in b[:2])}; relative performance against "
+            f"the Taylor optimal row with the same L(v) planned with and in Eq 12.\n")
     (out / "table1.md").write_text(_markdown(df) + note)
     (out / "table1.tex").write_text(df.to_latex(index=False, escape=True))
     return df
+
+
+def _lifetime_note(models) -> str:
+    seen = {}
+    for m in models:
+        seen.setdefault(lifetime_label(m), m)
+    return "; ".join(f"{label} c1 = {m.c1_s:.6e} s, c2 = {m.c2_s_per_m:.8g} s/m, "
+                     f"L(400 km) = {m(speed_from_altitude(400e3)) / _DAY:.1f} days"
+                     for label, m in seen.items())
 
 # --- figures ------------------------------------------------------------------------------------
 
@@ -214,7 +270,8 @@ def figure2(path, problem: PhasingProblem | None = None, densities: dict | None 
             duration_days: float = 10.0, achieved: dict | None = None):
     """Figure 2 analogue: separation-angle rate of a satellite at maximum area relative to one at
     nominal area: Eq 4 (closed form), Taylor Eqs 5-7 with each density in `densities`
-    (label -> rho(h, t)), and optionally an achieved series {"time_s", "rate_deg_per_day"}."""
+    (label -> rho(h, t)), and optionally measured series, label -> {"time_s",
+    "rate_deg_per_day"} (e.g. `orekit_separation_rates`)."""
     problem = problem or PhasingProblem()
     densities = densities or {"Taylor, constant rho": ConstantDensity(),
                               "Taylor, exponential fit (H = 55 km)": ExponentialDensity()}
@@ -236,8 +293,9 @@ def figure2(path, problem: PhasingProblem | None = None, densities: dict | None 
         traj = propagate(p, [0.0, end], [[sc.area_max_m2], [sc.area_min_m2]], end)
         rate = traj.mean_motion_rad_s[0] - traj.mean_motion_rad_s[1]  # Eq 7 state
         ax.plot(traj.times_s / _DAY, np.degrees(rate) * _DAY, "--", label=label)
-    if achieved is not None:
-        ax.plot(np.asarray(achieved["time_s"]) / _DAY, achieved["rate_deg_per_day"], ":", label="Orekit")
+    for k, (label, series) in enumerate((achieved or {}).items()):
+        ax.plot(np.asarray(series["time_s"]) / _DAY, series["rate_deg_per_day"], ":",
+                color=f"C{k + len(densities)}", lw=1.5, label=label)
     ax.set_xlabel("time (days)")
     ax.set_ylabel("d theta / dt (deg/day)")
     ax.set_title(f"Separation rate, max vs nominal area, Taylor step {problem.step_s:g} s")
@@ -246,6 +304,132 @@ def figure2(path, problem: PhasingProblem | None = None, densities: dict | None 
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+# Figure 2's Orekit curves: rungs of the truth ladder (`error_budget.ladder`): the Taylor
+# model's own physics, + the co-rotating air, and the paper replays' full constant-density truth
+FIG2_RUNGS = ("0", "1", "4")
+
+
+def figure2_scenario(scenario, rung, duration_days: float = 10.0):
+    """Two satellites of `scenario`'s fleet and spacecraft, satellite 0 at maximum area and
+    satellite 1 at nominal area for `duration_days`, flown in the ladder rung's truth (no
+    planner): the experiment behind Figure 2. Its name says the rung."""
+    from datetime import timedelta
+
+    from ..config.scenario import Interval, IntervalSchedule
+
+    end = scenario.epoch_utc + timedelta(days=duration_days)
+    schedule = IntervalSchedule(kind="intervals", intervals=[Interval(
+        satellite=0, start_utc=scenario.epoch, end_utc=end.strftime("%Y-%m-%dT%H:%M:%SZ"),
+        area_m2=scenario.spacecraft.area_max_m2)])
+    fleet = scenario.fleet.model_copy(update={"count": 2})
+    return scenario.model_copy(update={
+        "name": f"{scenario.name}.fig2.r{rung.key}", "duration_days": duration_days,
+        "fleet": fleet, "planner": None, "schedule": schedule, "truth": rung.truth})
+
+
+def separation_rate_deg_per_day(traj: pd.DataFrame, window_s: float) -> dict:
+    """The measured Figure 2 rate of a two-satellite run: d/dt of the mean argument of latitude
+    of satellite 0 less satellite 1, the centred difference over `window_s` (one orbit, so that
+    what the mean elements leave of the short-period terms cancels) of a cubic spline through
+    the samples (the 600 s samples do not divide an orbit)."""
+    from scipy.interpolate import CubicSpline
+
+    u = wide(traj, "arglat_mean_deg")
+    t = u.index.to_numpy(float)
+    sep = np.degrees(np.unwrap(np.radians(u.iloc[:, 0].to_numpy(float) - u.iloc[:, 1].to_numpy(float))))
+    spline = CubicSpline(t, sep)
+    half = 0.5 * window_s
+    mid = t[(t - half >= t[0]) & (t + half <= t[-1])]
+    return {"time_s": mid, "rate_deg_per_day": (spline(mid + half) - spline(mid - half)) / window_s * _DAY}
+
+
+def orekit_separation_rates(scenario, base, runs, duration_days: float = 10.0,
+                            rungs=FIG2_RUNGS, progress=None, threads=None) -> dict:
+    """Figure 2's measured curves: `figure2_scenario` flown at each of `rungs` into
+    `runs/<name>/` (reused when finished with the same key), label -> series of
+    `separation_rate_deg_per_day`; and the run folders used."""
+    from ..runs.folder import load_run
+    from ..runs.pipeline import run_scenario
+    from .error_budget import ladder
+
+    by_key = {r.key: r for r in ladder(scenario)}
+    problem, _ = li_mason_problem(scenario)
+    period_s = 2 * math.pi * (EARTH_RADIUS_M + problem.initial_altitude_m) / problem.initial_speed_m_s
+    series, used = {}, {}
+    for key in rungs:
+        rung = by_key[key]
+        variant = figure2_scenario(scenario, rung, duration_days)
+        run = load_run(run_scenario(variant, base, Path(runs) / variant.name, progress=progress,
+                                    threads=threads))
+        (case,) = run.manifest["cases"]
+        series[f"Orekit rung {key}: {rung.title}"] = separation_rate_deg_per_day(
+            run.case(case), period_s)
+        used[f"fig2.r{key}"] = run
+    return series, used
+
+
+def figure2_report(out_dir, scenario_path, runs, problem: PhasingProblem | None = None, *,
+                   progress=None, threads=None) -> dict:
+    """fig2_separation_rate.png with the Orekit curves of `orekit_separation_rates` (the
+    two-satellite experiment on `scenario_path`'s fleet, in `runs`) and
+    fig2_separation_rate.csv: every curve's rate at days 1, 5 and 9.9. Returns the runs used."""
+    from ..config.scenario import load_scenario
+
+    scenario, base = load_scenario(Path(scenario_path))
+    problem = problem or li_mason_problem(scenario)[0]
+    out = Path(out_dir)
+    measured, used = orekit_separation_rates(scenario, base, runs, progress=progress,
+                                             threads=threads)
+    figure2(out / "fig2_separation_rate.png", problem, achieved=measured)
+    days = np.array([1.0, 5.0, 9.9])
+    sc = problem.spacecraft
+    rho = problem.density.density_kg_m3
+    v0 = problem.initial_speed_m_s
+    eq4 = np.degrees(separation_rate(
+        eq4_speed(v0, days * _DAY, sc.area_max_m2, rho, sc.drag_coefficient, sc.mass_kg),
+        eq4_speed(v0, days * _DAY, sc.area_min_m2, rho, sc.drag_coefficient, sc.mass_kg))) * _DAY
+    rows = [{"curve": f"Eq 4, constant rho = {rho:g}", **dict(zip(_FIG2_COLUMNS, eq4))}]
+    rows += [{"curve": label, **{c: float(np.interp(d * _DAY, m["time_s"], m["rate_deg_per_day"]))
+                                 for c, d in zip(_FIG2_COLUMNS, days)}}
+             for label, m in measured.items()]
+    table = pd.DataFrame(rows)
+    table["ratio to Eq 4 at 9.9 d"] = table[_FIG2_COLUMNS[-1]] / eq4[-1]
+    table.to_csv(out / "fig2_separation_rate.csv", index=False)
+    return used
+
+
+_FIG2_COLUMNS = ["rate at 1 d [deg/day]", "rate at 5 d [deg/day]", "rate at 9.9 d [deg/day]"]
+# Table 1's third block: the same two plans made with the Orekit-fitted lifetime
+FITTED_ROWS = {"optimal": "li_mason_2014_optimal_hbt_fitted.yaml",
+               "sbb": "li_mason_2014_sbb_hbt_fitted.yaml"}
+
+
+def replanned_with_fitted_lifetime(scenarios, runs, *, progress=None, threads=None):
+    """The FITTED_ROWS scenarios planned and replayed (`runs/<name>/`, reused when finished)
+    as `build_table1`'s `replanned`, and the runs used ({} and None without the scenarios)."""
+    from ..config.scenario import load_scenario
+    from ..planners.adapters import plan_scenario
+    from ..runs.comparison import scoring_for
+    from ..runs.folder import load_run
+    from ..runs.pipeline import run_scenario
+    from .tables import _case_label
+
+    paths = {m: Path(scenarios) / f for m, f in FITTED_ROWS.items()}
+    if not all(p.exists() for p in paths.values()):
+        return None, {}
+    planned, replays, used, lifetime = {}, {}, {}, None
+    for method, path in paths.items():
+        scenario, base = load_scenario(path)
+        plan = plan_scenario(scenario)
+        run = load_run(run_scenario(scenario, base, Path(runs) / scenario.name, plan=plan,
+                                    progress=progress, threads=threads))
+        planned[method] = plan.trajectory
+        replays[method] = {d: run.case(_case_label(run, d)) for d in ("constant", "variable")}
+        used[f"{method}_fitted"] = run
+        lifetime = scoring_for(scenario).lifetime
+    return {"lifetime": lifetime, "planned": planned, "replays": replays}, used
 
 
 def _plan_panels(axes_sep, axes_area, plan: Plan, problem: PhasingProblem, title: str):

@@ -79,3 +79,10 @@ class LifetimeModel:
     @classmethod
     def from_samples(cls, velocities_m_s, lifetimes_s) -> "LifetimeModel":
         return cls(*fit_lifetime(velocities_m_s, lifetimes_s))
+
+
+# The Orekit-derived constants: `dragval lifetime-fit` (J2 + NRLMSISE-00 decay at nominal area
+# from 2014-02-11 to a 150 km floor, 350-450 km; reports/li_mason_2014/lifetime_fit.json),
+# L(400 km) = 225 days against the provisional model's 292. Scenarios name their constants;
+# this is what the Li & Mason report scores Table 1 with beside the provisional ones.
+OREKIT_FIT = LifetimeModel(c1_s=2.5099717093618715e+130, c2_s_per_m=-0.03698150174836782)
