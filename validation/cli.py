@@ -41,6 +41,13 @@ def _checked(args):
     from .runs.replay import check_resources
 
     scenario, base = load_scenario(args.scenario)
+    if getattr(args, "members", None) is not None:
+        if scenario.monte_carlo is None:
+            raise InputError("--members", "is given but the scenario has no monte_carlo block",
+                             "drop --members, or add a monte_carlo block")
+        from .ensemble.run import with_members
+
+        scenario = with_members(scenario, args.members)
     out = Path(args.out) if args.out is not None else default_out(scenario.name)
     check_out(out, scenario.name)
     size = check_resources(scenario, args.yes_large)
@@ -58,6 +65,11 @@ def _cmd_validate(args) -> int:
     print(f"{args.scenario}: ok ({len(profiles)} satellites, {len(scenario.truth.density)} density "
           f"case(s), {what}, {scenario.duration_days:g} days)")
     print(f"  will produce {size.line()}")
+    if scenario.monte_carlo is not None:
+        mc = scenario.monte_carlo
+        print(f"  monte_carlo: {mc.members} members (seed {mc.seed}) x {size.sat_days:,.6g} "
+              f"satellite-days = {mc.members * size.sat_days:,.6g} satellite-days; each member "
+              "keeps only its scores and 6-hourly series")
     return 0
 
 
@@ -68,13 +80,18 @@ def _cmd_run(args) -> int:
     from .view import streamer_from_args
 
     scenario, base, out, size, plan = _checked(args)  # bad input: exit 2, nothing written
+    if scenario.monte_carlo is not None:
+        return _run_ensemble(args, scenario, base, out, plan)
     print(f"{scenario.name}: {size.line()} -> {out}", flush=True)
     streamer = streamer_from_args(args, scenario, out)  # None without --rerun
     progress = Progress(scenario.name)
+    from .ops.nightly import dask_client
+
     try:
-        run_dir = run_scenario(scenario, base, out, progress=progress, threads=args.threads,
-                               on_piece=streamer.on_piece if streamer else None,
-                               allow_large=args.yes_large, plan=plan)
+        with dask_client(args.dask) as client:
+            run_dir = run_scenario(scenario, base, out, progress=progress, threads=args.threads,
+                                   on_piece=streamer.on_piece if streamer else None,
+                                   allow_large=args.yes_large, plan=plan, executor=client)
     except BaseException:
         if streamer:
             streamer.close()
@@ -93,6 +110,28 @@ def _cmd_run(args) -> int:
         print(f"  {case}: final successive separations [{seps}] deg; max altitude drop "
               f"{values['max_altitude_drop_km']:.2f} km; RAAN spread {values['final_raan_spread_deg']:.3f} deg")
     _print_comparison(run_dir)
+    return 0
+
+
+def _run_ensemble(args, scenario, base, out, plan) -> int:
+    from .ensemble.run import run_ensemble
+    from .ops.nightly import dask_client
+    from .runs.progress import Progress
+
+    mc = scenario.monte_carlo
+    print(f"{scenario.name}: ensemble of {mc.members} members -> {out}", flush=True)
+    progress = Progress(f"{scenario.name} ({mc.members} members)")
+    try:
+        with dask_client(args.dask) as client:
+            run_dir = run_ensemble(scenario, base, out, progress=progress, threads=args.threads,
+                                   executor=client, plan=plan, allow_large=args.yes_large)
+    finally:
+        progress.close()
+    m = json.loads((run_dir / "manifest.json").read_text())
+    print(f"{scenario.name}: {m['members_computed']} members computed ({m['members_resumed']} "
+          f"resumed), {m['sat_days_computed']:g} sat-days in {m['wall_s']:.1f} s -> {run_dir}")
+    text = (run_dir / "ensemble.md").read_text()
+    print("\n".join(line for line in text.splitlines() if line.startswith(("## ", "Target"))))
     return 0
 
 
@@ -246,6 +285,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=cliargs.threads,
                    help="propagation threads (default: the scenario's execution.threads)")
     cliargs.add_yes_large(p)
+    p.add_argument("--dask", metavar="local|ADDRESS",
+                   help="satellites (an ensemble's members x satellites) on Dask: 'local' (a "
+                        "2-worker LocalCluster) or a scheduler address (default: local threads)")
+    p.add_argument("--members", type=int,
+                   help="an ensemble with this many members instead of monte_carlo.members")
     from .view import add_run_options
     from .view import register as register_view
 
@@ -256,6 +300,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", help="scenario YAML file")
     p.add_argument("--out", help="the run folder `run --out` would write (default: "
                                  "runs/<scenario name>); checked, not written")
+    p.add_argument("--members", type=int,
+                   help="check an ensemble with this many members instead of monte_carlo.members")
     cliargs.add_yes_large(p)
     p.set_defaults(func=_cmd_validate)
 

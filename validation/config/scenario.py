@@ -109,6 +109,29 @@ class Spacecraft(_Strict):
         return self
 
 
+class SpacecraftOverrides(_Strict):
+    """A satellite's own spacecraft parameters, each merged over the fleet's `spacecraft`
+    (`Scenario.spacecraft_of`). Planners model the fleet's `spacecraft` alone: with a planner
+    the areas cannot differ (a planned area would fall outside a satellite's own bounds); mass,
+    C_D, C_R and the SRP area may, and then only the replay sees them."""
+
+    mass_kg: float | None = Field(None, ge=0.1, le=10_000, description="spacecraft mass, 0.1 ... "
+                                  "10,000 kg; default the fleet's")
+    drag_coefficient: float | None = Field(None, ge=0.5, le=10, description=(
+        "drag coefficient C_D (dimensionless), 0.5 ... 10; default the fleet's"))
+    reflectivity_coefficient: float | None = Field(None, ge=0, le=2, description=(
+        "SRP reflectivity coefficient C_R (dimensionless), 0 ... 2; default the fleet's"))
+    area_nominal_m2: float | None = Field(None, gt=0, le=100, description=(
+        "minimum (low-drag) drag area, at most 100 m²; default the fleet's; not with a planner"))
+    area_max_m2: float | None = Field(None, gt=0, le=100, description=(
+        "maximum (high-drag) drag area, at most 100 m²; default the fleet's; not with a planner"))
+    srp_area_m2: float | None = Field(None, ge=0, le=100, description=(
+        "cannonball SRP area, 0 ... 100 m²; default the fleet's"))
+
+    def given(self) -> dict:
+        return {k: v for k, v in self.model_dump().items() if v is not None}
+
+
 class OrbitOffsets(_Strict):
     """Per-satellite offsets added to the fleet orbit. The satellite's own orbit must still meet
     the fleet orbit's bounds: perigee altitude >= 120 km, apogee altitude <=
@@ -275,6 +298,9 @@ class Satellite(_Strict):
         "the satellite's own initial state instead of fleet.orbit and offsets: {kind: cartesian, "
         "position_m, velocity_m_s}, {kind: tle, line1, line2} or {kind: oem, file}; not with a "
         "planner"))
+    spacecraft: SpacecraftOverrides = Field(SpacecraftOverrides(), description=(
+        "the satellite's own mass_kg, drag_coefficient, reflectivity_coefficient, srp_area_m2, "
+        "area_nominal_m2, area_max_m2, each over the fleet's spacecraft (areas: not with a planner)"))
 
     @model_validator(mode="after")
     def _state_or_offsets(self):
@@ -661,6 +687,77 @@ class Truth(_Strict):
         return self
 
 
+class DensityDispersion(_Strict):
+    """How wrong the density may be, as multipliers of the case's density (drag sees them;
+    `density_kg_m3` in a trajectory stays the model's). Both are log-normal with median 1:
+    a per-member constant exp(scale_log_sigma z) and a piecewise-constant first-order
+    Gauss-Markov multiplier exp(x_j), x_0 ~ N(0, markov_log_sigma²),
+    x_(j+1) = phi x_j + sqrt(1 - phi²) markov_log_sigma w_j, phi = exp(-step / correlation),
+    held for markov_step_days each. Forecast error of F10.7/Ap-driven density: ~30 % RMS at
+    3 days ahead, ~41 % at 10 days (JGR 2009, doi 10.1029/2009JA014285)."""
+
+    scale_log_sigma: float = Field(0.0, ge=0, le=2, description=(
+        "σ of ln(scale) of one density scale per member (log-normal, median 1), 0 ... 2; 0: none"))
+    markov_log_sigma: float = Field(0.0, ge=0, le=2, description=(
+        "stationary σ of ln(multiplier) of the Gauss-Markov density multiplier, 0 ... 2; 0: none"))
+    markov_correlation_days: float = Field(3.0, gt=0, le=3650, description=(
+        "correlation time of the Gauss-Markov multiplier, 0 ... 3650 days"))
+    markov_step_days: float = Field(1.0, ge=1 / 24, le=3650, description=(
+        "how long each value of the multiplier holds (a daily process: 1), 1/24 ... 3650 days"))
+
+
+def _scale_range(v: list[float], low: float, high: float) -> list[float]:
+    if not low <= v[0] <= v[1] <= high:
+        raise _FieldError("", f"[{v[0]:g}, {v[1]:g}] is not a range low <= high within "
+                          f"{low:g} ... {high:g}", f"give [low, high] with {low:g} <= low <= high "
+                          f"<= {high:g} ([1, 1]: no dispersion)")
+    return v
+
+
+class InitialStateDispersion(_Strict):
+    """Gaussian position errors of each satellite's initial state in its local orbital frame
+    (R = r/|r|, N = r x v/|r x v|, T = N x R), velocity unchanged. Two-line-element-grade
+    states are off by about 1 km along track."""
+
+    radial_m: float = Field(0.0, ge=0, le=10_000, description="σ of the radial error, 0 ... 10 km")
+    along_track_m: float = Field(0.0, ge=0, le=100_000,
+                                 description="σ of the along-track error, 0 ... 100 km")
+    cross_track_m: float = Field(0.0, ge=0, le=10_000,
+                                 description="σ of the cross-track error, 0 ... 10 km")
+
+
+class MonteCarlo(_Strict):
+    """An ensemble: `members` replays of the same (once planned) schedule, each with its own
+    dispersions, drawn from `seed` alone (validation.ensemble.dispersions gives the order).
+    Drag dispersions act through the effective drag area C_D-scale x density factors x
+    (A_nom + high-drag scale x (A - A_nom)); C_D and the density model stay as they are."""
+
+    members: int = Field(..., ge=1, le=10_000, description="ensemble members, 1 ... 10,000")
+    seed: int = Field(..., ge=0, lt=2**63, description="the seed every draw comes from, 0 ... 2^63 - 1")
+    density: DensityDispersion = Field(DensityDispersion(), description=(
+        "per-member log-normal density scale and Gauss-Markov density multiplier"))
+    drag_coefficient_scale_range: list[float] = Field(
+        [1.0, 1.0], min_length=2, max_length=2, description=(
+            "per satellite, C_D is scaled by a value uniform in [low, high], 0.1 ... 10"))
+    high_drag_area_scale_range: list[float] = Field(
+        [1.0, 1.0], min_length=2, max_length=2, description=(
+            "per satellite, the drag area above the nominal one (the high-drag authority) is scaled "
+            "by a value uniform in [low, high], 0 ... 2 (Planet reported ~3:1 usable against ~10:1 "
+            "geometric)"))
+    initial_state_sigma: InitialStateDispersion = Field(InitialStateDispersion(), description=(
+        "per satellite, Gaussian initial position errors: radial_m, along_track_m, cross_track_m"))
+
+    @field_validator("drag_coefficient_scale_range")
+    @classmethod
+    def _cd_range(cls, v: list[float]) -> list[float]:
+        return _scale_range(v, 0.1, 10.0)
+
+    @field_validator("high_drag_area_scale_range")
+    @classmethod
+    def _area_range(cls, v: list[float]) -> list[float]:
+        return _scale_range(v, 0.0, 2.0)
+
+
 class Execution(_Strict):
     threads: int = Field(2, ge=1, le=64, description="propagation threads in the one JVM")
 
@@ -687,6 +784,9 @@ class Scenario(_Strict):
     utility: Utility | None = Field(None, description="Li & Mason utility function")
     lifetime: Lifetime | None = Field(None, description="Li & Mason lifetime model L(v)")
     comparison: Comparison = Field(Comparison(), description="how planned and achieved are scored")
+    monte_carlo: MonteCarlo | None = Field(None, description=(
+        "an ensemble of dispersed replays of the schedule (`dragval run` then writes "
+        "ensemble.parquet, ensemble.md and fan charts)"))
 
     @model_validator(mode="after")
     def _span(self):
@@ -717,6 +817,27 @@ class Scenario(_Strict):
                                       f"scenario epoch, more than {MAX_TLE_AGE_DAYS:g}",
                                       "use a TLE issued near the epoch")
         return self
+
+    @model_validator(mode="after")
+    def _own_spacecraft(self):
+        for k, sat in enumerate(self.fleet.satellites or []):
+            field = f"fleet.satellites[{k}].spacecraft"
+            given = sat.spacecraft.given()
+            areas = [a for a in ("area_nominal_m2", "area_max_m2") if a in given]
+            if areas and self.planner is not None:
+                raise _FieldError(f"{field}.{areas[0]}", "is given in a planner scenario: the "
+                                  "planner models the fleet's spacecraft areas",
+                                  "set the areas in spacecraft, for the whole fleet")
+            merged = {**self.spacecraft.model_dump(), **given}
+            if merged["area_max_m2"] < merged["area_nominal_m2"]:
+                raise _FieldError(field, "gives an area_max_m2 below its area_nominal_m2",
+                                  "make the satellite's maximum drag area at least its nominal one")
+        return self
+
+    def spacecraft_of(self, sat_index: int) -> Spacecraft:
+        """Fleet member `sat_index`'s spacecraft: its own parameters over the fleet's."""
+        given = self.fleet.members()[sat_index].spacecraft.given()
+        return self.spacecraft.model_copy(update=given) if given else self.spacecraft
 
     @model_validator(mode="after")
     def _planner_schedule(self):

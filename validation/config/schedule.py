@@ -51,7 +51,7 @@ def resolve_profiles(scenario: Scenario, base: Path,
 
     `intervals` replaces the scenario's own schedule (a planner's output)."""
     members = [s.name for s in scenario.fleet.members()]
-    sc = scenario.spacecraft
+    own = [scenario.spacecraft_of(k) for k in range(len(members))]
     duration_s = scenario.duration_days * 86400.0
     epoch = scenario.epoch_utc
     per_sat: list[list[tuple[float, float, float]]] = [[] for _ in members]
@@ -74,12 +74,13 @@ def resolve_profiles(scenario: Scenario, base: Path,
         if start < 0 or end > duration_s + 1e-6:
             raise InputError(f"{field}", f"[{iv.start_utc}, {iv.end_utc}] leaves the run span",
                              "keep intervals between epoch and epoch + duration_days")
+        sc = own[idx]
         area = sc.area_max_m2 if iv.area_m2 is None else iv.area_m2
         if area < sc.area_nominal_m2 * (1 - _AREA_SLACK) or area > sc.area_max_m2 * (1 + _AREA_SLACK):
             raise InputError(f"{field}.area_m2", f"{area} m² is outside [{sc.area_nominal_m2}, "
                              f"{sc.area_max_m2}]", "use an area between the nominal and maximum")
         per_sat[idx].append((start, end, min(max(area, sc.area_nominal_m2), sc.area_max_m2)))
-    return [_profile(sc.area_nominal_m2, spans, members[i]) for i, spans in enumerate(per_sat)]
+    return [_profile(own[i].area_nominal_m2, spans, members[i]) for i, spans in enumerate(per_sat)]
 
 
 def _profile(nominal: float, spans: list[tuple[float, float, float]], name: str) -> AreaProfile:
@@ -109,3 +110,41 @@ def _profile(nominal: float, spans: list[tuple[float, float, float]], name: str)
         change(start, area)
         change(end, nominal)
     return AreaProfile(nominal, tuple(switches), tuple(areas))
+
+
+def dispersed_profile(profile: AreaProfile, *, factor: float = 1.0, high_drag_scale: float = 1.0,
+                      multipliers: tuple[float, ...] = (), step_s: float = 86400.0,
+                      end_s: float = float("inf")) -> AreaProfile:
+    """The effective drag area of a dispersed satellite (validation.ensemble): at time t,
+    factor x m_j x (A_nom + high_drag_scale x (A(t) - A_nom)), with m_j = multipliers[j] on
+    [j step_s, (j + 1) step_s) (the last one holds on) and A(t) this profile's area.
+
+    Drag is isotropic, its acceleration proportional to rho C_D A, so a C_D scale or a density
+    multiplier may as well scale the area: the Orekit drag force, C_D and the density model stay
+    as they are. A multiplier boundary is a switch (an integrator step end, so it changes bits):
+    one is added only where the multiplier changes, and none at or after `end_s`; a factor,
+    scale and multipliers of exactly 1 return this profile's own numbers (a zero dispersion is
+    the plain replay, bit for bit)."""
+    nominal = profile.nominal_m2
+    mult = tuple(multipliers) or (1.0,)
+
+    def authority(area: float) -> float:
+        return area if high_drag_scale == 1 else nominal + high_drag_scale * (area - nominal)
+
+    def at(t: float) -> float:
+        j = min(int(t // step_s), len(mult) - 1)
+        area = float(profile.area_at(np.array([t]))[0])
+        return authority(area) * (factor * mult[j])
+
+    grid = [j * step_s for j in range(1, len(mult)) if j * step_s < end_s and mult[j] != mult[j - 1]]
+    switches: list[float] = []
+    areas: list[float] = []
+    start = nominal * (factor * mult[0])  # what holds before the first switch
+    current = start
+    for t in sorted(set(profile.switch_s) | set(grid)):
+        area = at(t)
+        if area != current:
+            switches.append(t)
+            areas.append(area)
+            current = area
+    return AreaProfile(start, tuple(switches), tuple(areas))

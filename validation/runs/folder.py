@@ -40,10 +40,18 @@ COMPARISON = "comparison.parquet"  # planned beside achieved separations, per ca
 COMPARISON_CSV = "comparison.csv"  # the summary per case (runs.comparison.SUMMARY_COLUMNS)
 COMPARISON_MD = "comparison.md"
 
+# An ensemble's run folder (validation.ensemble): its scores per member instead of trajectories
+ENSEMBLE = "ensemble.parquet"  # per member x case x satellite: dispersed inputs and scores
+ENSEMBLE_SERIES = "ensemble_series.parquet"  # per member: separations and altitude every 6 h
+ENSEMBLE_MD = "ensemble.md"  # percentiles and the probability of meeting the target
+
 REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST)  # what load_run needs (any version's)
 WRITTEN = REQUIRED + (COMPARISON, COMPARISON_CSV, COMPARISON_MD)  # what every run commits
-RUN_FILES = frozenset(WRITTEN + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
+ENSEMBLE_WRITTEN = (ENSEMBLE, ENSEMBLE_SERIES, ENSEMBLE_MD, RESOLVED, MANIFEST)  # every ensemble
+RUN_FILES = frozenset(WRITTEN + ENSEMBLE_WRITTEN + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
 FIGURES = FIGURES_DIR  # the one subfolder: PNGs of runs.figures (planned beside achieved)
+# and of an ensemble (validation.ensemble.outputs): fan charts and the final-error histogram
+ENSEMBLE_FIGURE = re.compile(r"^(?:fan_(?:separations|altitude)|hist_final_error)_[a-z0-9_-]{1,60}\.png$")
 
 # storage.write_*_atomic stages `<dir>/.<name>.<random>.tmp`; a SIGKILL can leave one behind.
 _PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
@@ -368,9 +376,10 @@ class PartialRun:
         self.result_dir.mkdir(parents=True, exist_ok=True)
         return self.result_dir
 
-    def commit(self) -> Path:
-        """Move the assembled run into place, replacing an older result of the same scenario."""
-        missing = [n for n in WRITTEN if not (self.result_dir / n).is_file()]
+    def commit(self, written: tuple[str, ...] = WRITTEN) -> Path:
+        """Move the assembled run into place, replacing an older result of the same scenario;
+        `written` are the files it must hold (ENSEMBLE_WRITTEN for an ensemble)."""
+        missing = [n for n in written if not (self.result_dir / n).is_file()]
         if missing:  # a bug in the writer, never a user's doing: keep everything for a look
             raise RuntimeError(f"refusing to commit {self.out}: {', '.join(missing)} not written")
         check_out(self.out, self.scenario_name)  # a user may have put files there meanwhile
@@ -404,7 +413,10 @@ def _is_run_file(name: str) -> bool:
 
 
 def _is_figure(name: str) -> bool:
-    return is_figure_name(name, temporary=True)
+    if is_figure_name(name, temporary=True):
+        return True
+    m = _TMP.match(name)
+    return bool(ENSEMBLE_FIGURE.match(m.group("name") if m else name))
 
 
 def _foreign_in_run(folder: Path) -> list[str]:

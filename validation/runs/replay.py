@@ -198,7 +198,7 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
                         env: Environment, *, step_handlers=(), on_sampler=None,
                         weather_step_s: float | None = None,
                         stop_altitude_m: float | None = None, density_scale: float = 1.0,
-                        base: Path | None = None) -> np.ndarray:
+                        base: Path | None = None, initial_state=None) -> np.ndarray:
     """Propagate one fleet member over the run span; rows of `sampling.COLUMNS`.
 
     `atmosphere` None means no drag. `step_handlers` are extra Orekit step handlers (tests use
@@ -207,12 +207,13 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
     the space-weather grid (space_weather.weather_step_s). `stop_altitude_m` ends the propagation
     when the geodetic altitude falls through it (decay runs); the rows end there.
     `density_scale` multiplies the density the drag sees (DensitySpec.scale). `base`, the
-    scenario folder, is where an initial state's OEM file is read.
+    scenario folder, is where an initial state's OEM file is read. `initial_state` (an
+    OrbitSpec or CartesianStateSpec) replaces the member's own (an ensemble's dispersed state).
     """
     with runtime.jpype_lock:
         prop, sampler, end = _propagator(scenario, sat_index, profile, atmosphere, env, step_handlers,
                                          on_sampler, weather_step_s, stop_altitude_m, density_scale,
-                                         base)
+                                         base, initial_state)
     # In parallel with the other threads: its argument's class is wrapped already and matches
     # exactly, so JPype needs no conversion hints here (runtime.jpype_lock says why that matters).
     prop.propagate(end)
@@ -222,14 +223,16 @@ def propagate_satellite(scenario: Scenario, sat_index: int, profile: AreaProfile
 
 def _propagator(scenario: Scenario, sat_index: int, profile: AreaProfile, atmosphere,
                 env: Environment, step_handlers, on_sampler, weather_step_s, stop_altitude_m,
-                density_scale, base):
+                density_scale, base, initial_state=None):
     """propagate_satellite's propagator with its sampler and handlers, and the end date."""
     rt = runtime.start()
     epoch = to_absolute_date(scenario.epoch_utc)
     duration_s = scenario.duration_days * 86400.0
     n_rows = samples_per_satellite(scenario)
-    orbit = initial_orbit(member_orbit(scenario, sat_index, base), epoch, env)
-    prop = build_propagator(force_model_spec(scenario.truth), spacecraft_spec(scenario.spacecraft),
+    state = initial_state if initial_state is not None else member_orbit(scenario, sat_index, base)
+    orbit = initial_orbit(state, epoch, env)
+    prop = build_propagator(force_model_spec(scenario.truth),
+                            spacecraft_spec(scenario.spacecraft_of(sat_index)),
                             orbit, profile, atmosphere, env,
                             lambda t_s: epoch.shiftedBy(float(t_s)), end_s=duration_s,
                             density_scale=density_scale)
@@ -274,24 +277,41 @@ def _case_atmosphere(scenario: Scenario, density: DensitySpec, env: Environment)
                                                  span=(start, end, env.utc)))
 
 
+def shared_environment(scenario: Scenario) -> Environment:
+    """The process's frame tree for the scenario's epoch (forces.environment says why one)."""
+    return _shared(("env", scenario.epoch_utc), environment)
+
+
+def satellite_table(scenario: Scenario, base: Path, density: DensitySpec, sat_index: int,
+                    profile: AreaProfile, *, initial_state=None, on_sampler=None) -> pd.DataFrame:
+    """One satellite of one density case as a trajectory table, with this process's shared
+    environment and the case's shared atmosphere (no data loaded twice in a process)."""
+    env = shared_environment(scenario)
+    atm = _case_atmosphere(scenario, density, env)
+    values = propagate_satellite(scenario, sat_index, profile, atm, env, on_sampler=on_sampler,
+                                 weather_step_s=weather_step_s(density), density_scale=density.scale,
+                                 base=Path(base), initial_state=initial_state)
+    name = scenario.fleet.members()[sat_index].name
+    return _table(values, scenario, density.label, sat_index, name, profile)
+
+
 def compute_piece(scenario_doc: dict, base: str, case: str, sat_index: int,
-                  intervals: list | None = None) -> pd.DataFrame:
+                  intervals: list | None = None, adjust=None) -> pd.DataFrame:
     """One satellite of one density case as a trajectory table, from plain arguments.
 
     This is what a remote worker (Dask) runs: it starts its own JVM and rebuilds everything
-    from the resolved scenario, so it gives the same bits as the local threads.
+    from the resolved scenario, so it gives the same bits as the local threads. `adjust`
+    (picklable) maps (scenario, sat_index, profile, base) to the (profile, initial state or
+    None) to fly instead: an ensemble member's dispersions.
     """
     scenario = Scenario.model_validate(scenario_doc)
     profiles = resolve_profiles(scenario, Path(base), intervals)
     runtime.start()
-    env = _shared(("env", scenario.epoch_utc), environment)
     density = next(d for d in density_specs(scenario, Path(base)) if d.label == case)
-    atm = _case_atmosphere(scenario, density, env)
-    values = propagate_satellite(scenario, sat_index, profiles[sat_index], atm, env,
-                                 weather_step_s=weather_step_s(density), density_scale=density.scale,
-                                 base=Path(base))
-    name = scenario.fleet.members()[sat_index].name
-    return _table(values, scenario, case, sat_index, name, profiles[sat_index])
+    profile, state = profiles[sat_index], None
+    if adjust is not None:
+        profile, state = adjust(scenario, sat_index, profile, Path(base))
+    return satellite_table(scenario, Path(base), density, sat_index, profile, initial_state=state)
 
 
 @dataclass
@@ -394,10 +414,11 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
     satellite is written to its piece at once."""
     # One frame tree per epoch (forces.environment): its interpolation grid is anchored at the
     # epoch whatever ran before in this process, the same as on a fresh Dask worker.
-    env = _shared(("env", scenario.epoch_utc), environment)
+    env = shared_environment(scenario)
     tracker = _Progress(len(tasks) * scenario.duration_days, scenario.sample_step_s, progress)
     tracker.done_days = (len(tasks) - len(todo)) * scenario.duration_days
-    atmospheres = {d.label: _case_atmosphere(scenario, d, env) for d in density_specs(scenario, base)}
+    for density in density_specs(scenario, base):  # built here, once, before the threads start
+        _case_atmosphere(scenario, density, env)
 
     def finish(task: _Task, frame: pd.DataFrame) -> None:
         write_parquet_atomic(staging.piece(task.piece), frame)
@@ -412,12 +433,8 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
             with tracker.lock:
                 tracker.running[task.piece] = sampler
 
-        values = propagate_satellite(scenario, task.sat_index, profiles[task.sat_index],
-                                     atmospheres[task.case], env, on_sampler=track,
-                                     weather_step_s=weather_step_s(task.density),
-                                     density_scale=task.density.scale, base=base)
-        finish(task, _table(values, scenario, task.case, task.sat_index, task.name,
-                            profiles[task.sat_index]))
+        finish(task, satellite_table(scenario, base, task.density, task.sat_index,
+                                     profiles[task.sat_index], on_sampler=track))
 
     stop = threading.Event()
 

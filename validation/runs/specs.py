@@ -66,6 +66,8 @@ def density_specs(scenario: Scenario, base: Path | None = None) -> list[DensityS
 
 
 def spacecraft_spec(spacecraft: Spacecraft) -> SpacecraftSpec:
+    """The drag and SRP parameters (the areas go into the area profile: config.schedule);
+    a fleet member's own spacecraft is `Scenario.spacecraft_of(k)`."""
     return SpacecraftSpec(spacecraft.mass_kg, spacecraft.drag_coefficient,
                           spacecraft.reflectivity_coefficient, spacecraft.srp_area_m2)
 

@@ -1,0 +1,294 @@
+"""Run an ensemble: the plan made once, then members x cases x satellites as independent tasks.
+
+Tasks run on local threads in this process's one JVM (sharing its environment and
+atmospheres: no per-member JVM start or data reload) or on a Dask client, whose workers
+rebuild everything from plain arguments (`runs.replay.compute_piece`) and give the same bits.
+A member's satellites are scored as soon as they are all done (`outputs.member_tables`) and
+the member kept as two small pieces in the staging folder; its trajectories are dropped. A
+killed ensemble resumes with the members that have no sound pieces.
+"""
+
+from __future__ import annotations
+
+import functools
+import platform
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from importlib import metadata
+from pathlib import Path
+from typing import Callable
+
+import pandas as pd
+
+from ..config.errors import InputError, warn
+from ..config.scenario import PlannerSchedule, Scenario
+from ..config.schedule import AreaProfile, dispersed_profile, intervals_from_frame
+from ..config.timeutil import iso_utc, to_absolute_date
+from ..orekit import runtime
+from ..runs.comparison import scoring_for
+from ..runs.folder import (
+    ENSEMBLE_WRITTEN,
+    MANIFEST,
+    PLANNED_SCHEDULE,
+    PLANNED_TRAJECTORY,
+    RESOLVED,
+    PartialRun,
+    RunLock,
+    check_out,
+)
+from ..runs.progress import interruptible_result
+from ..runs.replay import (
+    check_resources,
+    check_scenario,
+    compute_piece,
+    run_key,
+    satellite_table,
+    shared_environment,
+)
+from ..runs.specs import density_specs, member_orbit
+from ..runs.storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
+from . import outputs
+from .dispersions import MemberDraw, sample_member
+
+# what a member's scoring reads from a trajectory (runs.comparison); the rest is dropped at once
+KEPT_COLUMNS = ["time_utc", "elapsed_s", "case", "satellite", "sat_index", "arglat_mean_deg",
+                "sma_mean_km", "raan_deg"]
+
+
+def apply_draw(draw: MemberDraw, scenario: Scenario, sat_index: int, profile: AreaProfile,
+               base: Path):
+    """A member's satellite as flown: its effective area profile (config.schedule.
+    dispersed_profile) and its initial state moved in its local orbital frame (None: the
+    satellite's own state, untouched)."""
+    sat = draw.satellites[sat_index]
+    flown = dispersed_profile(profile, factor=draw.density_scale * sat.drag_coefficient_scale,
+                              high_drag_scale=sat.high_drag_area_scale,
+                              multipliers=draw.density_multipliers, step_s=draw.multiplier_step_s,
+                              end_s=scenario.duration_days * 86400.0)
+    state = None
+    if sat.moves_state:
+        from ..orekit.state_offsets import offset_state
+
+        state = offset_state(member_orbit(scenario, sat_index, base),
+                             to_absolute_date(scenario.epoch_utc), shared_environment(scenario),
+                             sat.offset_rtn_m)
+    return flown, state
+
+
+def member_piece(scenario_doc: dict, base: str, case: str, sat_index: int, intervals,
+                 draw: MemberDraw) -> pd.DataFrame:
+    """One member's satellite in one density case, from plain arguments (what a Dask worker
+    runs): the trajectory columns its scoring needs."""
+    table = compute_piece(scenario_doc, base, case, sat_index, intervals,
+                          adjust=functools.partial(apply_draw, draw))
+    return table[KEPT_COLUMNS]
+
+
+@dataclass(frozen=True)
+class _Task:
+    member: int
+    case: str
+    sat_index: int
+
+
+def _pieces(member: int) -> tuple[str, str]:
+    return f"member_{member:05d}", f"member_{member:05d}_series"
+
+
+def _sound_member(staging: PartialRun, member: int, rows: int) -> bool:
+    summary, series = _pieces(member)
+    try:
+        a = pd.read_parquet(staging.piece(summary))
+        b = pd.read_parquet(staging.piece(series))
+        return (len(a) == rows and bool((a["member"] == member).all()) and len(b) > 0
+                and bool((b["member"] == member).all()))
+    except Exception:  # pyarrow raises several kinds for a damaged file
+        return False
+
+
+def _unfinished(staging: PartialRun, members: int, rows: int) -> list[int]:
+    """Members without both sound pieces; a damaged one is deleted, warned about, recomputed."""
+    done = staging.finished_pieces()
+    todo, damaged = [], []
+    for m in range(members):
+        names = _pieces(m)
+        if not any(n in done for n in names):
+            todo.append(m)
+        elif not _sound_member(staging, m, rows):
+            damaged.append(m)
+            todo.append(m)
+            for n in names:
+                staging.piece(n).unlink(missing_ok=True)
+    if damaged:
+        warn(f"{len(damaged)} damaged member(s) in '{staging.dir}' (e.g. member {damaged[0]}) "
+             "are recomputed")
+    return todo
+
+
+def with_members(scenario: Scenario, members: int | None) -> Scenario:
+    """`scenario` with `members` ensemble members (a quicker regeneration); None: as it is."""
+    if members is None:
+        return scenario
+    if members < 1:
+        raise InputError("--members", f"{members} is not a number of members >= 1", "give 1 or more")
+    block = scenario.monte_carlo.model_copy(update={"members": int(members)})
+    return Scenario.model_validate({**scenario.resolved_dict(), "monte_carlo": block.model_dump()})
+
+
+def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
+                 progress: Callable[[float, float], None] | None = None,
+                 threads: int | None = None, executor=None, plan=None,
+                 allow_large: bool = False,
+                 on_member: Callable[[int], None] | None = None) -> Path:
+    """Plan `scenario` once (when it names a planner, or use `plan`), replay every member of
+    its `monte_carlo` block and write the ensemble run folder `out` (folder.ENSEMBLE_WRITTEN,
+    the plan's tables and figures/). `progress(done, total)` in satellite-days; `on_member(m)`
+    after member m's pieces are on disk. `executor`: a Dask client (or anything with
+    `submit`); default local threads."""
+    from ..planners.adapters import plan_scenario
+
+    block = scenario.monte_carlo
+    if block is None:
+        raise InputError("monte_carlo", "is missing: there is no ensemble to run",
+                         "add a monte_carlo block, or use runs.pipeline.run_scenario")
+    out = Path(out)
+    check_out(out, scenario.name)
+    check_resources(scenario, allow_large)
+    intervals = planned = None
+    extra: dict[str, pd.DataFrame] = {}
+    if isinstance(scenario.schedule, PlannerSchedule):
+        plan = plan or plan_scenario(scenario)
+        intervals = intervals_from_frame(plan.schedule)
+        planned = plan.trajectory
+        extra = {PLANNED_SCHEDULE: plan.schedule_table(scenario), PLANNED_TRAJECTORY: planned}
+    profiles = check_scenario(scenario, base, intervals, allow_large=allow_large)
+    densities = density_specs(scenario, base)
+    n_sats = len(scenario.fleet.members())
+    with RunLock(out):
+        staging = PartialRun(out, run_key(scenario, base, intervals), scenario.name)
+        todo = _unfinished(staging, block.members, len(densities) * n_sats)
+        started = datetime.now(timezone.utc)
+        wall0, cpu0 = time.perf_counter(), time.process_time()
+        workers = threads or scenario.execution.threads
+        total = block.members * len(densities) * n_sats * scenario.duration_days
+        done = [total - len(todo) * len(densities) * n_sats * scenario.duration_days]
+        scoring = scoring_for(scenario)
+        lock = threading.Lock()
+
+        def finished_task():
+            with lock:
+                done[0] += scenario.duration_days
+                if progress is not None:
+                    progress(done[0], total)
+
+        def keep(member: int, draw: MemberDraw, tables: list[pd.DataFrame]) -> None:
+            summary, series = outputs.member_tables(scenario, draw, tables, planned, scoring)
+            names = _pieces(member)
+            write_parquet_atomic(staging.piece(names[1]), series)
+            write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
+            if on_member is not None:
+                on_member(member)
+
+        if progress is not None:
+            progress(done[0], total)
+        tasks = {m: [_Task(m, d.label, k) for d in densities for k in range(n_sats)] for m in todo}
+        draws = {m: sample_member(block, m, n_sats, scenario.duration_days) for m in todo}
+        if executor is None:
+            _run_local(scenario, base, profiles, densities, tasks, draws, keep, finished_task,
+                       workers)
+        else:
+            _run_on(executor, scenario, base, intervals, tasks, draws, keep, finished_task)
+        timing = {"started_utc": iso_utc(started), "wall_s": time.perf_counter() - wall0,
+                  "cpu_s_main_process": time.process_time() - cpu0,
+                  "threads": workers if executor is None else None,
+                  "executor": None if executor is None else type(executor).__name__}
+        _assemble(scenario, staging, planned, scoring, len(todo), timing, extra)
+        return staging.commit(ENSEMBLE_WRITTEN)
+
+
+def _run_local(scenario, base, profiles, densities, tasks, draws, keep, finished_task, workers):
+    by_label = {d.label: d for d in densities}
+
+    def work(task: _Task) -> pd.DataFrame:
+        profile, state = apply_draw(draws[task.member], scenario, task.sat_index,
+                                    profiles[task.sat_index], base)
+        table = satellite_table(scenario, base, by_label[task.case], task.sat_index, profile,
+                                initial_state=state)[KEPT_COLUMNS]
+        finished_task()
+        return table
+
+    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-ensemble")
+    try:
+        futures = {m: [pool.submit(work, t) for t in ts] for m, ts in tasks.items()}
+        for m, fs in futures.items():
+            keep(m, draws[m], [interruptible_result(f) for f in fs])
+            futures[m] = None  # its trajectories can go
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)  # finished members are on disk
+        raise
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)  # no writer outlives the lock
+        raise
+    pool.shutdown()
+
+
+def _run_on(executor, scenario, base, intervals, tasks, draws, keep, finished_task):
+    doc = scenario.resolved_dict()
+    futures = {m: [executor.submit(member_piece, doc, str(base), t.case, t.sat_index, intervals,
+                                   draws[m]) for t in ts] for m, ts in tasks.items()}
+    for m, fs in futures.items():
+        tables = []
+        for f in fs:
+            tables.append(f.result())
+            finished_task()
+        keep(m, draws[m], tables)
+        futures[m] = None
+
+
+def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, computed: int,
+              timing: dict, extra: dict[str, pd.DataFrame]) -> None:
+    rt = runtime.start()
+    block = scenario.monte_carlo
+    result = staging.start_result()
+    summaries, series = [], []
+    for m in range(block.members):
+        a, b = _pieces(m)
+        summaries.append(pd.read_parquet(staging.piece(a)))
+        series.append(pd.read_parquet(staging.piece(b)))
+    ensemble = pd.concat(summaries, ignore_index=True)
+    series_table = pd.concat(series, ignore_index=True)
+    write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
+    for name, table in extra.items():
+        write_parquet_atomic(result / name, table)
+    outputs.write_outputs(result, scenario, ensemble, series_table, planned, scoring)
+    sats, cases = len(scenario.fleet.members()), len(scenario.truth.density)
+    days = scenario.duration_days
+    sat_days = computed * sats * cases * days
+    write_json_atomic(result / MANIFEST, {
+        "kind": "ensemble",
+        "dragval_version": metadata.version("dragval"),
+        "scenario": scenario.name,
+        "scenario_digest": scenario.digest(),
+        "cache_key": staging.key.text(),
+        "run_key": staging.key.as_dict(),
+        "runtime": rt.as_dict(),
+        "python": platform.python_version(),
+        "host": {"machine": platform.machine(), "cpus": __import__("os").cpu_count()},
+        **timing,
+        "finished_utc": iso_utc(datetime.now(timezone.utc)),
+        "cases": [d.label for d in scenario.truth.density],
+        "satellites": [m.name for m in scenario.fleet.members()],
+        "members": block.members,
+        "seed": block.seed,
+        "members_computed": computed,
+        "members_resumed": block.members - computed,
+        "sat_days_total": block.members * sats * cases * days,
+        "sat_days_computed": sat_days,
+        "ms_per_sat_day_wall": 1e3 * timing["wall_s"] / sat_days if sat_days else None,
+    })
+
+
+__all__ = ["run_ensemble", "apply_draw", "member_piece", "with_members", "KEPT_COLUMNS"]
