@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
@@ -136,25 +137,71 @@ def _guess_on_grid(guess: Plan, problem: PhasingProblem, utility, n_intervals: i
     return tf, u, x
 
 
+@dataclass(frozen=True)
+class StartState:
+    """A fleet under way: every satellite's speed (m/s) and the n - 1 successive separations
+    (rad), with a guess of the remaining plan: `guess_areas_m2` (n, K) on `guess_breaks_s`
+    (seconds from now, K + 1) ending at the guessed time to target. Without a guess IPOPT
+    starts from nominal area over half the horizon."""
+
+    speeds_m_s: np.ndarray
+    separations_rad: np.ndarray
+    guess_breaks_s: np.ndarray | None = None
+    guess_areas_m2: np.ndarray | None = None
+    min_final_time_s: float = 0.0
+
+    def node(self, problem: PhasingProblem) -> np.ndarray:
+        """X(0) in the transcription's units: speed deviations, separations in deg, q = 0."""
+        dw = (np.asarray(self.speeds_m_s, float) - problem.initial_speed_m_s) / SPEED_SCALE_M_S
+        return np.concatenate([dw, np.degrees(np.asarray(self.separations_rad, float)), [0.0]])
+
+    def guess_on_grid(self, problem: PhasingProblem, step, n_intervals: int):
+        """(t_f, controls, node states) of the guess, the nodes simulated with the
+        transcription's own interval map from X(0), so the guess meets the continuity rows."""
+        sc = problem.spacecraft
+        if self.guess_breaks_s is None:
+            tf = 0.5 * problem.horizon_s
+            u = np.zeros((problem.n_sat, n_intervals))
+        else:
+            breaks = np.asarray(self.guess_breaks_s, float)
+            tf = float(min(max(breaks[-1], 0.05 * problem.horizon_s), problem.horizon_s))
+            mid = (np.arange(n_intervals) + 0.5) * tf / n_intervals
+            k = np.clip(np.searchsorted(breaks, mid, side="right") - 1, 0, breaks.size - 2)
+            area = np.where(mid < breaks[-1], np.asarray(self.guess_areas_m2, float)[:, k],
+                            sc.area_min_m2)
+            u = np.clip((area - sc.area_min_m2) / (sc.area_max_m2 - sc.area_min_m2), 0, 1)
+        x = np.empty((2 * problem.n_sat, n_intervals + 1))
+        x[:, 0] = self.node(problem)
+        h = tf / TIME_SCALE_S / n_intervals
+        for j in range(n_intervals):
+            x[:, j + 1] = np.asarray(step(x[:, j], u[:, j], h)).ravel()
+        return tf, u, x
+
+
 def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_intervals: int = 150,
                           rk4_substeps: int = 2, initial_guess: Plan | None = None,
-                          ipopt_options: dict | None = None) -> Plan:
+                          ipopt_options: dict | None = None, start: StartState | None = None) -> Plan:
     """Maximise Eq 12 subject to Eqs 8, 10, 11; returns the piecewise-constant area plan.
 
     `initial_guess` defaults to the best SBB plan for this utility (the HBT optimum is nearly
     bang-bang, so it starts IPOPT close), or to `_fallback_guess` when no SBB plan fits the
     horizon. Raises InfeasiblePlan when the horizon is provably too short or IPOPT proves the
     problem infeasible, SolverFailure for any other unsuccessful exit.
+
+    `start` replans from a fleet already under way (`StartState`: speeds, separations and a
+    guess of the remaining plan, e.g. the previous replan's); the deployment-only parts drop out:
+    the analytic time bound (it assumes co-located satellites) and the SBB guess.
     """
     if not isinstance(problem.density, ConstantDensity):
         raise ValueError("the optimal-control planner assumes constant density (as the paper)")
     started = time.perf_counter()
-    bound = check_horizon(problem)
-    if initial_guess is None:
-        try:
-            initial_guess = plan_sbb(problem, utility, lifetime, n_curve=9).plan
-        except InfeasiblePlan:
-            initial_guess = _fallback_guess(problem)
+    if start is None:
+        bound = check_horizon(problem)
+        if initial_guess is None:
+            try:
+                initial_guess = plan_sbb(problem, utility, lifetime, n_curve=9).plan
+            except InfeasiblePlan:
+                initial_guess = _fallback_guess(problem)
 
     n, N = problem.n_sat, n_intervals
     sc = problem.spacecraft
@@ -167,12 +214,15 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     U = opti.variable(n, N)
     tau_f = opti.variable()
     h = tau_f / N
-    opti.subject_to(X[:, 0] == 0)
+    x_start = 0 if start is None else start.node(problem)
+    opti.subject_to(X[:, 0] == x_start)
     opti.subject_to(step.map(N)(X[:, :N], U, h) == X[:, 1:])  # multiple-shooting continuity
     opti.subject_to(opti.bounded(0, ca.vec(U), 1))  # Eq 10
     opti.subject_to(X[n:2 * n - 1, N] == theta_t_deg)  # Eq 11: final separations
     opti.subject_to(X[:n - 1, N] == X[1:n, N])  # Eq 11: equal final speeds
-    opti.subject_to(opti.bounded(0.25 * bound / TIME_SCALE_S, tau_f, tau_h))
+    # from a state under way the fleet may be a day from its target: only t_f > 0 is known
+    tau_lo = 0.25 * bound / TIME_SCALE_S if start is None else start.min_final_time_s / TIME_SCALE_S
+    opti.subject_to(opti.bounded(tau_lo, tau_f, tau_h))
 
     theta_t = problem.theta_target_rad
     f_target_deg = DEG * float(utility(np.array(theta_t), theta_t))
@@ -188,7 +238,10 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
                  + (n - 1) * f_max_deg * lifetime(v_horizon, xp=ca) / TIME_SCALE_S)  # deg*tau
     opti.minimize(-objective)
 
-    tf0, u0, x0 = _guess_on_grid(initial_guess, problem, utility, N)
+    if start is None:
+        tf0, u0, x0 = _guess_on_grid(initial_guess, problem, utility, N)
+    else:
+        tf0, u0, x0 = start.guess_on_grid(problem, step, N)
     opti.set_initial(tau_f, tf0 / TIME_SCALE_S)
     opti.set_initial(U, u0)
     opti.set_initial(X, x0)

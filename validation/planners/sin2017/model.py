@@ -65,6 +65,8 @@ class Sin2017Params:
     corotating_atmosphere: bool = False
     j2_drift: bool = False
     density_constant_kg_m3: float | None = None  # None: the simplified Harris-Priester table
+    # multiplies the model's density: the closed loop's estimate of the true air (1: the paper's)
+    density_scale: float = 1.0
 
     def __post_init__(self):
         if self.n_sat < 2:
@@ -75,6 +77,8 @@ class Sin2017Params:
             raise ValueError("need 0 < area_min_m2 < area_max_m2")
         if self.eps_theta_rad < 0 or self.eps_omega_rad_s < 0:
             raise ValueError("tolerances must be >= 0")
+        if not self.density_scale > 0:
+            raise ValueError("density_scale must be > 0")
 
     def with_edges(self, *, n_sat: int | None = None, duration_days: float | None = None,
                    eps_theta_deg: float | None = None, **si_fields) -> "Sin2017Params":
@@ -103,8 +107,10 @@ class Sin2017Params:
     def density_kg_m3(self, altitude_m):
         """The model's density at altitude(s) above its sphere: the table, or the constant."""
         if self.density_constant_kg_m3 is None:
-            return density_kg_m3(altitude_m)
-        return np.full(np.shape(altitude_m), self.density_constant_kg_m3)
+            rho = density_kg_m3(altitude_m)
+        else:
+            rho = np.full(np.shape(altitude_m), self.density_constant_kg_m3)
+        return rho if self.density_scale == 1.0 else rho * self.density_scale
 
 
 def drag_sensitivities(r_m, omega_rad_s, rho_kg_m3, p: Sin2017Params):

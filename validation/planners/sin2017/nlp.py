@@ -30,6 +30,7 @@ from .lp import (
     solve_soft_lp,
 )
 from .model import (
+    FleetState,
     Sin2017Params,
     desired_separation_rad,
     initial_state,
@@ -58,10 +59,11 @@ def _daily_step(p: Sin2017Params, r_base_m: float, omega_base_rad_s: float,
     """
     h, log_rho = log_density_knots()
     xr, xw, xt, u = (ca.SX.sym(name) for name in ("xr", "xw", "xt", "u"))
+    scale = p.density_scale
     if p.density_constant_kg_m3 is None:
-        density = lambda alt: ca.exp(ca.pw_lin(alt, ca.DM(h), ca.DM(log_rho)))  # noqa: E731
+        density = lambda alt: scale * ca.exp(ca.pw_lin(alt, ca.DM(h), ca.DM(log_rho)))  # noqa: E731
     else:
-        density = lambda alt: p.density_constant_kg_m3  # noqa: E731
+        density = lambda alt: scale * p.density_constant_kg_m3  # noqa: E731
     nr, nw, nt, _, _ = step_deviations(
         xr * DR_UNIT_M, xw * DW_UNIT_RAD_S, xt, u, r_base_m, omega_base_rad_s, density, p)
     one = ca.Function("step", [xr, xw, xt, u], [nr / DR_UNIT_M, nw / DW_UNIT_RAD_S, nt])
@@ -91,8 +93,10 @@ class NLPResult:
 
 
 def solve_nlp(p: Sin2017Params, u_guess: np.ndarray | None = None,
-              max_wall_time_s: float = 600.0, enforce_rate: bool = True) -> NLPResult:
-    """Solve the NLP from `u_guess` (N x T m^2; default: `default_guess`).
+              max_wall_time_s: float = 600.0, enforce_rate: bool = True,
+              state0: FleetState | None = None) -> NLPResult:
+    """Solve the NLP from `u_guess` (N x T m^2; default: `default_guess`), starting from
+    `state0` (default: the co-located deployment, `initial_state`).
 
     enforce_rate=False drops the terminal-rate equalities. That is not the paper's problem; it
     reproduces what a solver with an absolute constraint tolerance of ~1e-6 (MATLAB fmincon's
@@ -100,7 +104,7 @@ def solve_nlp(p: Sin2017Params, u_guess: np.ndarray | None = None,
     """
     t0 = time.perf_counter()
     n, t_steps = p.n_sat, p.n_steps
-    state0 = initial_state(p)
+    state0 = initial_state(p) if state0 is None else state0
     if u_guess is None:
         u_guess = default_guess(p)
     guess = propagate(state0, u_guess, p)
@@ -114,9 +118,10 @@ def solve_nlp(p: Sin2017Params, u_guess: np.ndarray | None = None,
     e = ca.MX.sym("e")                 # max spacing error, rad
 
     g, lbg, ubg = [], [], []
-    zero = ca.DM.zeros(1, n)
+    start = tuple(ca.DM(np.asarray(v, float)[None, :]) for v in (
+        state0.dr_m / DR_UNIT_M, state0.domega_rad_s / DW_UNIT_RAD_S, state0.dtheta_rad))
     for k in range(t_steps):
-        prev = (zero, zero, zero) if k == 0 else (xr[:, k - 1].T, xw[:, k - 1].T, xt[:, k - 1].T)
+        prev = start if k == 0 else (xr[:, k - 1].T, xw[:, k - 1].T, xt[:, k - 1].T)
         nr, nw, nt = step(*prev, u[:, k].T)
         g += [xr[:, k] - nr.T, xw[:, k] - nw.T, xt[:, k] - nt.T]
         lbg += [0.0] * 3 * n
