@@ -138,3 +138,120 @@ def test_rung_zero_reproduces_the_plan(orekit, tmp_path):
     assert np.max(np.abs(orekit - continuous[:, at])) <= bound / 10
     # the separations are degrees, not noise: the test would see a wrong term
     assert np.all(np.abs(planned[:, -1] - 5.0) < 1e-3)
+
+
+# --- rung 0 of the Sin 2017 plans ----------------------------------------------------------------
+#
+# The bound. The Sin 2017 model steps one day explicitly: S^R, S^W (and so the density) are held
+# at the day's starting radius, a zero-order hold. The continuous propagation of the same model
+# integrates dr/dt = S^R u, dw/dt = S^W u, dtheta/dt = w through the day (the same functions,
+# the day's area held), so the air thickens as the satellite sinks. Their difference B is the
+# planner's discretisation error. Its size: a day at maximum area lowers a satellite by
+# |S^R| u dt ~ 270 m at 475 km, ~0.45 % of a density scale height H ~ 60 km, so the held
+# density is low by about half that on average, and the accumulated drift with it: ~0.2 % of
+# the ~240 deg the last of three satellites drifts, i.e. ~0.5 deg (measured: B = 0.60 deg).
+# Rung 0 (point mass, the planner's Harris-Priester law, air at rest; at 90 deg inclination
+# the planner's v_rel = r (w - w_E cos i) is the inertial speed) is a continuous propagation of
+# that physics, so it must sit within B of the plan and within B / 100 of the continuous model
+# (measured 3e-5 deg). The LP predicts with sensitivities frozen on a reference, whose error is
+# a linearisation (21 deg at N = 5, reports/error_budget), not a discretisation: its
+# prediction is not what rung 0 reproduces, and it is not tested here.
+
+SIN_SHORT = {"name": "sin_short", "epoch": "2018-01-01T00:00:00Z", "duration_days": 71,
+             "sample_step_s": 3600,  # the plan's daily nodes are samples
+             "spacecraft": {"mass_kg": 4.9, "drag_coefficient": 2.2, "area_nominal_m2": 0.0371,
+                            "area_max_m2": 0.225},
+             "fleet": {"count": 3, "orbit": {"semi_major_axis_km": 6846.0, "inclination_deg": 90.0}},
+             "schedule": {"kind": "planner"},
+             "planner": {"method": "sin2017-nlp", "horizon_days": 71,
+                         "options": {"eps_theta_deg": 0.1, "eps_omega_rad_s": 1.0e-18}},
+             "truth": {"density": {"mode": "constant", "rho_kg_m3": 5.9616e-13}}}
+
+
+def _sin_continuous(plan, scenario):
+    """The tidy trajectory of the Sin 2017 model propagated continuously (DOP853 through each
+    day at the day's area) instead of by its daily explicit step, at the plan's daily nodes."""
+    from scipy.integrate import solve_ivp
+
+    from validation.planners.plan import trajectory_frame
+    from validation.planners.sin2017.adapter import sin2017_params
+    from validation.planners.sin2017.model import drag_sensitivities, initial_state
+
+    p, _ = sin2017_params(scenario)
+    u = np.asarray(plan.plan, dtype=float)
+    n = u.shape[0]
+    state = initial_state(p)
+
+    def rhs(_t, y, area):
+        r = state.r_base_m + y[:n]
+        s_r, s_w = drag_sensitivities(r, state.omega_base_rad_s + y[n:2 * n],
+                                      p.density_kg_m3(r - p.r_earth_m), p)
+        return np.concatenate([s_r * area, s_w * area, y[n:2 * n]])
+
+    atol = np.concatenate([np.full(n, 1e-6), np.full(n, 1e-17), np.full(n, 1e-13)])
+    y = [np.zeros(3 * n)]
+    for k in range(u.shape[1]):
+        sol = solve_ivp(rhs, (0.0, p.dt_s), y[-1], args=(u[:, k],), method="DOP853",
+                        rtol=1e-12, atol=atol)
+        y.append(sol.y[:, -1])
+    y = np.array(y).T
+    t = np.arange(y.shape[1]) * p.dt_s
+    return trajectory_frame(scenario.epoch, [m.name for m in scenario.fleet.members()], t,
+                            scenario.fleet.orbit.arg_latitude_deg
+                            + np.degrees(p.omega0_rad_s * t + y[2 * n:]),
+                            (p.r0_m + y[:n]) / 1e3, np.hstack([u, np.full((n, 1), p.area_min_m2)]))
+
+
+def _successive_deg(frame):
+    """Successive separations of a tidy planned frame, at its nodes, the comparison's pairs."""
+    from validation.runs.comparison import separation_series
+
+    as_run = frame.rename(columns={"arglat_deg": "arglat_mean_deg", "sma_km": "sma_mean_km"})
+    seps = separation_series(as_run.assign(case="model"))
+    return seps.pivot(index="elapsed_s", columns="pair", values="achieved_sep_deg")
+
+
+def _sin_rung_zero(doc, tmp_path):
+    from validation.planners.adapters import plan_scenario
+    from validation.runs.comparison import separation_series
+    from validation.runs.folder import load_run
+    from validation.runs.pipeline import run_scenario
+
+    scenario = parse_scenario(copy.deepcopy(doc))
+    plan = plan_scenario(scenario)
+    planned = _successive_deg(plan.trajectory)
+    continuous = _successive_deg(_sin_continuous(plan, scenario))
+    bound = float(np.max(np.abs(planned.to_numpy() - continuous.to_numpy())))  # B
+
+    (zero,) = [r for r in eb.ladder(scenario) if r.key == "0"]
+    variant = eb.rung_scenario(scenario, zero)
+    run = load_run(run_scenario(variant, tmp_path, tmp_path / variant.name, plan=plan))
+    seps = separation_series(run.trajectories, plan.trajectory)
+    achieved = seps.pivot(index="elapsed_s", columns="pair", values="achieved_sep_deg")
+    nodes = planned.index.to_numpy(float)
+    assert np.isin(nodes, achieved.index.to_numpy(float)).all()  # every daily node sampled
+    orekit = achieved.loc[nodes, planned.columns].to_numpy()
+    return scenario, planned, bound, orekit, continuous.to_numpy()
+
+
+def _check_sin_rung_zero(scenario, planned, bound, orekit, continuous):
+    n = scenario.fleet.count
+    # the separations are the ring's, not noise: the test would see a wrong term
+    assert np.all(np.abs(planned.iloc[-1].to_numpy() - 360.0 / n) <= 0.1 + 1e-9)
+    assert 0.05 < bound < 3.0  # B: neither vacuous nor loose (estimate above ~0.5 deg)
+    to_continuous = float(np.max(np.abs(orekit - continuous)))
+    assert to_continuous <= bound / 100
+    # |rung 0 - plan| <= |rung 0 - continuous| + B: within B up to rung 0's own 1 %
+    assert np.max(np.abs(orekit - planned.to_numpy())) <= bound + to_continuous
+
+
+def test_sin_rung_zero_reproduces_the_plan(orekit, tmp_path):
+    _check_sin_rung_zero(*_sin_rung_zero(SIN_SHORT, tmp_path))
+
+
+@pytest.mark.nightly
+def test_sin_rung_zero_reproduces_the_n5_mpc_plan(orekit, tmp_path):
+    doc = copy.deepcopy(SIN_SHORT)
+    doc["fleet"]["count"] = 5
+    doc["planner"]["method"] = "sin2017-mpc"
+    _check_sin_rung_zero(*_sin_rung_zero(doc, tmp_path))

@@ -55,6 +55,7 @@ from ..runs.comparison import compare, scoring_for
 from ..runs.folder import PLANNED_TRAJECTORY, load_run
 from ..runs.pipeline import run_scenario
 from ..runs.replay import run_key
+from .li_mason_2014 import planned_raan_spread_deg
 
 DEFAULT_OUT = Path("reports/error_budget")
 DEFAULT_RUNS = Path("runs/error_budget")
@@ -183,10 +184,18 @@ def _scores(run, planned: pd.DataFrame, scenario: Scenario) -> dict:
     if scoring.ring:
         final = np.append(final, -final.sum())
     start = run.trajectories[run.trajectories["elapsed_s"] == 0.0]
+    window_s = row["window_days"] * 86400.0
+    mean_sma = run.trajectories[["elapsed_s", "satellite", "sat_index", "sma_mean_km"]].rename(
+        columns={"sma_mean_km": "sma_km"})
     return {"worst_error_deg": row["achieved_final_error_max_deg"],
             "rms_error_deg": row["achieved_final_error_rms_deg"],
             "worst_vs_plan_deg": float(np.max(np.abs(final))),
             "altitude_spent_km": row["achieved_altitude_spent_km"],
+            "raan_spread_deg": row["final_raan_spread_deg"],
+            # what the J2 secular nodal rate makes of the rung's own mean semi-major axes: the
+            # RAAN spread is J2's differential precession where this matches the rung's
+            "j2_raan_spread_deg": planned_raan_spread_deg(
+                mean_sma, scenario.fleet.orbit.inclination_deg, window_s),
             # where the fleet really starts: under J2 the osculating start's mean
             # semi-major axis is not the planner's radius
             "start_mean_sma_km": float(start["sma_mean_km"].mean()),
@@ -220,6 +229,10 @@ def budget_rows(plan_id: str, path: Path, runs: Path, *, progress=None,
                          "worst_error_deg": scores["planned_worst_error_deg"],
                          "rms_error_deg": scores["planned_rms_error_deg"], "worst_vs_plan_deg": 0.0,
                          "altitude_spent_km": scores["planned_altitude_spent_km"],
+                         "raan_spread_deg": np.nan,  # the planners' models carry no RAAN
+                         "j2_raan_spread_deg": planned_raan_spread_deg(
+                             planned, scenario.fleet.orbit.inclination_deg,
+                             scenario.duration_days * 86400.0),
                          "start_mean_sma_km": float(planned.loc[planned["elapsed_s"] == 0.0,
                                                                 "sma_km"].mean()),
                          "sat_days": 0.0, "wall_s": 0.0, "computed": False})
@@ -231,7 +244,8 @@ def budget_rows(plan_id: str, path: Path, runs: Path, *, progress=None,
     return rows, used
 
 
-SCORES = ("worst_error_deg", "rms_error_deg", "worst_vs_plan_deg", "altitude_spent_km")
+SCORES = ("worst_error_deg", "rms_error_deg", "worst_vs_plan_deg", "altitude_spent_km",
+          "raan_spread_deg")
 
 
 def with_increments(table: pd.DataFrame) -> pd.DataFrame:
@@ -247,8 +261,9 @@ def with_increments(table: pd.DataFrame) -> pd.DataFrame:
 def markdown(table: pd.DataFrame) -> str:
     """budget.md from the budget table (budget.csv's columns)."""
     head = ("| plan | rung | adds | worst err (deg) | RMS err (deg) | worst vs plan (deg) | "
-            "altitude spent (km) | Δ worst | Δ RMS | Δ vs plan | Δ altitude | start mean a (km) |")
-    lines = [head, "|" + "---|" * 12]
+            "altitude spent (km) | Δ worst | Δ RMS | Δ vs plan | Δ altitude | start mean a (km) | "
+            "RAAN spread (deg) | Δ RAAN | J2 RAAN on mean a (deg) |")
+    lines = [head, "|" + "---|" * 15]
 
     def f(x, fmt):
         return "" if pd.isna(x) else format(x, fmt)
@@ -259,7 +274,9 @@ def markdown(table: pd.DataFrame) -> str:
                      f"{f(r.rms_error_deg, '.4g')} | {f(r.worst_vs_plan_deg, '.4g')} | "
                      f"{f(r.altitude_spent_km, '.3f')} | {f(r.d_worst_error_deg, '+.4g')} | "
                      f"{f(r.d_rms_error_deg, '+.4g')} | {f(r.d_worst_vs_plan_deg, '+.4g')} | "
-                     f"{f(r.d_altitude_spent_km, '+.3f')} | {f(r.start_mean_sma_km, '.3f')} |")
+                     f"{f(r.d_altitude_spent_km, '+.3f')} | {f(r.start_mean_sma_km, '.3f')} | "
+                     f"{f(r.raan_spread_deg, '.4f')} | {f(r.d_raan_spread_deg, '+.4f')} | "
+                     f"{f(r.j2_raan_spread_deg, '.4f')} |")
     return "\n".join(lines) + "\n"
 
 
