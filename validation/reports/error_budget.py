@@ -27,6 +27,7 @@ worst final deviation from the planned separations, and the altitude spent.
 from __future__ import annotations
 
 import json
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -322,7 +323,7 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     keys), timing.json (this call's wall time)."""
     from .tables import _replay_manifest
 
-    wall0, cpu0 = time.perf_counter(), time.process_time()
+    wall0, cpu0, load0 = time.perf_counter(), time.process_time(), os.getloadavg()
     plans = {**N5_PLANS, **(N105_PLANS if n105 else {})}
     rows, used = [], {}
     for plan_id, name in plans.items():
@@ -342,7 +343,10 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     computed = table[table["computed"].astype(bool)]
     (out / "timing.json").write_text(json.dumps({
         "plans": list(plans), "wall_s": time.perf_counter() - wall0,
-        "cpu_s": time.process_time() - cpu0, "rungs_computed": len(computed),
+        "cpu_s": time.process_time() - cpu0,
+        # the machine's 1, 5, 15 min load averages at the start and the end
+        "load_average_start": list(load0), "load_average_end": list(os.getloadavg()),
+        "cpus": os.cpu_count(), "rungs_computed": len(computed),
         "rungs_reused": int((table["rung"] != "plan").sum()) - len(computed),
         "sat_days_computed": float(computed["sat_days"].sum())}, indent=1) + "\n")
     return table
