@@ -68,6 +68,41 @@ CASES = [
     ("epoch after CSSI data", _doc(epoch="2100-01-01T00:00:00Z", schedule={"kind": "nominal"},
                                    truth={"density": {"mode": "variable", "model": "nrlmsise00"}}), "truth.density[0]"),
     ("threads zero", _doc(execution={"threads": 0}), "execution.threads"),
+    # issue 19: the monte_carlo block and per-satellite spacecraft parameters
+    ("monte carlo without members", _doc(monte_carlo={"seed": 1}), "monte_carlo.members"),
+    ("monte carlo zero members", _doc(monte_carlo={"members": 0, "seed": 1}), "monte_carlo.members"),
+    ("monte carlo negative seed", _doc(monte_carlo={"members": 2, "seed": -1}), "monte_carlo.seed"),
+    ("monte carlo seed not a whole number", _doc(monte_carlo={"members": 2, "seed": 1.5}),
+     "monte_carlo.seed"),
+    ("monte carlo unknown dispersion", _doc(monte_carlo={"members": 2, "seed": 1, "mass_sigma": 1}),
+     "monte_carlo.mass_sigma"),
+    ("monte carlo negative density sigma", _doc(monte_carlo={
+        "members": 2, "seed": 1, "density": {"scale_log_sigma": -0.3}}),
+     "monte_carlo.density.scale_log_sigma"),
+    ("monte carlo zero correlation time", _doc(monte_carlo={
+        "members": 2, "seed": 1, "density": {"markov_correlation_days": 0}}),
+     "monte_carlo.density.markov_correlation_days"),
+    ("monte carlo reversed C_D range", _doc(monte_carlo={
+        "members": 2, "seed": 1, "drag_coefficient_scale_range": [1.1, 0.9]}),
+     "monte_carlo.drag_coefficient_scale_range"),
+    ("monte carlo area range of three", _doc(monte_carlo={
+        "members": 2, "seed": 1, "high_drag_area_scale_range": [0.4, 0.6, 1.0]}),
+     "monte_carlo.high_drag_area_scale_range"),
+    ("monte carlo negative area scale", _doc(monte_carlo={
+        "members": 2, "seed": 1, "high_drag_area_scale_range": [-0.1, 1.0]}),
+     "monte_carlo.high_drag_area_scale_range"),
+    ("monte carlo along-track sigma too large", _doc(monte_carlo={
+        "members": 2, "seed": 1, "initial_state_sigma": {"along_track_m": 1e6}}),
+     "monte_carlo.initial_state_sigma.along_track_m"),
+    ("monte carlo sigma without its unit", _doc(monte_carlo={
+        "members": 2, "seed": 1, "initial_state_sigma": {"radial": 10}}),
+     "monte_carlo.initial_state_sigma.radial"),
+    ("satellite mass negative", _doc(fleet={"satellites": [
+        {"name": "a", "spacecraft": {"mass_kg": -1}}], "orbit": {"altitude_km": 400}}),
+     "fleet.satellites[0].spacecraft.mass_kg"),
+    ("satellite max area below its nominal", _doc(fleet={"satellites": [
+        {"name": "a"}, {"name": "b", "spacecraft": {"area_max_m2": 0.01}}],
+        "orbit": {"altitude_km": 400}}), "fleet.satellites[1].spacecraft"),
 ]
 
 

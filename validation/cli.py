@@ -168,6 +168,15 @@ def _cmd_tables(args) -> int:
                 Path(args.scenarios), out, Path(args.runs) / error_budget.DEFAULT_RUNS.name,
                 n105=args.n105, progress=progress, threads=args.threads)
             table = table[["plan", "rung", "term", *error_budget.SCORES]]
+        elif args.paper == "robustness":
+            from .ops.nightly import dask_client
+
+            out = Path(args.out or "reports/robustness")
+            with dask_client(args.dask) as client:
+                table = tables.robustness(Path(args.scenarios), out, Path(args.runs),
+                                          members=args.members, progress=progress,
+                                          threads=args.threads, executor=client,
+                                          from_runs=args.from_runs)
         elif args.paper == "li-mason-2014":
             out = Path(args.out or "reports/li_mason_2014")
             table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=progress,
@@ -306,12 +315,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("tables", help="regenerate a paper's tables and figures (plan, replay, compare)")
-    p.add_argument("paper", choices=["li-mason-2014", "sin-2017", "error-budget"],
-                   help="the paper, or the truth ladder of every plan (issue #17): %(choices)s")
+    p.add_argument("paper", choices=["li-mason-2014", "sin-2017", "error-budget", "robustness"],
+                   help="the paper, the truth ladder of every plan (issue #17) or the plans' "
+                        "Monte-Carlo ensembles (issue #19): %(choices)s")
     p.add_argument("--scenarios", default="scenarios",
                    help="folder of the paper's scenario files (default: %(default)s)")
-    p.add_argument("--out", help="report folder (default: reports/li_mason_2014, reports/sin_2017 "
-                                 "or reports/error_budget)")
+    p.add_argument("--out", help="report folder (default: reports/li_mason_2014, reports/sin_2017, "
+                                 "reports/error_budget or reports/robustness)")
     p.add_argument("--runs", default="runs",
                    help="where the replay run folders go, reused when unchanged (default: %(default)s; "
                         "error-budget: RUNS/error_budget)")
@@ -327,6 +337,13 @@ def build_parser() -> argparse.ArgumentParser:
                         "without planning or propagating")
     p.add_argument("--mpc-orekit", action="store_true",
                    help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
+    p.add_argument("--members", type=int,
+                   help="robustness: this many members per ensemble instead of the scenarios' 100")
+    p.add_argument("--from-runs", action="store_true",
+                   help="robustness: tabulate the finished ensembles in RUNS/robustness as they "
+                        "are, without running any")
+    p.add_argument("--dask", metavar="local|ADDRESS",
+                   help="robustness: members on Dask ('local' or a scheduler address)")
     p.add_argument("--n105", action="store_true",
                    help="error-budget: also the three N = 105 Sin 2017 plans (hours on 2 cores)")
     p.set_defaults(func=_cmd_tables)

@@ -262,6 +262,109 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
     return table
 
 
+ROBUSTNESS_GLOB = "robustness_*.yaml"  # issue #19: the plans' Monte-Carlo ensembles
+ROBUSTNESS_RUNS = "robustness"  # their run folders, under --runs
+ROBUSTNESS_COLUMNS = {  # robustness.md: column -> heading
+    "scenario": "scenario", "planner": "planner", "case": "density", "members": "members",
+    "target": "target (deg)", "p_on_target": "P(on target)", "p_interval": "95 % interval",
+    "achieved_final_error_max_deg_planned": "worst error planned",
+    "achieved_final_error_max_deg_p5": "worst error p5", "achieved_final_error_max_deg_p50": "p50",
+    "achieved_final_error_max_deg_p95": "p95",
+    "achieved_time_to_target_days_p50": "time to target p50 (d)",
+    "achieved_time_to_target_days_p95": "p95 (d)",
+    "achieved_altitude_spent_km_planned": "altitude planned (km)",
+    "achieved_altitude_spent_km_p5": "altitude p5", "achieved_altitude_spent_km_p50": "p50",
+    "achieved_altitude_spent_km_p95": "p95",
+    "utility_ratio_p5": "utility ratio p5", "utility_ratio_p50": "p50", "utility_ratio_p95": "p95",
+}
+
+
+def _cached_ensemble(folder: Path, scenario, base: Path) -> bool:
+    """A finished ensemble of this scenario, code and data in `folder` (its plan's digest aside:
+    the scenario and code determine it)."""
+    import json
+
+    from ..runs.folder import ENSEMBLE, MANIFEST, RunKey
+    from ..runs.replay import run_key
+
+    try:
+        manifest = json.loads((folder / MANIFEST).read_text())
+    except (OSError, ValueError):
+        return False
+    return ((folder / ENSEMBLE).is_file() and manifest.get("kind") == "ensemble"
+            and run_key(scenario, base).same_scenario_run(RunKey.from_manifest(manifest)))
+
+
+def _num(v: float) -> str:
+    import math
+
+    return "never" if math.isinf(v) else "-" if math.isnan(v) else f"{v:.3g}"
+
+
+def robustness(scenarios: Path, out: Path, runs: Path, *, members: int | None = None,
+               progress: Callable[[float, float], None] | None = None,
+               threads: int | None = None, executor=None, from_runs: bool = False) -> pd.DataFrame:
+    """Issue #19's table: every `scenarios/robustness_*.yaml` ensemble (with `members` members
+    instead of its own, if given) run into `runs/robustness/<name>` (a finished one of the same
+    scenario, code and data is reused), then per scenario and case the probability of meeting
+    the target and the percentiles of the scores (ensemble.outputs.case_summary) into
+    `out/robustness.{md,csv}`, each ensemble's ensemble.md as `out/<name>.md`, its figures as
+    `out/figures/<name>__<figure>.png` and `out/runs.json`. `from_runs`: tabulate the finished
+    ensembles in `runs/robustness` as they are, without running any."""
+    import json
+    import shutil
+
+    from ..config.errors import InputError
+    from ..ensemble.outputs import case_summary
+    from ..ensemble.run import run_ensemble, with_members
+    from ..runs.folder import ENSEMBLE, ENSEMBLE_MD, FIGURES, MANIFEST
+    from ..runs.storage import write_json_atomic, write_text_atomic
+
+    paths = sorted(Path(scenarios).glob(ROBUSTNESS_GLOB))
+    if not paths:
+        raise InputError("--scenarios", f"'{scenarios}' holds no {ROBUSTNESS_GLOB}",
+                         "give the folder of the robustness scenarios")
+    rows, used = [], {}
+    (out / FIGURES).mkdir(parents=True, exist_ok=True)
+    for path in paths:
+        scenario, base = load_scenario(path)
+        scenario = with_members(scenario, members)
+        folder = Path(runs) / ROBUSTNESS_RUNS / scenario.name
+        if from_runs:
+            if not (folder / ENSEMBLE).is_file():
+                continue
+        elif not _cached_ensemble(folder, scenario, base):
+            run_ensemble(scenario, base, folder, progress=progress, threads=threads,
+                         executor=executor)
+        manifest = json.loads((folder / MANIFEST).read_text())
+        used[scenario.name] = {"run": str(folder), "cache_key": manifest["cache_key"],
+                               "members": manifest["members"], "wall_s": manifest["wall_s"],
+                               "sat_days_computed": manifest["sat_days_computed"],
+                               "finished_utc": manifest["finished_utc"]}
+        for r in case_summary(pd.read_parquet(folder / ENSEMBLE)).to_dict("records"):
+            rows.append({"scenario": scenario.name, "planner": scenario.planner.method
+                         if scenario.planner else "-", **r,
+                         "target": f"{r['target_deg']:g} ± {r['tolerance_deg']:g}",
+                         "p_interval": f"{r['p_on_target_low']:.2f} ... {r['p_on_target_high']:.2f}"})
+        shutil.copyfile(folder / ENSEMBLE_MD, out / f"{scenario.name}.md")
+        for figure in sorted((folder / FIGURES).glob("*.png")):
+            shutil.copyfile(figure, out / FIGURES / f"{scenario.name}__{figure.name}")
+    if not rows:
+        raise InputError(str(runs), "holds no finished robustness ensemble",
+                         "run `dragval tables robustness` without --from-runs first")
+    table = pd.DataFrame(rows)
+    table.to_csv(out / "robustness.csv", index=False)
+    head = list(ROBUSTNESS_COLUMNS.values())
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in table.to_dict("records"):
+        lines.append("| " + " | ".join(
+            f"{r[c]:.2f}" if c == "p_on_target" else _num(r[c]) if isinstance(r[c], float)
+            else str(r[c]) for c in ROBUSTNESS_COLUMNS) + " |")
+    write_text_atomic(out / "robustness.md", "\n".join(lines) + "\n")
+    write_json_atomic(out / "runs.json", used)
+    return table[list(ROBUSTNESS_COLUMNS)]
+
+
 def _replay_manifest(out: Path, runs: dict[str, Run], name: str = "runs.json") -> None:
     """Which run folders (and cache keys) a report was built from."""
     from ..runs.storage import write_json_atomic
@@ -271,5 +374,5 @@ def _replay_manifest(out: Path, runs: dict[str, Run], name: str = "runs.json") -
             "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
 
 
-__all__ = ["li_mason_2014", "ring_spacing_error_deg", "sin_2017",
+__all__ = ["li_mason_2014", "ring_spacing_error_deg", "robustness", "sin_2017",
            "sin_2017_mpc_orekit", "sin_2017_n105_from_runs"]
