@@ -56,6 +56,19 @@ class Sin2017Replanner:
         return FleetState(float(radii[0]), float(rates[0]), radii - radii[0], rates - rates[0],
                           np.asarray(snapshot.along_track_rad, float).copy())
 
+    def decay_rate_m_s(self, sma_offset_m, area_m2) -> np.ndarray:
+        """The model's dr/dt (m/s) at radii r0 + offset flying `area_m2` (the estimator's m_i)."""
+        from ..corrections import j2_arglat_rate_factor
+        from .sin2017.model import drag_sensitivities
+
+        p = self.params
+        r = p.r0_m + np.asarray(sma_offset_m, float)
+        w = np.sqrt(p.mu_m3_s2 / r**3)
+        if p.j2_drift:
+            w = w * j2_arglat_rate_factor(r, p.inclination_rad)
+        s_r, _ = drag_sensitivities(r, w, p.density_kg_m3(r - p.r_earth_m), p)
+        return s_r * np.asarray(area_m2, float)
+
     def _steps(self, horizon_s: float) -> int:
         steps = horizon_s / self.params.dt_s
         if steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
@@ -125,6 +138,18 @@ class LiMasonOptimalReplanner:
     replan_intervals: int = 40
     method: str = "li-mason-optimal"
 
+    def decay_rate_m_s(self, sma_offset_m, area_m2) -> np.ndarray:
+        """The Taylor model's da/dt (m/s) at radius r0 + offset flying `area_m2`: Eq 8's dv/dt
+        through r = mu / v^2, dr/dt = -2 (r / v) dv/dt (the estimator's m_i)."""
+        from .li_mason.taylor import EARTH_RADIUS_M, circular_speed, speed_rate
+
+        pr = self.problem
+        r = EARTH_RADIUS_M + pr.initial_altitude_m + np.asarray(sma_offset_m, float)
+        v = circular_speed(r)
+        dv = speed_rate(v, np.asarray(area_m2, float), pr.effective_density(v, 0.0),
+                        pr.spacecraft.drag_coefficient, pr.spacecraft.mass_kg)
+        return -2.0 * r / v * dv
+
     def _problem(self, snapshot: FleetSnapshot, horizon_s: float, density_scale: float):
         from .li_mason.taylor import ConstantDensity
 
@@ -152,6 +177,11 @@ class LiMasonOptimalReplanner:
                                          rk4_substeps=self.rk4_substeps, initial_guess=guess)
         radii = EARTH_RADIUS_M + self.problem.initial_altitude_m + snapshot.sma_offset_m
         guess_breaks = guess_areas = None
+        if previous is None:  # e.g. a noisy first fix: start IPOPT from the paper's plan
+            previous = self.replan(FleetSnapshot(0.0, np.zeros(snapshot.n_sat),
+                                                 np.full(snapshot.n_sat, 1.0), 1.0,
+                                                 snapshot.area_m2), self.problem.horizon_s)
+            previous = replace(previous, info={**previous.info, "elapsed_s": snapshot.elapsed_s})
         if previous is not None and previous.feasible:
             shift = snapshot.elapsed_s - previous.info["elapsed_s"]
             keep = previous.breaks_s - shift

@@ -1,4 +1,13 @@
-"""The Orekit truth model as the plant of the Sin 2017 MPC: closed loop on high fidelity.
+"""The Orekit truth model as a plant: closed loops on high fidelity.
+
+`FleetTruth` flies a fleet in Orekit segment by segment, the schedule growing as a closed loop
+commands it (`operations.loop`): each segment is the replay's own propagator (same forces, the
+same Java drag schedule and sampler, `runs.replay`) started from the state the last one stopped
+in, and it stops on a date detector rather than on the integrator's final time, so the states
+it samples come from the same integrator steps as an uninterrupted replay's. A first segment
+is therefore the open-loop replay of the same schedule, bit for bit (tests/test_closed_loop.py).
+
+`OrekitPlant` (below) is the Sin 2017 MPC's day-by-day plant:
 
 Each call advances every satellite one planning step (a day) in Orekit with the commanded area
 and returns the fleet state the MPC re-plans from, built from Eckstein-Hechler mean elements:
@@ -14,6 +23,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from ..config.constants import EARTH_MU_M3_S2
 from ..config.scenario import Density, Scenario
 from ..config.schedule import AreaProfile
 from ..config.timeutil import to_absolute_date
@@ -21,9 +31,111 @@ from ..orekit import runtime
 from ..orekit.atmosphere import build_atmosphere
 from ..orekit.forces import environment
 from ..orekit.propagation import build_propagator, initial_orbit
-from ..orekit.sampling import mean_circular_orbit, mean_converter
+from ..orekit.sampling import make_sampler, mean_circular_orbit, mean_converter, sampler_values
 from ..orekit.space_weather import weather_grid_detector, weather_step_s
 from .specs import density_spec, force_model_spec, member_orbit, spacecraft_spec
+
+TWO_PI = 2 * math.pi
+
+
+class FleetTruth:
+    """The fleet of `scenario` in one density case (a `truth.density` schema object), flown in
+    segments: `fly(stop_s, profiles)` propagates every satellite from where it stands to
+    `stop_s` seconds after the epoch with the area profiles (`config.schedule.AreaProfile`,
+    from the epoch: past switches are history) and returns the mean state there."""
+
+    def __init__(self, scenario: Scenario, density: Density, threads: int = 2, base=None):
+        from .replay import _case_atmosphere, _shared
+
+        runtime.start()
+        self.scenario, self.threads, self.base = scenario, threads, base
+        self.env = _shared(("env", scenario.epoch_utc), environment)
+        self.density = density_spec(density, base)
+        self.atmosphere = _case_atmosphere(scenario, self.density, self.env)
+        self.epoch = to_absolute_date(scenario.epoch_utc)
+        self.duration_s = scenario.duration_days * 86400.0
+        self.weather_step_s = weather_step_s(self.density)
+        n = len(scenario.fleet.members())
+        self.orbits = [initial_orbit(member_orbit(scenario, k, base), self.epoch, self.env)
+                       for k in range(n)]
+        self.converters = [mean_converter(scenario.truth.gravity.degree, self.epoch) for _ in range(n)]
+        self.t_s = 0.0
+        self.samples: list[list[np.ndarray]] = [[] for _ in range(n)]
+        means = [self._mean(k, orbit) for k, orbit in enumerate(self.orbits)]
+        self.sma_reference_m = means[0][0]
+        self._alpha = np.array([alpha for _, alpha in means])
+        self.along_track_rad = np.zeros(n)  # relative to satellite 0, unwrapped
+        self.sma_m = np.array([a for a, _ in means])
+
+    @property
+    def n_sat(self) -> int:
+        return len(self.orbits)
+
+    def _mean(self, k: int, orbit) -> tuple[float, float]:
+        mean = mean_circular_orbit(self.converters[k], orbit)
+        return float(mean.getA()), float(mean.getAlphaM())
+
+    def _propagator(self, k: int, profile: AreaProfile, stop_s: float):
+        """The replay's propagator (`replay._propagator`'s parts, in its order) from the current
+        state, with its sampler, and a detector stopping it at `stop_s`."""
+        from org.orekit.propagation.events import DateDetector
+        from org.orekit.propagation.events.handlers import StopOnEvent
+
+        rt, sc, epoch = runtime.start(), self.scenario, self.epoch
+        prop = build_propagator(force_model_spec(sc.truth), spacecraft_spec(sc.spacecraft),
+                                self.orbits[k], profile, self.atmosphere, self.env,
+                                lambda t_s: epoch.shiftedBy(float(t_s)), end_s=self.duration_s,
+                                density_scale=self.density.scale)
+        rows = int((stop_s - self.t_s) // sc.sample_step_s) + 2
+        sampler = make_sampler(rt.compiled_helpers, epoch, self.env.inertial, self.env.earth,
+                               self.atmosphere, self.env.utc, rows, sc.truth.gravity.degree)
+        prop.getMultiplexer().add(float(sc.sample_step_s), sampler)
+        if self.weather_step_s:
+            detector = weather_grid_detector(self.weather_step_s, epoch,
+                                             epoch.shiftedBy(self.duration_s), self.env.utc)
+            if detector is not None:
+                prop.addEventDetector(detector)
+        prop.addEventDetector(DateDetector(epoch.shiftedBy(float(stop_s))).withHandler(StopOnEvent()))
+        return prop, sampler
+
+    def fly(self, stop_s: float, profiles: list[AreaProfile]) -> "FleetTruth":
+        """Propagate every satellite to `stop_s` with `profiles`; samples are kept (the first of
+        a segment, the state the previous one stopped in, only once)."""
+        if not self.t_s < stop_s <= self.duration_s + 1e-6:
+            raise ValueError(f"fly to {stop_s} s: not after {self.t_s} s or beyond the run")
+        end = self.epoch.shiftedBy(self.duration_s)
+
+        def advance(k: int):
+            with runtime.jpype_lock:
+                prop, sampler = self._propagator(k, profiles[k], stop_s)
+            final = prop.propagate(end)  # stops on the detector at stop_s
+            with runtime.jpype_lock:
+                return final.getOrbit(), sampler_values(sampler), self._mean(k, final.getOrbit())
+
+        with ThreadPoolExecutor(max_workers=self.threads) as pool:
+            out = list(pool.map(advance, range(self.n_sat)))
+        for k, (orbit, values, _) in enumerate(out):
+            self.orbits[k] = orbit
+            if self.samples[k]:
+                values = values[values[:, 0] > self.samples[k][-1][-1, 0]]
+            self.samples[k].append(values)
+        stopped = float(out[0][0].getDate().durationFrom(self.epoch))
+        if abs(stopped - stop_s) > 1e-3:
+            raise RuntimeError(f"the truth stopped at {stopped} s, not at {stop_s} s")
+        a = np.array([m[0] for m in (o[2] for o in out)])
+        alpha = np.array([m[1] for m in (o[2] for o in out)])
+        # relative angles move by the mean-motion differences (rad per day ~ 0.1): unwrap
+        # against that prediction, which J2's common drift does not enter
+        n_mean = np.sqrt(EARTH_MU_M3_S2 / (0.5 * (a + self.sma_m)) ** 3)
+        predicted = self.along_track_rad + (n_mean - n_mean[0]) * (stop_s - self.t_s)
+        raw = (alpha - alpha[0]) - (self._alpha - self._alpha[0])
+        self.along_track_rad = raw + TWO_PI * np.round((predicted - raw) / TWO_PI)
+        self.sma_m, self.t_s = a, stop_s
+        return self
+
+    def values(self, k: int) -> np.ndarray:
+        """Satellite k's samples so far, rows of `sampling.COLUMNS`."""
+        return np.vstack(self.samples[k])
 
 
 class OrekitPlant:

@@ -1,0 +1,86 @@
+"""The `operations` scenario block: how a closed loop flies the planner on the truth.
+
+Operators replan from orbit determination (Planet re-solves its drag schedules from OD; CYGNSS
+replans with NRLMSISE-00 and forecast space weather). This block says how often the planner
+replans, how wrong the state it sees is, how late a new schedule reaches the satellites, and
+which density it plans with. `validation.operations.loop.run_closed_loop` flies it.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+
+class _Strict(BaseModel):
+    # as config.scenario's blocks: `seed: true` is not 1 and `latency_h: "2"` is not a number
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
+
+
+class Navigation(_Strict):
+    """Orbit-determination error on the state the planner sees: independent Gaussian errors per
+    replan and satellite in the orbit's radial / along-track / cross-track frame (1 sigma)."""
+
+    radial_sigma_m: float = Field(0.0, ge=0, le=100_000, description=(
+        "radial 1-sigma error, 0 ... 100 km; enters as an error of the mean semi-major axis"))
+    along_track_sigma_m: float = Field(0.0, ge=0, le=1_000_000, description=(
+        "along-track 1-sigma error, 0 ... 1000 km; enters as an error of the mean argument of "
+        "latitude (sigma / a rad)"))
+    cross_track_sigma_m: float = Field(0.0, ge=0, le=100_000, description=(
+        "cross-track 1-sigma error, 0 ... 100 km; moves the orbit plane, which no in-plane "
+        "planner models: drawn (so the streams stay aligned) and recorded, not used"))
+    seed: int = Field(0, ge=0, le=2**63 - 1, description="seed of the error streams, 0 ... 2^63 - 1")
+
+
+class AssumedDensity(_Strict):
+    """The planner keeps its paper model's density."""
+
+    kind: Literal["assumed"] = Field(description="the planner's own density model, unscaled")
+
+
+class EstimatedDensity(_Strict):
+    """The planner's density scaled by the ratio of the fleet's observed decay of mean
+    semi-major axis over a trailing window to what the planner's model predicts for it
+    (`operations.estimate`): a ballistic-coefficient / density-scale estimate."""
+
+    kind: Literal["estimated"] = Field(description="the planner's density times a fitted scale")
+    window_days: float = Field(3.0, gt=0, le=60, description=(
+        "trailing window of the decay fit, 0 ... 60 days (before a full window has passed, "
+        "whatever has)"))
+    minimum_days: float = Field(1.0, gt=0, le=60, description=(
+        "decay observed before the first estimate, 0 ... 60 days; before it the planner's "
+        "density holds"))
+
+    @model_validator(mode="after")
+    def _minimum_within_window(self):
+        if self.minimum_days > self.window_days:
+            raise ValueError("minimum_days is longer than window_days; give minimum_days <= "
+                             "window_days")
+        return self
+
+
+class Operations(_Strict):
+    """Closed-loop operations: replan every `replan_every_days` from navigation, with the new
+    schedule in force `latency_h` after the state it was planned from."""
+
+    replan_every_days: float = Field(1.0, gt=0, le=365, description=(
+        "replanning cadence, 0 ... 365 days; a whole number of sample steps"))
+    navigation: Navigation = Field(default_factory=Navigation,
+                                   description="errors of the state the planner sees")
+    latency_h: float = Field(0.0, ge=0, le=240, description=(
+        "command latency, 0 ... 240 h: a new schedule applies from the next contact, this long "
+        "after its navigation state; shorter than the cadence"))
+    density: AssumedDensity | EstimatedDensity = Field(
+        default_factory=lambda: AssumedDensity(kind="assumed"), discriminator="kind",
+        description="the density the planner replans with: assumed or estimated")
+
+    @model_validator(mode="after")
+    def _latency_within_cadence(self):
+        if self.latency_h >= self.replan_every_days * 24.0:
+            raise ValueError("latency_h is not shorter than replan_every_days; a schedule would "
+                             "arrive after the next replan (lower latency_h)")
+        return self
+
+
+__all__ = ["Operations", "Navigation", "AssumedDensity", "EstimatedDensity"]

@@ -1,0 +1,1 @@
+"""Closed-loop operations: navigation, density estimation and the replanning loop on the truth."""

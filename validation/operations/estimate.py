@@ -1,0 +1,57 @@
+"""The `estimated` density: a scale on the planner's density fitted to the observed decay.
+
+Over a trailing window of navigation fixes (times t_j, mean semi-major axes a_i(t_j)), the
+planner's own model predicts each satellite's decay rate da/dt = m_i(t) for the areas it flew
+(for a circular orbit under drag da/dt = -(C_D A / m) rho sqrt(mu a), times whatever factors the
+model carries: co-rotation, J2). If the true air is s times the model's, a_i(t) = c_i + s P_i(t)
+with P_i the running integral of m_i. The scale is the least-squares s with one free offset c_i
+per satellite (the absolute height is known, the decay is what is fitted):
+
+    s = sum_ij (a_ij - mean_j a_i)(P_ij - mean_j P_i) / sum_ij (P_ij - mean_j P_i)^2.
+
+It is a ballistic-coefficient estimate as much as a density one: any error in C_D A / m of the
+planner's model is folded into s, which is what the planner needs to predict its own decay.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+
+def predicted_decay_m(times_s, sma_m, area_at: Callable, rate_m_s: Callable,
+                      substep_s: float = 600.0) -> np.ndarray:
+    """P_i(t_j), (n, K) metres: the model's decay from t_0 to each fix, integrated (trapezoid on
+    a grid of at most `substep_s`) along a(t) interpolated linearly between the fixes, with the
+    areas flown (`area_at(t) -> (n, len(t))`) and the model's rate `rate_m_s(t, a (n, m),
+    area (n, m)) -> (n, m)` (negative: decay)."""
+    t = np.asarray(times_s, float)
+    a = np.atleast_2d(np.asarray(sma_m, float))
+    out = np.zeros((a.shape[0], t.size))
+    for j in range(1, t.size):
+        m = max(int(np.ceil((t[j] - t[j - 1]) / substep_s)), 1)
+        grid = np.linspace(t[j - 1], t[j], m + 1)
+        frac = (grid - t[j - 1]) / (t[j] - t[j - 1])
+        a_grid = a[:, j - 1:j] + frac[None, :] * (a[:, j:j + 1] - a[:, j - 1:j])
+        # the area holding on each sub-interval, sampled at its middle (switches fall on fixes
+        # or inside: the trapezoid below then smears one sub-step, ~1e-3 of a day)
+        rate = rate_m_s(grid, a_grid, area_at(grid))
+        out[:, j] = out[:, j - 1] + np.sum(0.5 * (rate[:, 1:] + rate[:, :-1]) * np.diff(grid), axis=1)
+    return out
+
+
+def fit_density_scale(sma_m, predicted_m) -> float:
+    """The least-squares scale s of the module docstring from fixes a (n, K) and the model's
+    running decay P (n, K); NaN when the window holds no predicted decay to fit."""
+    a = np.atleast_2d(np.asarray(sma_m, float))
+    p = np.atleast_2d(np.asarray(predicted_m, float))
+    da = a - a.mean(axis=1, keepdims=True)
+    dp = p - p.mean(axis=1, keepdims=True)
+    denominator = float(np.sum(dp * dp))
+    if a.shape[1] < 2 or denominator <= 0.0:
+        return float("nan")
+    return float(np.sum(da * dp)) / denominator
+
+
+__all__ = ["predicted_decay_m", "fit_density_scale"]

@@ -1,0 +1,202 @@
+"""The closed loop: Orekit truth, navigation, replanning, and the truth again.
+
+    result = run_closed_loop(scenario, base, operations, "nrlmsise00", threads=2)
+    result.trajectory   # the replay's columns (runs.replay), the schedule actually flown
+    result.replans      # one row per replan: its snapshot, density scale, verdict and plan
+
+At every replanning instant t_j (every `replan_every_days` until the planner's horizon ends)
+the truth (`runs.plant.FleetTruth`) stops; the navigation model turns its Eckstein-Hechler mean
+elements into the planner's `FleetSnapshot`; the density scale is estimated (or assumed); the
+planner replans the remaining horizon (`planners.replan`); its schedule holds from the command
+time t_j + latency_h until the next schedule's. A replan the planner proves infeasible is kept
+as such with the shortest horizon it does plan in (bisection, `snapshot.shortest_feasible_
+horizon_s`); the loop then flies the plan for that longer horizon (the target date moves, and
+every later replan aims at it), never a relaxed one. A solver that fails without a proof leaves
+the previous schedule in force, recorded.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..config.operations import EstimatedDensity, Operations
+from ..config.scenario import Scenario
+from ..config.schedule import AreaProfile
+from ..planners.registry import horizon_days
+from ..planners.replan import replan_or_shortest, replanner
+from .estimate import fit_density_scale, predicted_decay_m
+from .navigation import NavigationModel
+
+DAY_S = 86400.0
+# A fitted scale outside this is a failed fit (no decay seen yet, or noise dominating it), not
+# the air: the estimate keeps its previous value then.
+SCALE_RANGE = (0.05, 20.0)
+
+
+class FlownSchedule:
+    """Per satellite, the areas commanded so far: (start_s, area) runs, later commands
+    replacing earlier ones from their own start on."""
+
+    def __init__(self, n_sat: int, nominal_m2: float):
+        self.nominal_m2 = nominal_m2
+        self.runs: list[list[tuple[float, float]]] = [[] for _ in range(n_sat)]
+
+    def command(self, from_s: float, breaks_abs_s: np.ndarray, areas_m2: np.ndarray) -> None:
+        """From `from_s` on, area `areas_m2[i, k]` on [breaks[k], breaks[k+1]), nominal after."""
+        for i, runs in enumerate(self.runs):
+            kept = [r for r in runs if r[0] < from_s]
+            k = int(np.searchsorted(breaks_abs_s, from_s, side="right")) - 1
+            first = areas_m2[i, k] if 0 <= k < areas_m2.shape[1] else self.nominal_m2
+            new = [(from_s, float(first))]
+            for j in range(max(k + 1, 0), areas_m2.shape[1]):
+                new.append((float(breaks_abs_s[j]), float(areas_m2[i, j])))
+            new.append((float(breaks_abs_s[-1]), self.nominal_m2))
+            self.runs[i] = kept + [r for r in new if r[0] >= from_s]
+
+    def profiles(self) -> list[AreaProfile]:
+        """`AreaProfile`s: one switch per real change of area, as the replay's."""
+        out = []
+        for runs in self.runs:
+            by_start = dict(runs)  # a later command at the same instant wins
+            switch, areas, current = [], [], self.nominal_m2
+            for start in sorted(by_start):
+                if by_start[start] != current:
+                    current = by_start[start]
+                    switch.append(start)
+                    areas.append(current)
+            out.append(AreaProfile(self.nominal_m2, tuple(switch), tuple(areas)))
+        return out
+
+    def area_at(self, t_s) -> np.ndarray:
+        """(n, len(t_s)) areas at the instants `t_s`."""
+        t = np.atleast_1d(np.asarray(t_s, float))
+        return np.vstack([p.area_at(t) for p in self.profiles()])
+
+
+@dataclass
+class ClosedLoopResult:
+    scenario: Scenario
+    case: str
+    operations: Operations
+    trajectory: pd.DataFrame   # runs.replay's trajectory columns
+    replans: pd.DataFrame      # REPLAN_COLUMNS
+    profiles: list             # the AreaProfile each satellite flew
+
+    def schedule(self) -> pd.DataFrame:
+        """The flown schedule as a planner's schedule table (satellite, ISO start/end, area)."""
+        from ..config.timeutil import iso_utc, parse_utc
+
+        epoch, rows = parse_utc(self.scenario.epoch_utc), []
+        end = self.scenario.duration_days * DAY_S
+        for k, prof in enumerate(self.profiles):
+            starts = list(prof.switch_s)
+            for j, (t0, area) in enumerate(zip(starts, prof.areas_m2)):
+                t1 = starts[j + 1] if j + 1 < len(starts) else end
+                if area != prof.nominal_m2 and t1 > t0:
+                    rows.append((k, iso_utc(epoch + pd.Timedelta(seconds=t0)),
+                                 iso_utc(epoch + pd.Timedelta(seconds=t1)), float(area)))
+        return pd.DataFrame(rows, columns=["satellite", "start_utc", "end_utc", "area_m2"])
+
+
+REPLAN_COLUMNS = ("replan", "elapsed_s", "command_s", "status", "solver", "reason", "horizon_days",
+                  "shortest_feasible_days", "horizon_end_days", "density_scale", "solve_time_s",
+                  "snapshot_along_track_rad", "snapshot_sma_m", "snapshot_area_m2",
+                  "navigation_error_m", "plan_breaks_s", "plan_areas_m2", "applied")
+
+
+def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, sma_ref: float,
+                   t_s: float, previous: float) -> float:
+    window = [(t, a) for t, a in fixes if t >= t_s - est.window_days * DAY_S - 1e-6]
+    if len(window) < 2 or window[-1][0] - window[0][0] < est.minimum_days * DAY_S - 1e-6:
+        return previous
+    times = np.array([t for t, _ in window])
+    sma = np.column_stack([a for _, a in window])
+    pred = predicted_decay_m(times, sma, schedule.area_at, lambda t, a, area: rate(a - sma_ref, area))
+    scale = fit_density_scale(sma, pred)
+    if not (math.isfinite(scale) and SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]):
+        return previous
+    return scale
+
+
+def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case: str | None = None,
+                    threads: int = 2, planner=None, on_replan=None,
+                    stop_after_s: float | None = None) -> ClosedLoopResult:
+    """Fly `scenario`'s planner in closed loop on the Orekit truth of density case `case` (a
+    `truth.density` label; default the first). `planner` defaults to `replan.replanner(scenario)`
+    (pass one to reuse its caches); `on_replan(row)` sees each replan's record as it is made;
+    `stop_after_s` ends the loop and the truth there (tests: the first segment alone)."""
+    from ..runs.plant import FleetTruth
+    from ..runs.replay import _table
+
+    densities = {d.label: d for d in scenario.truth.density}
+    case = case or next(iter(densities))
+    if case not in densities:
+        raise ValueError(f"density case {case!r} is not one of {sorted(densities)}")
+    cadence_s = operations.replan_every_days * DAY_S
+    if abs(cadence_s / scenario.sample_step_s - round(cadence_s / scenario.sample_step_s)) > 1e-9:
+        raise ValueError("replan_every_days is not a whole number of sample steps")
+    latency_s = operations.latency_h * 3600.0
+    duration_s = scenario.duration_days * DAY_S
+    end_s = duration_s if stop_after_s is None else min(float(stop_after_s), duration_s)
+    horizon_end_s = horizon_days(scenario) * DAY_S
+    planner = planner or replanner(scenario)
+    truth = FleetTruth(scenario, densities[case], threads, base)
+    nav = NavigationModel.from_block(operations.navigation)
+    sc = scenario.spacecraft
+    schedule = FlownSchedule(truth.n_sat, sc.area_nominal_m2)
+    estimated = isinstance(operations.density, EstimatedDensity)
+    scale, fixes, rows, previous = 1.0, [], [], None
+    t_s, j = 0.0, 0
+    while t_s < min(horizon_end_s, end_s) - 1e-6:
+        areas = schedule.area_at([t_s])[:, 0]
+        snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m, truth.sma_reference_m, areas)
+        fixes.append((t_s, snap.sma_m))
+        if estimated:
+            scale = _density_scale(operations.density, fixes, schedule, planner.decay_rate_m_s,
+                                   truth.sma_reference_m, t_s, scale)
+        remaining = horizon_end_s - t_s
+        result, shortest = replan_or_shortest(planner, snap, remaining, scale, previous,
+                                              duration_s - t_s)
+        status, applied = result.status, result
+        if not result.feasible and shortest is not None:
+            horizon_end_s = t_s + shortest
+            applied = planner.replan(snap, shortest, scale, previous)
+        command_s = t_s + latency_s
+        if applied.feasible:
+            schedule.command(command_s, t_s + applied.breaks_s, applied.areas_m2)
+            previous = applied
+        row = {"replan": j, "elapsed_s": t_s, "command_s": command_s, "status": status,
+               "solver": result.solver, "reason": result.reason,
+               "horizon_days": remaining / DAY_S,
+               "shortest_feasible_days": math.nan if shortest is None else shortest / DAY_S,
+               "horizon_end_days": horizon_end_s / DAY_S, "density_scale": scale,
+               "solve_time_s": result.solve_time_s + (applied.solve_time_s if applied is not result else 0.0),
+               "snapshot_along_track_rad": snap.along_track_rad.tolist(),
+               "snapshot_sma_m": snap.sma_m.tolist(), "snapshot_area_m2": snap.area_m2.tolist(),
+               "navigation_error_m": err.ravel().tolist(),
+               "plan_breaks_s": [] if not applied.feasible else applied.breaks_s.tolist(),
+               "plan_areas_m2": "" if not applied.feasible else json.dumps(applied.areas_m2.tolist()),
+               "applied": bool(applied.feasible)}
+        rows.append(row)
+        if on_replan is not None:
+            on_replan(row)
+        stop = min(t_s + cadence_s, end_s)
+        truth.fly(stop, schedule.profiles())
+        t_s, j = stop, j + 1
+    if t_s < end_s - 1e-6:
+        truth.fly(end_s, schedule.profiles())
+    profiles = schedule.profiles()
+    names = [m.name for m in scenario.fleet.members()]
+    trajectory = pd.concat([_table(truth.values(k), scenario, case, k, names[k], profiles[k])
+                            for k in range(truth.n_sat)], ignore_index=True)
+    return ClosedLoopResult(scenario, case, operations, trajectory,
+                            pd.DataFrame(rows, columns=list(REPLAN_COLUMNS)), profiles)
+
+
+__all__ = ["run_closed_loop", "ClosedLoopResult", "FlownSchedule", "REPLAN_COLUMNS"]
