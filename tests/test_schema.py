@@ -34,3 +34,37 @@ def test_every_property_has_a_description_and_no_auto_title(capsys):
 
     vague = [p for p, v in props if unit(p) and unit(p) not in v["description"]]
     assert not vague, vague
+
+
+def test_a_satellites_own_spacecraft_parameters_merge_over_the_fleets():
+    from conftest import BASE_SCENARIO
+
+    from validation.config.scenario import parse_scenario
+
+    doc = {**BASE_SCENARIO, "fleet": {"orbit": {"altitude_km": 400}, "satellites": [
+        {"name": "a"}, {"name": "b", "spacecraft": {"mass_kg": 9.8, "area_max_m2": 0.3}}]}}
+    scenario = parse_scenario(doc)
+    assert scenario.spacecraft_of(0) == scenario.spacecraft
+    own = scenario.spacecraft_of(1)
+    assert (own.mass_kg, own.area_max_m2) == (9.8, 0.3)
+    assert own.drag_coefficient == scenario.spacecraft.drag_coefficient
+
+
+def test_a_planner_scenario_refuses_a_satellites_own_areas():
+    import yaml
+
+    from validation.config.errors import InputError
+    from validation.config.scenario import parse_scenario
+
+    doc = yaml.safe_load(open("scenarios/sin_2017_n5_lp.yaml"))
+    doc["fleet"] = {"orbit": doc["fleet"]["orbit"], "satellites": [
+        {"name": f"s{k}", **({"spacecraft": {"area_max_m2": 0.3}} if k == 2 else {})}
+        for k in range(5)]}
+    try:
+        parse_scenario(doc)
+    except InputError as exc:
+        assert exc.field == "fleet.satellites[2].spacecraft.area_max_m2"
+    else:
+        raise AssertionError("a planner scenario took a satellite's own area")
+    doc["fleet"]["satellites"][2]["spacecraft"] = {"mass_kg": 5.5}  # the replay's alone: fine
+    assert parse_scenario(doc).spacecraft_of(2).mass_kg == 5.5

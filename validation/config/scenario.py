@@ -719,11 +719,11 @@ class InitialStateDispersion(_Strict):
     (R = r/|r|, N = r x v/|r x v|, T = N x R), velocity unchanged. Two-line-element-grade
     states are off by about 1 km along track."""
 
-    radial_m: float = Field(0.0, ge=0, le=10_000, description="σ of the radial error, 0 ... 10 km")
+    radial_m: float = Field(0.0, ge=0, le=10_000, description="σ of the radial error, 0 ... 10,000 m")
     along_track_m: float = Field(0.0, ge=0, le=100_000,
-                                 description="σ of the along-track error, 0 ... 100 km")
+                                 description="σ of the along-track error, 0 ... 100,000 m")
     cross_track_m: float = Field(0.0, ge=0, le=10_000,
-                                 description="σ of the cross-track error, 0 ... 10 km")
+                                 description="σ of the cross-track error, 0 ... 10,000 m")
 
 
 class MonteCarlo(_Strict):
