@@ -1,0 +1,61 @@
+"""One tool's measurements in a process of its own: `python worker.py TOOL < request.json`.
+
+The request: {"days": float, "state0": [x, y, z, vx, vy, vz] (GCRF, m, m/s), "warmup": bool,
+"jobs": [{"case": ..., "setting": ...}, ...]}. The tool's data are loaded first (untimed), then,
+with "warmup", its first job is run once untimed (dragval: the whole job, the JIT's warm-up;
+a peer: one day, to fault in its lazy data such as the JPL file), then each job is timed: wall
+(perf_counter), the calling thread's CPU (every peer propagates on it, one thread) and the
+process's CPU. The answer is one JSON line on stdout: a list of results in job order.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+
+def tool_module(name: str):
+    return importlib.import_module(f"tool_{name}")
+
+
+def serve(name: str, request: dict) -> list[dict]:
+    tool = tool_module(name)
+    days, state0 = request["days"], request.get("state0")
+    t0 = time.perf_counter()
+    prop = tool.Propagator(days)
+    load_s = time.perf_counter() - t0
+    jobs = request["jobs"]
+    if request.get("warmup") and jobs:
+        first = jobs[0]
+        prop.propagate(state0, first["case"], first["setting"], days if name == "dragval" else
+                       min(days, 1.0))
+    results = []
+    for job in jobs:
+        if name == "dragval":
+            res = prop.run(job["case"], job["setting"], days)
+        else:
+            w0, th0, p0 = time.perf_counter(), time.thread_time(), time.process_time()
+            state = prop.propagate(state0, job["case"], job["setting"], days)
+            w1, th1, p1 = time.perf_counter(), time.thread_time(), time.process_time()
+            res = {"state": state, "wall_s": w1 - w0, "thread_cpu_s": th1 - th0,
+                   "process_cpu_s": p1 - p0}
+        res.update(job)
+        res["load_s"] = load_s
+        results.append(res)
+    return results
+
+
+def main() -> int:
+    name = sys.argv[1]
+    request = json.loads(sys.stdin.read())
+    print(json.dumps(serve(name, request)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
