@@ -238,3 +238,14 @@ def test_a_killed_ensemble_resumes_with_only_its_unfinished_members(reference, t
     assert (manifest["members_computed"], manifest["members_resumed"]) == (2, 1)
     assert (out / "ensemble.parquet").read_bytes() == (reference / "ensemble.parquet").read_bytes()
     assert not (tmp_path / "ens_tiny.partial").exists()
+
+
+def test_a_larger_ensemble_takes_over_a_smaller_ones_members(reference, tmp_path):
+    from validation.ensemble.run import run_ensemble, with_members
+
+    out = tmp_path / "ens_tiny"
+    run_ensemble(with_members(_scenario(), 2), tmp_path, out, threads=2)
+    run_ensemble(_scenario(), tmp_path, out, threads=2)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert (manifest["members"], manifest["members_computed"], manifest["members_resumed"]) == (3, 1, 2)
+    assert (out / "ensemble.parquet").read_bytes() == (reference / "ensemble.parquet").read_bytes()

@@ -5,7 +5,8 @@ atmospheres: no per-member JVM start or data reload) or on a Dask client, whose 
 rebuild everything from plain arguments (`runs.replay.compute_piece`) and give the same bits.
 A member's satellites are scored as soon as they are all done (`outputs.member_tables`) and
 the member kept as two small pieces in the staging folder; its trajectories are dropped. A
-killed ensemble resumes with the members that have no sound pieces.
+killed ensemble resumes with the members that have no sound pieces, and a larger ensemble
+of the same scenario takes over a smaller one's members (`ensemble_key`).
 """
 
 from __future__ import annotations
@@ -30,12 +31,15 @@ from ..config.timeutil import iso_utc, to_absolute_date
 from ..orekit import runtime
 from ..runs.comparison import scoring_for
 from ..runs.folder import (
+    ENSEMBLE,
+    ENSEMBLE_SERIES,
     ENSEMBLE_WRITTEN,
     MANIFEST,
     PLANNED_SCHEDULE,
     PLANNED_TRAJECTORY,
     RESOLVED,
     PartialRun,
+    RunKey,
     RunLock,
     check_out,
 )
@@ -128,6 +132,40 @@ def _unfinished(staging: PartialRun, members: int, rows: int) -> list[int]:
     return todo
 
 
+def ensemble_key(scenario: Scenario, base: Path, intervals=None) -> RunKey:
+    """The run key of an ensemble with its member count left out: member m's bits depend on the
+    seed and m, never on how many members there are (dispersions), so a larger ensemble of the
+    same scenario, code and data reuses a smaller one's members (finished or interrupted)."""
+    block = scenario.monte_carlo.model_copy(update={"members": 0})
+    return run_key(scenario.model_copy(update={"monte_carlo": block}), base, intervals)
+
+
+def _reuse_committed(out: Path, staging: PartialRun, members: int) -> int:
+    """Pieces, for the members that have none, from the finished ensemble in `out` when it has
+    this ensemble's key; returns how many members were taken over."""
+    import json
+
+    try:
+        manifest = json.loads((out / MANIFEST).read_text())
+        if manifest.get("kind") != "ensemble" or RunKey.from_manifest(manifest) != staging.key:
+            return 0
+        summary = pd.read_parquet(out / ENSEMBLE)
+        series = pd.read_parquet(out / ENSEMBLE_SERIES)
+    except Exception:  # none there, or damaged: nothing to reuse (the run recomputes)
+        return 0
+    done = staging.finished_pieces()
+    taken = 0
+    by_member = dict(list(series.groupby("member", sort=True)))
+    for m, rows in summary.groupby("member", sort=True):
+        names = _pieces(int(m))
+        if int(m) >= members or any(n in done for n in names) or int(m) not in by_member:
+            continue
+        write_parquet_atomic(staging.piece(names[1]), by_member[int(m)].reset_index(drop=True))
+        write_parquet_atomic(staging.piece(names[0]), rows.reset_index(drop=True))
+        taken += 1
+    return taken
+
+
 def with_members(scenario: Scenario, members: int | None) -> Scenario:
     """`scenario` with `members` ensemble members (a quicker regeneration); None: as it is."""
     if members is None:
@@ -168,7 +206,8 @@ def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
     densities = density_specs(scenario, base)
     n_sats = len(scenario.fleet.members())
     with RunLock(out):
-        staging = PartialRun(out, run_key(scenario, base, intervals), scenario.name)
+        staging = PartialRun(out, ensemble_key(scenario, base, intervals), scenario.name)
+        _reuse_committed(out, staging, block.members)
         todo = _unfinished(staging, block.members, len(densities) * n_sats)
         started = datetime.now(timezone.utc)
         wall0, cpu0 = time.perf_counter(), time.process_time()
@@ -291,4 +330,4 @@ def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, compute
     })
 
 
-__all__ = ["run_ensemble", "apply_draw", "member_piece", "with_members", "KEPT_COLUMNS"]
+__all__ = ["run_ensemble", "ensemble_key", "apply_draw", "member_piece", "with_members", "KEPT_COLUMNS"]

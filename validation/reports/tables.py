@@ -284,15 +284,16 @@ def _cached_ensemble(folder: Path, scenario, base: Path) -> bool:
     the scenario and code determine it)."""
     import json
 
+    from ..ensemble.run import ensemble_key
     from ..runs.folder import ENSEMBLE, MANIFEST, RunKey
-    from ..runs.replay import run_key
 
     try:
         manifest = json.loads((folder / MANIFEST).read_text())
     except (OSError, ValueError):
         return False
     return ((folder / ENSEMBLE).is_file() and manifest.get("kind") == "ensemble"
-            and run_key(scenario, base).same_scenario_run(RunKey.from_manifest(manifest)))
+            and manifest.get("members") == scenario.monte_carlo.members
+            and ensemble_key(scenario, base).same_scenario_run(RunKey.from_manifest(manifest)))
 
 
 def _num(v: float) -> str:
