@@ -84,6 +84,9 @@ def main() -> None:
                     choices=["single", "threads", "dask"])
     args = ap.parse_args()
 
+    import logging
+
+    logging.getLogger("distributed").setLevel(logging.WARNING)  # no per-worker chatter
     rt = runtime.start()
     plain, ensemble, base = cut_scenarios(Path(args.scenario), args.members, args.days)
     n_sats = len(plain.fleet.members()) * len(plain.truth.density)

@@ -119,6 +119,9 @@ def _run_ensemble(args, scenario, base, out, plan) -> int:
     from .runs.progress import Progress
 
     mc = scenario.monte_carlo
+    if getattr(args, "rerun", None) is not None:
+        raise InputError("--rerun", "streams one replay's satellites; an ensemble keeps only each "
+                         "member's scores", "drop --rerun, or run the scenario without monte_carlo")
     print(f"{scenario.name}: ensemble of {mc.members} members -> {out}", flush=True)
     progress = Progress(f"{scenario.name} ({mc.members} members)")
     try:

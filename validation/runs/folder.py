@@ -8,6 +8,9 @@ The contract every writer obeys (README, "Run folders"):
   (every file in it has a name dragval writes); anything else is refused before any work;
 * run names are plain file names; one process writes a run folder at a time (`RunLock`);
 * a result that fails to load is recomputed, with one warning line.
+
+An ensemble's run folder (validation.ensemble) holds ENSEMBLE_WRITTEN instead of trajectories
+(load_run refuses it as incomplete); its figures/ holds ENSEMBLE_FIGURE names.
 """
 
 from __future__ import annotations
@@ -51,7 +54,8 @@ ENSEMBLE_WRITTEN = (ENSEMBLE, ENSEMBLE_SERIES, ENSEMBLE_MD, RESOLVED, MANIFEST) 
 RUN_FILES = frozenset(WRITTEN + ENSEMBLE_WRITTEN + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
 FIGURES = FIGURES_DIR  # the one subfolder: PNGs of runs.figures (planned beside achieved)
 # and of an ensemble (validation.ensemble.outputs): fan charts and the final-error histogram
-ENSEMBLE_FIGURE = re.compile(r"^(?:fan_(?:separations|altitude)|hist_final_error)_[a-z0-9_-]{1,60}\.png$")
+ENSEMBLE_FIGURE = re.compile(
+    r"^(?:fan_(?:separations|altitude)|hist_final_error)_[a-z0-9_-]{1,60}\.png$")
 
 # storage.write_*_atomic stages `<dir>/.<name>.<random>.tmp`; a SIGKILL can leave one behind.
 _PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
