@@ -90,9 +90,9 @@ class ClosedLoopResult:
 
     def schedule(self) -> pd.DataFrame:
         """The flown schedule as a planner's schedule table (satellite, ISO start/end, area)."""
-        from ..config.timeutil import iso_utc, parse_utc
+        from ..config.timeutil import iso_utc
 
-        epoch, rows = parse_utc(self.scenario.epoch_utc), []
+        epoch, rows = self.scenario.epoch_utc, []
         end = self.scenario.duration_days * DAY_S
         for k, prof in enumerate(self.profiles):
             starts = list(prof.switch_s)
@@ -200,3 +200,29 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
 
 
 __all__ = ["run_closed_loop", "ClosedLoopResult", "FlownSchedule", "REPLAN_COLUMNS"]
+
+
+def load_closed_loop(path: str | Path) -> tuple[Scenario, Path, Operations]:
+    """A closed-loop scenario YAML: the scenario, its folder and its `operations` block.
+
+    Until the scenario schema holds `operations`, the block is taken out here and validated on
+    its own (errors name `operations.<field>`)."""
+    from pydantic import ValidationError
+
+    from ..config.errors import InputError
+    from ..config.scenario import parse_scenario, read_yaml
+
+    path = Path(path)
+    doc = read_yaml(path, "scenario YAML")
+    block = doc.pop("operations", None) if isinstance(doc, dict) else None
+    if block is None:
+        raise InputError("operations", "is missing: a closed loop needs its operations block",
+                         "add operations: {replan_every_days: 1}")
+    try:
+        operations = Operations.model_validate(block)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(x) for x in first["loc"])
+        raise InputError(f"operations.{where}" if where else "operations", first["msg"],
+                         "see validation/config/operations.py for the fields and bounds") from None
+    return parse_scenario(doc), path.parent.resolve(), operations

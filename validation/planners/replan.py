@@ -178,10 +178,9 @@ class LiMasonOptimalReplanner:
         radii = EARTH_RADIUS_M + self.problem.initial_altitude_m + snapshot.sma_offset_m
         guess_breaks = guess_areas = None
         if previous is None:  # e.g. a noisy first fix: start IPOPT from the paper's plan
-            previous = self.replan(FleetSnapshot(0.0, np.zeros(snapshot.n_sat),
-                                                 np.full(snapshot.n_sat, 1.0), 1.0,
-                                                 snapshot.area_m2), self.problem.horizon_s)
-            previous = replace(previous, info={**previous.info, "elapsed_s": snapshot.elapsed_s})
+            previous = replace(self.paper_plan(snapshot.n_sat),
+                               info={**self.paper_plan(snapshot.n_sat).info,
+                                     "elapsed_s": snapshot.elapsed_s})
         if previous is not None and previous.feasible:
             shift = snapshot.elapsed_s - previous.info["elapsed_s"]
             keep = previous.breaks_s - shift
@@ -193,6 +192,14 @@ class LiMasonOptimalReplanner:
         return solve_optimal_control(pr, self.utility, self.lifetime,
                                      n_intervals=self.replan_intervals,
                                      rk4_substeps=self.rk4_substeps, start=start)
+
+    def paper_plan(self, n_sat: int) -> Replan:
+        """The replan from the deployment (the paper's plan), computed once."""
+        if getattr(self, "_paper", None) is None:
+            self._paper = self.replan(FleetSnapshot(0.0, np.zeros(n_sat), np.ones(n_sat), 1.0,
+                                                    np.full(n_sat, self.problem.spacecraft.area_min_m2)),
+                                      self.problem.horizon_s)
+        return self._paper
 
     def feasible(self, snapshot: FleetSnapshot, horizon_s: float, density_scale: float = 1.0) -> bool:
         return self.replan(snapshot, horizon_s, density_scale).feasible

@@ -1,0 +1,180 @@
+"""Closed-loop operations report (issue #20): each study beside its open-loop row.
+
+    write_closed_loop_report(Path("scenarios"), Path("reports/closed_loop"), threads=2)
+
+Studies are the `scenarios/closed_loop_*.yaml` files (their `operations` block is the closed
+loop). The open-loop row flies the same scenario with one plan made at deployment from the
+truth's exact state and the planner's own density (a single replan: the open-loop replay, by
+`runs.plant.FleetTruth`'s construction); the closed-loop row replans as `operations` says.
+Every number in the README is measured here, from the trajectories these runs produce.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..config.operations import Operations
+from ..runs.comparison import ring_spacings_deg, successive_separations_deg
+
+DAY_S = 86400.0
+STUDIES = ("closed_loop_li_mason_n5", "closed_loop_sin_2017_n5")
+
+
+def _wide(trajectory: pd.DataFrame, column: str) -> pd.DataFrame:
+    names = trajectory.drop_duplicates("sat_index").sort_values("sat_index")["satellite"].tolist()
+    return trajectory.pivot(index="elapsed_s", columns="satellite", values=column)[names]
+
+
+def phasing_metrics(trajectory: pd.DataFrame, target_deg: float, ring: bool, end_s: float) -> dict:
+    """Successive separations (or ring spacings) at `end_s`, their worst error against the
+    target, their drift over the last day (deg/day), and the altitude the fleet spent."""
+    u = _wide(trajectory, "arglat_mean_deg")
+    seps = successive_separations_deg(u)
+    t = seps.index.to_numpy()
+    values = seps.to_numpy()
+    if ring:
+        values = ring_spacings_deg(values)
+    at = lambda s: values[int(np.argmin(np.abs(t - s)))]  # noqa: E731
+    final, day_before = at(end_s), at(end_s - DAY_S)
+    sma = _wide(trajectory, "sma_mean_km")
+    spent = sma.iloc[0].to_numpy() - sma.loc[sma.index[int(np.argmin(np.abs(sma.index - end_s)))]].to_numpy()
+    return {"separations_deg": [round(float(x), 3) for x in final],
+            "max_error_deg": float(np.max(np.abs(final - target_deg))),
+            "max_drift_deg_day": float(np.max(np.abs(final - day_before))),
+            "mean_altitude_spent_km": float(np.mean(spent)),
+            "max_altitude_spent_km": float(np.max(spent))}
+
+
+def _series(trajectory, ring):
+    seps = successive_separations_deg(_wide(trajectory, "arglat_mean_deg"))
+    values = ring_spacings_deg(seps.to_numpy()) if ring else seps.to_numpy()
+    return seps.index.to_numpy() / DAY_S, values
+
+
+def _figure(path: Path, title: str, runs: dict, target_deg: float, ring: bool, replans) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
+    for (label, res), style in zip(runs.items(), ("--", "-")):
+        days, values = _series(res.trajectory, ring)
+        for i in range(values.shape[1]):
+            axes[0].plot(days, values[:, i], style, lw=1, color=f"C{i}",
+                         label=f"{label}" if i == 0 else None)
+    axes[0].axhline(target_deg, color="k", lw=0.6)
+    axes[0].set(xlabel="days", ylabel="ring spacing, deg" if ring else "successive separation, deg",
+                title=title)
+    axes[0].legend()
+    axes[1].plot(replans["elapsed_s"] / DAY_S, replans["density_scale"], ".-")
+    axes[1].set(xlabel="days", ylabel="estimated density scale", title="planner's density scale")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _target(scenario) -> tuple[float, bool]:
+    if scenario.planner.method.startswith("sin2017"):
+        return 360.0 / len(scenario.fleet.members()), True
+    return float(scenario.planner.theta_target_deg or 20.0), False
+
+
+def run_study(path: Path, threads: int = 2) -> dict:
+    """Open and closed loop of one closed-loop scenario: rows, result objects and wall times."""
+    from ..operations.loop import load_closed_loop, run_closed_loop
+    from ..planners.replan import replanner
+
+    scenario, base, operations = load_closed_loop(path)
+    case = scenario.truth.density[0].label
+    planner = replanner(scenario)
+    target, ring = _target(scenario)
+    horizon_s = (scenario.planner.horizon_days or scenario.duration_days) * DAY_S
+    runs, rows = {}, []
+    open_ops = Operations(replan_every_days=scenario.duration_days)
+    for label, ops in (("open loop", open_ops), ("closed loop", operations)):
+        t0, c0 = time.perf_counter(), time.process_time()
+        res = run_closed_loop(scenario, base, ops, case, threads=threads, planner=planner)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        runs[label] = res
+        end_s = float(res.replans["horizon_end_days"].iloc[-1]) * DAY_S
+        rep = res.replans
+        rows.append({"study": scenario.name, "run": label, "truth": case,
+                     **phasing_metrics(res.trajectory, target, ring, min(end_s, scenario.duration_days * DAY_S)),
+                     "target_deg": target, "horizon_end_days": end_s / DAY_S,
+                     "replans": int(len(rep)), "infeasible_verdicts": int((rep["status"] != "planned").sum()),
+                     "median_replan_s": float(rep["solve_time_s"].median()),
+                     "max_replan_s": float(rep["solve_time_s"].max()),
+                     "final_density_scale": float(rep["density_scale"].iloc[-1]),
+                     "wall_s": wall, "python_cpu_s": cpu})
+    return {"scenario": scenario, "rows": rows, "runs": runs, "target": target, "ring": ring,
+            "horizon_s": horizon_s}
+
+
+def _markdown(frame: pd.DataFrame) -> str:
+    cols = list(frame.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for row in frame.itertuples(index=False):
+        lines.append("| " + " | ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in row) + " |")
+    return "\n".join(lines)
+
+
+def write_closed_loop_report(scenarios: Path, out: Path, threads: int = 2,
+                             studies=STUDIES) -> pd.DataFrame:
+    """Run every study and write `out`/README.md, results.csv, replans_<study>.csv and a
+    figure per study; returns the results table."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    rows, sections = [], []
+    for name in studies:
+        study = run_study(Path(scenarios) / f"{name}.yaml", threads)
+        rows += study["rows"]
+        closed = study["runs"]["closed loop"]
+        replans = closed.replans.copy()
+        for col in ("snapshot_along_track_rad", "snapshot_sma_m", "snapshot_area_m2",
+                    "navigation_error_m", "plan_breaks_s"):
+            replans[col] = replans[col].map(json.dumps)
+        replans.to_csv(out / f"replans_{name}.csv", index=False)
+        _figure(out / f"fig_{name}.png", name, study["runs"], study["target"], study["ring"],
+                closed.replans)
+        verdicts = closed.replans[closed.replans["status"] != "planned"]
+        sections.append(f"### {name}\n\n{study['scenario'].description.strip()}\n\n"
+                        f"![{name}](fig_{name}.png)\n\n"
+                        f"Infeasible verdicts: {len(verdicts)}"
+                        + ("" if verdicts.empty else
+                           f" (first at day {verdicts['elapsed_s'].iloc[0] / DAY_S:g}: "
+                           f"{verdicts['reason'].iloc[0][:200]}; shortest feasible horizon "
+                           f"{verdicts['shortest_feasible_days'].iloc[0]:g} days)") + ".\n")
+    table = pd.DataFrame(rows)
+    table.to_csv(out / "results.csv", index=False)
+    shown = table.drop(columns=["separations_deg"]).copy()
+    text = ["# Closed-loop operations on the Orekit truth (issue #20)", "",
+            "Regenerate: `dragval tables closed-loop` (library: `validation.reports.closed_loop."
+            "write_closed_loop_report(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
+            f"Wall time of this regeneration: {time.perf_counter() - started:.0f} s.", "",
+            "Open loop: one plan at deployment from the exact state and the planner's own density, "
+            "flown to the end. Closed loop: the scenario's `operations` block (daily replans from "
+            "navigation with 1 km along-track error, density scale estimated from the fleet's "
+            "decay over a 3-day trailing window). Separations are of the Eckstein-Hechler mean "
+            "argument of latitude at the planner's horizon end; drift is their change over the "
+            "last day; altitude spent is the mean semi-major-axis drop.", "",
+            _markdown(shown), "", "Separations at the horizon end (deg):", ""]
+    text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows]
+    text += ["", *sections]
+    (out / "README.md").write_text("\n".join(text) + "\n")
+    return table
+
+
+def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_loop"),
+         threads: int = 2) -> pd.DataFrame:
+    """`dragval tables closed-loop`: the whole report, one command."""
+    return write_closed_loop_report(Path(scenarios), Path(out), threads)
+
+
+__all__ = ["main", "write_closed_loop_report", "run_study", "phasing_metrics"]
