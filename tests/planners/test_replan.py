@@ -1,0 +1,163 @@
+"""Planners replan from a state: the deployment snapshot gives today's plan, a state under way
+reaches the target in the planner's own model, and an unreachable target is a verdict."""
+
+import copy
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from validation.config.scenario import Scenario
+from validation.planners.adapters import plan_scenario
+from validation.planners.li_mason.taylor import (
+    EARTH_RADIUS_M,
+    ConstantDensity,
+    circular_speed,
+    mean_motion,
+    speed_rate,
+)
+from validation.planners.replan import replan_or_shortest, replanner
+from validation.planners.sin2017.lp import plan_open_loop
+from validation.planners.sin2017.model import Sin2017Params
+from validation.planners.snapshot import (
+    INFEASIBLE,
+    PLANNED,
+    FleetSnapshot,
+    Replan,
+    deployment_snapshot,
+    shortest_feasible_horizon_s,
+)
+
+DAY = 86400.0
+
+LI_MASON = {
+    "name": "lm", "epoch": "2014-02-11T00:00:00Z", "duration_days": 60, "sample_step_s": 600,
+    "spacecraft": {"mass_kg": 4.9, "drag_coefficient": 2.2, "area_nominal_m2": 0.0371,
+                   "area_max_m2": 0.225, "srp_area_m2": 0.0371},
+    "fleet": {"count": 5, "orbit": {"altitude_km": 400, "inclination_deg": 51.6}},
+    "schedule": {"kind": "planner"},
+    # 20 intervals: the paper's 150 take ~30 s; the path is the same
+    "planner": {"method": "li-mason-optimal", "theta_target_deg": 20, "horizon_days": 60,
+                "density_kg_m3": 2.5e-12, "options": {"n_intervals": 20}},
+    "utility": {"kind": "hbt", "params": {"steepness": 10.0, "centre_fraction": 0.75}},
+    "truth": {"density": {"mode": "constant"}},
+}
+
+SIN = {
+    "name": "sin", "epoch": "2018-01-01T00:00:00Z", "duration_days": 71, "sample_step_s": 600,
+    "spacecraft": {"mass_kg": 4.9, "drag_coefficient": 2.2, "area_nominal_m2": 0.0371,
+                   "area_max_m2": 0.225, "srp_area_m2": 0.0371},
+    "fleet": {"count": 5, "orbit": {"semi_major_axis_km": 6846.0, "inclination_deg": 90.0}},
+    "schedule": {"kind": "planner"},
+    "planner": {"method": "sin2017-lp", "horizon_days": 71},
+    "truth": {"density": {"mode": "constant", "rho_kg_m3": 5.9616e-13}},
+}
+
+
+@pytest.fixture(scope="module")
+def li_mason():
+    scenario = Scenario.model_validate(copy.deepcopy(LI_MASON))
+    return scenario, replanner(scenario)
+
+
+def _sin(**planner):
+    doc = copy.deepcopy(SIN)
+    doc["planner"].update(planner)
+    return Scenario.model_validate(doc)
+
+
+def test_sin2017_lp_replan_from_deployment_is_the_open_loop_plan_bit_for_bit():
+    scenario = _sin()
+    replan = replanner(scenario).replan(deployment_snapshot(5, 6846e3, 0.0371), 71 * DAY)
+    assert replan.status == PLANNED
+    assert np.array_equal(replan.areas_m2, plan_open_loop(Sin2017Params(n_sat=5)).u_m2)
+    assert np.array_equal(replan.breaks_s, np.arange(72) * DAY)
+
+
+@pytest.mark.nightly  # two SBB searches and two IPOPT solves: ~1 min
+def test_li_mason_replan_from_deployment_is_the_adapters_plan_bit_for_bit(li_mason):
+    scenario, planner = li_mason
+    today = plan_scenario(scenario).plan
+    replan = planner.replan(deployment_snapshot(5, EARTH_RADIUS_M + 400e3, 0.0371), 60 * DAY)
+    assert np.array_equal(replan.areas_m2, today.areas_m2)
+    assert np.array_equal(replan.breaks_s, today.breaks_s)
+
+
+def test_li_mason_replan_under_way_reaches_the_target_in_its_model(li_mason):
+    """From a fleet already spreading (separations 0-3 deg, satellite 0 fastest) at 1.2x the
+    density, the replan, integrated independently of IPOPT's transcription, ends on 20 deg with
+    matched speeds. The warm start is the staggered fallback plan (no SBB: it costs ~25 s)."""
+    from validation.planners.li_mason.optimal_control import _fallback_guess
+
+    scenario, planner = li_mason
+    guess = _fallback_guess(planner.problem)
+    previous = Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
+                      guess.areas_m2, info={"elapsed_s": 0.0})
+    r0 = EARTH_RADIUS_M + 400e3
+    snap = FleetSnapshot(5 * DAY, np.radians([0.0, -3.0, -5.0, -6.0, -6.5]),
+                         r0 - np.array([900.0, 600.0, 300.0, 100.0, 0.0]), r0, np.full(5, 0.0371))
+    replan = planner.replan(snap, 55 * DAY, 1.2, previous)
+    assert replan.status == PLANNED, replan.reason
+    dense = replace(planner.problem, density=ConstantDensity(1.2 * 2.5e-12))
+    seps_end, speeds_end = _from_state(dense, snap, replan, replan.info["final_time_s"])
+    assert np.max(np.abs(np.degrees(seps_end) - 20.0)) < 1e-3
+    drift_deg_day = np.degrees(np.diff(mean_motion(speeds_end))) * DAY
+    assert np.max(np.abs(drift_deg_day)) < 1e-3
+
+
+def _from_state(problem, snap, replan, duration_s):
+    """Integrate the replan from the snapshot's state, independently of IPOPT's transcription:
+    midpoint steps of 600 s of Eq 8 (speeds) and Eq 2 (phases); separations and speeds at the
+    end."""
+    sc = problem.spacecraft
+    v = circular_speed(EARTH_RADIUS_M + 400e3 + snap.sma_offset_m)
+    phi = snap.along_track_rad.copy()
+    # steps of at most 600 s that end on every switch of the plan
+    grid = np.unique(np.concatenate([np.arange(0.0, duration_s, 600.0), [duration_s],
+                                     replan.breaks_s[replan.breaks_s < duration_s]]))
+    for t, h in zip(grid[:-1], np.diff(grid)):
+        area = replan.area_at(t + 0.5 * h, sc.area_min_m2)[:, 0]
+        rho = problem.density.density_kg_m3
+        k1v = speed_rate(v, area, rho, sc.drag_coefficient, sc.mass_kg)
+        vm = v + 0.5 * h * k1v
+        k2v = speed_rate(vm, area, rho, sc.drag_coefficient, sc.mass_kg)
+        phi = phi + h * mean_motion(vm)
+        v = v + h * k2v
+    return phi[:-1] - phi[1:], v
+
+
+def test_sin2017_unreachable_ring_is_a_verdict_with_the_shortest_feasible_horizon():
+    scenario = _sin()
+    planner = replanner(scenario)
+    snap = deployment_snapshot(5, 6846e3, 0.0371)
+    result, shortest = replan_or_shortest(planner, snap, 10 * DAY, 1.0, None, 71 * DAY)
+    assert result.status == INFEASIBLE and result.areas_m2 is None
+    assert "infeasible" in result.reason
+    assert shortest is not None and 10 * DAY < shortest <= 71 * DAY
+    assert planner.feasible(snap, shortest)
+    assert not planner.feasible(snap, shortest - DAY)
+
+
+def test_an_infeasible_replan_cannot_carry_a_plan():
+    with pytest.raises(ValueError, match="never relaxed"):
+        Replan(INFEASIBLE, "x", 1.0, "s", np.zeros(2), np.zeros((2, 1)))
+
+
+def test_shortest_feasible_horizon_bisects_to_the_first_feasible_step():
+    calls = []
+
+    def feasible(h):
+        calls.append(h)
+        return h >= 37.0
+
+    assert shortest_feasible_horizon_s(feasible, 10.0, 100.0, 1.0) == 37.0
+    assert len(calls) <= 2 + math.ceil(math.log2(90))
+    assert shortest_feasible_horizon_s(lambda h: False, 10.0, 100.0, 1.0) is None
+
+
+def test_snapshot_refuses_mismatched_or_non_physical_values():
+    with pytest.raises(ValueError):
+        FleetSnapshot(0.0, np.zeros(3), np.full(2, 7e6), 7e6, np.full(2, 0.1))
+    with pytest.raises(ValueError):
+        FleetSnapshot(0.0, np.zeros(2), np.array([7e6, -1.0]), 7e6, np.full(2, 0.1))
