@@ -1,7 +1,8 @@
 """Cold start (issue #18 item 2): a fresh `dragval run` against the same replay in a warm process.
 
 For benchmarks/cold_one_sat.yaml (1 satellite, 10 days, NRLMSISE-00, 600 s samples), each repeat
-measures, with and without the AOT cache (DRAGVAL_AOT=0), in interleaved order:
+measures, in interleaved order, each mode (MODES: the AOT cache off or on, DRAGVAL_AOT, and the
+JIT compilers, DRAGVAL_JIT: C1 then C2 or C1 only; the same for the fresh and the warm runs):
 
 * fresh: `dragval run SCENARIO --out DIR` in a new process, as a user runs it: wall and CPU (user +
   system of the process and its children, the JVM's threads included);
@@ -17,6 +18,7 @@ The machine is shared: each number is printed with the load average when it was 
 fresh / warm ratios are formed within one repeat. Output: a table on stdout and `--json`.
 
     python benchmarks/bench_cold_start.py --repeats 3 --json reports/benchmarks/cold_start.json
+    python benchmarks/bench_cold_start.py --modes off,c1 --repeats 3 --json ...
 """
 
 from __future__ import annotations
@@ -38,6 +40,9 @@ ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "benchmarks" / "cold_one_sat.yaml"
 DRAGVAL = Path(sys.executable).with_name("dragval")
 ONE_DAY_ROWS = 145  # rows after one day at 600 s (the first row is the epoch)
+# mode: (DRAGVAL_AOT, DRAGVAL_JIT); "auto" leaves the JIT to the runtime (runtime.jit_mode)
+MODES = {"off": ("0", "tiered"), "on": ("1", "tiered"), "c1": ("0", "c1"), "c1-aot": ("1", "c1"),
+         "auto": ("0", "auto")}
 
 
 def _load() -> float:
@@ -159,10 +164,18 @@ def child_warm(work: str) -> None:
 
 # ---- the parent --------------------------------------------------------------------------
 
-def _ensure_cache(env: dict) -> None:
+def _mode_env(mode: str) -> dict:
+    env = dict(os.environ)
+    env.pop("PYTEST_CURRENT_TEST", None)
+    env["DRAGVAL_AOT"], env["DRAGVAL_JIT"] = MODES[mode]
+    return env
+
+
+def _ensure_cache(mode: str) -> None:
     """Build the AOT cache now if it is missing, as the first run would in the background."""
     from validation.orekit import runtime
 
+    os.environ.update(DRAGVAL_JIT=MODES[mode][1])  # the key holds the JIT options
     _, _, helpers = runtime._find_helpers()
     path = runtime.aot_cache_path(helpers)
     if not path.exists():
@@ -174,19 +187,14 @@ def _ensure_cache(env: dict) -> None:
 
 
 def one_repeat(mode: str, work: Path) -> dict:
-    env = dict(os.environ)
-    env.pop("PYTEST_CURRENT_TEST", None)
-    if mode == "off":
-        env["DRAGVAL_AOT"] = "0"
-    else:
-        env["DRAGVAL_AOT"] = "1"  # opt-in
+    env = _mode_env(mode)
     res: dict = {"mode": mode}
     out = work / f"fresh_{mode}"
     load = _load()
     wall, cpu, _ = _child([str(DRAGVAL), "run", str(SCENARIO), "--out", str(out)], env)
     manifest = json.loads((out / "manifest.json").read_text())
     res["fresh"] = {"wall_s": wall, "cpu_s": cpu, "load": load, "aot": manifest["runtime"]["aot"],
-                    "propagation_wall_s": manifest["wall_s"]}
+                    "jit": manifest["runtime"].get("jit"), "propagation_wall_s": manifest["wall_s"]}
     shutil.rmtree(out)
     load = _load()
     out = work / f"phases_{mode}"
@@ -211,14 +219,15 @@ PHASES = ["python_start_s", "python_import_s", "checks_s", "jvm_start_s", "oreki
 
 def report(results: list[dict]) -> None:
     med = statistics.median
-    for mode in ("off", "on"):
+    for mode in MODES:
         rs = [r for r in results if r["mode"] == mode]
         if not rs:
             continue
-        print(f"\nAOT cache {mode} ({len(rs)} repeats; loads "
+        print(f"\nmode {mode} ({len(rs)} repeats; loads "
               f"{', '.join(str(r['fresh']['load']) for r in rs)})")
         print(f"  fresh dragval run: wall {med(r['fresh']['wall_s'] for r in rs):.2f} s, CPU "
-              f"{med(r['fresh']['cpu_s'] for r in rs):.2f} s (aot {rs[0]['fresh']['aot']})")
+              f"{med(r['fresh']['cpu_s'] for r in rs):.2f} s (aot {rs[0]['fresh']['aot']}, jit "
+              f"{rs[0]['fresh'].get('jit')})")
         print(f"  warm run_scenario: wall {med(r['warm']['wall_s'] for r in rs):.2f} s, CPU "
               f"{med(r['warm']['cpu_s'] for r in rs):.2f} s")
         print(f"  fresh / warm: wall {[round(r['ratio_wall'], 2) for r in rs]} median "
@@ -234,7 +243,7 @@ def report(results: list[dict]) -> None:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--modes", default="off,on", help="AOT cache modes to compare: off,on")
+    ap.add_argument("--modes", default="off,on", help=f"modes to compare, of {','.join(MODES)}")
     ap.add_argument("--json", type=Path)
     ap.add_argument("--child-phases", help=argparse.SUPPRESS)
     ap.add_argument("--launched", type=float, help=argparse.SUPPRESS)
@@ -247,15 +256,16 @@ def main() -> int:
         child_warm(args.child_warm)
         return 0
     modes = args.modes.split(",")
-    if "on" in modes:
-        _ensure_cache(dict(os.environ))
+    for mode in modes:
+        if MODES[mode][0] == "1":
+            _ensure_cache(mode)
     results = []
     with tempfile.TemporaryDirectory(prefix="dragval-cold-") as tmp:
         for k in range(args.repeats):
             for mode in (modes if k % 2 == 0 else modes[::-1]):  # alternate the order
                 r = one_repeat(mode, Path(tmp))
                 results.append(r)
-                print(f"repeat {k + 1} aot {mode}: fresh {r['fresh']['wall_s']:.1f} s wall "
+                print(f"repeat {k + 1} mode {mode}: fresh {r['fresh']['wall_s']:.1f} s wall "
                       f"{r['fresh']['cpu_s']:.1f} s CPU (load {r['fresh']['load']}); warm "
                       f"{r['warm']['wall_s']:.2f} s wall {r['warm']['cpu_s']:.2f} s CPU (load "
                       f"{r['warm']['load']}); ratio wall {r['ratio_wall']:.2f} CPU "

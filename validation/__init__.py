@@ -15,10 +15,33 @@ constants) → `planners` (pure) | `orekit` (the truth model) → `runs` (replay
 metrics) → `reports` (paper tables), `ops` (nightly), `view` (Rerun) → `cli`.
 """
 
-from .config.scenario import load_scenario
-from .runs import metrics
-from .runs.folder import load_run
-from .runs.pipeline import run_scenario
-from .runs.replay import replay
+import importlib
 
-__all__ = ["load_scenario", "run_scenario", "replay", "load_run", "metrics"]
+# Where each public name lives, imported on first use (PEP 562): `import validation` and every
+# `dragval` command (which imports validation.cli, so this package first) no longer pay for the
+# whole library (pandas, scipy, the planners: 1.3-2 s of a fresh `dragval run`,
+# reports/benchmarks/cold_start_cpu.md). `from validation import replay` works as before.
+_PUBLIC = {
+    "load_scenario": ("validation.config.scenario", "load_scenario"),
+    "run_scenario": ("validation.runs.pipeline", "run_scenario"),
+    "replay": ("validation.runs.replay", "replay"),
+    "load_run": ("validation.runs.folder", "load_run"),
+    "metrics": ("validation.runs.metrics", None),  # a module
+}
+
+__all__ = list(_PUBLIC)
+
+
+def __getattr__(name: str):
+    if name not in _PUBLIC:
+        raise AttributeError(f"module 'validation' has no attribute '{name}'")
+    module, attr = _PUBLIC[name]
+    value = importlib.import_module(module)
+    if attr is not None:
+        value = getattr(value, attr)
+    globals()[name] = value  # later lookups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_PUBLIC])

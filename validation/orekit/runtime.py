@@ -55,7 +55,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from ..config.errors import OrekitDataError, warn
+from ..config.errors import InputError, OrekitDataError, warn
 
 _lock = threading.Lock()
 
@@ -93,6 +93,7 @@ class Runtime:
     helpers_path: str = ""
     aot: str = "off"  # the ahead-of-time cache: "used" | "building" | "refused" | "off" | "training"
     startup_s: dict | None = None  # seconds per phase of start(): JVM, Orekit, data, checks
+    jit: str = "tiered"  # the JIT compilers: "tiered" (C1 then C2) | "c1" (jit_mode())
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
@@ -340,6 +341,7 @@ def start() -> Runtime:
             helpers_path=str(helpers or ""),
             aot=aot,
             startup_s=clock.laps,
+            jit=jit_mode(),
         )
         clock.lap("fingerprint")
         return _runtime
@@ -415,6 +417,43 @@ def aot_dir() -> Path:
     return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "dragval" / "aot"
 
 
+# The JIT (reports/benchmarks/cold_start_cpu.md). HotSpot's C2 compiler makes the propagation
+# ~2x faster than C1's code once it has compiled it, but that takes it ~6-9 s of CPU (the force
+# model inlined into the integrator's loops, and the data files' parsers), and on a
+# 2-core machine it takes that from the propagation: a process propagating 10 satellite-days
+# spends twice the CPU the propagation does, and ~60 % more than with C1 alone. A process that
+# will propagate little (expect_work) therefore starts with C1 only. The compilers change no
+# bit: Java 17+ arithmetic is strict and the JIT's Math intrinsics are the interpreter's
+# (trajectories.parquet byte-identical, tests/test_jit_mode.py).
+JIT_ENV = "DRAGVAL_JIT"  # "auto" (default), "c1" or "tiered"
+JIT_MODES = ("auto", "c1", "tiered")
+C1_MAX_SAT_DAYS = 40.0  # auto: C1 only up to this many satellite-days (crossover, measured)
+_expected_sat_days: float | None = None
+
+
+def expect_work(sat_days: float) -> None:
+    """Say, before the JVM starts, how many satellite-days this process will propagate (the
+    CLI's `run`, one scenario per process, knows; 0 for a command that propagates nothing).
+    Under DRAGVAL_JIT=auto it picks the compilers (jit_mode); without it a process gets both, as
+    a notebook or a batch that may go on to propagate much more needs. No effect once the JVM
+    runs."""
+    global _expected_sat_days
+    _expected_sat_days = float(sat_days)
+
+
+def jit_mode() -> str:
+    """"c1" or "tiered": DRAGVAL_JIT when it names one, else (auto) "c1" for a process that
+    expects at most C1_MAX_SAT_DAYS satellite-days (expect_work), "tiered" otherwise."""
+    mode = os.environ.get(JIT_ENV, "").strip().lower() or "auto"
+    if mode not in JIT_MODES:
+        raise InputError(JIT_ENV, f"'{os.environ[JIT_ENV]}' is not a JIT mode",
+                         "set it to auto, c1 or tiered, or unset it")
+    if mode == "auto":
+        small = _expected_sat_days is not None and _expected_sat_days <= C1_MAX_SAT_DAYS
+        return "c1" if small else "tiered"
+    return mode
+
+
 def jvm_args() -> list[str]:
     """The JVM options a start passes (besides the AOT cache's). JPype loads its native library
     itself; saying so up front silences Java 25's restricted-method warning on every start.
@@ -423,7 +462,8 @@ def jvm_args() -> list[str]:
     # A JVM crash writes hs_err_pid<N>.log into the working directory by default: the user's
     # folder, which a run must not touch. The system's temporary folder takes it instead.
     crash_log = f"-XX:ErrorFile={Path(tempfile.gettempdir()) / 'dragval_hs_err_pid%p.log'}"
-    return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *extra]
+    jit = ["-XX:TieredStopAtLevel=1"] if jit_mode() == "c1" else []
+    return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *jit, *extra]
             if a.strip()]
 
 
@@ -501,6 +541,7 @@ def _spawn_builder(path: Path, lock: Path, parent: int) -> None:
             "build_aot_cache(sys.argv[1], sys.argv[2], int(sys.argv[3]))")
     try:
         subprocess.Popen([sys.executable, "-c", code, str(path), str(lock), str(parent)],
+                         env={**os.environ, JIT_ENV: jit_mode()},  # the key's JIT options
                          stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                          stderr=subprocess.DEVNULL, start_new_session=True, close_fds=True)
     except OSError as exc:
@@ -599,6 +640,14 @@ def data_error(item: str, exc=None, *, fix: str | None = None) -> OrekitDataErro
                            f"{fix}, or {where}" if fix else where)
 
 
+# The field the potential check reads: the schema's default truth field (config.scenario.Gravity).
+# Orekit's reader keeps what it parsed and parses the file again only for a larger field, so the
+# default run's requests (10 x 10 for the forces, 6 x 0 for the mean elements, 2 x 0 for mu)
+# are all served by this one parse; it was a (6, 0) check, and the forces parsed the 2.6 MB file
+# a second time (0.4 s CPU in a fresh process).
+CHECK_FIELD = (10, 10)
+
+
 def _check_data(path: Path, kind: str, clock: _Clock | None = None) -> None:
     """Fail now, with one line naming the missing item, on data every run needs (the Earth
     frames, Sun and Moon and the central attraction are built for every scenario); Orekit
@@ -620,7 +669,7 @@ def _check_data(path: Path, kind: str, clock: _Clock | None = None) -> None:
          "add the DE-440-ephemerides folder of orekit-data",
          lambda: (CelestialBodyFactory.getSun(), CelestialBodyFactory.getMoon())),
         ("gravity potential (EIGEN-6S)", "add the Potential folder (eigen-6s.gfc) of orekit-data",
-         lambda: GravityFieldFactory.getUnnormalizedProvider(6, 0)),
+         lambda: GravityFieldFactory.getUnnormalizedProvider(*CHECK_FIELD)),
     )
     for (item, fix, load), lap in zip(needs, ("check_utc", "check_ephemerides", "check_potential")):
         try:

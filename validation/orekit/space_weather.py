@@ -3,6 +3,7 @@ its jumps, and whether the data cover a run (checked before propagating)."""
 
 from __future__ import annotations
 
+import threading
 from datetime import datetime
 from pathlib import Path
 
@@ -27,20 +28,54 @@ def _source(path: str):
     return DataSource(File(path))
 
 
+# Parsed providers, one per file set and process. Parsing the CSSI file (3.5 MB, from 1957) costs
+# ~0.3 s warm and more cold, and its loops keep the JIT's C2 compiler busy for ~0.8 s more
+# (JFR, reports/benchmarks/cold_start_cpu.md); a run asked for it twice (the coverage check and
+# the atmosphere) and every later run in the process again. The providers are read-only after
+# parsing (the atmospheres of a run's threads share one already), and what they return depends
+# only on the file: a key holds each file's size and modification time, so an edited file is
+# parsed anew.
+_providers: dict = {}
+_providers_lock = threading.Lock()
+
+
+def _file_key(file: str | None):
+    if file is None:
+        return None
+    try:
+        st = Path(file).stat()
+    except OSError:  # the reader says what is wrong with it
+        return (file,)
+    return (file, st.st_size, st.st_mtime_ns)
+
+
+def _cached(key, make):
+    with _providers_lock:
+        if key not in _providers:
+            _providers[key] = make()
+        return _providers[key]
+
+
 def _cssi(file: str | None):
     from org.orekit.models.earth.atmosphere.data import CssiSpaceWeatherData
 
-    if file is not None:
-        return CssiSpaceWeatherData(_source(file))
-    return CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES)
+    def make():
+        if file is not None:
+            return CssiSpaceWeatherData(_source(file))
+        return CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES)
+
+    return _cached(("cssi", _file_key(file)), make)
 
 
 def _jb2008_data(solfsmy: str | None, dtc: str | None):
     from org.orekit.models.earth.atmosphere.data import JB2008SpaceEnvironmentData as J
 
-    if solfsmy is not None:
-        return J(_source(solfsmy), _source(dtc))
-    return J(J.DEFAULT_SUPPORTED_NAMES_SOLFSMY, J.DEFAULT_SUPPORTED_NAMES_DTC)
+    def make():
+        if solfsmy is not None:
+            return J(_source(solfsmy), _source(dtc))
+        return J(J.DEFAULT_SUPPORTED_NAMES_SOLFSMY, J.DEFAULT_SUPPORTED_NAMES_DTC)
+
+    return _cached(("jb2008", _file_key(solfsmy), _file_key(dtc)), make)
 
 
 def space_weather(density: DensitySpec):

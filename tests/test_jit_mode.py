@@ -1,0 +1,78 @@
+"""The JIT mode (runtime.jit_mode): a process that says it will propagate little starts the JVM
+with C1 only; DRAGVAL_JIT overrides; a bad value is one clear error; and the compilers change
+no bit of a run."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from validation.config.errors import InputError
+from validation.orekit import runtime
+
+ONE_DAY = """\
+name: one_day
+epoch: "2014-02-11T00:00:00Z"
+duration_days: 1
+sample_step_s: 600
+fleet: {count: 1, orbit: {altitude_km: 400, inclination_deg: 51.6}}
+truth:
+  density: {mode: variable, model: nrlmsise00}
+execution: {threads: 1}
+"""
+
+
+@pytest.fixture
+def expected(monkeypatch):
+    monkeypatch.delenv(runtime.JIT_ENV, raising=False)
+    monkeypatch.setattr(runtime, "_expected_sat_days", None)
+
+    def expect(sat_days):
+        runtime.expect_work(sat_days)
+        return runtime.jit_mode()
+
+    return expect
+
+
+def test_auto_picks_c1_only_for_a_process_that_expects_little_work(expected):
+    assert runtime.jit_mode() == "tiered"  # nobody said: a notebook may propagate for hours
+    assert expected(0) == "c1"
+    assert expected(runtime.C1_MAX_SAT_DAYS) == "c1"
+    assert "-XX:TieredStopAtLevel=1" in runtime.jvm_args()
+    assert expected(runtime.C1_MAX_SAT_DAYS * 1.01) == "tiered"
+    assert not any("TieredStopAtLevel" in a for a in runtime.jvm_args())
+
+
+@pytest.mark.parametrize("value, mode", [("c1", "c1"), ("TIERED", "tiered"), (" auto ", "c1"),
+                                         ("", "c1")])
+def test_dragval_jit_overrides_the_choice(expected, monkeypatch, value, mode):
+    monkeypatch.setenv(runtime.JIT_ENV, value)
+    assert expected(1.0) == mode
+
+
+def test_a_bad_dragval_jit_names_the_variable_and_the_values(expected, monkeypatch):
+    monkeypatch.setenv(runtime.JIT_ENV, "c2")
+    with pytest.raises(InputError) as err:
+        runtime.jit_mode()
+    assert err.value.field == "DRAGVAL_JIT" and "auto, c1 or tiered" in err.value.fix
+
+
+def _run(scenario, out, jit):
+    env = {k: v for k, v in os.environ.items() if k not in ("DRAGVAL_AOT", "DRAGVAL_JVM_ARGS")}
+    done = subprocess.run([sys.executable, "-m", "validation", "run", str(scenario), "--out",
+                           str(out)], env={**env, runtime.JIT_ENV: jit, "DRAGVAL_AOT": "0"},
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    return (out / "trajectories.parquet").read_bytes(), manifest["runtime"]
+
+
+def test_c1_alone_and_tiered_compilers_write_the_same_bits(tmp_path):
+    scenario = tmp_path / "one_day.yaml"
+    scenario.write_text(ONE_DAY)
+    c1, rt_c1 = _run(scenario, tmp_path / "c1", "c1")
+    tiered, rt_tiered = _run(scenario, tmp_path / "tiered", "tiered")
+    assert (rt_c1["jit"], rt_tiered["jit"]) == ("c1", "tiered")
+    assert c1 == tiered
