@@ -120,10 +120,11 @@ class Replan:
 
 def shortest_feasible_horizon_s(feasible: Callable[[float], bool], low_s: float, high_s: float,
                                 step_s: float) -> float | None:
-    """The shortest horizon in (low_s, high_s], a whole number of `step_s` above low_s, for which
-    `feasible(horizon_s)` holds, by bisection (feasibility is monotone in the horizon: a longer
-    one can always wait out the difference at nominal area first... to the planner's model).
-    None when even `high_s` is infeasible. `low_s` itself is taken as known infeasible."""
+    """The shortest horizon in (low_s, high_s], low_s plus a whole number of `step_s`, for which
+    `feasible(horizon_s)` holds, by bisection; None when even `high_s` is infeasible. `low_s` is
+    the horizon already proven infeasible. Assumes feasibility is monotone in the horizon, as
+    in the planners' models: a longer horizon can fly the shorter one's plan and then hold the
+    formation, which the terminal constraints accept once rates are matched."""
     lo = 0
     hi = int(math.floor((high_s - low_s) / step_s + 1e-9))
     if hi < 1 or not feasible(low_s + hi * step_s):
