@@ -58,7 +58,7 @@ class Sin2017Replanner:
 
     def decay_rate_m_s(self, sma_offset_m, area_m2) -> np.ndarray:
         """The model's dr/dt (m/s) at radii r0 + offset flying `area_m2` (the estimator's m_i)."""
-        from ..corrections import j2_arglat_rate_factor
+        from .corrections import j2_arglat_rate_factor
         from .sin2017.model import drag_sensitivities
 
         p = self.params

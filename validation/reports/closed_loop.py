@@ -124,51 +124,77 @@ def _markdown(frame: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def write_closed_loop_report(scenarios: Path, out: Path, threads: int = 2,
-                             studies=STUDIES) -> pd.DataFrame:
-    """Run every study and write `out`/README.md, results.csv, replans_<study>.csv and a
-    figure per study; returns the results table."""
+def write_study(scenarios: Path, out: Path, name: str, threads: int = 2) -> list[dict]:
+    """Run one study and write its measured pieces at once: results_<name>.json (its rows),
+    replans_<name>.csv (every replan: snapshot, scale, verdict, plan), fig_<name>.png."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    rows, sections = [], []
+    study = run_study(Path(scenarios) / f"{name}.yaml", threads)
+    closed = study["runs"]["closed loop"]
+    replans = closed.replans.copy()
+    for col in ("snapshot_along_track_rad", "snapshot_sma_m", "snapshot_area_m2",
+                "navigation_error_m", "plan_breaks_s"):
+        replans[col] = replans[col].map(json.dumps)
+    replans.to_csv(out / f"replans_{name}.csv", index=False)
+    _figure(out / f"fig_{name}.png", name, study["runs"], study["target"], study["ring"],
+            closed.replans)
+    verdicts = closed.replans[closed.replans["status"] != "planned"]
+    summary = {"rows": study["rows"], "description": study["scenario"].description.strip(),
+               "verdicts": int(len(verdicts)), "wall_s": time.perf_counter() - started}
+    if not verdicts.empty:
+        summary["first_verdict"] = {"day": float(verdicts["elapsed_s"].iloc[0] / DAY_S),
+                                    "reason": str(verdicts["reason"].iloc[0]),
+                                    "shortest_feasible_days":
+                                        float(verdicts["shortest_feasible_days"].iloc[0])}
+    (out / f"results_{name}.json").write_text(json.dumps(summary, indent=1))
+    return study["rows"]
+
+
+def assemble_report(out: Path, studies=STUDIES) -> pd.DataFrame:
+    """README.md and results.csv from the studies' results_<name>.json."""
+    out = Path(out)
+    rows, sections, wall = [], [], 0.0
     for name in studies:
-        study = run_study(Path(scenarios) / f"{name}.yaml", threads)
-        rows += study["rows"]
-        closed = study["runs"]["closed loop"]
-        replans = closed.replans.copy()
-        for col in ("snapshot_along_track_rad", "snapshot_sma_m", "snapshot_area_m2",
-                    "navigation_error_m", "plan_breaks_s"):
-            replans[col] = replans[col].map(json.dumps)
-        replans.to_csv(out / f"replans_{name}.csv", index=False)
-        _figure(out / f"fig_{name}.png", name, study["runs"], study["target"], study["ring"],
-                closed.replans)
-        verdicts = closed.replans[closed.replans["status"] != "planned"]
-        sections.append(f"### {name}\n\n{study['scenario'].description.strip()}\n\n"
-                        f"![{name}](fig_{name}.png)\n\n"
-                        f"Infeasible verdicts: {len(verdicts)}"
-                        + ("" if verdicts.empty else
-                           f" (first at day {verdicts['elapsed_s'].iloc[0] / DAY_S:g}: "
-                           f"{verdicts['reason'].iloc[0][:200]}; shortest feasible horizon "
-                           f"{verdicts['shortest_feasible_days'].iloc[0]:g} days)") + ".\n")
+        path = out / f"results_{name}.json"
+        if not path.is_file():
+            continue
+        summary = json.loads(path.read_text())
+        rows += summary["rows"]
+        wall += summary["wall_s"]
+        first = summary.get("first_verdict")
+        sections.append(f"### {name}\n\n{summary['description']}\n\n![{name}](fig_{name}.png)\n\n"
+                        f"Infeasible verdicts in the closed loop: {summary['verdicts']}"
+                        + ("" if not first else
+                           f" (first on day {first['day']:g}: {first['reason'][:240]}; shortest "
+                           f"feasible horizon {first['shortest_feasible_days']:g} days)") + ".\n")
     table = pd.DataFrame(rows)
     table.to_csv(out / "results.csv", index=False)
-    shown = table.drop(columns=["separations_deg"]).copy()
+    shown = table.drop(columns=["separations_deg"])
     text = ["# Closed-loop operations on the Orekit truth (issue #20)", "",
             "Regenerate: `dragval tables closed-loop` (library: `validation.reports.closed_loop."
-            "write_closed_loop_report(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
-            f"Wall time of this regeneration: {time.perf_counter() - started:.0f} s.", "",
+            "main(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
+            f"Wall time of these runs: {wall:.0f} s (a shared 2-core machine at load ~15-25).", "",
             "Open loop: one plan at deployment from the exact state and the planner's own density, "
             "flown to the end. Closed loop: the scenario's `operations` block (daily replans from "
             "navigation with 1 km along-track error, density scale estimated from the fleet's "
             "decay over a 3-day trailing window). Separations are of the Eckstein-Hechler mean "
             "argument of latitude at the planner's horizon end; drift is their change over the "
-            "last day; altitude spent is the mean semi-major-axis drop.", "",
+            "last day; altitude spent is the mean semi-major-axis drop; replan times are wall "
+            "seconds under that load (CPU cost: bench_replan.md).", "",
             _markdown(shown), "", "Separations at the horizon end (deg):", ""]
     text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows]
     text += ["", *sections]
     (out / "README.md").write_text("\n".join(text) + "\n")
     return table
+
+
+def write_closed_loop_report(scenarios: Path, out: Path, threads: int = 2,
+                             studies=STUDIES) -> pd.DataFrame:
+    """Run every study (`write_study`), then write README.md and results.csv."""
+    for name in studies:
+        write_study(scenarios, out, name, threads)
+    return assemble_report(out, studies)
 
 
 def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_loop"),
@@ -177,4 +203,5 @@ def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_l
     return write_closed_loop_report(Path(scenarios), Path(out), threads)
 
 
-__all__ = ["main", "write_closed_loop_report", "run_study", "phasing_metrics"]
+__all__ = ["main", "write_closed_loop_report", "write_study", "assemble_report", "run_study",
+           "phasing_metrics"]
