@@ -29,29 +29,32 @@ CHECK_CASES = ("vacuum",)
 VACUUM_RHO_KG_M3 = 1e-25
 
 # Settings per tool, by name: "tight" is the tool's own reference (its own 10-day error is
-# measured against it); "best" its most accurate setting that still runs at a usable speed;
-# "fast" one near 10-20 m after 10 days. Values are each tool's own integrator knobs.
+# measured against it); "best" an accurate setting (~0.1-3 m after 10 days); "fast" the 10-20 m
+# class (dragval: its default). Values are each tool's own integrator knobs; the errors quoted
+# are this benchmark's (reports/benchmarks.md, "Against peers").
 DRAGVAL_SETTINGS = {
     # Cartesian DP853 at 1e-8 m with 15 s steps: converged to ~0.2 m (reports/crosscheck.md)
     "tight": {"type": "dormand_prince_853", "orbit_type": "cartesian",
               "position_tolerance_m": 1e-8, "min_step_s": 0.001, "max_step_s": 15},
-    # dragval's default: DP853 on equinoctial elements, 1e-4 m (3-10 m, crosscheck.md)
-    "best": {"type": "dormand_prince_853", "orbit_type": "equinoctial",
-             "position_tolerance_m": 1e-4, "min_step_s": 0.001, "max_step_s": 3000},
+    # Cartesian 1e-7 m, 30 s: 0.1 m from the plain-Orekit reference (crosscheck.md); equinoctial
+    # elements stall at ~4 m whatever the tolerance (the eclipse boundaries, crosscheck.md)
+    "best": {"type": "dormand_prince_853", "orbit_type": "cartesian",
+             "position_tolerance_m": 1e-7, "min_step_s": 0.001, "max_step_s": 30},
+    # dragval's default: DP853 on equinoctial elements, 1e-4 m (3.3 m and 9.6 m)
     "fast": {"type": "dormand_prince_853", "orbit_type": "equinoctial",
-             "position_tolerance_m": 1e-3, "min_step_s": 0.001, "max_step_s": 3000},
+             "position_tolerance_m": 1e-4, "min_step_s": 0.001, "max_step_s": 3000},
 }
 SATKIT_SETTINGS = {  # rkv98 (Verner 9(8)), relative = absolute tolerance as satkit's default
     "tight": {"integrator": "rkv98", "tol": 1e-14},
-    "best": {"integrator": "rkv98", "tol": 1e-12},
-    "fast": {"integrator": "rkv98", "tol": 1e-8},  # satkit's default
+    "best": {"integrator": "rkv98", "tol": 1e-12},  # 0.6 m
+    "fast": {"integrator": "rkv98", "tol": 1e-8},  # satkit's default: 21 m
 }
 BRAHE_SETTINGS = {
     # RKF78 at 1e-13 lands 3 cm from dragval's tight run after a day; at 1e-14 round-off takes
     # over (0.26 m), and RKN1210 is hundreds of metres off once drag acts (measured, --quick)
     "tight": {"method": "RKF78", "tol": 1e-13},
-    "best": {"method": "RKF78", "tol": 1e-12},
-    "fast": {"method": "RKF78", "tol": 1e-10},
+    "best": {"method": "RKF78", "tol": 3e-13},
+    "fast": {"method": "RKF78", "tol": 1e-12},  # 11 m (1e-10: 700 m)
 }
 SETTINGS = {"dragval": DRAGVAL_SETTINGS, "satkit": SATKIT_SETTINGS, "brahe": BRAHE_SETTINGS}
 

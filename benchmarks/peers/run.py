@@ -131,8 +131,8 @@ def measure(tools: list[str], cases: list[str], days: float, repeats: int,
 
                     rs = []
                     for c in timed_cases:
-                        r = tool_dragval.cold_run(c, "best", days, Path(tmp))
-                        r.update(case=c, setting="best")
+                        r = tool_dragval.cold_run(c, "fast", days, Path(tmp))  # the default
+                        r.update(case=c, setting="fast")
                         rs.append(r)
                 else:
                     mine = [c for c in (cases if unit == "dragval" else out["tools"][unit]["cases"])
@@ -214,9 +214,9 @@ def table(rows: list[dict], data: dict) -> str:
 
 
 def ratios(data: dict) -> list[dict]:
-    """Per repeat, a peer's wall time over dragval's warm one, same case; both at 'best'."""
+    """Per repeat, a tool's wall and CPU over dragval's warm default ("fast"), same case."""
     out = []
-    for tool in [t for t in data["tools"] if t != "dragval"] + ["dragval-cold"]:
+    for tool in [t for t in data["tools"] if t != "dragval"] + ["dragval", "dragval-cold"]:
         for c in data["cases"]:
             for s in ("best", "fast"):
                 rs = []
@@ -224,13 +224,16 @@ def ratios(data: dict) -> list[dict]:
                     mine = [r for r in data["runs"] if (r["tool"], r["case"], r["setting"],
                                                         r["repeat"]) == (tool, c, s, k)]
                     ours = [r for r in data["runs"] if (r["tool"], r["case"], r["setting"],
-                                                        r["repeat"]) == ("dragval", c, "best", k)]
+                                                        r["repeat"]) == ("dragval", c, "fast", k)]
                     if mine and ours:
-                        rs.append(mine[0]["wall_s"] / ours[0]["wall_s"])
+                        rs.append({key: mine[0][key] / ours[0][key]
+                                   for key in ("wall_s", "process_cpu_s", "thread_cpu_s")
+                                   if key in mine[0] and key in ours[0]})
                 if rs:
-                    out.append({"tool": tool, "case": c, "setting": s,
-                                "over_dragval_best": {"median": statistics.median(rs),
-                                                      "min": min(rs), "max": max(rs)}})
+                    out.append({"tool": tool, "case": c, "setting": s, "over_dragval_default": {
+                        key: {"median": statistics.median(x[key] for x in rs),
+                              "min": min(x[key] for x in rs), "max": max(x[key] for x in rs)}
+                        for key in rs[0]}})
     return out
 
 
@@ -256,10 +259,11 @@ def main(argv=None) -> int:
     print(f"{days:g} days, {repeats} repeats, loads {sorted(r['load'] for r in data['runs'])}")
     print(table(rows, data))
     print()
+    print("over dragval's warm default (DP853 equinoctial 1e-4 m), same repeat:")
     for r in data["ratios"]:
-        d = r["over_dragval_best"]
-        print(f"{r['tool']:13s} {r['case']:10s} {r['setting']:5s} wall / dragval best (warm): "
-              f"{d['median']:.2f} ({d['min']:.2f}–{d['max']:.2f})")
+        text = ", ".join(f"{k[:-2]} {d['median']:.2f} ({d['min']:.2f}–{d['max']:.2f})"
+                         for k, d in r["over_dragval_default"].items())
+        print(f"  {r['tool']:13s} {r['case']:10s} {r['setting']:5s} {text}")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(data, indent=1) + "\n")
