@@ -6,12 +6,15 @@ description: >
   Five 3U CubeSats co-deployed at 475 km (above the recreation's 6371 km sphere) in a polar
   orbit on 2018-01-01, spread to the 72 deg ring by Sin 2017's LP over the remaining horizon,
   replanned every day from navigation with 1 km (1 sigma) along-track error and a density scale
-  fitted to the observed decay; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The terminal
-  rate tolerance is 1e-9 rad/s (0.005 deg/day), as the MPC-on-Orekit table's: a closed loop
-  cannot meet the paper's 1e-18 from navigation.
+  fitted to the observed decay over a 10-day window (at 475 km in 2018 the fleet decays ~15 m a
+  day, against mean-element residuals of ~10 m); truth: 10x10 gravity, SRP, Sun/Moon,
+  NRLMSISE-00. The planner's horizon is the paper's 71 days; the truth runs 150, so that when
+  the planner proves the ring unreachable in the remaining horizon the loop can fly the
+  shortest horizon it finds feasible. The terminal rate tolerance is 1e-9 rad/s (0.005 deg/day),
+  as the MPC-on-Orekit table's: a closed loop cannot meet the paper's 1e-18 from navigation.
 tags: [closed-loop, sin-2017]
 epoch: "2018-01-01T00:00:00Z"
-duration_days: 71
+duration_days: 150
 sample_step_s: 600
 spacecraft: {mass_kg: 4.9, drag_coefficient: 2.2, reflectivity_coefficient: 1.3,
              area_nominal_m2: 0.0371, area_max_m2: 0.225, srp_area_m2: 0.0371}
@@ -33,4 +36,4 @@ operations:
   replan_every_days: 1
   navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20}
   latency_h: 0
-  density: {kind: estimated, window_days: 3, minimum_days: 1}
+  density: {kind: estimated, window_days: 10, minimum_days: 3}
