@@ -12,7 +12,12 @@ time t_j + latency_h until the next schedule's. A replan the planner proves infe
 as such with the shortest horizon it does plan in (bisection, `snapshot.shortest_feasible_
 horizon_s`); the loop then flies the plan for that longer horizon (the target date moves, and
 every later replan aims at it), never a relaxed one. A solver that fails without a proof leaves
-the previous schedule in force, recorded.
+the previous schedule in force, recorded. The bisection looks as far as the truth runs: give
+the scenario a `duration_days` beyond the planner's `horizon_days` to let the loop fly a longer
+horizon than the paper's.
+
+With a latency the planner still plans from its navigation instant t_j (the previous schedule
+flies until t_j + latency_h): the loop measures what the delay costs such a planner.
 """
 
 from __future__ import annotations
