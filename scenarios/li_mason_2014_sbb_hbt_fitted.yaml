@@ -6,8 +6,8 @@ description: >
   with the HBT utility, in the paper's constant density. Replayed with 10x10 gravity + SRP +
   Sun/Moon and constant density (the paper's case) and with NRLMSISE-00 (historic space weather).
   As li_mason_2014_sbb_hbt, but Eq 12's lifetime L(v) = c1 exp(c2 v) is the fit to Orekit decay
-  runs (reports/li_mason_2014/lifetime_fit.json; L(400 km) = 225 days) instead of the provisional
-  analytic one (292 days).
+  runs (reports/li_mason_2014/lifetime_fit.json; the fit gives 199 days at 400 km, where the decay
+  run took 225) instead of the provisional analytic one (292 days).
 tags: [li-mason-2014]
 epoch: "2014-02-11T00:00:00Z"
 duration_days: 60

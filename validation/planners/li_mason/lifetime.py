@@ -83,6 +83,7 @@ class LifetimeModel:
 
 # The Orekit-derived constants: `dragval lifetime-fit` (J2 + NRLMSISE-00 decay at nominal area
 # from 2014-02-11 to a 150 km floor, 350-450 km; reports/li_mason_2014/lifetime_fit.json),
-# L(400 km) = 225 days against the provisional model's 292. Scenarios name their constants;
-# this is what the Li & Mason report scores Table 1 with beside the provisional ones.
+# L(400 km) = 199 days (the 400 km decay run itself took 225: the log-linear fit over 350-450 km
+# misses it by 11 %) against the provisional model's 292. Scenarios name their constants; this
+# is what the Li & Mason report scores Table 1 with beside the provisional ones.
 OREKIT_FIT = LifetimeModel(c1_s=2.5099717093618715e+130, c2_s_per_m=-0.03698150174836782)
