@@ -71,4 +71,5 @@ def test_table1_without_and_with_replay(tmp_path, sbb_plan):
     short_final = [float(v) for v in row["final successive separations [deg]"].split(", ")]
     assert short_final == pytest.approx([0.9 * float(v) for v in planned_final.split(", ")], abs=0.01)
     assert (table.loc[table.evaluation == "Orekit, variable rho", "total utility [deg*days]"] == "not run").all()
-    assert pd.read_csv(tmp_path / "table1.csv").shape[0] == 6
+    # 6 rows scored with the scenario's lifetime, 6 rescored with the Orekit-fitted one (f3fe77e)
+    assert pd.read_csv(tmp_path / "table1.csv").shape[0] == 12
