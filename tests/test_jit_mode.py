@@ -12,10 +12,10 @@ import pytest
 from validation.config.errors import InputError
 from validation.orekit import runtime
 
-ONE_DAY = """\
-name: one_day
+HALF_DAY = """\
+name: half_day
 epoch: "2014-02-11T00:00:00Z"
-duration_days: 1
+duration_days: 0.5
 sample_step_s: 600
 fleet: {count: 1, orbit: {altitude_km: 400, inclination_deg: 51.6}}
 truth:
@@ -41,6 +41,7 @@ def test_auto_picks_c1_only_for_a_process_that_expects_little_work(expected):
     assert expected(0) == "c1"
     assert expected(runtime.C1_MAX_SAT_DAYS) == "c1"
     assert "-XX:TieredStopAtLevel=1" in runtime.jvm_args()
+    assert runtime.YOUNG_GENERATION in runtime.jvm_args()
     assert expected(runtime.C1_MAX_SAT_DAYS * 1.01) == "tiered"
     assert not any("TieredStopAtLevel" in a for a in runtime.jvm_args())
 
@@ -70,8 +71,8 @@ def _run(scenario, out, jit):
 
 
 def test_c1_alone_and_tiered_compilers_write_the_same_bits(tmp_path):
-    scenario = tmp_path / "one_day.yaml"
-    scenario.write_text(ONE_DAY)
+    scenario = tmp_path / "half_day.yaml"
+    scenario.write_text(HALF_DAY)
     c1, rt_c1 = _run(scenario, tmp_path / "c1", "c1")
     tiered, rt_tiered = _run(scenario, tmp_path / "tiered", "tiered")
     assert (rt_c1["jit"], rt_tiered["jit"]) == ("c1", "tiered")

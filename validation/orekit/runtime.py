@@ -463,8 +463,19 @@ def jvm_args() -> list[str]:
     # folder, which a run must not touch. The system's temporary folder takes it instead.
     crash_log = f"-XX:ErrorFile={Path(tempfile.gettempdir()) / 'dragval_hs_err_pid%p.log'}"
     jit = ["-XX:TieredStopAtLevel=1"] if jit_mode() == "c1" else []
-    return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *jit, *extra]
-            if a.strip()]
+    return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *jit,
+                                YOUNG_GENERATION, *extra] if a.strip()]
+
+
+# A fixed 512 MB young generation. JPype answers every Java collection with a full Python one
+# (on its reference-queue thread, JPGarbageCollection::triggered), which costs more than the
+# Java collection itself. G1's adaptive young generation, on its small initial heap, collected
+# about once per satellite-day (JFR: 38 collections in 40), and the Python collections took
+# 0.2 s per 10 satellite-days, 13 % of the propagating thread's CPU; at 512 MB 0.1 s, and the
+# process CPU falls from 1.18 to 1.06 times the propagating thread's (C1; tiered likewise), for
+# more resident memory (reports/benchmarks/cold_start_cpu.md). A later -Xmn in DRAGVAL_JVM_ARGS
+# wins: HotSpot takes the last of a repeated option.
+YOUNG_GENERATION = "-Xmn512m"
 
 
 def aot_cache_path(helpers: Path | None, args: list[str] | None = None) -> Path:
