@@ -172,3 +172,24 @@ def test_sin_orekit_columns_are_the_comparison_layers():
     assert cells["orekit_var_spacing_err_deg"] == pytest.approx(abs(360 - 1.1 * 288 - 72))  # closing pair
     assert set(_orekit_cells(_fake_run([72.0], [1.0, 2.0], ("constant",)))) == {
         "orekit_const_drop_km", "orekit_const_spacing_err_deg"}
+
+
+def test_figure2_experiment_is_one_satellite_at_maximum_area():
+    """Figure 2's Orekit runs: the paper scenario's spacecraft and orbit, two satellites, the
+    first at area_max for the whole run, in each ladder rung's truth and nothing else changed."""
+    from validation.config.scenario import load_scenario
+    from validation.config.schedule import resolve_profiles
+    from validation.reports import error_budget as eb
+    from validation.reports.li_mason_2014 import FIG2_RUNGS, figure2_scenario
+
+    scenario, base = load_scenario(ROOT / "scenarios" / "li_mason_2014_optimal_hbt.yaml")
+    rungs = {r.key: r for r in eb.ladder(scenario)}
+    for key in FIG2_RUNGS:
+        fig2 = figure2_scenario(scenario, rungs[key], duration_days=10.0)
+        assert fig2.name == f"{scenario.name}.fig2.r{key}" and fig2.truth == rungs[key].truth
+        assert fig2.fleet.count == 2 and fig2.planner is None and fig2.duration_days == 10.0
+        assert (fig2.spacecraft, fig2.fleet.orbit) == (scenario.spacecraft, scenario.fleet.orbit)
+        fast, slow = resolve_profiles(fig2, base)
+        t = np.linspace(0.0, 10 * DAY - 1.0, 50)
+        assert np.all(fast.area_at(t) == scenario.spacecraft.area_max_m2), key
+        assert np.all(slow.area_at(t) == scenario.spacecraft.area_nominal_m2), key
