@@ -1,0 +1,44 @@
+"""A process reads each data file once (issue #18, cold start): the space-weather providers are
+parsed once per file, again when the file changes; the potential check reads the field the
+default truth uses; and `import validation` does not import the library behind its names."""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from validation.config.scenario import Gravity
+from validation.orekit import runtime
+from validation.orekit.space_weather import space_weather
+from validation.orekit.spec import DensitySpec
+
+
+def test_a_cssi_file_is_parsed_once_and_again_when_it_changes(tmp_path):
+    rt = runtime.start()
+    original = next(Path(rt.data_source).rglob("SpaceWeather-All-v1.2.txt"))
+    copy = tmp_path / "cssi.txt"
+    shutil.copy(original, copy)
+    spec = DensitySpec("nrlmsise00", cssi_file=str(copy))
+    first = space_weather(spec)
+    assert space_weather(DensitySpec("nrlmsise00", cssi_file=str(copy))).equals(first)
+    assert not space_weather(DensitySpec("nrlmsise00")).equals(first)  # the data's own file
+    st = copy.stat()
+    os.utime(copy, ns=(st.st_atime_ns, st.st_mtime_ns + 10**9))  # rewritten, say
+    assert not space_weather(spec).equals(first)
+
+
+def test_the_potential_check_reads_the_default_truth_field():
+    # Orekit parses eigen-6s.gfc again for any field larger than the last it read
+    assert runtime.CHECK_FIELD == (Gravity().degree, Gravity().order)
+
+
+def test_import_validation_leaves_the_library_unimported_and_its_names_work():
+    code = ("import sys, validation; heavy = [m for m in ('pandas', 'scipy', 'validation.runs') "
+            "if m in sys.modules]; from validation import load_scenario, run_scenario, replay, "
+            "load_run, metrics; print(heavy, callable(replay), metrics.__name__, "
+            "'replay' in dir(validation))")
+    env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                         check=True).stdout.strip()
+    assert out == "[] True validation.runs.metrics True"
