@@ -32,10 +32,12 @@ monte_carlo:
   # sigma(ln) 0.3 and a daily Gauss-Markov multiplier of sigma(ln) 0.2 (tau 3 d) together give
   # sigma(ln) 0.36, i.e. ~41 %; high-drag authority down to Planet's ~3:1 usable ballistic
   # ratio against 0.225/0.0371 = 6.1:1 geometric here, (3 - 1)/(6.1 - 1) = 0.4 of the area
-  # above nominal; TLE-grade initial states, ~1 km along track.
+  # above nominal; TLE-grade initial states, ~1 km along track (a radial error at fixed velocity
+  # would be an energy error, ~2x itself in semi-major axis: a TLE pins the mean motion far
+  # better, so none here).
   members: 100
   seed: 2017
   density: {scale_log_sigma: 0.3, markov_log_sigma: 0.2, markov_correlation_days: 3, markov_step_days: 1}
   drag_coefficient_scale_range: [0.9, 1.1]
   high_drag_area_scale_range: [0.4, 1.0]
-  initial_state_sigma: {radial_m: 100, along_track_m: 1000, cross_track_m: 100}
+  initial_state_sigma: {radial_m: 0, along_track_m: 1000, cross_track_m: 0}
