@@ -6,10 +6,11 @@ description: >
   Five Flock 1 Doves co-deployed from an ISS-like 400 km, 51.6 deg orbit on 2014-02-11, phased
   to 20 deg successive separations by Li & Mason's optimal control (HBT utility), replanned
   every day from navigation with 1 km (1 sigma) along-track error and a density scale fitted to
-  the fleet's observed decay; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00.
+  the fleet's observed decay; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
+  one day past the 60-day horizon at nominal area, so the drift after arrival is measured.
 tags: [closed-loop, li-mason-2014]
 epoch: "2014-02-11T00:00:00Z"
-duration_days: 60
+duration_days: 61
 sample_step_s: 600
 spacecraft: {mass_kg: 4.9, drag_coefficient: 2.2, reflectivity_coefficient: 1.3,
              area_nominal_m2: 0.0371, area_max_m2: 0.225, srp_area_m2: 0.0371}

@@ -40,12 +40,17 @@ def phasing_metrics(trajectory: pd.DataFrame, target_deg: float, ring: bool, end
     if ring:
         values = ring_spacings_deg(values)
     at = lambda s: values[int(np.argmin(np.abs(t - s)))]  # noqa: E731
-    final, day_before = at(end_s), at(end_s - DAY_S)
+    final = at(end_s)
+    # drift: over the day after the horizon when the truth flies on (nominal area, free drift),
+    # else over the horizon's last day (which still holds the last day's manoeuvres)
+    after = t[-1] >= end_s + DAY_S - 1e-6
+    drift = at(end_s + DAY_S) - final if after else final - at(end_s - DAY_S)
     sma = _wide(trajectory, "sma_mean_km")
     spent = sma.iloc[0].to_numpy() - sma.loc[sma.index[int(np.argmin(np.abs(sma.index - end_s)))]].to_numpy()
     return {"separations_deg": [round(float(x), 3) for x in final],
             "max_error_deg": float(np.max(np.abs(final - target_deg))),
-            "max_drift_deg_day": float(np.max(np.abs(final - day_before))),
+            "max_drift_deg_day": float(np.max(np.abs(drift))),
+            "drift_over": "the day after the horizon" if after else "the horizon's last day",
             "mean_altitude_spent_km": float(np.mean(spent)),
             "max_altitude_spent_km": float(np.max(spent))}
 
