@@ -156,7 +156,65 @@ def write_study(scenarios: Path, out: Path, name: str, threads: int = 2) -> list
     return study["rows"]
 
 
-def assemble_report(out: Path, studies=STUDIES) -> pd.DataFrame:
+def planned_drop_km(path: Path) -> float:
+    """The Li & Mason open-loop plan's own altitude spent: its mean radius drop over the horizon
+    in the Taylor model (the paper's constant density)."""
+    from ..operations.loop import load_closed_loop
+    from ..planners.li_mason.schedule import Plan
+    from ..planners.li_mason.taylor import radius_from_speed
+    from ..planners.replan import replanner
+
+    scenario, _, _ = load_closed_loop(path)
+    planner = replanner(scenario)
+    paper = planner.paper_plan(len(scenario.fleet.members()))
+    plan = Plan("open loop", "", paper.breaks_s, paper.areas_m2, paper.info["final_time_s"])
+    radius = radius_from_speed(plan.trajectory(planner.problem, planner.problem.horizon_s).speed_m_s)
+    return float(np.mean(radius[:, 0] - radius[:, -1]) / 1e3)
+
+
+def _targets(rows: list[dict], scenarios: Path | None) -> list[str]:
+    """The issue's numbers to reach against the measured rows, each with its verdict."""
+    by = {(r["study"], r["run"]): r for r in rows}
+    lines = ["## Against the issue's targets", ""]
+    lm = by.get(("closed_loop_li_mason_n5", "closed loop"))
+    lm_open = by.get(("closed_loop_li_mason_n5", "open loop"))
+    if lm and lm_open:
+        ratio = lm["mean_altitude_spent_km"] / lm_open["mean_altitude_spent_km"]
+        lines += [f"- Li & Mason N = 5, NRLMSISE-00 2014, closed loop: worst separation error "
+                  f"{lm['max_error_deg']:.3f} deg at day {lm['horizon_end_days']:g} (target 0.5: "
+                  f"{'met' if lm['max_error_deg'] <= 0.5 else 'missed'}); drift "
+                  f"{lm['max_drift_deg_day']:.3f} deg/day over {lm['drift_over']} (target 0.05: "
+                  f"{'met' if lm['max_drift_deg_day'] < 0.05 else 'missed'}); altitude spent "
+                  f"{lm['mean_altitude_spent_km']:.2f} km against the open-loop replay's "
+                  f"{lm_open['mean_altitude_spent_km']:.2f} km in the same air ({100 * (ratio - 1):+.0f} %, "
+                  f"target within 20 %: {'met' if abs(ratio - 1) <= 0.2 else 'missed'})."]
+        if scenarios is not None:
+            drop = planned_drop_km(Path(scenarios) / "closed_loop_li_mason_n5.yaml")
+            lines += [f"  The open-loop *plan* itself predicts {drop:.2f} km in its 2.5e-12 kg/m3 air; "
+                      "NRLMSISE-00 in February-April 2014 is 1.7-2.7x that (the estimated scale), so "
+                      "any plan flown in it, open or closed, spends about twice the predicted "
+                      "altitude: the like-for-like comparison is with the open-loop replay."]
+        lines += ["  The 95 %-of-100-members part waits for the Monte-Carlo machinery (issue #19): "
+                  "this is one member (navigation seed 20)."]
+    sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
+    if sin:
+        lines += [f"- Sin 2017 N = 5, NRLMSISE-00 2018: the 71-day ring is proven infeasible in "
+                  f"the loop ({sin['infeasible_verdicts']} infeasible verdicts, the first on day 3 "
+                  "with the shortest feasible horizon it found, see below); the loop then flew that "
+                  f"horizon, later verdicts moved the target date to day {sin['horizon_end_days']:g}, "
+                  f"and the ring ends within {sin['max_error_deg']:.2f} deg of 72 deg (target 1: "
+                  f"{'met' if sin['max_error_deg'] <= 1 else 'missed'}). The air of 2018 is "
+                  "0.24-0.38x the planner's Harris-Priester minimum column (the estimated scale), "
+                  "so the differential drag the paper's 71 days rely on is not there. Its drift, "
+                  f"{sin['max_drift_deg_day']:.3f} deg/day over {sin['drift_over']}, is not a target "
+                  "of the issue's; the last replans before the truth's end are infeasible (too few "
+                  "days left for 0.1 deg), so the last plan flies on."]
+    lines += ["- N = 105 was not run (7,455 satellite-days per run on a shared 2-core machine); the "
+              "replan cost at N = 105 is in bench_replan.md.", ""]
+    return lines
+
+
+def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -> pd.DataFrame:
     """README.md and results.csv from the studies' results_<name>.json."""
     out = Path(out)
     rows, sections, wall = [], [], 0.0
@@ -179,17 +237,20 @@ def assemble_report(out: Path, studies=STUDIES) -> pd.DataFrame:
     text = ["# Closed-loop operations on the Orekit truth (issue #20)", "",
             "Regenerate: `dragval tables closed-loop` (library: `validation.reports.closed_loop."
             "main(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
-            f"Wall time of these runs: {wall:.0f} s (a shared 2-core machine at load ~15-25).", "",
+            f"Wall time of these runs: {wall:.0f} s, on a shared 2-core machine (load average "
+            "8-23 while they ran: wall times are inflated; CPU cost of a replan: bench_replan.md).",
+            "",
             "Open loop: one plan at deployment from the exact state and the planner's own density, "
             "flown to the end. Closed loop: the scenario's `operations` block (daily replans from "
-            "navigation with 1 km along-track error, density scale estimated from the fleet's "
-            "decay over a 3-day trailing window). Separations are of the Eckstein-Hechler mean "
-            "argument of latitude at the planner's horizon end; drift is their change over the "
-            "last day; altitude spent is the mean semi-major-axis drop; replan times are wall "
-            "seconds under that load (CPU cost: bench_replan.md).", "",
+            "navigation with 1 km along-track error, the density scale fitted to the fleet's "
+            "decay over a trailing window: 3 days for Li & Mason at 400 km, 10 for Sin 2017 at "
+            "475 km in 2018). Separations are of the Eckstein-Hechler mean argument of latitude at "
+            "the planner's horizon end (where a verdict moved it: the end it moved to); drift is "
+            "their change over one day (`drift_over`); altitude spent is the mean drop of the mean "
+            "semi-major axis to the horizon end.", "",
             _markdown(shown), "", "Separations at the horizon end (deg):", ""]
     text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows]
-    text += ["", *sections]
+    text += ["", *_targets(rows, scenarios), *sections]
     (out / "README.md").write_text("\n".join(text) + "\n")
     return table
 
@@ -199,7 +260,7 @@ def write_closed_loop_report(scenarios: Path, out: Path, threads: int = 2,
     """Run every study (`write_study`), then write README.md and results.csv."""
     for name in studies:
         write_study(scenarios, out, name, threads)
-    return assemble_report(out, studies)
+    return assemble_report(out, studies, scenarios)
 
 
 def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_loop"),
