@@ -108,3 +108,72 @@ def test_a_bad_operations_block_names_its_field(tmp_path):
     path.write_text(yaml.safe_dump(doc))
     scenario, _, ops = load_closed_loop(path)
     assert ops.latency_h == 6 and scenario.name == "sin2"
+
+
+class _ModelTruth:
+    """FleetTruth's interface on the Sin 2017 discrete model with `scale` times its density: the
+    loop's logic (commands, estimate, verdicts, horizon moves) without Orekit."""
+
+    def __init__(self, p, scale):
+        from dataclasses import replace
+
+        from validation.planners.sin2017.model import initial_state
+
+        self.p = replace(p, density_scale=scale)
+        self.state = initial_state(self.p)
+        self.n_sat, self.t_s, self.sma_reference_m = p.n_sat, 0.0, p.r0_m
+        self.rows = [[] for _ in range(p.n_sat)]
+        self.dtheta = {}
+        self._note()
+
+    def _note(self):
+        self.along_track_rad = self.state.dtheta_rad - self.state.dtheta_rad[0]
+        self.sma_m = self.p.r0_m + self.state.dr_m
+        self.dtheta[round(self.t_s / self.p.dt_s)] = self.state.dtheta_rad.copy()
+        for k in range(self.n_sat):
+            row = np.zeros(17)
+            row[0], row[9], row[15] = self.t_s, self.sma_m[k], self.sma_m[k]
+            self.rows[k].append(row)
+
+    def fly(self, stop_s, profiles):
+        from validation.planners.sin2017.model import plant_step
+
+        while self.t_s < stop_s - 1e-6:
+            u = np.array([prof.area_at(np.array([self.t_s]))[0] for prof in profiles])
+            self.state = plant_step(self.state, u, self.p)
+            self.t_s += self.p.dt_s
+            self._note()
+        return self
+
+    def values(self, k):
+        return np.vstack(self.rows[k])
+
+
+def test_an_infeasible_ring_moves_the_target_date_and_the_loop_reaches_it():
+    """The truth's air is 0.3x the planner's: the estimate finds 0.3, the planner proves the
+    71-day ring unreachable, the loop flies the shortest feasible horizon it finds (recorded,
+    not relaxed), and the ring closes to the LP's tolerance in that truth."""
+    from validation.config.operations import EstimatedDensity
+    from validation.planners.sin2017.adapter import sin2017_params
+    from validation.planners.sin2017.model import spacing_error_rad
+
+    doc = copy.deepcopy(SIN2)
+    doc["fleet"]["count"], doc["duration_days"] = 3, 130
+    doc["planner"]["options"] = {"eps_omega_rad_s": 1e-9}
+    scenario = Scenario.model_validate(doc)
+    p, _ = sin2017_params(scenario)
+    truth = _ModelTruth(p, 0.3)
+    ops = Operations(replan_every_days=2,
+                     density=EstimatedDensity(kind="estimated", window_days=4, minimum_days=2))
+    res = run_closed_loop(scenario, None, ops, truth=truth)
+    rep = res.replans
+    assert rep["density_scale"].iloc[-1] == pytest.approx(0.3, rel=1e-3)
+    verdicts = rep[rep["status"] == "infeasible"]
+    assert not verdicts.empty and verdicts["shortest_feasible_days"].notna().iloc[0]
+    assert not verdicts["plan_areas_m2"].iloc[0] == ""  # the shortest horizon's plan flew
+    end_day = rep["horizon_end_days"].iloc[-1]
+    assert 71 < end_day <= 130
+    # at the (moved) horizon end the ring is closed to the LP's 0.1 deg, up to what the
+    # frozen-sensitivity LP mispredicts of the nonlinear model over the last replan's 2 days
+    final = spacing_error_rad(truth.dtheta[round(end_day)])
+    assert np.degrees(np.max(np.abs(final))) < 0.15

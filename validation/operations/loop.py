@@ -131,11 +131,13 @@ def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, 
 
 def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case: str | None = None,
                     threads: int = 2, planner=None, on_replan=None,
-                    stop_after_s: float | None = None) -> ClosedLoopResult:
+                    stop_after_s: float | None = None, truth=None) -> ClosedLoopResult:
     """Fly `scenario`'s planner in closed loop on the Orekit truth of density case `case` (a
     `truth.density` label; default the first). `planner` defaults to `replan.replanner(scenario)`
     (pass one to reuse its caches); `on_replan(row)` sees each replan's record as it is made;
-    `stop_after_s` ends the loop and the truth there (tests: the first segment alone)."""
+    `stop_after_s` ends the loop and the truth there (tests: the first segment alone); `truth`
+    replaces the Orekit truth by any object with `runs.plant.FleetTruth`'s interface (tests fly
+    the loop's logic on a planner model)."""
     from ..runs.plant import FleetTruth
     from ..runs.replay import _table
 
@@ -151,7 +153,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     end_s = duration_s if stop_after_s is None else min(float(stop_after_s), duration_s)
     horizon_end_s = horizon_days(scenario) * DAY_S
     planner = planner or replanner(scenario)
-    truth = FleetTruth(scenario, densities[case], threads, base)
+    truth = truth or FleetTruth(scenario, densities[case], threads, base)
     nav = NavigationModel.from_block(operations.navigation)
     sc = scenario.spacecraft
     schedule = FlownSchedule(truth.n_sat, sc.area_nominal_m2)
