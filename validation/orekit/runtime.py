@@ -35,6 +35,12 @@ checks the file's checksums: VerifySharedSpaces). It is opt-in: ``DRAGVAL_AOT=1`
 changes no bit of a result: it holds class metadata and profiles, not arithmetic, and Java 17+
 arithmetic is strict whatever the JIT does. The manifest's ``runtime.aot`` says "used",
 "building", "refused" or "off", and ``runtime.startup_s`` what the start's phases cost.
+
+The JIT compilers follow the work the process expects (``expect_work``, ``jit_mode``): C1 alone
+for a small run, whose propagation C2 would not pay back its compiles for, both otherwise;
+``DRAGVAL_JIT`` overrides, the manifest's ``runtime.jit`` says which. A fixed young generation
+(``YOUNG_GENERATION``) keeps the Java collections, each of which JPype answers with a Python one,
+rare. Neither changes a bit (reports/benchmarks/cold_start_cpu.md).
 """
 
 from __future__ import annotations
