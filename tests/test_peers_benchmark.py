@@ -1,6 +1,6 @@
 """The peer benchmark (benchmarks/peers/) stays runnable, and stays a cross-validation.
 
-One day, each tool's best setting, no timing: dragval against each installed peer (a peer that is not
+One day, each tool's 10-20 m ("fast") setting, no timing: dragval against each installed peer (a peer that is not
 installed is skipped). Bounds, from reports/crosscheck.md's sensitivity table (what one
 modelling mistake moves this orbit by after one day, constant density): no SRP 3.6 m, no Moon
 70 m, air at rest instead of co-rotating 1.07 km.
@@ -96,10 +96,10 @@ def test_static_eigen6s_equals_orekits_field_at_the_epoch():
 @pytest.fixture(scope="module")
 def one_day():
     tools = ["dragval"] + [t for t in run.PEERS if run.skipped_reason(t) is None]
-    # each tool at its "best" setting (0.03-0.4 m from its tight run after a day): the
-    # references of the benchmark itself cost 3x more, for nothing these bounds can see
+    # each tool at its "fast" setting (dragval's default; 0.2-2.3 m from its tight run after a
+    # day, --quick): the benchmark's tight references cost 5x more, for nothing these bounds see
     return run.measure(tools, ["nrlmsise00", "constant"], 1.0, 0, cold=False,
-                       check_cases=case.CHECK_CASES, log=lambda *_: None, reference="best")
+                       check_cases=case.CHECK_CASES, log=lambda *_: None, reference="fast")
 
 
 def test_dragval_starts_from_its_scenario_state(one_day):
