@@ -429,8 +429,8 @@ def aot_dir() -> Path:
 # 2-core machine it takes that from the propagation: a process propagating 10 satellite-days
 # spends twice the CPU the propagation does, and ~60 % more than with C1 alone. A process that
 # will propagate little (expect_work) therefore starts with C1 only. The compilers change no
-# bit: Java 17+ arithmetic is strict and the JIT's Math intrinsics are the interpreter's
-# (trajectories.parquet byte-identical, tests/test_jit_mode.py).
+# bit: Java 17+ arithmetic is strict (the demo's trajectories.parquet is byte-identical under
+# C1 alone and both compilers; tests/test_jit_mode.py checks a half-day run).
 JIT_ENV = "DRAGVAL_JIT"  # "auto" (default), "c1" or "tiered"
 JIT_MODES = ("auto", "c1", "tiered")
 C1_MAX_SAT_DAYS = 40.0  # auto: C1 only up to this many satellite-days (crossover, measured)
