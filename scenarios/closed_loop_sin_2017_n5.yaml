@@ -7,7 +7,7 @@ description: >
   orbit on 2018-01-01, spread to the 72 deg ring by Sin 2017's LP over the remaining horizon,
   replanned every day from navigation with 1 km (1 sigma) along-track error and a density scale
   fitted to the observed decay over a 10-day window (at 475 km in 2018 the fleet decays ~15 m a
-  day, against mean-element residuals of ~10 m); truth: 10x10 gravity, SRP, Sun/Moon,
+  day, against mean-element scatter of tens of metres); truth: 10x10 gravity, SRP, Sun/Moon,
   NRLMSISE-00. The planner's horizon is the paper's 71 days; the truth runs 150, so that when
   the planner proves the ring unreachable in the remaining horizon the loop can fly the
   shortest horizon it finds feasible. The terminal rate tolerance is 1e-9 rad/s (0.005 deg/day),

@@ -172,7 +172,17 @@ def planned_drop_km(path: Path) -> float:
     return float(np.mean(radius[:, 0] - radius[:, -1]) / 1e3)
 
 
-def _targets(rows: list[dict], scenarios: Path | None) -> list[str]:
+def _fix_scatter_m(out: Path, name: str = "closed_loop_sin_2017_n5") -> float:
+    """Median scatter (m) of the daily navigation fixes' mean semi-major axes about a smooth
+    decay: |second difference| / sqrt(6) (white scatter of sigma gives variance 6 sigma^2)."""
+    path = Path(out) / f"replans_{name}.csv"
+    if not path.is_file():
+        return float("nan")
+    sma = np.array([json.loads(x) for x in pd.read_csv(path)["snapshot_sma_m"]])
+    return float(np.median(np.abs(np.diff(sma, 2, axis=0))) / np.sqrt(6))
+
+
+def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
     """The issue's numbers to reach against the measured rows, each with its verdict."""
     by = {(r["study"], r["run"]): r for r in rows}
     lines = ["## Against the issue's targets", ""]
@@ -194,6 +204,20 @@ def _targets(rows: list[dict], scenarios: Path | None) -> list[str]:
                       "NRLMSISE-00 in February-April 2014 is 1.7-2.7x that (the estimated scale), so "
                       "any plan flown in it, open or closed, spends about twice the predicted "
                       "altitude: the like-for-like comparison is with the open-loop replay."]
+        if lm["max_drift_deg_day"] >= 0.05:
+            a_m = 6378137.0 + 400e3
+            dn_da = 1.5 * np.sqrt(3.986004418e14 / a_m**3) / a_m  # |dn/da|, rad/s per m
+            da_m = np.radians(lm["max_drift_deg_day"]) / DAY_S / dn_da
+            lines += [f"  The drift after arrival is what {da_m:.0f} m of mean semi-major-axis "
+                      "difference gives (d theta/dt = 1.5 n da / a). The planner matches speeds in "
+                      "its own model from single Eckstein-Hechler mean-element fixes, whose "
+                      f"semi-major axes scatter by {_fix_scatter_m(out):.0f} m from fix to fix "
+                      "(median over the Sin 2017 fleet's daily fixes, from their second "
+                      "differences; likely the 10x10 field's tesseral terms, which the zonal-only "
+                      "theory leaves in): the loop closes the speeds to its navigation's "
+                      "resolution. Fitting the "
+                      "semi-major axis over several fixes (orbit determination proper) is the next "
+                      "step to meet 0.05 deg/day."]
         lines += ["  The 95 %-of-100-members part waits for the Monte-Carlo machinery (issue #19): "
                   "this is one member (navigation seed 20)."]
     sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
@@ -250,7 +274,7 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
             "semi-major axis to the horizon end.", "",
             _markdown(shown), "", "Separations at the horizon end (deg):", ""]
     text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows]
-    text += ["", *_targets(rows, scenarios), *sections]
+    text += ["", *_targets(rows, scenarios, out), *sections]
     (out / "README.md").write_text("\n".join(text) + "\n")
     return table
 
