@@ -161,3 +161,20 @@ def test_snapshot_refuses_mismatched_or_non_physical_values():
         FleetSnapshot(0.0, np.zeros(3), np.full(2, 7e6), 7e6, np.full(2, 0.1))
     with pytest.raises(ValueError):
         FleetSnapshot(0.0, np.zeros(2), np.array([7e6, -1.0]), 7e6, np.full(2, 0.1))
+
+
+def test_li_mason_unreachable_target_is_ipopts_verdict_not_a_plan(li_mason):
+    """Four successive 1 deg separations cannot grow to 20 deg in 3 days: IPOPT proves it, and
+    the replan says so instead of returning whatever point IPOPT stopped at."""
+    from validation.planners.li_mason.optimal_control import _fallback_guess
+
+    _, planner = li_mason
+    guess = _fallback_guess(planner.problem)
+    previous = Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
+                      guess.areas_m2, info={"elapsed_s": 0.0})
+    r0 = EARTH_RADIUS_M + 400e3
+    snap = FleetSnapshot(5 * DAY, np.radians([0.0, -1.0, -2.0, -3.0, -4.0]), np.full(5, r0), r0,
+                         np.full(5, 0.0371))
+    result = planner.replan(snap, 3 * DAY, 1.0, previous)
+    assert result.status == INFEASIBLE and result.areas_m2 is None
+    assert "Infeasible_Problem_Detected" in result.reason
