@@ -15,7 +15,10 @@ BELOW = {
     "planners": {"config", "planners"},
     "orekit": {"config", "orekit"},
     "runs": {"config", "planners", "orekit", "runs"},
-    "reports": {"config", "planners", "orekit", "runs", "reports"},
+    # ensembles and closed loops are built on replays, as the reports are
+    "ensemble": {"config", "planners", "orekit", "runs", "ensemble"},
+    "operations": {"config", "planners", "orekit", "runs", "operations"},
+    "reports": {"config", "planners", "orekit", "runs", "ensemble", "operations", "reports"},
     "ops": {"config", "planners", "orekit", "runs", "ops", "cliargs"},
     "view": {"config", "runs", "view"},
 }

@@ -56,7 +56,7 @@ from ..runs.comparison import compare, scoring_for
 from ..runs.folder import PLANNED_TRAJECTORY, load_run
 from ..runs.pipeline import run_scenario
 from ..runs.replay import run_key
-from .li_mason_2014 import planned_raan_spread_deg
+from .common import planned_raan_spread_deg, replay_manifest
 
 DEFAULT_OUT = Path("reports/error_budget")
 DEFAULT_RUNS = Path("runs/error_budget")
@@ -321,7 +321,6 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     """The budget of every N = 5 plan (and with `n105` the three N = 105 Sin plans) into
     `out`: budget.csv, budget.md, one budget_<plan>.png each, runs.json (the run folders and
     keys), timing.json (this call's wall time)."""
-    from .tables import _replay_manifest
 
     wall0, cpu0, load0 = time.perf_counter(), time.process_time(), os.getloadavg()
     plans = {**N5_PLANS, **(N105_PLANS if n105 else {})}
@@ -337,7 +336,7 @@ def error_budget(scenarios: Path, out: Path = DEFAULT_OUT, runs: Path = DEFAULT_
     (out / "budget.md").write_text(markdown(table))
     for plan_id, group in table.groupby("plan", sort=False):
         plot_plan(out / f"budget_{plan_id}.png", group.reset_index(drop=True))
-    _replay_manifest(out, used)
+    replay_manifest(out, used)
     # the process's CPU time (every JVM thread's included) beside the wall time: on a shared
     # machine the wall time says as much about the other jobs as about this one
     computed = table[table["computed"].astype(bool)]

@@ -33,7 +33,6 @@ from ..planners.li_mason.taylor import (
     ExponentialDensity,
     PhasingProblem,
     eq4_speed,
-    j2_nodal_rate,
     propagate,
     separation_rate,
     speed_from_altitude,
@@ -41,6 +40,7 @@ from ..planners.li_mason.taylor import (
 from ..planners.li_mason.utility import HyperbolicTangentUtility
 from ..planners.plan import wide
 from ..runs import comparison
+from .common import case_label, planned_raan_spread_deg
 
 DEFAULT_EPOCH_UTC = "2014-02-11T00:00:00Z"  # Flock 1 deployment season; the replay notes' epoch
 # Li & Mason Table 1 (deg*days, % of Taylor optimal); their numerical runs used constant density.
@@ -96,17 +96,6 @@ def table1_metrics(result: comparison.Comparison, case: str, side: str) -> dict:
             "time_to_target_days": float(row[f"{side}_time_to_target_days"]),
             "altitude_lost_km": float(alt[f"{side}_drop_km"].mean()),
             "raan_spread_deg": float(row["final_raan_spread_deg"])}
-
-
-def planned_raan_spread_deg(planned: pd.DataFrame, inclination_deg: float, at_s: float) -> float:
-    """RAAN spread the plan predicts at `at_s`: the J2 secular nodal rate on each satellite's
-    planned radius (`sma_km`), integrated by the trapezoid rule (not a paper model)."""
-    sma_km = wide(planned, "sma_km")
-    t = sma_km.index.to_numpy(float)
-    rate = j2_nodal_rate(sma_km.to_numpy(float).T * 1e3, math.radians(inclination_deg))
-    raan = np.hstack([np.zeros((rate.shape[0], 1)),
-                      np.cumsum(0.5 * (rate[:, 1:] + rate[:, :-1]) * np.diff(t), axis=1)])
-    return float(np.degrees(np.ptp([np.interp(min(at_s, t[-1]), t, r) for r in raan])))
 
 
 def _fmt_list(values) -> str:
@@ -414,7 +403,6 @@ def replanned_with_fitted_lifetime(scenarios, runs, *, progress=None, threads=No
     from ..runs.comparison import scoring_for
     from ..runs.folder import load_run
     from ..runs.pipeline import run_scenario
-    from .tables import _case_label
 
     paths = {m: Path(scenarios) / f for m, f in FITTED_ROWS.items()}
     if not all(p.exists() for p in paths.values()):
@@ -426,7 +414,7 @@ def replanned_with_fitted_lifetime(scenarios, runs, *, progress=None, threads=No
         run = load_run(run_scenario(scenario, base, Path(runs) / scenario.name, plan=plan,
                                     progress=progress, threads=threads))
         planned[method] = plan.trajectory
-        replays[method] = {d: run.case(_case_label(run, d)) for d in ("constant", "variable")}
+        replays[method] = {d: run.case(case_label(run, d)) for d in ("constant", "variable")}
         used[f"{method}_fitted"] = run
         lifetime = scoring_for(scenario).lifetime
     return {"lifetime": lifetime, "planned": planned, "replays": replays}, used
