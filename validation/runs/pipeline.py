@@ -6,13 +6,15 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import intervals_from_frame
-from ..planners.adapters import PlanResult, plan_scenario
 from .folder import PLANNED_SCHEDULE, PLANNED_TRAJECTORY, check_out
 from .replay import check_resources, replay
+
+if TYPE_CHECKING:
+    from ..planners.plan import PlanResult
 
 
 def run_scenario(scenario: Scenario, base: Path, out: Path, *,
@@ -28,7 +30,12 @@ def run_scenario(scenario: Scenario, base: Path, out: Path, *,
     if isinstance(scenario.schedule, PlannerSchedule):
         check_out(Path(out), scenario.name)
         check_resources(scenario, allow_large)
-        plan = plan or plan_scenario(scenario)
+        if plan is None:
+            # the planners (scipy, casadi) load only for a run that plans: a schedule-only
+            # run starts faster (reports/benchmarks/cold_start_cpu.md)
+            from ..planners.adapters import plan_scenario
+
+            plan = plan_scenario(scenario)
         intervals = intervals_from_frame(plan.schedule)
         extra = {PLANNED_SCHEDULE: plan.schedule_table(scenario),
                  PLANNED_TRAJECTORY: plan.trajectory}
