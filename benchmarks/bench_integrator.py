@@ -50,19 +50,26 @@ MIN_STEP_S = 1e-6  # Adams-Moulton's restarts need steps below the scenario defa
 REFERENCE = (DP853, "cartesian", 1e-6, 30.0)
 
 
-def doc(days, model, kind, orbit_type, tol, max_step):
+HIGH_DRAG_DAY = [{"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-13T00:00:00Z"}]
+
+
+def doc(days, model, kind, orbit_type, tol, max_step, intervals=HIGH_DRAG_DAY, sample_step_s=86400.0):
     density = {"mode": "constant"} if model == "constant" else {"mode": "variable", "model": model}
     return {"name": "frontier", "epoch": "2014-02-11T00:00:00Z", "duration_days": days,
-            "sample_step_s": 86400.0,
+            "sample_step_s": sample_step_s,
             "fleet": {"count": 1, "orbit": {"altitude_km": 400, "inclination_deg": 51.6}},
-            "schedule": {"kind": "intervals", "intervals": [
-                {"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-13T00:00:00Z"}]},
+            "schedule": {"kind": "intervals", "intervals": intervals},
             "truth": {"density": density, "integrator": {"type": kind, "orbit_type": orbit_type,
                                                          "position_tolerance_m": tol, "max_step_s": max_step,
                                                          "min_step_s": MIN_STEP_S}}}
 
 
-def run(days, model, setting, env):
+def propagate(sc, env, factory=None):
+    """Propagate the one satellite of scenario `sc`: its sampled rows (sampling.COLUMNS) and
+    {"steps", "evaluations", "thread_cpu_s", "process_cpu_s"}. `factory(settings, orbit)`, when
+    given, builds the integrator in place of propagation.integrator (integrators the schema does
+    not name). Thread CPU is the propagating thread's alone (JPype runs Java on the calling
+    thread), robust on a shared machine; process CPU adds the JVM's JIT and GC threads."""
     from jpype import JImplements, JOverride
     from org.orekit.propagation.sampling import OrekitStepHandler
 
@@ -83,29 +90,35 @@ def run(days, model, setting, env):
         def finish(self, s):
             pass
 
-    sc = parse_scenario(doc(days, model, *setting))
     (profile,) = resolve_profiles(sc, ROOT)
     atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth)
     count = Count()
     built = []
+    make = factory or make_integrator
 
     def keep(settings, orbit):
-        built.append(make_integrator(settings, orbit))
+        built.append(make(settings, orbit))
         return built[-1]
 
     propagation.integrator = keep  # to read its evaluation counter afterwards
     try:
-        t0 = time.process_time()
+        t0, p0 = time.thread_time(), time.process_time()
         rows = propagate_satellite(sc, 0, profile, atm, env, step_handlers=[count],
                                    weather_step_s=weather_step_s(density_spec(sc.truth.density[0])))
-        cpu = time.process_time() - t0
+        cpu, pcpu = time.thread_time() - t0, time.process_time() - p0
     finally:
         propagation.integrator = make_integrator
     (integ,) = built
     evaluations = integ.getEvaluations()
     if hasattr(integ, "getStarterIntegrator"):  # Adams: the restarts after events run on this
         evaluations += integ.getStarterIntegrator().getEvaluations()
-    return rows[-1, 2:5], count.n / days, evaluations / days, cpu
+    return rows, {"steps": count.n, "evaluations": int(evaluations), "thread_cpu_s": cpu,
+                  "process_cpu_s": pcpu}
+
+
+def run(days, model, setting, env):
+    rows, stats = propagate(parse_scenario(doc(days, model, *setting)), env)
+    return rows[-1, 2:5], stats["steps"] / days, stats["evaluations"] / days, stats["process_cpu_s"]
 
 
 def main():
