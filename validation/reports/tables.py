@@ -263,6 +263,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
 
 
 ROBUSTNESS_GLOB = "robustness_*.yaml"  # issue #19: the plans' Monte-Carlo ensembles
+ROBUSTNESS_ABLATION = "robustness_ablation"  # one dispersion at a time, in this subfolder
 ROBUSTNESS_RUNS = "robustness"  # their run folders, under --runs
 ROBUSTNESS_COLUMNS = {  # robustness.md: column -> heading
     "scenario": "scenario", "planner": "planner", "case": "density", "members": "members",
@@ -305,7 +306,8 @@ def _num(v: float) -> str:
 def robustness(scenarios: Path, out: Path, runs: Path, *, members: int | None = None,
                progress: Callable[[float, float], None] | None = None,
                threads: int | None = None, executor=None, from_runs: bool = False) -> pd.DataFrame:
-    """Issue #19's table: every `scenarios/robustness_*.yaml` ensemble (with `members` members
+    """Issue #19's table: every `scenarios/robustness_*.yaml` ensemble, then those of
+    `scenarios/robustness_ablation/` (one dispersion at a time), (with `members` members
     instead of its own, if given) run into `runs/robustness/<name>` (a finished one of the same
     scenario, code and data is reused), then per scenario and case the probability of meeting
     the target and the percentiles of the scores (ensemble.outputs.case_summary) into
@@ -321,7 +323,8 @@ def robustness(scenarios: Path, out: Path, runs: Path, *, members: int | None = 
     from ..runs.folder import ENSEMBLE, ENSEMBLE_MD, FIGURES, MANIFEST
     from ..runs.storage import write_json_atomic, write_text_atomic
 
-    paths = sorted(Path(scenarios).glob(ROBUSTNESS_GLOB))
+    paths = sorted(Path(scenarios).glob(ROBUSTNESS_GLOB)) + sorted(
+        (Path(scenarios) / ROBUSTNESS_ABLATION).glob(ROBUSTNESS_GLOB))
     if not paths:
         raise InputError("--scenarios", f"'{scenarios}' holds no {ROBUSTNESS_GLOB}",
                          "give the folder of the robustness scenarios")
