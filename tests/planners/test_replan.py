@@ -178,3 +178,80 @@ def test_li_mason_unreachable_target_is_ipopts_verdict_not_a_plan(li_mason):
     result = planner.replan(snap, 3 * DAY, 1.0, previous)
     assert result.status == INFEASIBLE and result.areas_m2 is None
     assert "Infeasible_Problem_Detected" in result.reason
+
+
+@pytest.fixture(scope="module")
+def sbb():
+    """An SBB replanner and a plan in force at a fixed t1 (the t1 search alone takes ~1 min)."""
+    from validation.planners.li_mason.sbb import plan_from_times, solve_times
+
+    doc = copy.deepcopy(LI_MASON)
+    doc["planner"].update(method="li-mason-sbb", options={})
+    planner = replanner(Scenario.model_validate(doc))
+    times = solve_times(planner.problem, 2.9 * DAY)
+    plan = plan_from_times(times, planner.problem, "hbt")
+    in_force = Replan(PLANNED, "li-mason-sbb", planner.problem.horizon_s, "SBB", plan.breaks_s,
+                      plan.areas_m2, info={"elapsed_s": 0.0, "starts_s": times.starts_s.tolist(),
+                                           "durations_s": times.durations_s.tolist()})
+    return planner, times, in_force
+
+
+def _model_snapshot(planner, in_force, day: float, speed_error_m_s: float = 0.0) -> FleetSnapshot:
+    """The fleet of the Taylor model flying `in_force` until `day`, as a snapshot (satellite 2's
+    speed off by `speed_error_m_s`)."""
+    from validation.planners.li_mason.taylor import propagate, radius_from_speed
+
+    pr = planner.problem
+    traj = propagate(pr, in_force.breaks_s, in_force.areas_m2, day * DAY)
+    v = traj.speed_m_s[:, -1] + np.array([0.0, 0.0, speed_error_m_s, 0.0, 0.0])
+    r0 = EARTH_RADIUS_M + pr.initial_altitude_m
+    phi = traj.phase_rad[:, -1]
+    return FleetSnapshot(day * DAY, phi - phi[0], 7e6 + radius_from_speed(v) - r0, 7e6,
+                         np.full(5, 0.0371))
+
+
+@pytest.mark.parametrize("day", [10.0, 12.0, 20.0])
+def test_sbb_retargets_its_remaining_manoeuvres_to_the_plan_it_flies(sbb, day):
+    """From the model's own state under way (day 10: satellites 0 and 1 done; 12: satellite 2
+    under way; 20: satellite 3 under way) the re-targeted manoeuvres are the plan's own: every
+    remaining start and end within 10 s (the Taylor grid restarts at the snapshot: ~3 s), and
+    finished satellites stay at nominal area."""
+    planner, times, in_force = sbb
+    pr = planner.problem
+    result = planner.replan(_model_snapshot(planner, in_force, day), pr.horizon_s - day * DAY,
+                            1.0, in_force)
+    assert result.status == PLANNED, result.reason
+    starts = np.array(result.info["starts_s"]) + day * DAY
+    ends = starts + np.array(result.info["durations_s"])
+    left = times.ends_s > day * DAY
+    assert np.all(np.abs(ends[left] - times.ends_s[left]) < 10.0)
+    not_begun = times.starts_s > day * DAY
+    assert np.all(np.abs(starts[not_begun] - times.starts_s[not_begun]) < 10.0)
+    assert np.all(np.array(result.info["durations_s"])[~left] == 0.0)
+    assert result.solver == "SBB: re-targeted"
+
+
+def test_sbb_reports_a_pair_it_cannot_retarget_and_a_horizon_too_short(sbb):
+    """Satellite 2 (done by day 14) 0.5 m/s faster than satellite 1: one more manoeuvre of the
+    trailing satellite only speeds it up further, so the SBB structure cannot meet Eq 11: a
+    verdict, no plan. A horizon ending before the last manoeuvre can: a verdict too."""
+    planner, _, in_force = sbb
+    pr = planner.problem
+    result = planner.replan(_model_snapshot(planner, in_force, 14.0, speed_error_m_s=0.5),
+                            pr.horizon_s - 14 * DAY, 1.0, in_force)
+    assert result.status == INFEASIBLE and result.areas_m2 is None
+    assert "satellite 2" in result.reason
+    short = planner.replan(_model_snapshot(planner, in_force, 10.0), 5 * DAY, 1.0, in_force)
+    assert short.status == INFEASIBLE and "would end on day" in short.reason
+
+
+@pytest.mark.nightly  # two t1 searches: ~1-2 min
+def test_sbb_replan_from_deployment_is_the_adapters_plan_bit_for_bit(sbb):
+    planner, _, _ = sbb
+    doc = copy.deepcopy(LI_MASON)
+    doc["planner"].update(method="li-mason-sbb", options={})
+    today = plan_scenario(Scenario.model_validate(doc)).plan
+    replan = planner.replan(deployment_snapshot(5, EARTH_RADIUS_M + 400e3, 0.0371), 60 * DAY)
+    assert replan.solver == "SBB: t1 searched"
+    assert np.array_equal(replan.areas_m2, today.areas_m2)
+    assert np.array_equal(replan.breaks_s, today.breaks_s)

@@ -9,7 +9,10 @@ Each family maps the snapshot into its own model's state and solves its own prob
 - Li & Mason optimal control: speeds v_i = sqrt(mu / r_i), r_i the model's radius plus the
   offset, and the successive separations; IPOPT from the previous replan's plan
   (`optimal_control.StartState`).
-- Li & Mason SBB: not yet (its re-targeting of the remaining manoeuvres is open work).
+- Li & Mason SBB: the same speeds and separations; the remaining single manoeuvres are
+  re-targeted pair by pair from the state (`sbb.retarget_times`), the leader keeping what
+  remains of its t1; a pair that one remaining manoeuvre cannot bring to Eq 11 in the
+  horizon is the verdict.
 
 A replan from `snapshot.deployment_snapshot` takes the paper's own path and returns today's
 plan bit for bit (tests/planners/test_replan.py). `density_scale` multiplies the planner's
@@ -193,6 +196,9 @@ class LiMasonOptimalReplanner:
                                      n_intervals=self.replan_intervals,
                                      rk4_substeps=self.rk4_substeps, start=start)
 
+    def _status(self, plan) -> str:
+        return f"IPOPT: {plan.info.get('status')}"
+
     def paper_plan(self, n_sat: int) -> Replan:
         """The replan from the deployment (the paper's plan), computed once."""
         if getattr(self, "_paper", None) is None:
@@ -223,9 +229,40 @@ class LiMasonOptimalReplanner:
         info = {"elapsed_s": snapshot.elapsed_s, "final_time_s": float(plan.final_time_s),
                 "iterations": int(plan.info.get("iterations", 0)),
                 "final_theta_error_deg": list(plan.info.get("final_theta_error_deg", []))}
-        return Replan(PLANNED, self.method, horizon_s, f"IPOPT: {plan.info.get('status')}",
+        # SBB's manoeuvre times: the next replan re-targets them
+        info.update({k: list(plan.info[k]) for k in ("starts_s", "durations_s") if k in plan.info})
+        return Replan(PLANNED, self.method, horizon_s, self._status(plan),
                       np.asarray(plan.breaks_s, float), np.asarray(plan.areas_m2, float),
                       solve_time_s=time.perf_counter() - started, info=info)
+
+
+@dataclass
+class LiMasonSbbReplanner(LiMasonOptimalReplanner):
+    """Replans Li & Mason's SBB from a state: the remaining manoeuvres of the plan in force
+    (the paper's plan before any replan) re-targeted by `sbb.retarget_times`."""
+
+    method: str = "li-mason-sbb"
+
+    def _status(self, plan) -> str:
+        return "SBB: " + ("t1 searched" if "t1_s" in plan.info else "re-targeted")
+
+    def _solve(self, snapshot, horizon_s, density_scale, previous):
+        from .li_mason.sbb import SbbTimes, plan_from_times, plan_sbb, retarget_times
+        from .li_mason.taylor import EARTH_RADIUS_M, circular_speed
+
+        pr = self._problem(snapshot, horizon_s, density_scale)
+        if _is_deployment(snapshot) and density_scale == 1.0 and horizon_s == self.problem.horizon_s:
+            return plan_sbb(pr, self.utility, self.lifetime).plan  # the adapter's call
+        if previous is None or not previous.feasible or "starts_s" not in previous.info:
+            previous = self.paper_plan(snapshot.n_sat)
+        shift = snapshot.elapsed_s - previous.info["elapsed_s"]
+        times = SbbTimes(np.asarray(previous.info["starts_s"], float) - shift,
+                         np.asarray(previous.info["durations_s"], float))
+        radii = EARTH_RADIUS_M + self.problem.initial_altitude_m + snapshot.sma_offset_m
+        new = retarget_times(pr, circular_speed(radii), snapshot.separations_rad, times)
+        return plan_from_times(new, pr, self.utility.name,
+                               {"starts_s": new.starts_s.tolist(),
+                                "durations_s": new.durations_s.tolist()})
 
 
 def replanner(scenario):
@@ -238,10 +275,8 @@ def replanner(scenario):
 
         problem, opts = li_mason_problem(scenario)
         utility, lifetime = li_mason_utility(scenario), li_mason_lifetime(scenario)
-        if method == "li-mason-sbb":
-            raise NotImplementedError("li-mason-sbb does not replan yet (SBB re-targeting of the "
-                                      "remaining manoeuvres): use li-mason-optimal")
-        return LiMasonOptimalReplanner(problem, utility, lifetime, opts["n_intervals"],
+        cls = LiMasonSbbReplanner if method == "li-mason-sbb" else LiMasonOptimalReplanner
+        return cls(problem, utility, lifetime, opts["n_intervals"],
                                        opts["rk4_substeps"])
     from .sin2017.adapter import sin2017_params
 
@@ -263,5 +298,5 @@ def replan_or_shortest(planner, snapshot: FleetSnapshot, horizon_s: float, densi
     return result, shortest
 
 
-__all__ = ["Sin2017Replanner", "LiMasonOptimalReplanner", "replanner", "replan_or_shortest",
+__all__ = ["Sin2017Replanner", "LiMasonOptimalReplanner", "LiMasonSbbReplanner", "replanner", "replan_or_shortest",
            "PLANNED", "INFEASIBLE"]

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import minimize_scalar, root
+from scipy.optimize import brentq, minimize_scalar, root
 
 from ...config.errors import InfeasiblePlan
 from .schedule import Plan
@@ -167,6 +167,103 @@ def solve_times(problem: PhasingProblem, t1_s: float) -> SbbTimes:
                                f"failed: {sol.message}")
         starts.append(sol.x[0] * _DAY)
         durations.append(sol.x[1] * _DAY)
+    return SbbTimes(np.array(starts), np.array(durations))
+
+
+def _pair_residual(problem: PhasingProblem, speeds, phases, lead: tuple[float, float],
+                   start_s: float, duration_s: float, speed_scale: float) -> list[float]:
+    """Eq 11's residuals (speed match, separation - target; scaled as `solve_times`') of a pair
+    under way: satellite i-1 (speed, phase) flying `lead` = (start, duration) at maximum area,
+    satellite i from `start_s` for `duration_s`, both from now."""
+    sc = problem.spacecraft
+    end = start_s + duration_s
+    breaks = np.array(sorted({0.0, lead[0], lead[0] + lead[1], start_s, end}))
+    mid = 0.5 * (breaks[1:] + breaks[:-1])
+    areas = np.where(np.vstack([(mid > lead[0]) & (mid < lead[0] + lead[1]),
+                                (mid > start_s) & (mid < end)]), sc.area_max_m2, sc.area_min_m2)
+    until = max(end, lead[0] + lead[1], problem.step_s)
+    traj = propagate(problem, breaks, areas, until, speeds, phases)
+    k = int(np.argmin(np.abs(traj.times_s - end)))
+    return [(traj.speed_m_s[1, k] - traj.speed_m_s[0, k]) / speed_scale,
+            (traj.separations_rad[0, k] - problem.theta_target_rad) / problem.theta_target_rad]
+
+
+def retarget_times(problem: PhasingProblem, speeds_m_s, separations_rad, previous: SbbTimes,
+                   tolerance: float = 1e-8, kept_tolerance: float = 1e-4) -> SbbTimes:
+    """The SBB plan's remaining manoeuvres re-targeted from a fleet under way (a replan).
+
+    `speeds_m_s` (n,) and `separations_rad` (n - 1,) are the fleet now; `previous` the plan in
+    force, its times shifted to now (negative: in the past). The leader keeps what remains of
+    its manoeuvre (its length t1 is the utility's choice, made at deployment). Then pair by pair,
+    as `solve_times`, Eq 11 from the state now: a satellite whose manoeuvre has not begun gets
+    its start and duration solved; one under way has only its end left to choose, which matches
+    the speeds, and the separation that leaves must be the target; one whose manoeuvre is over
+    keeps flying nominal when its pair already meets Eq 11, else gets a new manoeuvre.
+
+    Raises InfeasiblePlan when a pair cannot meet Eq 11 with one remaining manoeuvre inside the
+    horizon (a start before now, a negative duration, an end past the horizon, a separation an
+    under-way satellite can no longer fix, or no root): never a relaxed plan. `tolerance` is
+    the root's (as `solve_times`'); `kept_tolerance` bounds the Eq 11 residuals a finished pair
+    or an under-way satellite's separation may carry (1e-4 of 20 deg is 0.002 deg: the model's
+    own plan, re-solved on a Taylor grid restarted at the snapshot, leaves ~3e-6; one manoeuvre
+    of the trailing satellite corrects only one sign of a speed error, so larger residuals are
+    a verdict, not a correction)."""
+    speeds = np.asarray(speeds_m_s, float)
+    phases = np.concatenate([[0.0], -np.cumsum(np.asarray(separations_rad, float))])
+    _, dk = drag_rates(problem)
+    speed_scale = dk * problem.initial_speed_m_s**2 * _DAY
+    horizon = problem.horizon_s
+    lead_start = max(float(previous.starts_s[0]), 0.0)
+    lead_left = float(previous.ends_s[0]) - lead_start
+    starts = [lead_start if lead_left > 0 else 0.0]
+    durations = [max(lead_left, 0.0)]
+
+    def refuse(i: int, why: str):
+        raise InfeasiblePlan(
+            "planner.horizon_days",
+            f"the SBB re-targeting cannot bring satellite {i} to Eq 11 with its pair ({why}) "
+            f"within the remaining {horizon / _DAY:.2f} days",
+            "replan with li-mason-optimal, or lengthen the horizon")
+
+    for i in range(1, problem.n_sat):
+        lead = (starts[-1], durations[-1])
+        pair = (speeds[i - 1:i + 1], phases[i - 1:i + 1])
+        s_prev, e_prev = float(previous.starts_s[i]), float(previous.ends_s[i])
+
+        def res(s, t):
+            return _pair_residual(problem, *pair, lead, s, t, speed_scale)
+
+        if e_prev <= 0.0 and max(abs(r) for r in res(0.0, 0.0)) <= kept_tolerance:
+            starts.append(0.0)
+            durations.append(0.0)
+            continue
+        if s_prev <= 0.0 < e_prev:  # under way: its end is the one unknown
+            # one smooth unknown: a bracketing solve (hybr stalls on the Taylor grid's jitter);
+            # the speed residual grows by 1 per day at maximum area
+            speed = lambda t: res(0.0, t)[0]  # noqa: E731
+            lo, hi = max(e_prev - _DAY, 0.0), e_prev + _DAY
+            if speed(lo) * speed(hi) > 0:
+                refuse(i, "no end time within a day of the plan's matches the speeds")
+            s, t = 0.0, float(brentq(speed, lo, hi, xtol=1e-3))
+            miss = res(s, t)
+            if abs(miss[1]) > kept_tolerance:
+                refuse(i, f"under way: matching the speeds leaves the separation "
+                          f"{math.degrees(miss[1] * problem.theta_target_rad):.4g} deg off")
+        else:
+            guess = [max(s_prev, 0.0) / _DAY, max(e_prev - max(s_prev, 0.0), _DAY / 24) / _DAY]
+            sol = root(lambda x: res(x[0] * _DAY, x[1] * _DAY), guess, method="hybr",
+                       options={"xtol": 1e-10})
+            s, t = float(sol.x[0]) * _DAY, float(sol.x[1]) * _DAY
+            if not sol.success or max(abs(r) for r in sol.fun) > tolerance:
+                refuse(i, f"no root: {sol.message}")
+        if s < -1.0:
+            refuse(i, f"its manoeuvre would have to start {-s / 3600:.2f} h ago")
+        if t < 0.0:
+            refuse(i, "its pair would need a negative time at maximum area")
+        if s + t > horizon:
+            refuse(i, f"its manoeuvre would end on day {(s + t) / _DAY:.2f}")
+        starts.append(max(s, 0.0))
+        durations.append(t)
     return SbbTimes(np.array(starts), np.array(durations))
 
 

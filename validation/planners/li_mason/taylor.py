@@ -327,12 +327,15 @@ def areas_on_grid(breaks_s, areas_m2, times_s, area_nominal_m2: float) -> np.nda
     return out
 
 
-def propagate(problem: PhasingProblem, breaks_s, areas_m2, until_s: float) -> TaylorTrajectory:
+def propagate(problem: PhasingProblem, breaks_s, areas_m2, until_s: float,
+              start_speeds_m_s=None, start_phases_rad=None) -> TaylorTrajectory:
     """Propagate satellites with Eqs 5-7 through a piecewise-constant area plan.
 
     `areas_m2` is (n, M) on the M intervals of `breaks_s`; n may be any number of satellites
     (each evolves independently; only differences couple them). Density is taken at the start
-    of each step, from that satellite's altitude and the step's start time.
+    of each step, from that satellite's altitude and the step's start time. By default every
+    satellite starts at the problem's speed and phase 0 (co-located); a fleet under way passes
+    its speeds (n,) and phases (n,) (a replan, `sbb.retarget_times`).
     """
     sc = problem.spacecraft
     times = time_grid(breaks_s, until_s, problem.step_s)
@@ -341,8 +344,8 @@ def propagate(problem: PhasingProblem, breaks_s, areas_m2, until_s: float) -> Ta
     v = np.empty((n, times.size))
     phi = np.empty_like(v)
     nn = np.empty_like(v)
-    v[:, 0] = problem.initial_speed_m_s
-    phi[:, 0] = 0.0
+    v[:, 0] = problem.initial_speed_m_s if start_speeds_m_s is None else start_speeds_m_s
+    phi[:, 0] = 0.0 if start_phases_rad is None else start_phases_rad
     nn[:, 0] = problem.phase_rate(v[:, 0])
     dts = np.diff(times)
     cd, m = sc.drag_coefficient, sc.mass_kg
