@@ -12,7 +12,7 @@ from validation.config.operations import Operations
 from validation.config.scenario import Scenario
 from validation.config.schedule import intervals_from_frame
 from validation.operations.loop import FlownSchedule, load_closed_loop, run_closed_loop
-from validation.operations.navigation import NavigationModel
+from validation.operations.navigation import NavigationModel, fit_sma_m
 from validation.planners.adapters import plan_scenario
 
 DAY = 86400.0
@@ -81,6 +81,39 @@ def test_navigation_errors_are_seeded_and_of_the_asked_size():
     assert np.std(snap.sma_m - a) == pytest.approx(50.0, rel=0.03)
     exact, zero = NavigationModel().observe(0.0, along[:3], a[:3], 6.8e6, np.full(3, 0.04))
     assert not zero.any() and np.array_equal(exact.sma_m, a[:3])
+
+
+def test_orbit_determination_over_a_window_resolves_the_semi_major_axis_and_its_rate():
+    """Two days of fixes every 600 s: the model's decay with a manoeuvre's change of slope at
+    30 h, a rate the model misses, an orbital-period and a half-day term (30 and 20 m, the
+    tesseral scatter a single Eckstein-Hechler fix carries) and 10 m of noise. The fit around the
+    model recovers the last value within 8 m and its rate within 1e-4 m/s (0.01 deg/day of drift
+    at 400 km) in 200 noise draws; the last fix alone is 43 m off, a bare line 67 m."""
+    rng = np.random.default_rng(1)
+    t = np.arange(0.0, 2 * DAY + 1, 600.0)
+    rate = np.where(t < 30 * 3600.0, -5 / 3600.0, -15 / 3600.0)
+    model = np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(t))])
+    missed = 2e-4
+    truth = 6.778e6 + model + missed * t
+    periodic = 30 * np.sin(2 * np.pi * t / 5554.0 + 0.3) + 20 * np.sin(2 * np.pi * t / 43080.0 + 1.0)
+    for _ in range(200):
+        fixes = truth + periodic + rng.normal(0.0, 10.0, t.size)
+        value, rate_end = fit_sma_m(t, fixes[None], model[None], return_rate=True)
+        assert abs(value[0] - truth[-1]) < 8.0
+        assert abs(rate_end[0] - (rate[-1] + missed)) < 1e-4
+    assert abs(periodic[-1]) > 40.0
+    assert abs(np.polyfit(t - t[-1], truth + periodic, 1)[1] - truth[-1]) > 50.0
+    # fewer than three fixes: the last one, untouched (a replan at deployment is the open loop's)
+    assert np.array_equal(fit_sma_m(t[:2], truth[None, :2], model[None, :2]), truth[None, 1])
+    # the navigation model draws one error per fix and fits through them, seeded
+    nav = lambda: NavigationModel(radial_sigma_m=10.0, seed=4, fit_window_h=48.0)  # noqa: E731
+    sma = np.vstack([truth + periodic, truth + periodic - 100.0])
+    snap, err = nav().observe_fitted(t[-1], np.zeros(2), t, sma, np.vstack([model, model]),
+                                     6.778e6, np.full(2, 0.04))
+    again, _ = nav().observe_fitted(t[-1], np.zeros(2), t, sma, np.vstack([model, model]),
+                                    6.778e6, np.full(2, 0.04))
+    assert np.array_equal(snap.sma_m, again.sma_m) and err.shape == (2, 3)
+    assert np.all(np.abs(snap.sma_m - (truth[-1] - np.array([0.0, 100.0]))) < 8.0)
 
 
 def test_operations_refuse_a_latency_past_the_next_replan_and_loose_types():

@@ -31,6 +31,10 @@ class Navigation(_Strict):
         "cross-track 1-sigma error, 0 ... 100 km; moves the orbit plane, which no in-plane "
         "planner models: drawn (so the streams stay aligned) and recorded, not used"))
     seed: int = Field(0, ge=0, le=2**63 - 1, description="seed of the error streams, 0 ... 2^63 - 1")
+    fit_window_h: float = Field(0.0, ge=0, le=240, description=(
+        "orbit determination's trailing window, 0 ... 240 h: the mean semi-major axis is "
+        "fitted to every sampled fix in it (each with its own errors) around the planner's "
+        "predicted decay; 0: the one fix at the replanning instant"))
 
 
 class AssumedDensity(_Strict):

@@ -129,6 +129,21 @@ def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, 
     return scale
 
 
+def _window(truth, t_s: float, window_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """The truth's sampled fixes in [t_s - window_s, t_s]: times (K,) and mean semi-major axes
+    (n, K), the last the state at t_s (every satellite is sampled on the same grid)."""
+    from ..orekit.sampling import COLUMNS
+
+    t_col, a_col = COLUMNS.index("elapsed_s"), COLUMNS.index("sma_mean_m")
+    rows = [truth.values(k) for k in range(truth.n_sat)]
+    times = rows[0][:, t_col]
+    keep = (times >= t_s - window_s - 1e-6) & (times <= t_s + 1e-6)
+    sma = np.vstack([r[keep, a_col] for r in rows])
+    if not np.isclose(times[keep][-1], t_s, atol=1e-3):
+        raise RuntimeError(f"the truth's last sample is at {times[keep][-1]} s, not at {t_s} s")
+    return times[keep], sma
+
+
 def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case: str | None = None,
                     threads: int = 2, planner=None, on_replan=None,
                     stop_after_s: float | None = None, truth=None) -> ClosedLoopResult:
@@ -162,7 +177,15 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     t_s, j = 0.0, 0
     while t_s < min(horizon_end_s, end_s) - 1e-6:
         areas = schedule.area_at([t_s])[:, 0]
-        snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m, truth.sma_reference_m, areas)
+        if nav.fit_window_h > 0 and t_s > 0:
+            times, sma = _window(truth, t_s, nav.fit_window_h * 3600.0)
+            decay = predicted_decay_m(times, sma, schedule.area_at, lambda t, a, area: (
+                scale * planner.decay_rate_m_s(a - truth.sma_reference_m, area)))
+            snap, err = nav.observe_fitted(t_s, truth.along_track_rad, times, sma, decay,
+                                           truth.sma_reference_m, areas)
+        else:
+            snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m,
+                                    truth.sma_reference_m, areas)
         fixes.append((t_s, snap.sma_m))
         if estimated:
             scale = _density_scale(operations.density, fixes, schedule, planner.decay_rate_m_s,
