@@ -5,7 +5,8 @@ name: closed_loop_li_mason_n5
 description: >
   Five Flock 1 Doves co-deployed from an ISS-like 400 km, 51.6 deg orbit on 2014-02-11, phased
   to 20 deg successive separations by Li & Mason's optimal control (HBT utility), replanned
-  every day from navigation with 1 km (1 sigma) along-track error and a density scale fitted to
+  every day from navigation with 1 km (1 sigma) along-track error per fix, the mean semi-major
+  axis fitted over a trailing 24 h of fixes, and a density scale fitted to
   the fleet's observed decay; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
   one day past the 60-day horizon at nominal area, so the drift after arrival is measured.
 tags: [closed-loop, li-mason-2014]
@@ -35,6 +36,7 @@ truth:
     - {mode: variable, model: nrlmsise00}
 operations:
   replan_every_days: 1
-  navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20}
+  navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20,
+               fit_window_h: 24}
   latency_h: 0
   density: {kind: estimated, window_days: 3, minimum_days: 1}

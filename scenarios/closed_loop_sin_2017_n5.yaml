@@ -5,7 +5,8 @@ name: closed_loop_sin_2017_n5
 description: >
   Five 3U CubeSats co-deployed at 475 km (above the recreation's 6371 km sphere) in a polar
   orbit on 2018-01-01, spread to the 72 deg ring by Sin 2017's LP over the remaining horizon,
-  replanned every day from navigation with 1 km (1 sigma) along-track error and a density scale
+  replanned every day from navigation with 1 km (1 sigma) along-track error per fix, the mean
+  semi-major axis fitted over a trailing 24 h of fixes, and a density scale
   fitted to the observed decay over a 10-day window (at 475 km in 2018 the fleet decays ~15 m a
   day, against mean-element scatter of tens of metres); truth: 10x10 gravity, SRP, Sun/Moon,
   NRLMSISE-00. The planner's horizon is the paper's 71 days; the truth runs 150, so that when
@@ -34,6 +35,7 @@ truth:
     - {mode: variable, model: nrlmsise00}
 operations:
   replan_every_days: 1
-  navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20}
+  navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20,
+               fit_window_h: 24}
   latency_h: 0
   density: {kind: estimated, window_days: 10, minimum_days: 3}

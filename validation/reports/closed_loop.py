@@ -182,6 +182,15 @@ def _fix_scatter_m(out: Path, name: str = "closed_loop_sin_2017_n5") -> float:
     return float(np.median(np.abs(np.diff(sma, 2, axis=0))) / np.sqrt(6))
 
 
+def _fit_window_h(scenarios: Path | None, name: str) -> float:
+    """The study's orbit-determination window (h), NaN without its scenario."""
+    if scenarios is None:
+        return float("nan")
+    from ..operations.loop import load_closed_loop
+
+    return load_closed_loop(Path(scenarios) / f"{name}.yaml")[2].navigation.fit_window_h
+
+
 def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
     """The issue's numbers to reach against the measured rows, each with its verdict."""
     by = {(r["study"], r["run"]): r for r in rows}
@@ -204,20 +213,19 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                       "NRLMSISE-00 in February-April 2014 is 1.7-2.7x that (the estimated scale), so "
                       "any plan flown in it, open or closed, spends about twice the predicted "
                       "altitude: the like-for-like comparison is with the open-loop replay."]
-        if lm["max_drift_deg_day"] >= 0.05:
-            a_m = 6378137.0 + 400e3
-            dn_da = 1.5 * np.sqrt(3.986004418e14 / a_m**3) / a_m  # |dn/da|, rad/s per m
-            da_m = np.radians(lm["max_drift_deg_day"]) / DAY_S / dn_da
-            lines += [f"  The drift after arrival is what {da_m:.0f} m of mean semi-major-axis "
-                      "difference gives (d theta/dt = 1.5 n da / a). The planner matches speeds in "
-                      "its own model from single Eckstein-Hechler mean-element fixes, whose "
-                      f"semi-major axes scatter by {_fix_scatter_m(out):.0f} m from fix to fix "
-                      "(median over the Sin 2017 fleet's daily fixes, from their second "
-                      "differences; likely the 10x10 field's tesseral terms, which the zonal-only "
-                      "theory leaves in): the loop closes the speeds to its navigation's "
-                      "resolution. Fitting the "
-                      "semi-major axis over several fixes (orbit determination proper) is the next "
-                      "step to meet 0.05 deg/day."]
+        a_m = 6378137.0 + 400e3
+        dn_da = 1.5 * np.sqrt(3.986004418e14 / a_m**3) / a_m  # |dn/da|, rad/s per m
+        da_m = np.radians(lm["max_drift_deg_day"]) / DAY_S / dn_da
+        window = _fit_window_h(scenarios, "closed_loop_li_mason_n5")
+        lines += [f"  The drift after arrival is what {da_m:.0f} m of mean semi-major-axis "
+                  "difference gives (d theta/dt = 1.5 n da / a). The planner matches speeds in its "
+                  "own model from its navigation's semi-major axes: a single Eckstein-Hechler fix "
+                  "carries the 10x10 field's tesseral terms, which the zonal-only theory leaves in "
+                  "(tens of metres), so the navigation fits the semi-major axis to every 600 s fix "
+                  f"of a trailing {window:g} h window around the planner's predicted decay "
+                  "(`operations.navigation.fit_window_h`, `navigation.fit_sma_m`); the fitted "
+                  f"values scatter by {_fix_scatter_m(out):.1f} m from replan to replan (median "
+                  "over the Sin 2017 fleet's daily replans, from their second differences)."]
         lines += ["  The 95 %-of-100-members part waits for the Monte-Carlo machinery (issue #19): "
                   "this is one member (navigation seed 20)."]
     sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
@@ -266,7 +274,8 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
             "",
             "Open loop: one plan at deployment from the exact state and the planner's own density, "
             "flown to the end. Closed loop: the scenario's `operations` block (daily replans from "
-            "navigation with 1 km along-track error, the density scale fitted to the fleet's "
+            "navigation with 1 km along-track error per fix and the mean semi-major axis fitted "
+            "over a trailing 24 h of fixes, the density scale fitted to the fleet's "
             "decay over a trailing window: 3 days for Li & Mason at 400 km, 10 for Sin 2017 at "
             "475 km in 2018). Separations are of the Eckstein-Hechler mean argument of latitude at "
             "the planner's horizon end (where a verdict moved it: the end it moved to); drift is "
