@@ -103,6 +103,12 @@ CASES = [
     ("satellite max area below its nominal", _doc(fleet={"satellites": [
         {"name": "a"}, {"name": "b", "spacecraft": {"area_max_m2": 0.01}}],
         "orbit": {"altitude_km": 400}}), "fleet.satellites[1].spacecraft"),
+    # issue 20: the operations block
+    ("operations without a planner", _doc(operations={"replan_every_days": 1}), "operations"),
+    ("operations cadence zero", _doc(operations={"replan_every_days": 0}),
+     "operations.replan_every_days"),
+    ("operations sigma without its unit", _doc(operations={"navigation": {"along_track": 1}}),
+     "operations.navigation.along_track"),
 ]
 
 
@@ -214,6 +220,36 @@ def test_malformed_scenario_exits_2_with_one_line(tmp_path, capsys, label, text,
     assert "Traceback" not in err[0]
     assert SECRET not in err[0] and len(err[0]) < 500  # a short excerpt at most, never a file
     assert not out.exists() and not (tmp_path / "out.partial").exists()
+
+
+def _closed_loop_doc(**operations) -> dict:
+    from pathlib import Path
+
+    doc = yaml.safe_load((Path(__file__).parents[1] / "scenarios"
+                          / "closed_loop_li_mason_n5.yaml").read_text())
+    doc["operations"].update(operations)
+    return doc
+
+
+@pytest.mark.parametrize("command", ["run", "validate"])
+def test_closed_loop_scenario_is_refused_by_run_naming_operations(tmp_path, capsys, command):
+    # `dragval run` flies no closed loop yet: it must say so, not replay the open loop silently
+    path = tmp_path / "loop.yaml"
+    path.write_text(yaml.safe_dump(_closed_loop_doc()))
+    assert main([command, str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "operations" in err[0] and "closed-loop" in err[0], err
+    assert not (tmp_path / "out").exists()
+
+
+def test_replanning_cadence_off_the_sample_grid_is_refused(tmp_path, capsys):
+    doc = _closed_loop_doc(replan_every_days=0.3)  # 25,920 s: not a multiple of 600 s samples
+    doc["sample_step_s"] = 600
+    path = tmp_path / "loop.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "operations.replan_every_days" in err and "sample_step_s" in err, err
 
 
 def test_missing_scenario_file(tmp_path, capsys):

@@ -139,7 +139,7 @@ def test_a_105_satellite_fleet_has_a_colorbar_not_a_104_entry_legend():
         entries = [t for legend in fig.legends for t in legend.get_texts()]
         assert len(entries) <= 1  # at most the target's
         assert any(ax.get_label() == "<colorbar>" for ax in fig.axes)  # a colorbar's axes
-        assert figures._png(fig)[:8] == PNG
+        assert figures.png_bytes(fig)[:8] == PNG
     assert len(drawn[0].axes[0].get_lines()) == 2 * 104 + 1  # achieved, planned per pair; target
 
 

@@ -3,7 +3,7 @@ also holds a user's files. Whatever is drawn, `dragval` exits 0 or 2 without a t
 writes nothing outside the run folder it was given (nothing at all when it exits 2).
 
 The default suite draws FUZZ_EXAMPLES (200) command lines; `DRAGVAL_FUZZ_EXAMPLES=1200 pytest
-tests/test_fuzz_cli.py` is the long run quoted in reports/robustness.md.
+tests/test_fuzz_cli.py` is the long run quoted in reports/reliability.md.
 """
 
 import contextlib

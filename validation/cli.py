@@ -36,11 +36,16 @@ def _checked(args):
     the scenario, the run folder, the size, the planner (its plan, when proving it feasible
     meant solving it). Returns (scenario, base, out, size, plan)."""
     from .config.scenario import load_scenario
-    from .planners.adapters import check_planner
+    from .orekit import runtime
     from .runs.folder import check_out, default_out
     from .runs.replay import check_resources
 
     scenario, base = load_scenario(args.scenario)
+    if scenario.operations is not None:
+        raise InputError("operations", "is a closed loop, which `dragval run` does not fly yet "
+                         "(it replays a schedule once, or as a monte_carlo ensemble)",
+                         "use `dragval tables closed-loop` or validation.operations.loop."
+                         "run_closed_loop, or drop the operations block for the open loop")
     if getattr(args, "members", None) is not None:
         if scenario.monte_carlo is None:
             raise InputError("--members", "is given but the scenario has no monte_carlo block",
@@ -51,14 +56,22 @@ def _checked(args):
     out = Path(args.out) if args.out is not None else default_out(scenario.name)
     check_out(out, scenario.name)
     size = check_resources(scenario, args.yes_large)
-    plan = check_planner(scenario)
+    members = scenario.monte_carlo.members if scenario.monte_carlo is not None else 1
+    runtime.expect_work(members * size.sat_days)  # picks the JIT compilers (runtime.jit_mode)
+    plan = None
+    if scenario.planner is not None:  # the planners (scipy, casadi) load only when needed
+        from .planners.adapters import check_planner
+
+        plan = check_planner(scenario)
     return scenario, base, out, size, plan
 
 
 def _cmd_validate(args) -> int:
+    from .orekit import runtime
     from .runs.replay import check_scenario
 
     scenario, base, _, size, _ = _checked(args)
+    runtime.expect_work(0)  # validate propagates nothing
     profiles = check_scenario(scenario, base, allow_large=args.yes_large)
     what = (f"schedule from planner {scenario.planner.method}" if scenario.planner else
             f"{sum(len(p.switch_s) for p in profiles)} area switches")
@@ -180,6 +193,11 @@ def _cmd_tables(args) -> int:
                                           members=args.members, progress=progress,
                                           threads=args.threads, executor=client,
                                           from_runs=args.from_runs)
+        elif args.paper == "closed-loop":
+            from .reports import closed_loop
+
+            out = Path(args.out or "reports/closed_loop")
+            table = closed_loop.main(Path(args.scenarios), out, threads=args.threads or 2)
         elif args.paper == "li-mason-2014":
             out = Path(args.out or "reports/li_mason_2014")
             table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=progress,
@@ -247,6 +265,7 @@ def runtime_lines() -> list[str]:
     the JVM (a few seconds)."""
     from .orekit import runtime
 
+    runtime.expect_work(0)  # --version propagates nothing
     rt = runtime.start()
     helpers = "Java helpers " + ("on" if rt.compiled_helpers else "off (plain Orekit)")
     return [f"Orekit {rt.orekit_version} (orekit-jpype {rt.orekit_jpype_version}), "
@@ -318,13 +337,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_validate)
 
     p = sub.add_parser("tables", help="regenerate a paper's tables and figures (plan, replay, compare)")
-    p.add_argument("paper", choices=["li-mason-2014", "sin-2017", "error-budget", "robustness"],
-                   help="the paper, the truth ladder of every plan (issue #17) or the plans' "
-                        "Monte-Carlo ensembles (issue #19): %(choices)s")
+    p.add_argument("paper", choices=["li-mason-2014", "sin-2017", "error-budget", "robustness",
+                                     "closed-loop"],
+                   help="the paper, the truth ladder of every plan (issue #17), the plans' "
+                        "Monte-Carlo ensembles (issue #19) or the plans flown closed loop "
+                        "(issue #20): %(choices)s")
     p.add_argument("--scenarios", default="scenarios",
                    help="folder of the paper's scenario files (default: %(default)s)")
     p.add_argument("--out", help="report folder (default: reports/li_mason_2014, reports/sin_2017, "
-                                 "reports/error_budget or reports/robustness)")
+                                 "reports/error_budget, reports/robustness or reports/closed_loop)")
     p.add_argument("--runs", default="runs",
                    help="where the replay run folders go, reused when unchanged (default: %(default)s; "
                         "error-budget: RUNS/error_budget)")

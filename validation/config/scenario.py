@@ -22,6 +22,7 @@ from pydantic.json_schema import GenerateJsonSchema
 
 from .constants import EARTH_MU_M3_S2, WGS84_EQUATORIAL_RADIUS_M  # altitudes: above this radius
 from .errors import InputError
+from .operations import Operations
 from .timeutil import iso_utc, parse_utc
 
 # Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
@@ -788,6 +789,25 @@ class Scenario(_Strict):
     monte_carlo: MonteCarlo | None = Field(None, description=(
         "an ensemble of dispersed replays of the schedule (`dragval run` then writes "
         "ensemble.parquet, ensemble.md and fan charts)"))
+    operations: Operations | None = Field(None, description=(
+        "closed-loop operations: replanning cadence, navigation errors, command latency, the "
+        "planner's density (flown by `dragval tables closed-loop` and "
+        "validation.operations.loop.run_closed_loop)"))
+
+    @model_validator(mode="after")
+    def _closed_loop(self):
+        ops = self.operations
+        if ops is None:
+            return self
+        if self.planner is None:
+            raise _FieldError("operations", "needs a planner to replan with",
+                              "add a planner block, or drop operations")
+        steps = ops.replan_every_days * 86400.0 / self.sample_step_s
+        if abs(steps - round(steps)) > 1e-9:
+            raise _FieldError("operations.replan_every_days", f"is {ops.replan_every_days:g} d, "
+                              f"not a whole number of sample_step_s ({self.sample_step_s:g} s)",
+                              "make the replanning cadence a multiple of sample_step_s")
+        return self
 
     @model_validator(mode="after")
     def _span(self):

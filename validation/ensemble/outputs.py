@@ -17,8 +17,7 @@ import pandas as pd
 
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
 from ..runs.comparison import SUMMARY_COLUMNS, compare
-from ..runs.figures import _png as png_bytes
-from ..runs.figures import case_stems
+from ..runs.figures import case_stems, png_bytes
 from ..runs.folder import ENSEMBLE, ENSEMBLE_FIGURE, ENSEMBLE_MD, ENSEMBLE_SERIES, FIGURES
 from ..runs.storage import write_bytes_atomic, write_parquet_atomic, write_text_atomic
 from .dispersions import MemberDraw, draw_columns

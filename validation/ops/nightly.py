@@ -73,6 +73,12 @@ def select(directory: Path, tags: list[str] | None = None, *,
     for path in sorted(p for p in directory.iterdir() if p.suffix in (".yaml", ".yml")):
         try:
             scenario, base = load_scenario(path)
+            if scenario.monte_carlo is not None or scenario.operations is not None:
+                if tags is None or set(tags) & set(scenario.tags):
+                    # a nightly compares one deterministic run with its baseline
+                    warn(f"{path.name}: skipped (an ensemble or a closed loop: `dragval tables "
+                         "robustness` / `closed-loop` regenerate those)")
+                continue
             if tags is None or set(tags) & set(scenario.tags):
                 check_plain_name(scenario.name, "name")
                 plan = check_planner(scenario)

@@ -68,7 +68,7 @@ _lock = threading.Lock()
 # JPype (1.8.1) is not safe when two Python threads call into Java at once: the first thread to
 # touch a Java class publishes its Python wrapper (setHost) a few bytecodes before the wrapper's
 # conversion hints, and a second thread resolving an overload against that class meanwhile
-# dereferences the null hints (SIGSEGV in JPConversionObject::matches; reports/robustness.md).
+# dereferences the null hints (SIGSEGV in JPConversionObject::matches; reports/reliability.md).
 # Threads that drive Orekit from Python hold this lock for every JPype call except a long Java
 # call whose arguments are of classes already wrapped (prop.propagate), which runs in parallel.
 jpype_lock = threading.RLock()

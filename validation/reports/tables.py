@@ -17,19 +17,11 @@ from ..planners.adapters import li_mason_problem, plan_scenario
 from ..runs.comparison import Scoring, compare, ring_spacings_deg, scoring_for, separation_series
 from ..runs.folder import Run, load_run
 from ..runs.pipeline import run_scenario
+from .common import case_label, replay_manifest
 
 LI_MASON_ROWS = {"optimal": "li_mason_2014_optimal_hbt.yaml", "sbb": "li_mason_2014_sbb_hbt.yaml"}
 LI_MASON_PLANNED_ONLY = {"linear": "li_mason_2014_optimal_linear.yaml",
                          "inverse-parabolic": "li_mason_2014_optimal_inverse-parabolic.yaml"}
-
-
-def _case_label(run: Run, density: str) -> str:
-    """The run's case for the planners' 'constant' / 'variable' density."""
-    cases = run.manifest["cases"]
-    wanted = [c for c in cases if (c == "constant") == (density == "constant")]
-    if not wanted:
-        raise KeyError(f"run {run.path} has no {density} density case")
-    return wanted[0]
 
 
 def _plan_and_replay(path: Path, runs: Path, progress, threads):
@@ -54,13 +46,16 @@ def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
     problem, _ = li_mason_problem(scenario)
     scoring = scoring_for(scenario)
     planned = {m: d[1].trajectory for m, d in done.items()}
-    replays = {m: {density: d[2].case(_case_label(d[2], density)) for density in ("constant", "variable")}
+    replays = {m: {density: d[2].case(case_label(d[2], density)) for density in ("constant", "variable")}
                for m, d in done.items()}
 
     out.mkdir(parents=True, exist_ok=True)
     plans = {m: d[1].plan for m, d in done.items()}
+    fitted, fitted_runs = lm.replanned_with_fitted_lifetime(scenarios, runs, progress=progress,
+                                                            threads=threads)
     table = lm.build_table1(out, replays, problem, scoring.utility, scoring.lifetime, scenario.epoch,
-                            plans=plans, tolerance_deg=scoring.tolerance_deg, planned=planned)
+                            plans=plans, tolerance_deg=scoring.tolerance_deg, planned=planned,
+                            replanned=fitted)
     for method, figure in (("optimal", "fig9_optimal"), ("sbb", "fig10_sbb")):
         seps = separation_series(replays[method]["constant"], planned[method])
         lm.figure_9_10(out / f"{figure}.png", seps,
@@ -72,8 +67,9 @@ def li_mason_2014(scenarios: Path, out: Path, runs: Path, *,
             optimal_by_utility[name] = plan_scenario(load_scenario(path)[0]).plan
     lm.figures_4_5(out / "fig4_separations.png", out / "fig5_drag_profiles.png", optimal_by_utility, problem)
     lm.figure8(out / "fig8_sbb.png", done["sbb"][1].detail, problem, out / "fig8b_sbb_utility_vs_t1.png")
-    lm.figure2(out / "fig2_separation_rate.png", problem)
-    _replay_manifest(out, {m: d[2] for m, d in done.items()})
+    fig2_runs = lm.figure2_report(out, scenarios / LI_MASON_ROWS["optimal"], runs, problem,
+                                  progress=progress, threads=threads)
+    replay_manifest(out, {**{m: d[2] for m, d in done.items()}, **fitted_runs, **fig2_runs})
     return table
 
 
@@ -102,7 +98,7 @@ def _orekit_cells(run: Run) -> dict:
     cells = {}
     for density, prefix in (("constant", "orekit_const"), ("variable", "orekit_var")):
         try:
-            case = _case_label(run, density)
+            case = case_label(run, density)
         except KeyError:  # that density case was not replayed
             continue
         cells[f"{prefix}_drop_km"] = float(summary.loc[case, "achieved_altitude_spent_km"])
@@ -159,7 +155,7 @@ def sin_2017(scenarios: Path, out: Path, runs: Path, *,
 
     out.mkdir(parents=True, exist_ok=True)
     table = st.build_tables(out, replay_cb, params=params.with_edges(n_sat=5), epoch_utc=template.epoch)
-    _replay_manifest(out, runs_used)
+    replay_manifest(out, runs_used)
     return table
 
 
@@ -258,7 +254,7 @@ def sin_2017_n105_from_runs(out: Path, runs: Path) -> pd.DataFrame:
                          "run `dragval tables sin-2017 --full` first, or pass --runs")
     table = pd.DataFrame(rows)
     write_table(table, out, "n105_orekit")
-    _replay_manifest(out, used, name="runs_n105.json")
+    replay_manifest(out, used, name="runs_n105.json")
     return table
 
 
@@ -367,15 +363,6 @@ def robustness(scenarios: Path, out: Path, runs: Path, *, members: int | None = 
     write_text_atomic(out / "robustness.md", "\n".join(lines) + "\n")
     write_json_atomic(out / "runs.json", used)
     return table[list(ROBUSTNESS_COLUMNS)]
-
-
-def _replay_manifest(out: Path, runs: dict[str, Run], name: str = "runs.json") -> None:
-    """Which run folders (and cache keys) a report was built from."""
-    from ..runs.storage import write_json_atomic
-
-    write_json_atomic(out / name, {
-        m: {"run": str(r.path), "cache_key": r.manifest["cache_key"], "cases": r.manifest["cases"],
-            "wall_s": r.manifest["wall_s"]} for m, r in runs.items()})
 
 
 __all__ = ["li_mason_2014", "ring_spacing_error_deg", "robustness", "sin_2017",

@@ -225,7 +225,7 @@ def _area_maps(names, flown: pd.DataFrame, plan, end_s: float):
     return fig
 
 
-def _png(fig) -> bytes:
+def png_bytes(fig) -> bytes:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     FigureCanvasAgg(fig)
@@ -251,7 +251,7 @@ def write_figures(directory: Path, comparison: Comparison, trajectories: pd.Data
     written = []
     with matplotlib.style.context("default"):  # a user's matplotlibrc must not change the bytes
         def save(name, fig):
-            write_bytes_atomic(directory / name, _png(fig))
+            write_bytes_atomic(directory / name, png_bytes(fig))
             written.append(directory / name)
 
         for case in cases:

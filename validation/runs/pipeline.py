@@ -8,6 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
+from ..config.errors import InputError
 from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import intervals_from_frame
 from .folder import PLANNED_SCHEDULE, PLANNED_TRAJECTORY, check_out
@@ -26,6 +27,11 @@ def run_scenario(scenario: Scenario, base: Path, out: Path, *,
     A planned run folder also holds planned_schedule.parquet and planned_trajectory.parquet
     (the tidy tables of planners.plan), and its comparison files compare against the plan.
     `out` and the run's size are checked before planning (replay checks them again)."""
+    if scenario.monte_carlo is not None or scenario.operations is not None:
+        block = "monte_carlo" if scenario.monte_carlo is not None else "operations"
+        raise InputError(block, "asks for more than one deterministic replay, which is what "
+                         "run_scenario makes", "use validation.ensemble.run.run_ensemble "
+                         "(monte_carlo) or validation.operations.loop.run_closed_loop (operations)")
     intervals = extra = None
     if isinstance(scenario.schedule, PlannerSchedule):
         check_out(Path(out), scenario.name)
