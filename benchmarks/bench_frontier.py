@@ -177,7 +177,7 @@ def frontier(rows: list[dict]) -> list[dict]:
         and o["max_arglat_osc_error_deg"] < r["max_arglat_osc_error_deg"] for o in ok)]
 
 
-def measure(model: str, days: float, settings, env) -> dict:
+def measure(model: str, days: float, settings, env, check: bool = True) -> dict:
     t_start = time.time()
     load = os.getloadavg()
     bi.propagate(scenario(2, model, DEFAULT), env)  # JIT warm-up
@@ -186,9 +186,10 @@ def measure(model: str, days: float, settings, env) -> dict:
     out = {"model": model, "days": days, "sample_step_s": SAMPLE_STEP_S, "schedule": SCHEDULE,
            "reference": list(bi.REFERENCE), "reference_row": row(bi.REFERENCE, days, ref, ref_stats, None),
            "load_average_start": load, "rows": []}
-    check, check_stats = propagate(days, model, REFERENCE_CHECK, env)
-    out["reference_check"] = row(REFERENCE_CHECK, days, check, check_stats, ref)
-    print(model, "check", out["reference_check"], flush=True)
+    if check:
+        rows, stats = propagate(days, model, REFERENCE_CHECK, env)
+        out["reference_check"] = row(REFERENCE_CHECK, days, rows, stats, ref)
+        print(model, "check", out["reference_check"], flush=True)
     for setting in settings:
         try:
             rows, stats = propagate(days, model, setting, env)
@@ -219,19 +220,20 @@ def report(path: Path) -> str:
     data = json.loads(path.read_text())
     lines = []
     for model, d in data["models"].items():
-        lines += [f"### {model}, {d['days']:g} days (load {d['load_average_start'][0]:.1f} → "
-                  f"{d['load_average_end'][0]:.1f})", "",
+        load = [d.get(k, [float("nan")])[0] for k in ("load_average_start", "load_average_end")]
+        lines += [f"### {model}, {d['days']:g} days (load {load[0]:.1f} → {load[1]:.1f})", "",
                   "| integrator | state | tol (m) / fixed step | steps/day | evaluations/day | "
                   "thread CPU ms/day | process CPU ms/day | pos. error (m) | max Δu osc (°) | "
                   "max Δu mean (°) | ≤ 0.01° |", "|---|---|---|---|---|---|---|---|---|---|---|"]
         front = set(d.get("frontier", []))
-        for r in [d["reference_check"]] + d["rows"]:
+        check = [d["reference_check"]] if "reference_check" in d else []
+        for r in check + d["rows"]:
             if "evaluations_per_day" not in r or "max_arglat_osc_error_deg" not in r:
                 lines.append(f"| {r['integrator']} | {r['orbit_type']} | {r.get('value', '')} | "
                              f"failed: {r.get('failed', '')} |||||||")
                 continue
             name = r["integrator"] + (" (default)" if r.get("default") else "") + \
-                (" (reference check)" if r is d["reference_check"] else "")
+                (" (reference check)" if check and r is check[0] else "")
             if _label(r) in front:
                 name = f"**{name}**"
             value = f"{r['fixed_step_s']:g} s" if r.get("fixed_step_s") else f"{r['position_tolerance_m']:g}"
@@ -255,6 +257,7 @@ def main():
     ap.add_argument("--out", default=str(OUT_JSON))
     ap.add_argument("--report", action="store_true", help="print the markdown tables of --out")
     ap.add_argument("--only", nargs="*", help="only these integrator kinds")
+    ap.add_argument("--no-check", action="store_true", help="skip the second tight run (REFERENCE_CHECK)")
     args = ap.parse_args()
     out = Path(args.out)
     if args.report:
@@ -268,7 +271,7 @@ def main():
     runtime.start()
     env = environment()
     for model in args.model:
-        result = measure(model, days, settings, env)
+        result = measure(model, days, settings, env, check=not args.no_check)
         result["command"] = "python benchmarks/bench_frontier.py " + " ".join(sys.argv[1:])
         data = json.loads(out.read_text()) if out.exists() else {"models": {}}
         data["target_deg"] = TARGET_DEG
