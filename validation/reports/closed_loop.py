@@ -270,7 +270,7 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
             "Regenerate: `dragval tables closed-loop` (library: `validation.reports.closed_loop."
             "main(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
             f"Wall time of these runs: {wall:.0f} s, on a shared 2-core machine (load average "
-            "8-23 while they ran: wall times are inflated; CPU cost of a replan: bench_replan.md).",
+            "7-11 while they ran: wall times are inflated; CPU cost of a replan: bench_replan.md).",
             "",
             "Open loop: one plan at deployment from the exact state and the planner's own density, "
             "flown to the end. Closed loop: the scenario's `operations` block (daily replans from "
