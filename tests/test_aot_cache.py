@@ -66,7 +66,10 @@ def test_the_training_scenario_is_a_valid_scenario(tmp_path):
 
 def _env(cache: Path, **extra) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in ("DRAGVAL_AOT", runtime.AOT_OUTPUT_ENV)}
-    return {**env, "XDG_CACHE_HOME": str(cache), "DRAGVAL_AOT": "1", **extra}
+    # the cache is keyed by the JVM options, the JIT's among them: the children use the
+    # compilers this process computes its cache paths with (a small run would pick C1 alone)
+    return {**env, "XDG_CACHE_HOME": str(cache), "DRAGVAL_AOT": "1",
+            runtime.JIT_ENV: "tiered", **extra}
 
 
 def _run(scenario: Path, out: Path, env: dict) -> tuple[bytes, dict, str]:
