@@ -12,13 +12,11 @@ of the same scenario takes over a smaller one's members (`ensemble_key`).
 from __future__ import annotations
 
 import functools
-import platform
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import datetime, timezone
-from importlib import metadata
 from pathlib import Path
 from typing import Callable
 
@@ -48,6 +46,7 @@ from ..runs.replay import (
     check_resources,
     check_scenario,
     compute_piece,
+    manifest_head,
     run_key,
     satellite_table,
     shared_environment,
@@ -308,18 +307,7 @@ def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, compute
     sat_days = computed * sats * cases * days
     write_json_atomic(result / MANIFEST, {
         "kind": "ensemble",
-        "dragval_version": metadata.version("dragval"),
-        "scenario": scenario.name,
-        "scenario_digest": scenario.digest(),
-        "cache_key": staging.key.text(),
-        "run_key": staging.key.as_dict(),
-        "runtime": rt.as_dict(),
-        "python": platform.python_version(),
-        "host": {"machine": platform.machine(), "cpus": __import__("os").cpu_count()},
-        **timing,
-        "finished_utc": iso_utc(datetime.now(timezone.utc)),
-        "cases": [d.label for d in scenario.truth.density],
-        "satellites": [m.name for m in scenario.fleet.members()],
+        **manifest_head(scenario, staging, rt, timing),
         "members": block.members,
         "seed": block.seed,
         "members_computed": computed,

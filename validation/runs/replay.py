@@ -473,6 +473,25 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
     tracker.report()
 
 
+def manifest_head(scenario: Scenario, staging: PartialRun, rt, timing: dict) -> dict:
+    """What every manifest.json starts with (a replay's, an ensemble's): versions, the run key,
+    the host, the timings and what was flown."""
+    return {
+        "dragval_version": metadata.version("dragval"),
+        "scenario": scenario.name,
+        "scenario_digest": scenario.digest(),
+        "cache_key": staging.key.text(),
+        "run_key": staging.key.as_dict(),
+        "runtime": rt.as_dict(),
+        "python": platform.python_version(),
+        "host": {"machine": platform.machine(), "cpus": __import__("os").cpu_count()},
+        **timing,
+        "finished_utc": iso_utc(datetime.now(timezone.utc)),
+        "cases": [d.label for d in scenario.truth.density],
+        "satellites": [m.name for m in scenario.fleet.members()],
+    }
+
+
 def _assemble(scenario: Scenario, staging: PartialRun, tasks: list[_Task], computed: int,
               timing: dict, extra_tables: dict[str, pd.DataFrame]) -> None:
     """Write the run folder's files into the staging result folder from the finished pieces."""
@@ -489,18 +508,7 @@ def _assemble(scenario: Scenario, staging: PartialRun, tasks: list[_Task], compu
     days = scenario.duration_days
     wall_s = timing["wall_s"]
     write_json_atomic(result / MANIFEST, {
-        "dragval_version": metadata.version("dragval"),
-        "scenario": scenario.name,
-        "scenario_digest": scenario.digest(),
-        "cache_key": staging.key.text(),
-        "run_key": staging.key.as_dict(),
-        "runtime": rt.as_dict(),
-        "python": platform.python_version(),
-        "host": {"machine": platform.machine(), "cpus": __import__("os").cpu_count()},
-        **timing,
-        "finished_utc": iso_utc(datetime.now(timezone.utc)),
-        "cases": [d.label for d in scenario.truth.density],
-        "satellites": [m.name for m in scenario.fleet.members()],
+        **manifest_head(scenario, staging, rt, timing),
         "sample_step_s": scenario.sample_step_s,
         "rows": int(len(traj)),
         "sat_days_total": len(tasks) * days,
