@@ -10,12 +10,11 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
+from .strict import Strict
 
-class _Strict(BaseModel):
-    # as config.scenario's blocks: `seed: true` is not 1 and `latency_h: "2"` is not a number
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
+_Strict = Strict  # the blocks' shared strictness (config.strict)
 
 
 class Navigation(_Strict):

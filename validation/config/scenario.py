@@ -17,12 +17,13 @@ from pathlib import Path
 from typing import Annotated, Literal, Union
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import Field, ValidationError, field_validator, model_validator
 from pydantic.json_schema import GenerateJsonSchema
 
 from .constants import EARTH_MU_M3_S2, WGS84_EQUATORIAL_RADIUS_M  # altitudes: above this radius
 from .errors import InputError
 from .operations import Operations
+from .strict import Strict
 from .timeutil import iso_utc, parse_utc
 
 # Limits a real mission never reaches; beyond them Orekit either fails mid-run or quietly
@@ -82,10 +83,7 @@ def _relative_inside(v: str | None, what: str) -> str | None:
     return v
 
 
-class _Strict(BaseModel):
-    # strict: `count: true` is not 1 satellite and `duration_days: "1"` is not a number (an int
-    # still passes where a float is expected)
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
+_Strict = Strict  # the blocks' shared strictness (config.strict)
 
 
 class Spacecraft(_Strict):
