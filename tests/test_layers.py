@@ -17,7 +17,8 @@ BELOW = {
     "runs": {"config", "planners", "orekit", "runs"},
     # ensembles and closed loops are built on replays, as the reports are
     "ensemble": {"config", "planners", "orekit", "runs", "ensemble"},
-    "operations": {"config", "planners", "orekit", "runs", "operations"},
+    # a closed-loop ensemble flies the ensembles' dispersions (operations.ensemble)
+    "operations": {"config", "planners", "orekit", "runs", "ensemble", "operations"},
     "reports": {"config", "planners", "orekit", "runs", "ensemble", "operations", "reports"},
     "ops": {"config", "planners", "orekit", "runs", "ops", "cliargs"},
     "view": {"config", "runs", "view"},

@@ -42,10 +42,11 @@ def _checked(args):
 
     scenario, base = load_scenario(args.scenario)
     if scenario.operations is not None:
-        raise InputError("operations", "is a closed loop, which `dragval run` does not fly yet "
-                         "(it replays a schedule once, or as a monte_carlo ensemble)",
-                         "use `dragval tables closed-loop` or validation.operations.loop."
-                         "run_closed_loop, or drop the operations block for the open loop")
+        for option in ("dask", "rerun"):
+            if getattr(args, option, None) is not None:
+                raise InputError(f"--{option}", "is not for a closed loop: it flies in this "
+                                 "process's JVM and keeps no replay to stream",
+                                 f"drop --{option}, or drop the operations block")
     if getattr(args, "members", None) is not None:
         if scenario.monte_carlo is None:
             raise InputError("--members", "is given but the scenario has no monte_carlo block",
@@ -59,7 +60,11 @@ def _checked(args):
     members = scenario.monte_carlo.members if scenario.monte_carlo is not None else 1
     runtime.expect_work(members * size.sat_days)  # picks the JIT compilers (runtime.jit_mode)
     plan = None
-    if scenario.planner is not None:  # the planners (scipy, casadi) load only when needed
+    if scenario.operations is not None:  # the loop plans as it flies: no plan up front
+        from .operations.runfolder import check_operations
+
+        check_operations(scenario)
+    elif scenario.planner is not None:  # the planners (scipy, casadi) load only when needed
         from .planners.adapters import check_planner
 
         plan = check_planner(scenario)
@@ -78,6 +83,10 @@ def _cmd_validate(args) -> int:
     print(f"{args.scenario}: ok ({len(profiles)} satellites, {len(scenario.truth.density)} density "
           f"case(s), {what}, {scenario.duration_days:g} days)")
     print(f"  will produce {size.line()}")
+    if scenario.operations is not None:
+        ops = scenario.operations
+        print(f"  operations: closed loop, a replan every {ops.replan_every_days:g} d from "
+              f"navigation, {ops.density.kind} density, latency {ops.latency_h:g} h")
     if scenario.monte_carlo is not None:
         mc = scenario.monte_carlo
         print(f"  monte_carlo: {mc.members} members (seed {mc.seed}) x {size.sat_days:,.6g} "
@@ -93,6 +102,8 @@ def _cmd_run(args) -> int:
     from .view import streamer_from_args
 
     scenario, base, out, size, plan = _checked(args)  # bad input: exit 2, nothing written
+    if scenario.operations is not None:
+        return _run_closed_loop(args, scenario, base, out, size)
     if scenario.monte_carlo is not None:
         return _run_ensemble(args, scenario, base, out, plan)
     print(f"{scenario.name}: {size.line()} -> {out}", flush=True)
@@ -148,6 +159,48 @@ def _run_ensemble(args, scenario, base, out, plan) -> int:
           f"resumed), {m['sat_days_computed']:g} sat-days in {m['wall_s']:.1f} s -> {run_dir}")
     text = (run_dir / "ensemble.md").read_text()
     print("\n".join(line for line in text.splitlines() if line.startswith(("## ", "Target"))))
+    return 0
+
+
+def _run_closed_loop(args, scenario, base, out, size) -> int:
+    from .runs.progress import Progress
+
+    mc = scenario.monte_carlo
+    if mc is not None:
+        from .operations.ensemble import run_closed_loop_ensemble
+
+        print(f"{scenario.name}: closed-loop ensemble of {mc.members} members -> {out}", flush=True)
+        progress = Progress(f"{scenario.name} ({mc.members} members)")
+        try:
+            run_dir = run_closed_loop_ensemble(scenario, base, out, threads=args.threads,
+                                               progress=progress, allow_large=args.yes_large)
+        finally:
+            progress.close()
+        m = json.loads((run_dir / "manifest.json").read_text())
+        print(f"{scenario.name}: {m['members_computed']} members computed "
+              f"({m['members_resumed']} resumed) in {m['wall_s']:.1f} s -> {run_dir}")
+        text = (run_dir / "ensemble.md").read_text()
+        print("\n".join(line for line in text.splitlines() if line.startswith(("## ", "Target"))))
+        return 0
+    from .operations.runfolder import run_closed_loop_folder
+
+    print(f"{scenario.name}: closed loop, {size.line()} -> {out}", flush=True)
+
+    def on_replan(case, row):
+        print(f"  {case} replan {row['replan']} at day {row['elapsed_s'] / 86400:g}: "
+              f"{row['status']} ({row['solver']}), density scale {row['density_scale']:.3g}, "
+              f"horizon end day {row['horizon_end_days']:g}", flush=True)
+
+    run_dir = run_closed_loop_folder(scenario, base, out, threads=args.threads,
+                                     on_replan=on_replan, allow_large=args.yes_large)
+    metrics = json.loads((run_dir / "metrics.json").read_text())
+    print(f"{scenario.name}: -> {run_dir}")
+    for case, values in metrics.items():
+        c = values["closed_loop"]
+        print(f"  {case}: separations {c['separations_deg']} deg at day {c['horizon_end_days']:g}, "
+              f"worst error {c['max_error_deg']:.3f} deg, drift {c['max_drift_deg_day']:.3f} "
+              f"deg/day, {c['replans']} replans ({c['infeasible_verdicts']} infeasible), "
+              f"on target: {c['on_target']}")
     return 0
 
 

@@ -53,8 +53,16 @@ def member_tables(scenario, draw: MemberDraw, tables: list[pd.DataFrame],
                      "planned_drop_km": r.planned_drop_km, "achieved_drop_km": r.achieved_drop_km,
                      **{c: s[c] for c in SUMMARY_COLUMNS if c != "case"},
                      "on_target": bool(s["achieved_final_error_max_deg"] <= scoring.tolerance_deg)})
+    return pd.DataFrame(rows), member_series(draw.member, traj, result.separations, planned)
+
+
+def member_series(member: int, traj: pd.DataFrame, separations: pd.DataFrame,
+                  planned: pd.DataFrame | None) -> pd.DataFrame:
+    """A member's rows of ensemble_series.parquet from its trajectory and its separation series
+    (`comparison.compare(...).separations`): separations per pair and mean altitude per
+    satellite every SERIES_STEP_S, achieved beside planned (NaN without a plan)."""
     keep = _decimated(np.sort(traj["elapsed_s"].unique()), SERIES_STEP_S)
-    seps = result.separations[result.separations["elapsed_s"].isin(keep)]
+    seps = separations[separations["elapsed_s"].isin(keep)]
     parts = [pd.DataFrame({"case": seps["case"], "quantity": "separation_deg", "name": seps["pair"],
                            "elapsed_s": seps["elapsed_s"], "achieved": seps["achieved_sep_deg"],
                            "planned": seps["planned_sep_deg"]})]
@@ -71,8 +79,8 @@ def member_tables(scenario, draw: MemberDraw, tables: list[pd.DataFrame],
                                "elapsed_s": alt["elapsed_s"],
                                "achieved": alt["sma_mean_km"] - _R_E_KM, "planned": planned_alt}))
     series = pd.concat(parts, ignore_index=True)
-    series.insert(0, "member", np.int32(draw.member))
-    return pd.DataFrame(rows), series
+    series.insert(0, "member", np.int32(member))
+    return series
 
 
 def percentiles(values, q=PERCENTILES, *, nan_is_never: bool = False) -> list[float]:
@@ -110,8 +118,9 @@ def per_member(ensemble: pd.DataFrame) -> pd.DataFrame:
     return ensemble.drop_duplicates(["member", "case"])
 
 
-def case_summary(ensemble: pd.DataFrame) -> pd.DataFrame:
-    """Per case: members, P(on target) with its interval, and the 5/50/95 percentiles of SCORES."""
+def case_summary(ensemble: pd.DataFrame, scores=SCORES) -> pd.DataFrame:
+    """Per case: members, P(on target) with its interval, and the 5/50/95 percentiles of
+    `scores` ((column, label) pairs; an `achieved_*` column's `planned_*` twin is the planned)."""
     rows = []
     for case, group in per_member(ensemble).groupby("case", sort=False):
         n, k = len(group), int(group["on_target"].sum())
@@ -120,7 +129,7 @@ def case_summary(ensemble: pd.DataFrame) -> pd.DataFrame:
                "p_on_target_low": low, "p_on_target_high": high,
                "target_deg": float(group["target_deg"].iloc[0]),
                "tolerance_deg": float(group["tolerance_deg"].iloc[0])}
-        for column, _ in SCORES:
+        for column, _ in scores:
             planned = column.replace("achieved_", "planned_")
             row[f"{column}_planned"] = (float(group[planned].iloc[0]) if planned in group
                                         and planned != column else math.nan)
@@ -137,27 +146,38 @@ def _cell(v: float) -> str:
     return "-" if math.isnan(v) else f"{v:.4g}"
 
 
-def markdown(scenario, ensemble: pd.DataFrame) -> str:
-    block = scenario.monte_carlo
+def dispersions_text(block) -> str:
+    """The sentence of ensemble.md that states a `monte_carlo` block's dispersions."""
     d, s = block.density, block.initial_state_sigma
+    return ("Dispersions (validation.ensemble.dispersions): density scale log-normal, "
+            f"σ(ln) = {d.scale_log_sigma:g}; Gauss-Markov density multiplier σ(ln) = "
+            f"{d.markov_log_sigma:g}, correlation {d.markov_correlation_days:g} d, held "
+            f"{d.markov_step_days:g} d; C_D scale U{block.drag_coefficient_scale_range}; high-drag "
+            f"area scale U{block.high_drag_area_scale_range} (on A - A_nom); initial position σ "
+            f"radial {s.radial_m:g} m, along-track {s.along_track_m:g} m, cross-track "
+            f"{s.cross_track_m:g} m.")
+
+
+def markdown(scenario, ensemble: pd.DataFrame, *, scores=SCORES, criterion: str | None = None,
+             notes: tuple[str, ...] = ()) -> str:
+    """ensemble.md: the dispersions, then per case P(criterion) with its Wilson interval and
+    the percentiles of `scores`. `criterion` (with `{tolerance}` for the case's tolerance) is
+    what `on_target` means; default the final worst spacing error within the tolerance."""
+    block = scenario.monte_carlo
+    criterion = criterion or "final worst spacing error ≤ {tolerance} deg"
     lines = [f"# {scenario.name}: Monte-Carlo ensemble, {block.members} members (seed {block.seed})",
-             "", "Dispersions (validation.ensemble.dispersions): density scale log-normal, "
-             f"σ(ln) = {d.scale_log_sigma:g}; Gauss-Markov density multiplier σ(ln) = "
-             f"{d.markov_log_sigma:g}, correlation {d.markov_correlation_days:g} d, held "
-             f"{d.markov_step_days:g} d; C_D scale U{block.drag_coefficient_scale_range}; high-drag "
-             f"area scale U{block.high_drag_area_scale_range} (on A - A_nom); initial position σ "
-             f"radial {s.radial_m:g} m, along-track {s.along_track_m:g} m, cross-track "
-             f"{s.cross_track_m:g} m.", "",
+             "", dispersions_text(block), "", *notes,
              "Each percentile is a member's value; 'never': not within the tolerance at the end "
              "of the window. Planned: the plan in the planner's own model.", ""]
-    for r in case_summary(ensemble).to_dict("records"):
+    for r in case_summary(ensemble, scores).to_dict("records"):
+        what = criterion.format(tolerance=f"{r['tolerance_deg']:g}")
         lines += [f"## {r['case']}", "",
                   f"Target {r['target_deg']:g} deg ± {r['tolerance_deg']:g} deg: "
-                  f"P(final worst spacing error ≤ {r['tolerance_deg']:g} deg) = "
+                  f"P({what}) = "
                   f"{r['on_target']}/{r['members']} = {r['p_on_target']:.2f} "
                   f"(95 % Wilson interval {r['p_on_target_low']:.2f} ... {r['p_on_target_high']:.2f})",
                   "", "| score | planned | 5 % | 50 % | 95 % |", "|---|---|---|---|---|"]
-        for column, label in SCORES:
+        for column, label in scores:
             cells = [_cell(r[f"{column}_planned"])] + [_cell(r[f"{column}_p{q}"]) for q in PERCENTILES]
             lines.append(f"| {label} | " + " | ".join(cells) + " |")
         lines.append("")
@@ -204,28 +224,33 @@ def fan_figure(series: pd.DataFrame, case: str, quantity: str, ylabel: str, memb
     return fig
 
 
-def histogram_figure(ensemble: pd.DataFrame, case: str):
+def histogram_figure(ensemble: pd.DataFrame, case: str, column: str = "achieved_final_error_max_deg",
+                     label: str = "final worst spacing error (deg)"):
     from matplotlib.figure import Figure
 
     group = per_member(ensemble)
     group = group[group["case"] == case]
     fig = Figure(figsize=(6.0, 3.6), layout="constrained")
     ax = fig.subplots()
-    values = group["achieved_final_error_max_deg"].to_numpy(float)
+    values = group[column].to_numpy(float)
     ax.hist(values[np.isfinite(values)], bins=max(5, min(30, len(values) // 3)), color="tab:blue",
             alpha=0.8)
     ax.axvline(float(group["tolerance_deg"].iloc[0]), color="tab:red", lw=1, label="tolerance")
-    planned = float(group["planned_final_error_max_deg"].iloc[0])
+    twin = column.replace("achieved_", "planned_")
+    planned = float(group[twin].iloc[0]) if twin != column and twin in group else math.nan
     if not math.isnan(planned):
         ax.axvline(planned, color="k", ls="--", lw=1, label="planned")
-    ax.set_xlabel("final worst spacing error (deg)")
+    ax.set_xlabel(label)
     ax.set_ylabel("members")
-    ax.set_title(f"{case}: final worst spacing error, {len(group)} members", fontsize=10)
+    ax.set_title(f"{case}: {label.split(' (')[0]}, {len(group)} members", fontsize=10)
     ax.legend(fontsize=8)
     return fig
 
 
-def write_figures(directory: Path, ensemble: pd.DataFrame, series: pd.DataFrame) -> list[Path]:
+def write_figures(directory: Path, ensemble: pd.DataFrame, series: pd.DataFrame,
+                  histogram: tuple[str, str] | None = None) -> list[Path]:
+    """Fan charts of `series` and, per case, a histogram of the `histogram` (column, label) of
+    `ensemble` (default: the final worst spacing error)."""
     import matplotlib.style
 
     directory = Path(directory)
@@ -237,7 +262,8 @@ def write_figures(directory: Path, ensemble: pd.DataFrame, series: pd.DataFrame)
         for case in cases:
             figures = {f"fan_altitude_{stems[case]}.png":
                        fan_figure(series, case, "altitude_km", "mean altitude a − R_E (km)", members),
-                       f"hist_final_error_{stems[case]}.png": histogram_figure(ensemble, case)}
+                       f"hist_final_error_{stems[case]}.png": histogram_figure(ensemble, case,
+                                                                              *(histogram or ()))}
             if (series["quantity"] == "separation_deg").any():
                 figures[f"fan_separations_{stems[case]}.png"] = fan_figure(
                     series, case, "separation_deg", "successive separation (deg)", members)
@@ -258,5 +284,5 @@ def write_outputs(result: Path, scenario, ensemble: pd.DataFrame, series: pd.Dat
     write_figures(result / FIGURES, ensemble, series)
 
 
-__all__ = ["member_tables", "case_summary", "markdown", "write_outputs", "percentiles",
-           "wilson_interval", "SERIES_STEP_S"]
+__all__ = ["member_tables", "member_series", "case_summary", "markdown", "dispersions_text",
+           "write_outputs", "write_figures", "percentiles", "wilson_interval", "SERIES_STEP_S"]

@@ -61,24 +61,35 @@ KEPT_COLUMNS = ["time_utc", "elapsed_s", "case", "satellite", "sat_index", "argl
                 "sma_mean_km", "raan_deg"]
 
 
+def flown_profile(draw: MemberDraw, scenario: Scenario, sat_index: int,
+                  profile: AreaProfile) -> AreaProfile:
+    """A member's satellite's effective area profile (config.schedule.dispersed_profile): what
+    the truth flies for the commanded `profile`."""
+    sat = draw.satellites[sat_index]
+    return dispersed_profile(profile, factor=draw.density_scale * sat.drag_coefficient_scale,
+                             high_drag_scale=sat.high_drag_area_scale,
+                             multipliers=draw.density_multipliers, step_s=draw.multiplier_step_s,
+                             end_s=scenario.duration_days * 86400.0)
+
+
+def member_state(draw: MemberDraw, scenario: Scenario, sat_index: int, base: Path):
+    """A member's satellite's initial state moved in its local orbital frame; None: the
+    satellite's own state, untouched."""
+    sat = draw.satellites[sat_index]
+    if not sat.moves_state:
+        return None
+    from ..orekit.state_offsets import offset_state
+
+    return offset_state(member_orbit(scenario, sat_index, base),
+                        to_absolute_date(scenario.epoch_utc), shared_environment(scenario),
+                        sat.offset_rtn_m)
+
+
 def apply_draw(draw: MemberDraw, scenario: Scenario, sat_index: int, profile: AreaProfile,
                base: Path):
-    """A member's satellite as flown: its effective area profile (config.schedule.
-    dispersed_profile) and its initial state moved in its local orbital frame (None: the
-    satellite's own state, untouched)."""
-    sat = draw.satellites[sat_index]
-    flown = dispersed_profile(profile, factor=draw.density_scale * sat.drag_coefficient_scale,
-                              high_drag_scale=sat.high_drag_area_scale,
-                              multipliers=draw.density_multipliers, step_s=draw.multiplier_step_s,
-                              end_s=scenario.duration_days * 86400.0)
-    state = None
-    if sat.moves_state:
-        from ..orekit.state_offsets import offset_state
-
-        state = offset_state(member_orbit(scenario, sat_index, base),
-                             to_absolute_date(scenario.epoch_utc), shared_environment(scenario),
-                             sat.offset_rtn_m)
-    return flown, state
+    """A member's satellite as flown: (`flown_profile`, `member_state`)."""
+    return (flown_profile(draw, scenario, sat_index, profile),
+            member_state(draw, scenario, sat_index, base))
 
 
 def member_piece(scenario_doc: dict, base: str, case: str, sat_index: int, intervals,
@@ -101,26 +112,27 @@ def _pieces(member: int) -> tuple[str, str]:
     return f"member_{member:05d}", f"member_{member:05d}_series"
 
 
-def _sound_member(staging: PartialRun, member: int, rows: int) -> bool:
-    summary, series = _pieces(member)
+def _sound_member(staging: PartialRun, member: int, rows: int, names: tuple[str, ...]) -> bool:
+    """The member's pieces load, are its own, and the first (its summary) has `rows` rows."""
     try:
-        a = pd.read_parquet(staging.piece(summary))
-        b = pd.read_parquet(staging.piece(series))
-        return (len(a) == rows and bool((a["member"] == member).all()) and len(b) > 0
-                and bool((b["member"] == member).all()))
+        frames = [pd.read_parquet(staging.piece(n)) for n in names]
+        return (len(frames[0]) == rows and all(len(f) > 0 for f in frames)
+                and all(bool((f["member"] == member).all()) for f in frames))
     except Exception:  # pyarrow raises several kinds for a damaged file
         return False
 
 
-def _unfinished(staging: PartialRun, members: int, rows: int) -> list[int]:
-    """Members without both sound pieces; a damaged one is deleted, warned about, recomputed."""
+def unfinished_members(staging: PartialRun, members: int, rows: int,
+                       pieces: Callable[[int], tuple[str, ...]] = _pieces) -> list[int]:
+    """Members without all their sound pieces (`pieces(m)`: their names, the summary first,
+    written last); a damaged one is deleted, warned about, recomputed."""
     done = staging.finished_pieces()
     todo, damaged = [], []
     for m in range(members):
-        names = _pieces(m)
+        names = pieces(m)
         if not any(n in done for n in names):
             todo.append(m)
-        elif not _sound_member(staging, m, rows):
+        elif not _sound_member(staging, m, rows, names):
             damaged.append(m)
             todo.append(m)
             for n in names:
@@ -207,7 +219,7 @@ def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
     with RunLock(out):
         staging = PartialRun(out, ensemble_key(scenario, base, intervals), scenario.name)
         _reuse_committed(out, staging, block.members)
-        todo = _unfinished(staging, block.members, len(densities) * n_sats)
+        todo = unfinished_members(staging, block.members, len(densities) * n_sats)
         started = datetime.now(timezone.utc)
         wall0, cpu0 = time.perf_counter(), time.process_time()
         workers = threads or scenario.execution.threads
@@ -318,4 +330,5 @@ def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, compute
     })
 
 
-__all__ = ["run_ensemble", "ensemble_key", "apply_draw", "member_piece", "with_members", "KEPT_COLUMNS"]
+__all__ = ["run_ensemble", "ensemble_key", "apply_draw", "flown_profile", "member_state",
+           "member_piece", "with_members", "unfinished_members", "KEPT_COLUMNS"]

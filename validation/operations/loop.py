@@ -229,30 +229,18 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
                             pd.DataFrame(rows, columns=list(REPLAN_COLUMNS)), profiles)
 
 
-__all__ = ["run_closed_loop", "ClosedLoopResult", "FlownSchedule", "REPLAN_COLUMNS"]
+__all__ = ["run_closed_loop", "load_closed_loop", "ClosedLoopResult", "FlownSchedule",
+           "REPLAN_COLUMNS"]
 
 
 def load_closed_loop(path: str | Path) -> tuple[Scenario, Path, Operations]:
-    """A closed-loop scenario YAML: the scenario, its folder and its `operations` block.
-
-    Until the scenario schema holds `operations`, the block is taken out here and validated on
-    its own (errors name `operations.<field>`)."""
-    from pydantic import ValidationError
-
+    """A closed-loop scenario YAML: the scenario, its folder and its `operations` block (bad
+    input, e.g. a bad field of the block, is an InputError naming `operations.<field>`)."""
     from ..config.errors import InputError
-    from ..config.scenario import parse_scenario, read_yaml
+    from ..config.scenario import load_scenario
 
-    path = Path(path)
-    doc = read_yaml(path, "scenario YAML")
-    block = doc.pop("operations", None) if isinstance(doc, dict) else None
-    if block is None:
+    scenario, base = load_scenario(path)
+    if scenario.operations is None:
         raise InputError("operations", "is missing: a closed loop needs its operations block",
                          "add operations: {replan_every_days: 1}")
-    try:
-        operations = Operations.model_validate(block)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(x) for x in first["loc"])
-        raise InputError(f"operations.{where}" if where else "operations", first["msg"],
-                         "see validation/config/operations.py for the fields and bounds") from None
-    return parse_scenario(doc), path.parent.resolve(), operations
+    return scenario, base, scenario.operations

@@ -19,44 +19,16 @@ import numpy as np
 import pandas as pd
 
 from ..config.operations import Operations
+from ..operations.metrics import loop_scores, phasing_metrics, phasing_target
 from ..runs.comparison import ring_spacings_deg, successive_separations_deg
+from ..runs.metrics import wide
 
 DAY_S = 86400.0
 STUDIES = ("closed_loop_li_mason_n5", "closed_loop_sin_2017_n5")
 
 
-def _wide(trajectory: pd.DataFrame, column: str) -> pd.DataFrame:
-    names = trajectory.drop_duplicates("sat_index").sort_values("sat_index")["satellite"].tolist()
-    return trajectory.pivot(index="elapsed_s", columns="satellite", values=column)[names]
-
-
-def phasing_metrics(trajectory: pd.DataFrame, target_deg: float, ring: bool, end_s: float) -> dict:
-    """Successive separations (or ring spacings) at `end_s`, their worst error against the
-    target, their drift over the last day (deg/day), and the altitude the fleet spent."""
-    u = _wide(trajectory, "arglat_mean_deg")
-    seps = successive_separations_deg(u)
-    t = seps.index.to_numpy()
-    values = seps.to_numpy()
-    if ring:
-        values = ring_spacings_deg(values)
-    at = lambda s: values[int(np.argmin(np.abs(t - s)))]  # noqa: E731
-    final = at(end_s)
-    # drift: over the day after the horizon when the truth flies on (nominal area, free drift),
-    # else over the horizon's last day (which still holds the last day's manoeuvres)
-    after = t[-1] >= end_s + DAY_S - 1e-6
-    drift = at(end_s + DAY_S) - final if after else final - at(end_s - DAY_S)
-    sma = _wide(trajectory, "sma_mean_km")
-    spent = sma.iloc[0].to_numpy() - sma.loc[sma.index[int(np.argmin(np.abs(sma.index - end_s)))]].to_numpy()
-    return {"separations_deg": [round(float(x), 3) for x in final],
-            "max_error_deg": float(np.max(np.abs(final - target_deg))),
-            "max_drift_deg_day": float(np.max(np.abs(drift))),
-            "drift_over": "the day after the horizon" if after else "the horizon's last day",
-            "mean_altitude_spent_km": float(np.mean(spent)),
-            "max_altitude_spent_km": float(np.max(spent))}
-
-
 def _series(trajectory, ring):
-    seps = successive_separations_deg(_wide(trajectory, "arglat_mean_deg"))
+    seps = successive_separations_deg(wide(trajectory, "arglat_mean_deg"))
     values = ring_spacings_deg(seps.to_numpy()) if ring else seps.to_numpy()
     return seps.index.to_numpy() / DAY_S, values
 
@@ -84,12 +56,6 @@ def _figure(path: Path, title: str, runs: dict, target_deg: float, ring: bool, r
     plt.close(fig)
 
 
-def _target(scenario) -> tuple[float, bool]:
-    if scenario.planner.method.startswith("sin2017"):
-        return 360.0 / len(scenario.fleet.members()), True
-    return float(scenario.planner.theta_target_deg or 20.0), False
-
-
 def run_study(path: Path, threads: int = 2) -> dict:
     """Open and closed loop of one closed-loop scenario: rows, result objects and wall times."""
     from ..operations.loop import load_closed_loop, run_closed_loop
@@ -98,7 +64,7 @@ def run_study(path: Path, threads: int = 2) -> dict:
     scenario, base, operations = load_closed_loop(path)
     case = scenario.truth.density[0].label
     planner = replanner(scenario)
-    target, ring = _target(scenario)
+    target, ring = phasing_target(scenario)
     horizon_s = (scenario.planner.horizon_days or scenario.duration_days) * DAY_S
     runs, rows = {}, []
     open_ops = Operations(replan_every_days=scenario.duration_days)
@@ -107,15 +73,11 @@ def run_study(path: Path, threads: int = 2) -> dict:
         res = run_closed_loop(scenario, base, ops, case, threads=threads, planner=planner)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         runs[label] = res
-        end_s = float(res.replans["horizon_end_days"].iloc[-1]) * DAY_S
         rep = res.replans
         rows.append({"study": scenario.name, "run": label, "truth": case,
-                     **phasing_metrics(res.trajectory, target, ring, min(end_s, scenario.duration_days * DAY_S)),
-                     "target_deg": target, "horizon_end_days": end_s / DAY_S,
-                     "replans": int(len(rep)), "infeasible_verdicts": int((rep["status"] != "planned").sum()),
+                     **loop_scores(res, scenario.comparison.tolerance_deg),
                      "median_replan_s": float(rep["solve_time_s"].median()),
                      "max_replan_s": float(rep["solve_time_s"].max()),
-                     "final_density_scale": float(rep["density_scale"].iloc[-1]),
                      "wall_s": wall, "python_cpu_s": cpu})
     return {"scenario": scenario, "rows": rows, "runs": runs, "target": target, "ring": ring,
             "horizon_s": horizon_s}

@@ -48,10 +48,17 @@ ENSEMBLE = "ensemble.parquet"  # per member x case x satellite: dispersed inputs
 ENSEMBLE_SERIES = "ensemble_series.parquet"  # per member: separations and altitude every 6 h
 ENSEMBLE_MD = "ensemble.md"  # percentiles and the probability of meeting the target
 
+# A closed loop's (validation.operations): every replan, and the schedule the loop commanded
+REPLANS = "replans.parquet"  # per replan: snapshot, density scale, verdict, plan (REPLAN_COLUMNS)
+FLOWN_SCHEDULE = "flown_schedule.parquet"  # per case: satellite, start_utc, end_utc, area_m2
+
 REQUIRED = (TRAJECTORIES, METRICS, RESOLVED, MANIFEST)  # what load_run needs (any version's)
 WRITTEN = REQUIRED + (COMPARISON, COMPARISON_CSV, COMPARISON_MD)  # what every run commits
 ENSEMBLE_WRITTEN = (ENSEMBLE, ENSEMBLE_SERIES, ENSEMBLE_MD, RESOLVED, MANIFEST)  # every ensemble
-RUN_FILES = frozenset(WRITTEN + ENSEMBLE_WRITTEN + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
+CLOSED_LOOP_WRITTEN = WRITTEN + (REPLANS, FLOWN_SCHEDULE)  # every closed-loop run
+CLOSED_LOOP_ENSEMBLE_WRITTEN = ENSEMBLE_WRITTEN + (REPLANS,)  # every closed-loop ensemble
+RUN_FILES = frozenset(WRITTEN + ENSEMBLE_WRITTEN + CLOSED_LOOP_WRITTEN
+                      + (PLANNED_SCHEDULE, PLANNED_TRAJECTORY, VIEW))
 FIGURES = FIGURES_DIR  # the one subfolder: PNGs of runs.figures (planned beside achieved)
 # and of an ensemble (validation.ensemble.outputs): fan charts and the final-error histogram
 ENSEMBLE_FIGURE = re.compile(

@@ -31,7 +31,9 @@ def run_scenario(scenario: Scenario, base: Path, out: Path, *,
         block = "monte_carlo" if scenario.monte_carlo is not None else "operations"
         raise InputError(block, "asks for more than one deterministic replay, which is what "
                          "run_scenario makes", "use validation.ensemble.run.run_ensemble "
-                         "(monte_carlo) or validation.operations.loop.run_closed_loop (operations)")
+                         "(monte_carlo), validation.operations.runfolder.run_closed_loop_folder "
+                         "(operations) or validation.operations.ensemble.run_closed_loop_ensemble "
+                         "(both)")
     intervals = extra = None
     if isinstance(scenario.schedule, PlannerSchedule):
         check_out(Path(out), scenario.name)

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from concurrent.futures import ThreadPoolExecutor
+from typing import Callable
 
 import numpy as np
 
@@ -42,9 +43,15 @@ class FleetTruth:
     """The fleet of `scenario` in one density case (a `truth.density` schema object), flown in
     segments: `fly(stop_s, profiles)` propagates every satellite from where it stands to
     `stop_s` seconds after the epoch with the area profiles (`config.schedule.AreaProfile`,
-    from the epoch: past switches are history) and returns the mean state there."""
+    from the epoch: past switches are history) and returns the mean state there.
 
-    def __init__(self, scenario: Scenario, density: Density, threads: int = 2, base=None):
+    An ensemble member's truth (`operations.ensemble`) differs from the nominal one in two
+    places only: `initial_states` (per satellite a state spec, or None for its own orbit) and
+    `flown(k, profile)`, which turns the commanded profile of satellite k into the effective one
+    the truth flies (its drag dispersions, `config.schedule.dispersed_profile`)."""
+
+    def __init__(self, scenario: Scenario, density: Density, threads: int = 2, base=None, *,
+                 initial_states=None, flown: Callable[[int, AreaProfile], AreaProfile] | None = None):
         from .replay import _case_atmosphere, _shared
 
         runtime.start()
@@ -56,8 +63,10 @@ class FleetTruth:
         self.duration_s = scenario.duration_days * 86400.0
         self.weather_step_s = weather_step_s(self.density)
         n = len(scenario.fleet.members())
-        self.orbits = [initial_orbit(member_orbit(scenario, k, base), self.epoch, self.env)
-                       for k in range(n)]
+        states = list(initial_states) if initial_states is not None else [None] * n
+        self.flown = flown
+        self.orbits = [initial_orbit(member_orbit(scenario, k, base) if states[k] is None
+                                     else states[k], self.epoch, self.env) for k in range(n)]
         self.converters = [mean_converter(scenario.truth.gravity.degree, self.epoch) for _ in range(n)]
         self.t_s = 0.0
         self.samples: list[list[np.ndarray]] = [[] for _ in range(n)]
@@ -82,7 +91,7 @@ class FleetTruth:
         from org.orekit.propagation.events.handlers import StopOnEvent
 
         rt, sc, epoch = runtime.start(), self.scenario, self.epoch
-        prop = build_propagator(force_model_spec(sc.truth), spacecraft_spec(sc.spacecraft),
+        prop = build_propagator(force_model_spec(sc.truth), spacecraft_spec(sc.spacecraft_of(k)),
                                 self.orbits[k], profile, self.atmosphere, self.env,
                                 lambda t_s: epoch.shiftedBy(float(t_s)), end_s=self.duration_s,
                                 density_scale=self.density.scale)
@@ -104,6 +113,8 @@ class FleetTruth:
         if not self.t_s < stop_s <= self.duration_s + 1e-6:
             raise ValueError(f"fly to {stop_s} s: not after {self.t_s} s or beyond the run")
         end = self.epoch.shiftedBy(self.duration_s)
+        if self.flown is not None:
+            profiles = [self.flown(k, p) for k, p in enumerate(profiles)]
 
         def advance(k: int):
             with runtime.jpype_lock:

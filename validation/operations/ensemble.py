@@ -1,0 +1,256 @@
+"""Closed-loop Monte-Carlo ensembles: member m is one closed loop on a truth that carries
+member m's dispersions, the planner and its navigation seeing only what they would in reality.
+
+    run_closed_loop_ensemble(scenario, base, out, threads=2)   # operations + monte_carlo
+
+Member m's truth (`runs.plant.FleetTruth`) flies every commanded area through the member's drag
+dispersions (density scale, Gauss-Markov multiplier, C_D and high-drag authority per
+satellite: `ensemble.run.flown_profile`) from the member's initial states (`ensemble.run.
+member_state`): the draws `ensemble.dispersions.sample_member` gives an open-loop ensemble.
+The planner plans with the nominal spacecraft and its own (or estimated) density; its
+navigation errors come from `member_navigation_seed(operations.navigation.seed, m)`, so each
+member's fixes are independent and depend on nothing but the seed and m.
+
+Members run on local threads in one JVM (each member's loop is sequential, its satellites one
+after another); each member is scored per density case as soon as its loops are flown and kept
+as three pieces (its rows, its 6-hourly series, its replans), its trajectories dropped. A
+killed ensemble resumes with the members that have no sound pieces; the same seed gives the
+same ensemble.parquet whatever the thread count. The folder: ensemble.parquet (per member and
+case: the draws, `metrics.loop_scores`, the navigation seed), ensemble_series.parquet,
+replans.parquet (every member's replans: member, case, REPLAN_COLUMNS), ensemble.md (5/50/95 %
+percentiles and P(criterion), `metrics`' criterion, with its Wilson interval), figures/.
+"""
+
+from __future__ import annotations
+
+import copy
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from ..config.errors import InputError
+from ..config.scenario import Scenario
+from ..config.timeutil import iso_utc
+from ..ensemble import outputs
+from ..ensemble.dispersions import MemberDraw, draw_columns, sample_member
+from ..ensemble.run import ensemble_key, flown_profile, member_state, unfinished_members
+from ..orekit import runtime
+from ..runs.comparison import separation_series
+from ..runs.folder import (
+    CLOSED_LOOP_ENSEMBLE_WRITTEN,
+    ENSEMBLE,
+    ENSEMBLE_MD,
+    ENSEMBLE_SERIES,
+    FIGURES,
+    MANIFEST,
+    REPLANS,
+    RESOLVED,
+    PartialRun,
+    RunLock,
+    check_out,
+)
+from ..runs.progress import interruptible_result
+from ..runs.replay import manifest_head
+from ..runs.storage import (
+    write_json_atomic,
+    write_parquet_atomic,
+    write_text_atomic,
+    write_yaml_atomic,
+)
+from .loop import REPLAN_COLUMNS, ClosedLoopResult, run_closed_loop
+from .metrics import DRIFT_LIMIT_DEG_DAY, loop_scores
+from .runfolder import check_closed_loop
+
+# ensemble.md rows: column of ensemble.parquet, label
+SCORES = (
+    ("max_error_deg", "worst separation error at the horizon end (deg)"),
+    ("max_drift_deg_day", "worst drift at the horizon end (deg/day)"),
+    ("mean_altitude_spent_km", "mean altitude spent (km)"),
+    ("max_altitude_spent_km", "largest altitude spent in the fleet (km)"),
+    ("horizon_end_days", "horizon end (days)"),
+    ("replans", "replans"),
+    ("infeasible_verdicts", "infeasible verdicts"),
+    ("final_density_scale", "final density scale estimate"),
+)
+CRITERION = ("every separation within {tolerance} deg of the target at the horizon end and "
+             f"drifting by less than {DRIFT_LIMIT_DEG_DAY:g} deg/day")
+
+
+def member_navigation_seed(seed: int, member: int) -> int:
+    """Member `member`'s navigation seed: a 63-bit integer from `SeedSequence(seed,
+    spawn_key=(member,))`, so it depends on the navigation seed and the member alone."""
+    state = np.random.SeedSequence(seed, spawn_key=(member,)).generate_state(1, np.uint64)[0]
+    return int(state >> np.uint64(1))
+
+
+def member_loop(scenario: Scenario, base: Path, case: str, draw: MemberDraw, *,
+                navigation_seed: int, planner=None, threads: int = 1,
+                on_replan=None) -> ClosedLoopResult:
+    """One member's closed loop in density case `case`: the truth with `draw`'s dispersions,
+    the scenario's operations with navigation seed `navigation_seed`."""
+    from ..runs.plant import FleetTruth
+
+    ops = scenario.operations
+    ops = ops.model_copy(update={"navigation": ops.navigation.model_copy(
+        update={"seed": int(navigation_seed)})})
+    density = next(d for d in scenario.truth.density if d.label == case)
+    n = len(scenario.fleet.members())
+    truth = FleetTruth(scenario, density, threads, base,
+                       initial_states=[member_state(draw, scenario, k, base) for k in range(n)],
+                       flown=lambda k, profile: flown_profile(draw, scenario, k, profile))
+    return run_closed_loop(scenario, base, ops, case, threads=threads, planner=planner,
+                           on_replan=on_replan, truth=truth)
+
+
+def _pieces(member: int) -> tuple[str, str, str]:
+    # the summary first (its row count is checked) and written last (it marks the member done)
+    return f"member_{member:05d}", f"member_{member:05d}_series", f"member_{member:05d}_replans"
+
+
+_MEMBER_WIDE = ("density_scale", "density_multiplier_mean", "density_multiplier_min",
+                "density_multiplier_max", "density_multipliers")
+
+
+def member_columns(draw: MemberDraw) -> dict:
+    """A member's draws as one row: member-wide values as they are, per-satellite ones as
+    lists in fleet order (`ensemble.dispersions.draw_columns`)."""
+    per_sat = [draw_columns(draw, k) for k in range(len(draw.satellites))]
+    return {key: per_sat[0][key] if key in _MEMBER_WIDE else [c[key] for c in per_sat]
+            for key in per_sat[0]}
+
+
+def _member_tables(scenario: Scenario, draw: MemberDraw, nav_seed: int,
+                   results: list[ClosedLoopResult]) -> tuple[pd.DataFrame, ...]:
+    tolerance = scenario.comparison.tolerance_deg
+    rows, series, replans = [], [], []
+    for res in results:
+        rows.append({"member": np.int32(draw.member), "case": res.case, **member_columns(draw),
+                     "navigation_seed": np.int64(nav_seed), **loop_scores(res, tolerance)})
+        series.append(outputs.member_series(draw.member, res.trajectory,
+                                            separation_series(res.trajectory), None))
+        replans.append(res.replans.assign(case=res.case))
+    rep = pd.concat(replans, ignore_index=True)[["case", *REPLAN_COLUMNS]]
+    rep.insert(0, "member", np.int32(draw.member))
+    return pd.DataFrame(rows), pd.concat(series, ignore_index=True), rep
+
+
+def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
+                             threads: int | None = None,
+                             progress: Callable[[float, float], None] | None = None,
+                             on_member: Callable[[int], None] | None = None,
+                             allow_large: bool = False) -> Path:
+    """Fly every member of `scenario`'s `monte_carlo` block as a closed loop in every density
+    case and write the ensemble run folder `out` (module docstring). `threads`: members in
+    parallel (default the scenario's execution.threads); `progress(done, total)` in member
+    loops; `on_member(m)` after member m's pieces are on disk."""
+    block = scenario.monte_carlo
+    if block is None:
+        raise InputError("monte_carlo", "is missing: there is no ensemble to run",
+                         "add a monte_carlo block, or use operations.runfolder.run_closed_loop_folder")
+    out = Path(out)
+    check_out(out, scenario.name)
+    planner = check_closed_loop(scenario, base, allow_large=allow_large)
+    n_sat = len(scenario.fleet.members())
+    if hasattr(planner, "paper_plan"):
+        # a member's first fix is not the deployment's (navigation, initial-state errors), and
+        # the Li & Mason replan from it starts IPOPT from the paper's plan: solve it once here
+        # (a deterministic computation: every member, and the single loop, get the same bits)
+        planner.paper_plan(n_sat)
+    cases = [d.label for d in scenario.truth.density]
+    workers = threads or scenario.execution.threads
+    with RunLock(out):
+        staging = PartialRun(out, ensemble_key(scenario, base), scenario.name)
+        todo = unfinished_members(staging, block.members, len(cases), _pieces)
+        started = datetime.now(timezone.utc)
+        wall0, cpu0 = time.perf_counter(), time.process_time()
+        total = block.members * len(cases)
+        done = [total - len(todo) * len(cases)]
+        lock = threading.Lock()
+        if progress is not None:
+            progress(done[0], total)
+
+        def member(m: int) -> None:
+            draw = sample_member(block, m, n_sat, scenario.duration_days)
+            seed = member_navigation_seed(scenario.operations.navigation.seed, m)
+            results = []
+            for case in cases:
+                results.append(member_loop(scenario, base, case, draw, navigation_seed=seed,
+                                           planner=copy.copy(planner)))
+                with lock:
+                    done[0] += 1
+                    if progress is not None:
+                        progress(done[0], total)
+            summary, series, replans = _member_tables(scenario, draw, seed, results)
+            names = _pieces(m)
+            write_parquet_atomic(staging.piece(names[1]), series)
+            write_parquet_atomic(staging.piece(names[2]), replans)
+            write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
+            if on_member is not None:
+                on_member(m)
+
+        _run_members(todo, member, workers)
+        timing = {"started_utc": iso_utc(started), "wall_s": time.perf_counter() - wall0,
+                  "cpu_s_main_process": time.process_time() - cpu0, "threads": workers}
+        _assemble(scenario, staging, len(todo), timing)
+        return staging.commit(CLOSED_LOOP_ENSEMBLE_WRITTEN)
+
+
+def _run_members(todo: list[int], member: Callable[[int], None], workers: int) -> None:
+    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-loop")
+    try:
+        for future in [pool.submit(member, m) for m in todo]:
+            interruptible_result(future)
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)  # finished members are on disk
+        raise
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)  # no writer outlives the lock
+        raise
+    pool.shutdown()
+
+
+def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: dict) -> None:
+    rt = runtime.start()
+    block = scenario.monte_carlo
+    result = staging.start_result()
+    tables = [[pd.read_parquet(staging.piece(n)) for n in _pieces(m)] for m in range(block.members)]
+    ensemble, series, replans = (pd.concat(parts, ignore_index=True) for parts in zip(*tables))
+    write_parquet_atomic(result / ENSEMBLE, ensemble)
+    write_parquet_atomic(result / ENSEMBLE_SERIES, series)
+    write_parquet_atomic(result / REPLANS, replans)
+    write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
+    ops = scenario.operations
+    notes = (f"Closed loop (validation.operations.ensemble): replans every "
+             f"{ops.replan_every_days:g} d, {ops.density.kind} density, navigation σ along-track "
+             f"{ops.navigation.along_track_sigma_m:g} m, radial {ops.navigation.radial_sigma_m:g} m "
+             "(a seed per member); each member's truth carries its dispersions, its planner the "
+             "nominal spacecraft. Scores at the planner's horizon end (where a verdict moved it, "
+             "the end it moved to).", "")
+    write_text_atomic(result / ENSEMBLE_MD, outputs.markdown(
+        scenario, ensemble, scores=SCORES, criterion=CRITERION, notes=notes) + "\n")
+    (result / FIGURES).mkdir(exist_ok=True)
+    outputs.write_figures(result / FIGURES, ensemble, series, histogram=SCORES[0])
+    sats, cases = len(scenario.fleet.members()), len(scenario.truth.density)
+    sat_days = computed * sats * cases * scenario.duration_days
+    write_json_atomic(result / MANIFEST, {
+        "kind": "closed_loop_ensemble",
+        **manifest_head(scenario, staging, rt, timing),
+        "members": block.members,
+        "seed": block.seed,
+        "members_computed": computed,
+        "members_resumed": block.members - computed,
+        "replans": int(len(replans)),
+        "sat_days_total": block.members * sats * cases * scenario.duration_days,
+        "sat_days_computed": sat_days,
+        "cpu_s_per_member_main_process": timing["cpu_s_main_process"] / computed if computed else None,
+    })
+
+
+__all__ = ["run_closed_loop_ensemble", "member_loop", "member_navigation_seed", "member_columns",
+           "SCORES", "CRITERION"]
