@@ -101,6 +101,7 @@ def member_loop(scenario: Scenario, base: Path, case: str, draw: MemberDraw, *,
         update={"seed": int(navigation_seed)})})
     density = next(d for d in scenario.truth.density if d.label == case)
     n = len(scenario.fleet.members())
+    runtime.start()  # the moved initial states are Orekit's
     truth = FleetTruth(scenario, density, threads, base,
                        initial_states=[member_state(draw, scenario, k, base) for k in range(n)],
                        flown=lambda k, profile: flown_profile(draw, scenario, k, profile))
@@ -175,26 +176,40 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
         if progress is not None:
             progress(done[0], total)
 
-        def member(m: int) -> None:
-            draw = sample_member(block, m, n_sat, scenario.duration_days)
-            seed = member_navigation_seed(scenario.operations.navigation.seed, m)
-            results = []
-            for case in cases:
-                results.append(member_loop(scenario, base, case, draw, navigation_seed=seed,
-                                           planner=copy.copy(planner)))
-                with lock:
-                    done[0] += 1
-                    if progress is not None:
-                        progress(done[0], total)
-            summary, series, replans = _member_tables(scenario, draw, seed, results)
-            names = _pieces(m)
-            write_parquet_atomic(staging.piece(names[1]), series)
-            write_parquet_atomic(staging.piece(names[2]), replans)
-            write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
-            if on_member is not None:
-                on_member(m)
+        stop = threading.Event()  # set on the first failure or interruption
 
-        _run_members(todo, member, workers)
+        def member(m: int) -> None:
+            if stop.is_set():
+                return
+            try:
+                draw = sample_member(block, m, n_sat, scenario.duration_days)
+                seed = member_navigation_seed(scenario.operations.navigation.seed, m)
+                results = []
+                for case in cases:
+                    results.append(member_loop(scenario, base, case, draw, navigation_seed=seed,
+                                               planner=copy.copy(planner)))
+                    with lock:
+                        done[0] += 1
+                        if progress is not None:
+                            progress(done[0], total)
+                if stop.is_set():  # the run is over: its lock may be someone else's by now
+                    return
+                summary, series, replans = _member_tables(scenario, draw, seed, results)
+                names = _pieces(m)
+                write_parquet_atomic(staging.piece(names[1]), series)
+                write_parquet_atomic(staging.piece(names[2]), replans)
+                write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
+                if on_member is not None:
+                    on_member(m)
+            except BaseException:
+                stop.set()  # before the pool's next worker takes up another member
+                raise
+
+        try:
+            _run_members(todo, member, workers)
+        except BaseException:
+            stop.set()
+            raise
         timing = {"started_utc": iso_utc(started), "wall_s": time.perf_counter() - wall0,
                   "cpu_s_main_process": time.process_time() - cpu0, "threads": workers}
         _assemble(scenario, staging, len(todo), timing)

@@ -1,0 +1,55 @@
+# Closed-loop Monte-Carlo ensemble (issue #20 item 4): Li & Mason's optimal control / HBT
+# replanned daily on NRLMSISE-00 (2014), 100 members. Every member is one closed loop
+# (validation.operations.ensemble) whose truth carries its dispersions; the planner and its
+# navigation (a seed per member) see what they would in reality.
+name: closed_loop_li_mason_n5_ensemble
+description: >
+  Five Flock 1 Doves co-deployed from an ISS-like 400 km, 51.6 deg orbit on 2014-02-11, phased
+  to 20 deg successive separations by Li & Mason's optimal control (HBT utility), replanned
+  every day from navigation with 1 km (1 sigma) along-track error per fix, the mean semi-major
+  axis fitted over a trailing 24 h of fixes, and a density scale fitted to
+  the fleet's observed decay; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
+  one day past the 60-day horizon at nominal area, so the drift after arrival is measured.
+tags: [closed-loop, robustness, li-mason-2014]
+epoch: "2014-02-11T00:00:00Z"
+duration_days: 61
+sample_step_s: 600
+spacecraft: {mass_kg: 4.9, drag_coefficient: 2.2, reflectivity_coefficient: 1.3,
+             area_nominal_m2: 0.0371, area_max_m2: 0.225, srp_area_m2: 0.0371}
+fleet:
+  count: 5
+  orbit: {altitude_km: 400, eccentricity: 0.0, inclination_deg: 51.6, raan_deg: 0, arg_latitude_deg: 0}
+schedule: {kind: planner}
+planner:
+  method: li-mason-optimal
+  theta_target_deg: 20
+  horizon_days: 60
+  density_kg_m3: 2.5e-12
+utility:
+  kind: hbt
+  params: {steepness: 10.0, centre_fraction: 0.75}
+lifetime: {c1_s: 1.9643295952395989e+115, c2_s_per_m: -0.032395718584578924}
+truth:
+  gravity: {degree: 10, order: 10}
+  srp: {enabled: true}
+  third_bodies: {sun: true, moon: true}
+  density:
+    - {mode: variable, model: nrlmsise00}
+operations:
+  replan_every_days: 1
+  navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20,
+               fit_window_h: 24}
+  latency_h: 0
+  density: {kind: estimated, window_days: 3, minimum_days: 1}
+monte_carlo:
+  # As the robustness scenarios (reports/robustness/README.md): density forecast error ~30 % RMS
+  # at 3 days and ~41 % at 10 days ahead (JGR 2009, doi 10.1029/2009JA014285): a member scale of
+  # sigma(ln) 0.3 and a daily Gauss-Markov multiplier of sigma(ln) 0.2 (tau 3 d), together
+  # sigma(ln) 0.36; C_D within +-10 %; high-drag authority down to Planet's ~3:1 usable
+  # ballistic ratio, 0.4 of the area above nominal; TLE-grade initial states, ~1 km along track.
+  members: 100
+  seed: 1915
+  density: {scale_log_sigma: 0.3, markov_log_sigma: 0.2, markov_correlation_days: 3, markov_step_days: 1}
+  drag_coefficient_scale_range: [0.9, 1.1]
+  high_drag_area_scale_range: [0.4, 1.0]
+  initial_state_sigma: {radial_m: 0, along_track_m: 1000, cross_track_m: 0}

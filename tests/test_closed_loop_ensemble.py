@@ -1,0 +1,190 @@
+"""Closed-loop Monte-Carlo ensembles (issue #20 item 4): a member with no dispersion and the
+single loop's navigation is the single closed loop bit for bit, a member's truth flies its
+dispersions, thread count changes no bit, an interrupted ensemble resumes with only its
+unfinished members."""
+
+import copy
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from validation.config.scenario import parse_scenario
+from validation.ensemble.dispersions import draw_columns, sample_member
+
+DAY = 86400.0
+
+# Two Doves, 3 days, a 1 deg target in 2 days: Li & Mason's optimal control on 20 intervals
+# replans in ~2 s; the cheapest Orekit truth that still has mean elements (J2 only, constant
+# air). The 1-day replan cadence gives three replans, one of them an infeasible verdict that
+# moves the target date to day 3 (the loop's every path).
+TINY = {
+    "name": "cl_tiny", "epoch": "2014-02-11T00:00:00Z", "duration_days": 3, "sample_step_s": 600,
+    "spacecraft": {"mass_kg": 4.9, "drag_coefficient": 2.2, "area_nominal_m2": 0.0371,
+                   "area_max_m2": 0.225, "srp_area_m2": 0.0371},
+    "fleet": {"count": 2, "orbit": {"altitude_km": 400, "inclination_deg": 51.6}},
+    "schedule": {"kind": "planner"},
+    "planner": {"method": "li-mason-optimal", "theta_target_deg": 1.0, "horizon_days": 2,
+                "density_kg_m3": 2.5e-12, "options": {"n_intervals": 20}},
+    "utility": {"kind": "hbt", "params": {"steepness": 10.0, "centre_fraction": 0.75}},
+    "truth": {"gravity": {"degree": 2, "order": 0}, "srp": {"enabled": False},
+              "third_bodies": {"sun": False, "moon": False},
+              "density": {"mode": "constant", "rho_kg_m3": 2.5e-12}},
+    "operations": {"replan_every_days": 1, "navigation": {"along_track_sigma_m": 100, "seed": 3},
+                   "density": {"kind": "estimated", "window_days": 2, "minimum_days": 1}},
+}
+BLOCK = {"members": 3, "seed": 19,
+         "density": {"scale_log_sigma": 0.3, "markov_log_sigma": 0.2, "markov_correlation_days": 3},
+         "drag_coefficient_scale_range": [0.9, 1.1], "high_drag_area_scale_range": [0.4, 1.0],
+         "initial_state_sigma": {"radial_m": 0, "along_track_m": 1000, "cross_track_m": 0}}
+
+
+def tiny(monte_carlo=None, **changes):
+    doc = copy.deepcopy(TINY)
+    doc.update(changes)
+    if monte_carlo is not None:
+        doc["monte_carlo"] = copy.deepcopy(monte_carlo)
+    return parse_scenario(doc)
+
+
+def _numbers(frame):
+    return frame[[c for c in frame.columns if frame[c].dtype.kind == "f"]].to_numpy()
+
+
+def test_member_navigation_seeds_come_from_the_seed_and_the_member_alone():
+    from validation.operations.ensemble import member_navigation_seed
+
+    seeds = [member_navigation_seed(3, m) for m in range(50)]
+    assert len(set(seeds)) == 50 and all(0 <= s < 2**63 for s in seeds)
+    assert member_navigation_seed(3, 7) == seeds[7] and member_navigation_seed(4, 7) != seeds[7]
+
+
+def test_a_zero_dispersion_member_with_the_single_navigation_is_the_single_loop(orekit, tmp_path):
+    from validation.operations.ensemble import member_loop
+    from validation.operations.loop import run_closed_loop
+
+    scenario = tiny({"members": 1, "seed": 5})
+    single = run_closed_loop(scenario, tmp_path, scenario.operations, threads=1)
+    draw = sample_member(scenario.monte_carlo, 0, 2, 3)
+    member = member_loop(scenario, tmp_path, "constant", draw,
+                         navigation_seed=scenario.operations.navigation.seed)
+    assert np.array_equal(_numbers(member.trajectory), _numbers(single.trajectory))
+    timing = ["solve_time_s"]
+    pd.testing.assert_frame_equal(member.replans.drop(columns=timing),
+                                  single.replans.drop(columns=timing), check_exact=True)
+    assert (single.replans["status"] == "infeasible").any()  # the verdict path was flown too
+
+
+def test_a_members_truth_flies_its_dispersions(orekit, tmp_path):
+    """The member's trajectory is the replay of its commanded schedule through its dispersions
+    (`flown_profile`) from its moved initial states, up to the integrator restarts at each
+    replan; the undispersed replay of the same schedule is far from it."""
+    from validation.ensemble.run import flown_profile, member_state
+    from validation.operations.ensemble import member_loop
+    from validation.runs.replay import satellite_table
+    from validation.runs.specs import density_specs
+
+    scenario = tiny(BLOCK)
+    draw = sample_member(scenario.monte_carlo, 0, 2, 3)  # drag factor ~1.6
+    res = member_loop(scenario, tmp_path, "constant", draw, navigation_seed=11)
+    density = density_specs(scenario, tmp_path)[0]
+    for k, commanded in enumerate(res.profiles):
+        ours = res.trajectory[res.trajectory["sat_index"] == k].reset_index(drop=True)
+        flown = satellite_table(scenario, tmp_path, density, k,
+                                flown_profile(draw, scenario, k, commanded),
+                                initial_state=member_state(draw, scenario, k, tmp_path))
+        plain = satellite_table(scenario, tmp_path, density, k, commanded)
+        alt = lambda t: t["sma_mean_km"].to_numpy() * 1e3  # noqa: E731
+        # the restarts' integrator-level differences (a zero-dispersion member is as far from
+        # the uninterrupted replay): decimetres, tens of metres along track after 3 days
+        arglat = lambda t: t["arglat_mean_deg"].to_numpy()  # noqa: E731
+        assert np.max(np.abs(alt(ours) - alt(flown))) < 0.5  # m
+        assert np.max(np.abs(arglat(ours) - arglat(flown))) < 1e-3  # deg
+        assert abs(arglat(ours)[-1] - arglat(plain)[-1]) > 1e-2
+        # the undispersed truth: hundreds of metres of decay apart, and the initial offset. A
+        # position moved by d along track at the same inertial velocity tilts the velocity by
+        # d/a: eccentricity d/a with the satellite 90 deg behind perigee, so the mean anomaly
+        # leads the true one by 2 d/a and the mean argument of latitude moves by -d/a.
+        assert np.max(np.abs(alt(ours) - alt(plain))) > 100.0
+        offset = np.radians(ours["arglat_mean_deg"].iloc[0] - plain["arglat_mean_deg"].iloc[0])
+        assert offset * 6778e3 == pytest.approx(-draw.satellites[k].offset_rtn_m[1], abs=30.0)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory, orekit):
+    """The 3-member closed-loop ensemble, run once on 2 threads."""
+    from validation.operations.ensemble import run_closed_loop_ensemble
+
+    out = tmp_path_factory.mktemp("clens") / "cl_tiny"
+    run_closed_loop_ensemble(tiny(BLOCK), out.parent, out, threads=2)
+    return out
+
+
+def test_a_closed_loop_ensemble_records_draws_scores_and_replans(reference):
+    from validation.ensemble.outputs import wilson_interval
+    from validation.operations.ensemble import member_navigation_seed
+    from validation.operations.metrics import DRIFT_LIMIT_DEG_DAY
+
+    scenario = tiny(BLOCK)
+    table = pd.read_parquet(reference / "ensemble.parquet")
+    replans = pd.read_parquet(reference / "replans.parquet")
+    assert list(table["member"]) == [0, 1, 2] and set(table["case"]) == {"constant"}
+    for row in table.to_dict("records"):
+        m = int(row["member"])
+        draw = sample_member(scenario.monte_carlo, m, 2, 3)
+        assert row["density_scale"] == draw.density_scale
+        assert list(row["drag_coefficient_scale"]) == [draw_columns(draw, k)["drag_coefficient_scale"]
+                                                       for k in range(2)]
+        assert list(row["along_track_error_m"]) == [s.offset_rtn_m[1] for s in draw.satellites]
+        assert row["navigation_seed"] == member_navigation_seed(3, m)
+        mine = replans[replans["member"] == m]
+        assert row["replans"] == len(mine) >= 2  # daily to the (possibly moved) horizon end
+        assert row["infeasible_verdicts"] == int((mine["status"] != "planned").sum())
+        assert row["final_density_scale"] == mine["density_scale"].iloc[-1]
+        assert row["on_target"] == (row["max_error_deg"] <= 0.5
+                                    and row["max_drift_deg_day"] < DRIFT_LIMIT_DEG_DAY)
+    # members' fixes and truths differ: their estimates and scores do
+    assert table["final_density_scale"].nunique() == 3
+    k = int(table["on_target"].sum())
+    low, high = wilson_interval(k, 3)
+    text = (reference / "ensemble.md").read_text()
+    assert f"= {k}/3 = {k / 3:.2f} (95 % Wilson interval {low:.2f} ... {high:.2f})" in text
+    assert "drifting by less than 0.05 deg/day" in text
+    assert sorted(p.name for p in (reference / "figures").iterdir()) == [
+        "fan_altitude_constant.png", "fan_separations_constant.png",
+        "hist_final_error_constant.png"]
+    manifest = json.loads((reference / "manifest.json").read_text())
+    assert manifest["kind"] == "closed_loop_ensemble" and manifest["members_computed"] == 3
+
+
+def test_one_or_two_threads_give_the_same_closed_loop_ensemble_bytes(reference, tmp_path):
+    from validation.operations.ensemble import run_closed_loop_ensemble
+
+    out = run_closed_loop_ensemble(tiny(BLOCK), tmp_path, tmp_path / "cl_tiny", threads=1)
+    for name in ("ensemble.parquet", "ensemble_series.parquet", "ensemble.md"):
+        assert (out / name).read_bytes() == (reference / name).read_bytes(), name
+
+
+def test_an_interrupted_closed_loop_ensemble_resumes_with_only_its_unfinished_members(
+        reference, tmp_path, capsys):
+    from validation.operations.ensemble import run_closed_loop_ensemble
+
+    out = tmp_path / "cl_tiny"
+
+    def stop_after_second(member):
+        if member == 1:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_closed_loop_ensemble(tiny(BLOCK), tmp_path, out, threads=1, on_member=stop_after_second)
+    pieces = tmp_path / "cl_tiny.partial" / "pieces"
+    assert sorted(p.name for p in pieces.iterdir()) == [
+        f"member_0000{m}{s}.parquet" for m in (0, 1) for s in ("", "_replans", "_series")]
+    (pieces / "member_00000.parquet").write_bytes(b"not parquet")  # damaged: recomputed
+    run_closed_loop_ensemble(tiny(BLOCK), tmp_path, out, threads=2)
+    assert "1 damaged member(s)" in capsys.readouterr().err
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert (manifest["members_computed"], manifest["members_resumed"]) == (2, 1)
+    assert (out / "ensemble.parquet").read_bytes() == (reference / "ensemble.parquet").read_bytes()
+    assert not (tmp_path / "cl_tiny.partial").exists()
