@@ -188,3 +188,28 @@ def test_an_interrupted_closed_loop_ensemble_resumes_with_only_its_unfinished_me
     assert (manifest["members_computed"], manifest["members_resumed"]) == (2, 1)
     assert (out / "ensemble.parquet").read_bytes() == (reference / "ensemble.parquet").read_bytes()
     assert not (tmp_path / "cl_tiny.partial").exists()
+
+
+def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path):
+    """`dragval tables closed-loop --members N`'s code path on the tiny study: its ensemble's
+    row beside the open and closed loops, P(criterion) as the ensemble's members have it."""
+    import yaml
+
+    from validation.reports.closed_loop import write_closed_loop_report
+
+    scenarios = tmp_path / "scenarios"
+    scenarios.mkdir()
+    (scenarios / "cl_tiny.yaml").write_text(yaml.safe_dump(TINY))
+    (scenarios / "cl_tiny_ensemble.yaml").write_text(yaml.safe_dump(
+        {**TINY, "name": "cl_tiny_ensemble", "monte_carlo": BLOCK}))
+    table = write_closed_loop_report(scenarios, tmp_path / "report", threads=2,
+                                     studies=("cl_tiny",), members=2, runs=tmp_path / "runs")
+    assert list(table["run"]) == ["open loop", "closed loop", "closed loop, 2 members"]
+    members = pd.read_parquet(tmp_path / "runs" / "closed_loop" / "cl_tiny_ensemble" /
+                              "ensemble.parquet")
+    row = table.iloc[2]
+    assert row["members"] == 2 and row["p_on_target"] == members["on_target"].mean()
+    assert row["max_error_deg"] == np.percentile(members["max_error_deg"], 50,
+                                                 method="inverted_cdf")
+    assert "closed loop, 2 members" in (tmp_path / "report" / "README.md").read_text()
+    assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 3

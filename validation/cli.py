@@ -250,7 +250,8 @@ def _cmd_tables(args) -> int:
             from .reports import closed_loop
 
             out = Path(args.out or "reports/closed_loop")
-            table = closed_loop.main(Path(args.scenarios), out, threads=args.threads or 2)
+            table = closed_loop.main(Path(args.scenarios), out, threads=args.threads or 2,
+                                     members=args.members, runs=Path(args.runs))
         elif args.paper == "li-mason-2014":
             out = Path(args.out or "reports/li_mason_2014")
             table = tables.li_mason_2014(Path(args.scenarios), out, Path(args.runs), progress=progress,
@@ -415,7 +416,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mpc-orekit", action="store_true",
                    help="sin-2017: run the MPC closed on the Orekit truth (N = 5) instead of the tables")
     p.add_argument("--members", type=int,
-                   help="robustness: this many members per ensemble instead of the scenarios' 100")
+                   help="robustness: this many members per ensemble instead of the scenarios' 100; "
+                        "closed-loop: also run each study as an ensemble of this many members")
     p.add_argument("--from-runs", action="store_true",
                    help="robustness: tabulate the finished ensembles in RUNS/robustness as they "
                         "are, without running any")

@@ -91,9 +91,41 @@ def _markdown(frame: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def write_study(scenarios: Path, out: Path, name: str, threads: int = 2) -> list[dict]:
+def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
+                  threads: int = 2) -> list[dict]:
+    """The study's closed-loop ensemble (`<name>_ensemble.yaml`, with `members` members) run
+    into `runs`/closed_loop/ (resumed there, `operations.ensemble`), as report rows per case:
+    the members' medians of the closed-loop scores, the 95th percentile of the worst error,
+    and P(criterion) with its Wilson interval."""
+    from ..config.scenario import load_scenario
+    from ..ensemble.outputs import case_summary
+    from ..ensemble.run import with_members
+    from ..operations.ensemble import SCORES, run_closed_loop_ensemble
+    from ..runs.folder import ENSEMBLE
+
+    scenario, base = load_scenario(Path(scenarios) / f"{name}_ensemble.yaml")
+    scenario = with_members(scenario, members)
+    t0, c0 = time.perf_counter(), time.process_time()
+    run_dir = run_closed_loop_ensemble(scenario, base, Path(runs) / "closed_loop" / scenario.name,
+                                       threads=threads)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    rows = []
+    for r in case_summary(pd.read_parquet(run_dir / ENSEMBLE), SCORES).to_dict("records"):
+        rows.append({"study": name, "run": f"closed loop, {r['members']} members", "truth": r["case"],
+                     **{column: r[f"{column}_p50"] for column, _ in SCORES},
+                     "target_deg": r["target_deg"], "tolerance_deg": r["tolerance_deg"],
+                     "max_error_deg_p95": r["max_error_deg_p95"], "members": r["members"],
+                     "on_target_members": r["on_target"], "p_on_target": r["p_on_target"],
+                     "p_on_target_low": r["p_on_target_low"],
+                     "p_on_target_high": r["p_on_target_high"], "wall_s": wall, "python_cpu_s": cpu})
+    return rows
+
+
+def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members: int | None = None,
+                runs: Path = Path("runs")) -> list[dict]:
     """Run one study and write its measured pieces at once: results_<name>.json (its rows),
-    replans_<name>.csv (every replan: snapshot, scale, verdict, plan), fig_<name>.png."""
+    replans_<name>.csv (every replan: snapshot, scale, verdict, plan), fig_<name>.png. With
+    `members`, also its `members`-member ensemble (`ensemble_rows`)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
@@ -107,6 +139,8 @@ def write_study(scenarios: Path, out: Path, name: str, threads: int = 2) -> list
     _figure(out / f"fig_{name}.png", name, study["runs"], study["target"], study["ring"],
             closed.replans)
     verdicts = closed.replans[closed.replans["status"] != "planned"]
+    if members is not None:
+        study["rows"] += ensemble_rows(scenarios, runs, name, members, threads)
     summary = {"rows": study["rows"], "description": study["scenario"].description.strip(),
                "verdicts": int(len(verdicts)), "wall_s": time.perf_counter() - started}
     if not verdicts.empty:
@@ -188,8 +222,17 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   "(`operations.navigation.fit_window_h`, `navigation.fit_sma_m`); the fitted "
                   f"values scatter by {_fix_scatter_m(out):.1f} m from replan to replan (median "
                   "over the Sin 2017 fleet's daily replans, from their second differences)."]
-        lines += ["  The 95 %-of-100-members part waits for the Monte-Carlo machinery (issue #19): "
-                  "this is one member (navigation seed 20)."]
+        ens = next((r for r in rows if r["study"] == "closed_loop_li_mason_n5" and "members" in r),
+                   None)
+        if ens is None:
+            lines += ["  The 95 %-of-100-members part: `dragval tables closed-loop --members 100` "
+                      "(closed_loop_li_mason_n5_ensemble.yaml); the rows above are one member "
+                      "(navigation seed 20)."]
+        else:
+            lines += [f"  Ensemble: {ens['on_target_members']} of {ens['members']} members meet "
+                      f"both (P = {ens['p_on_target']:.2f}, 95 % Wilson interval "
+                      f"{ens['p_on_target_low']:.2f} ... {ens['p_on_target_high']:.2f}; target "
+                      f"at least 0.95: {'met' if ens['p_on_target'] >= 0.95 else 'missed'})."]
     sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
     if sin:
         lines += [f"- Sin 2017 N = 5, NRLMSISE-00 2018: the 71-day ring is proven infeasible in "
@@ -227,7 +270,7 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
                            f"feasible horizon {first['shortest_feasible_days']:g} days)") + ".\n")
     table = pd.DataFrame(rows)
     table.to_csv(out / "results.csv", index=False)
-    shown = table.drop(columns=["separations_deg"])
+    shown = table.drop(columns=["separations_deg"], errors="ignore")
     text = ["# Closed-loop operations on the Orekit truth (issue #20)", "",
             "Regenerate: `dragval tables closed-loop` (library: `validation.reports.closed_loop."
             "main(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
@@ -244,25 +287,30 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
             "their change over one day (`drift_over`); altitude spent is the mean drop of the mean "
             "semi-major axis to the horizon end.", "",
             _markdown(shown), "", "Separations at the horizon end (deg):", ""]
-    text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows]
+    text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows
+             if "separations_deg" in r]  # (an ensemble's row has its medians only)
     text += ["", *_targets(rows, scenarios, out), *sections]
     (out / "README.md").write_text("\n".join(text) + "\n")
     return table
 
 
 def write_closed_loop_report(scenarios: Path, out: Path, threads: int = 2,
-                             studies=STUDIES) -> pd.DataFrame:
-    """Run every study (`write_study`), then write README.md and results.csv."""
+                             studies=STUDIES, members: int | None = None,
+                             runs: Path = Path("runs")) -> pd.DataFrame:
+    """Run every study (`write_study`; with `members`, also as an ensemble whose run folder goes
+    under `runs`), then write README.md and results.csv."""
     for name in studies:
-        write_study(scenarios, out, name, threads)
+        write_study(scenarios, out, name, threads, members, runs)
     return assemble_report(out, studies, scenarios)
 
 
 def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_loop"),
-         threads: int = 2) -> pd.DataFrame:
-    """`dragval tables closed-loop`: the whole report, one command."""
-    return write_closed_loop_report(Path(scenarios), Path(out), threads)
+         threads: int = 2, members: int | None = None, runs: Path = Path("runs")) -> pd.DataFrame:
+    """`dragval tables closed-loop [--members N]`: the whole report, one command."""
+    return write_closed_loop_report(Path(scenarios), Path(out), threads, members=members,
+                                    runs=Path(runs))
 
 
-__all__ = ["main", "write_closed_loop_report", "write_study", "assemble_report", "run_study",
+__all__ = ["main", "write_closed_loop_report", "write_study", "ensemble_rows", "assemble_report",
+           "run_study",
            "phasing_metrics"]
