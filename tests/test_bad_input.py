@@ -231,14 +231,13 @@ def _closed_loop_doc(**operations) -> dict:
     return doc
 
 
-@pytest.mark.parametrize("command", ["run", "validate"])
-def test_closed_loop_scenario_is_refused_by_run_naming_operations(tmp_path, capsys, command):
-    # `dragval run` flies no closed loop yet: it must say so, not replay the open loop silently
+def test_a_closed_loop_scenario_validates_and_writes_nothing(tmp_path, capsys, orekit):
+    # `dragval run` flies closed loops (issue #20; tests/test_closed_loop_run.py): validate
+    # accepts the published one and says it is a closed loop
     path = tmp_path / "loop.yaml"
     path.write_text(yaml.safe_dump(_closed_loop_doc()))
-    assert main([command, str(path), "--out", str(tmp_path / "out")]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "operations" in err[0] and "closed-loop" in err[0], err
+    assert main(["validate", str(path), "--out", str(tmp_path / "out")]) == 0
+    assert "operations: closed loop" in capsys.readouterr().out
     assert not (tmp_path / "out").exists()
 
 
