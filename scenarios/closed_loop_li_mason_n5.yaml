@@ -1,6 +1,6 @@
 # Closed loop (issue #20): Li & Mason's optimal control / HBT replanned daily on NRLMSISE-00.
-# The `operations` block is read by validation.operations.loop.load_closed_loop until the
-# scenario schema takes it (it pops the block and builds config.operations.Operations).
+# `dragval run` flies it (validation.operations); closed_loop_li_mason_n5_ensemble.yaml is its
+# 100-member Monte-Carlo ensemble.
 name: closed_loop_li_mason_n5
 description: >
   Five Flock 1 Doves co-deployed from an ISS-like 400 km, 51.6 deg orbit on 2014-02-11, phased

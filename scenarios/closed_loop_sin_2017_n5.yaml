@@ -1,6 +1,6 @@
 # Closed loop (issue #20): the Sin 2017 LP (the MPC's daily problem) replanned every day on
-# NRLMSISE-00 at solar minimum (2018). The `operations` block is read by
-# validation.operations.loop.load_closed_loop until the scenario schema takes it.
+# NRLMSISE-00 at solar minimum (2018). `dragval run` flies it (validation.operations);
+# closed_loop_sin_2017_n5_ensemble.yaml is its 100-member Monte-Carlo ensemble.
 name: closed_loop_sin_2017_n5
 description: >
   Five 3U CubeSats co-deployed at 475 km (above the recreation's 6371 km sphere) in a polar

@@ -272,7 +272,9 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
     table.to_csv(out / "results.csv", index=False)
     shown = table.drop(columns=["separations_deg"], errors="ignore")
     text = ["# Closed-loop operations on the Orekit truth (issue #20)", "",
-            "Regenerate: `dragval tables closed-loop` (library: `validation.reports.closed_loop."
+            "Regenerate: `dragval tables closed-loop` (`--members N`: each study also as an "
+            "N-member ensemble, `<study>_ensemble.yaml`, run folders in runs/closed_loop/; "
+            "library: `validation.reports.closed_loop."
             "main(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
             f"Wall time of these runs: {wall:.0f} s, on a shared 2-core machine (load average "
             "7-11 while they ran: wall times are inflated; CPU cost of a replan: bench_replan.md).",
