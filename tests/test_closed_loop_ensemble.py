@@ -102,13 +102,12 @@ def test_a_members_truth_flies_its_dispersions(orekit, tmp_path):
         assert np.max(np.abs(alt(ours) - alt(flown))) < 0.5  # m
         assert np.max(np.abs(arglat(ours) - arglat(flown))) < 1e-3  # deg
         assert abs(arglat(ours)[-1] - arglat(plain)[-1]) > 1e-2
-        # the undispersed truth: hundreds of metres of decay apart, and the initial offset. A
-        # position moved by d along track at the same inertial velocity tilts the velocity by
-        # d/a: eccentricity d/a with the satellite 90 deg behind perigee, so the mean anomaly
-        # leads the true one by 2 d/a and the mean argument of latitude moves by -d/a.
+        # the undispersed truth: hundreds of metres of decay apart, and the initial offset: d
+        # along the satellite's own orbit moves its mean argument of latitude by d / a
         assert np.max(np.abs(alt(ours) - alt(plain))) > 100.0
-        offset = np.radians(ours["arglat_mean_deg"].iloc[0] - plain["arglat_mean_deg"].iloc[0])
-        assert offset * 6778e3 == pytest.approx(-draw.satellites[k].offset_rtn_m[1], abs=30.0)
+        gap = ours["arglat_mean_deg"].iloc[0] - plain["arglat_mean_deg"].iloc[0]
+        offset = np.radians((gap + 180.0) % 360.0 - 180.0)  # across 0/360
+        assert offset * 6778e3 == pytest.approx(draw.satellites[k].offset_rtn_m[1], abs=30.0)
 
 
 @pytest.fixture(scope="module")

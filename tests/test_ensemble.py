@@ -118,11 +118,48 @@ def test_a_position_error_moves_the_state_along_its_local_orbital_axes(orekit):
     np.testing.assert_allclose(base.position_m, [r, 0, 0], atol=1e-6)
     np.testing.assert_allclose(base.velocity_m_s, [0, v, 0], atol=1e-6)
     for offset, expected in [((100.0, 0.0, 0.0), [r + 100, 0, 0]),
-                             ((0.0, 1000.0, 0.0), [r, 1000, 0]),
                              ((0.0, 0.0, -50.0), [r, 0, -50])]:
         moved = offset_state(orbit, date, env, offset)
         np.testing.assert_allclose(moved.position_m, expected, atol=1e-6)
         assert moved.velocity_m_s == base.velocity_m_s
+    # along track: 1 km further along the same circle, the velocity turned with it
+    u = 1000.0 / r
+    moved = offset_state(orbit, date, env, (0.0, 1000.0, 0.0))
+    np.testing.assert_allclose(moved.position_m, [r * math.cos(u), r * math.sin(u), 0], atol=1e-6)
+    np.testing.assert_allclose(moved.velocity_m_s, [-v * math.sin(u), v * math.cos(u), 0], atol=1e-9)
+
+
+def test_an_along_track_error_keeps_the_orbit_and_moves_along_it(orekit):
+    """Against Orekit's own elements: a 1 km along-track error of an eccentric, inclined orbit
+    leaves a, e, i, RAAN and the argument of perigee as they were, and the chord between the
+    two positions is 1 km to the arc's curvature (d^3 / 24 r^2, 1e-6 m)."""
+    from org.hipparchus.geometry.euclidean.threed import Vector3D
+    from org.orekit.orbits import CartesianOrbit, KeplerianOrbit
+    from org.orekit.utils import PVCoordinates
+
+    from validation.config.timeutil import to_absolute_date
+    from validation.orekit.forces import environment
+    from validation.orekit.spec import OrbitSpec
+    from validation.orekit.state_offsets import offset_state
+
+    env = environment()
+    date = to_absolute_date(datetime(2014, 2, 11, tzinfo=timezone.utc))
+    orbit = OrbitSpec(6778137.0, 0.01, math.radians(51.6), math.radians(30.0), math.radians(40.0),
+                      math.radians(75.0))
+
+    def kepler(state):
+        pv = PVCoordinates(Vector3D(*state.position_m), Vector3D(*state.velocity_m_s))
+        k = KeplerianOrbit(CartesianOrbit(pv, env.inertial, date, env.mu_m3_s2))
+        return np.array([k.getA(), k.getE(), k.getI(), k.getRightAscensionOfAscendingNode(),
+                         k.getPerigeeArgument(), k.getTrueAnomaly()])
+
+    base, moved = (offset_state(orbit, date, env, (0.0, d, 0.0)) for d in (0.0, 1000.0))
+    k0, k1 = kepler(base), kepler(moved)
+    assert k1[0] == pytest.approx(k0[0], rel=1e-12)
+    np.testing.assert_allclose(k1[1:5], k0[1:5], atol=1e-11)
+    assert k1[5] > k0[5]  # forwards, the way the satellite flies
+    chord = np.linalg.norm(np.subtract(moved.position_m, base.position_m))
+    assert chord == pytest.approx(1000.0, abs=0.01)
 
 
 # --- the ensemble run --------------------------------------------------------------------------

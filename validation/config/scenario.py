@@ -714,10 +714,12 @@ def _scale_range(v: list[float], low: float, high: float) -> list[float]:
 
 
 class InitialStateDispersion(_Strict):
-    """Gaussian position errors of each satellite's initial state in its local orbital frame
-    (R = r/|r|, N = r x v/|r x v|, T = N x R), velocity unchanged: a radial error is then also
-    an energy error, about twice itself in semi-major axis (a drift of ~0.25 deg/day per 100 m
-    at 400 km). Two-line-element-grade states are off by about 1 km along track."""
+    """Gaussian errors of each satellite's initial state in its local orbital frame
+    (R = r/|r|, N = r x v/|r x v|, T = N x R). Along track the satellite moves along its own
+    orbit (position and velocity turn about N: the elements stay); radially and cross-track the
+    position moves at an unchanged velocity, so a radial error is also an energy error, about
+    twice itself in semi-major axis (a drift of ~0.25 deg/day per 100 m at 400 km)
+    (orekit.state_offsets). Two-line-element-grade states are off by about 1 km along track."""
 
     radial_m: float = Field(0.0, ge=0, le=10_000, description="σ of the radial error, 0 ... 10,000 m")
     along_track_m: float = Field(0.0, ge=0, le=100_000,
