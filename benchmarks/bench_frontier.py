@@ -5,10 +5,10 @@
 
 One satellite, 400 km, 51.6°, from 2014-02-11, the full truth model (10 x 10 EIGEN-6S, SRP with
 conical shadow, Sun, Moon, drag), a drag schedule that switches 10 times (SCHEDULE), 600 s
-sampling, 71 days. Each integrator setting (SETTINGS: DormandPrince853, Gragg-Bulirsch-Stoer,
-Adams-Moulton from the schema; Hipparchus's DormandPrince54, HighamHall54, Luther and classical
-Runge-Kutta built here for contrast) x orbit type x tolerance is run against a tight reference
-of the same case (bench_integrator.REFERENCE, cross-checked by GBS at 1e-7 m). Reported per
+sampling, 71 days. Each integrator setting (SETTINGS: DormandPrince853, DormandPrince54,
+HighamHall54, Gragg-Bulirsch-Stoer, Adams-Moulton from the schema; Hipparchus's Luther and
+classical Runge-Kutta built here for contrast) x orbit type x tolerance is run against a tight
+reference of the same case (bench_integrator.REFERENCE, cross-checked by GBS at 1e-7 m). Reported per
 setting: steps and force evaluations per day, the propagating thread's CPU per satellite-day
 (time.thread_time around the propagation; the process's beside it), and the error after 71 days
 in position (m) and in argument of latitude (osculating and Eckstein-Hechler mean, degrees, the
@@ -64,8 +64,9 @@ SCHEDULE = [_interval(a, b) for a, b in SPANS_DAYS]
 # Integrators the schema does not name, built here: (kind, orbit_type, tolerance or fixed step
 # in s, max step). Adaptive ones take Orekit's default tolerances for the position tolerance,
 # as propagation.integrator does; fixed-step ones (Luther 6th order, classical RK4) take the
-# step in the tolerance slot.
-EXTRA = ("dormand_prince_54", "higham_hall_54", "luther", "classical_rk4", "adams_bashforth")
+# step in the tolerance slot. DormandPrince54 and HighamHall54 were built here for the first
+# frontier (2026-12-17) with the same classes and tolerances; they are schema types since.
+EXTRA = ("luther", "classical_rk4", "adams_bashforth")
 
 SETTINGS = (
     [(DP853, "equinoctial", t, 3000.0) for t in (3e-3, 1e-3, 5e-4, 3e-4, 2e-4, 1e-4, 3e-5, 1e-5, 1e-6)]
@@ -94,8 +95,6 @@ def _extra_factory(kind: str, value: float):
         from org.hipparchus.ode.nonstiff import (
             AdamsBashforthIntegrator,
             ClassicalRungeKuttaIntegrator,
-            DormandPrince54Integrator,
-            HighamHall54Integrator,
             LutherIntegrator,
         )
         from org.orekit.orbits import PositionAngleType
@@ -110,10 +109,7 @@ def _extra_factory(kind: str, value: float):
         tol = ToleranceProvider.getDefaultToleranceProvider(float(value)).getTolerances(
             orbit, _orbit_type(settings), PositionAngleType.TRUE)
         steps = (settings.min_step_s, settings.max_step_s, tol[0], tol[1])
-        if kind == "adams_bashforth":
-            return AdamsBashforthIntegrator(settings.adams_steps, *steps)
-        cls = {"dormand_prince_54": DormandPrince54Integrator, "higham_hall_54": HighamHall54Integrator}[kind]
-        return cls(*steps)
+        return AdamsBashforthIntegrator(settings.adams_steps, *steps)
 
     return make
 

@@ -50,18 +50,28 @@ def _orbit_type(settings: IntegratorSpec):
 
 
 def integrator(settings: IntegratorSpec, orbit):
-    from org.hipparchus.ode.nonstiff import AdamsMoultonIntegrator, GraggBulirschStoerIntegrator
+    """The Hipparchus integrator `settings` names, with Orekit's default tolerances for its
+    position tolerance on `orbit` (the same vector for every type)."""
+    from org.hipparchus.ode.nonstiff import (
+        AdamsMoultonIntegrator,
+        DormandPrince54Integrator,
+        GraggBulirschStoerIntegrator,
+        HighamHall54Integrator,
+    )
     from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import ToleranceProvider
 
     tol = ToleranceProvider.getDefaultToleranceProvider(settings.position_tolerance_m).getTolerances(
         orbit, _orbit_type(settings), PositionAngleType.TRUE)
     steps = (settings.min_step_s, settings.max_step_s, tol[0], tol[1])
+    if settings.type == "dormand_prince_853":
+        return jvm_helpers.dormand_prince_853(*steps)
     if settings.type == "adams_moulton":
         return AdamsMoultonIntegrator(settings.adams_steps, *steps)
-    if settings.type == "gragg_bulirsch_stoer":
-        return GraggBulirschStoerIntegrator(*steps)
-    return jvm_helpers.dormand_prince_853(*steps)
+    # The 5(4) pairs need no helper: their interpolators use only the solution's own stages.
+    cls = {"dormand_prince_54": DormandPrince54Integrator, "higham_hall_54": HighamHall54Integrator,
+           "gragg_bulirsch_stoer": GraggBulirschStoerIntegrator}[settings.type]
+    return cls(*steps)
 
 
 @dataclass

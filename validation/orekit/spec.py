@@ -63,7 +63,7 @@ class SpacecraftSpec:
 
 @dataclass(frozen=True)
 class IntegratorSpec:
-    type: str  # dormand_prince_853 | adams_moulton | gragg_bulirsch_stoer
+    type: str  # config.scenario.Integrator.type: dormand_prince_853 | dormand_prince_54 | ...
     orbit_type: str  # equinoctial | cartesian
     position_tolerance_m: float
     min_step_s: float
