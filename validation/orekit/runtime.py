@@ -38,9 +38,10 @@ arithmetic is strict whatever the JIT does. The manifest's ``runtime.aot`` says 
 
 The JIT compilers follow the work the process expects (``expect_work``, ``jit_mode``): C1 alone
 for a small run, whose propagation C2 would not pay back its compiles for, both otherwise;
-``DRAGVAL_JIT`` overrides, the manifest's ``runtime.jit`` says which. A fixed young generation
+``DRAGVAL_JIT`` overrides, the manifest's ``runtime.jit`` says which; with both, C2 waits for
+ten times HotSpot's default counts (``C2_THRESHOLDS``). A fixed young generation
 (``YOUNG_GENERATION``) keeps the Java collections, each of which JPype answers with a Python one,
-rare. Neither changes a bit (reports/benchmarks/cold_start_cpu.md).
+rare. None changes a bit (reports/benchmarks/cold_start_cpu.md, jvm_threads.md).
 """
 
 from __future__ import annotations
@@ -468,9 +469,24 @@ def jvm_args() -> list[str]:
     # A JVM crash writes hs_err_pid<N>.log into the working directory by default: the user's
     # folder, which a run must not touch. The system's temporary folder takes it instead.
     crash_log = f"-XX:ErrorFile={Path(tempfile.gettempdir()) / 'dragval_hs_err_pid%p.log'}"
-    jit = ["-XX:TieredStopAtLevel=1"] if jit_mode() == "c1" else []
+    jit = ["-XX:TieredStopAtLevel=1"] if jit_mode() == "c1" else C2_THRESHOLDS
     return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *jit,
                                 YOUNG_GENERATION, *extra] if a.strip()]
+
+
+# With both compilers, C2 compiles a method only after ten times HotSpot's default counts
+# (5000 invocations, 600 / 15000 with loops, 40000 back edges), so that it compiles what is
+# really hot, with fuller profiles, instead of recompiling for tens of satellite-days: one
+# satellite, NRLMSISE-00, 8 x 10 days in one process, 2 interleaved repeats at load 5-6
+# (reports/benchmarks/jvm_threads.md, benchmarks/bench_jvm_threads.py): process CPU 22.5
+# against 27.4 s (-18 %), C2 falling to 0.1-0.4 s per 10 days after 20 satellite-days
+# against 0.6-1.3 s, process / propagating thread 1.25-1.4 against 2.0-2.15 on the warm
+# replays, the propagating thread as fast (1.32 s per 10 days either way), and the first 10
+# days within the noise (-5 %, +2 %, +6 % process CPU in three interleaved comparisons). GC
+# choice (Serial, Parallel, G1) and CICompilerCount (already 2, the minimum) gave nothing. Same
+# bits (every trajectory digest equal). A later value in DRAGVAL_JVM_ARGS wins.
+C2_THRESHOLDS = ["-XX:Tier4InvocationThreshold=50000", "-XX:Tier4MinInvocationThreshold=6000",
+                 "-XX:Tier4CompileThreshold=150000", "-XX:Tier4BackEdgeThreshold=400000"]
 
 
 # A fixed 512 MB young generation. JPype answers every Java collection with a full Python one
