@@ -56,7 +56,10 @@ def test_dragval_run_of_an_operations_scenario_writes_every_replan(orekit, tmp_p
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["kind"] == "closed_loop" and manifest["replans"] == len(replans)
     assert (out / "figures" / "separations_constant.png").is_file()
-
+    # `dragval compare` rewrites the same metrics.json, the closed-loop scores included
+    written = (out / "metrics.json").read_bytes()
+    assert main(["compare", str(out)]) == 0
+    assert (out / "metrics.json").read_bytes() == written
 
 
 def test_a_foreign_out_is_refused_with_nothing_written(tmp_path, capsys):

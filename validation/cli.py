@@ -205,9 +205,15 @@ def _run_closed_loop(args, scenario, base, out, size) -> int:
 
 
 def _cmd_compare(args) -> int:
-    from .runs.folder import rebuild_comparison
+    from .runs.folder import REPLANS, rebuild_comparison
 
-    run_dir = rebuild_comparison(Path(args.run_dir))
+    path = Path(args.run_dir)
+    if (path / REPLANS).is_file():  # a closed loop: its scores read its replans too
+        from .operations.runfolder import rebuild_closed_loop_scores
+
+        run_dir = rebuild_closed_loop_scores(path)
+    else:
+        run_dir = rebuild_comparison(path)
     _print_comparison(run_dir)
     return 0
 

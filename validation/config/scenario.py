@@ -811,8 +811,8 @@ class Scenario(_Strict):
         "ensemble.parquet, ensemble.md and fan charts)"))
     operations: Operations | None = Field(None, description=(
         "closed-loop operations: replanning cadence, navigation errors, command latency, the "
-        "planner's density (flown by `dragval tables closed-loop` and "
-        "validation.operations.loop.run_closed_loop)"))
+        "planner's density (flown by `dragval run`, with monte_carlo as an ensemble of closed "
+        "loops, and by validation.operations.loop.run_closed_loop)"))
 
     @model_validator(mode="after")
     def _closed_loop(self):

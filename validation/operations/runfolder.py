@@ -140,13 +140,40 @@ def run_closed_loop_folder(scenario: Scenario, base: Path, out: Path, *, threads
         return staging.commit(CLOSED_LOOP_WRITTEN)
 
 
-def _assemble(scenario: Scenario, staging: PartialRun, cases: list[str], computed: int,
-              timing: dict) -> None:
+def write_scores(folder: Path, trajectories: pd.DataFrame, replans: pd.DataFrame,
+                 scenario: Scenario) -> None:
+    """metrics.json, the comparison files and figures of a closed-loop folder
+    (runs.folder.write_comparison), with each case's `closed_loop` scores added to metrics.json."""
     import json
 
     from ..runs.folder import write_comparison
     from .loop import ClosedLoopResult
 
+    write_comparison(folder, trajectories, scenario, None)
+    metrics = json.loads((folder / METRICS).read_text())
+    for case in metrics:
+        res = ClosedLoopResult(scenario, case, scenario.operations,
+                               trajectories[trajectories["case"] == case],
+                               replans[replans["case"] == case].reset_index(drop=True), [])
+        metrics[case]["closed_loop"] = loop_scores(res, scenario.comparison.tolerance_deg)
+    write_json_atomic(folder / METRICS, metrics)
+
+
+def rebuild_closed_loop_scores(path: Path) -> Path:
+    """`dragval compare` of a closed-loop folder: its scores written again from its own
+    trajectories, replans and resolved scenario, under the folder's lock."""
+    from ..config.scenario import parse_scenario
+    from ..runs.folder import RunLock, load_run
+
+    run = load_run(path)
+    with RunLock(run.path):
+        write_scores(run.path, run.trajectories, pd.read_parquet(run.path / REPLANS),
+                     parse_scenario(run.scenario))
+    return run.path
+
+
+def _assemble(scenario: Scenario, staging: PartialRun, cases: list[str], computed: int,
+              timing: dict) -> None:
     rt = runtime.start()
     result = staging.start_result()
     read = lambda name: pd.read_parquet(staging.piece(name))  # noqa: E731
@@ -157,14 +184,7 @@ def _assemble(scenario: Scenario, staging: PartialRun, cases: list[str], compute
     write_parquet_atomic(result / FLOWN_SCHEDULE, schedules)
     write_parquet_atomic(result / REPLANS, replans[["case", *REPLAN_COLUMNS]])
     write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
-    write_comparison(result, trajectories, scenario, None)
-    metrics = json.loads((result / METRICS).read_text())
-    for case in cases:
-        res = ClosedLoopResult(scenario, case, scenario.operations,
-                               trajectories[trajectories["case"] == case],
-                               replans[replans["case"] == case].reset_index(drop=True), [])
-        metrics[case]["closed_loop"] = loop_scores(res, scenario.comparison.tolerance_deg)
-    write_json_atomic(result / METRICS, metrics)
+    write_scores(result, trajectories, replans, scenario)
     sat_days = len(scenario.fleet.members()) * scenario.duration_days
     write_json_atomic(result / MANIFEST, {
         "kind": "closed_loop",
@@ -180,4 +200,5 @@ def _assemble(scenario: Scenario, staging: PartialRun, cases: list[str], compute
     })
 
 
-__all__ = ["check_operations", "check_closed_loop", "run_closed_loop_folder"]
+__all__ = ["check_operations", "check_closed_loop", "run_closed_loop_folder", "write_scores",
+           "rebuild_closed_loop_scores"]
