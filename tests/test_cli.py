@@ -253,6 +253,22 @@ def test_an_interrupted_run_adds_no_line_on_close():
     assert out.getvalue() == before
 
 
+def test_an_ensembles_lines_count_its_members_in_its_own_unit():
+    clock, out = Clock(), io.StringIO()
+    progress = Progress("mc", stream=out, clock=clock, every_s=1.0, unit="member loops")
+    progress.members(3, 10)  # three resumed
+    for t in range(3, 11):
+        progress(float(t), 10.0)
+        if t < 10:
+            progress.members(t + 1, 10)
+        clock.t += 1.0
+    progress.close()
+    lines = out.getvalue().splitlines()
+    assert lines[0].startswith("mc: 4/10 members:") and " member loops " in lines[0]
+    assert "sat-days" not in out.getvalue()
+    assert lines[-1].startswith("mc: 10/10 members: 100% 10.0/10.0 member loops done in")
+
+
 def test_the_interval_comes_from_the_environment(monkeypatch):
     monkeypatch.setenv(progress_mod.EVERY_ENV, "2.5")
     assert Progress("x", stream=io.StringIO()).every_s == 2.5

@@ -269,8 +269,11 @@ def test_a_killed_ensemble_resumes_with_only_its_unfinished_members(reference, t
         "member_00000.parquet", "member_00000_series.parquet",
         "member_00001.parquet", "member_00001_series.parquet"]
     (pieces / "member_00000.parquet").write_bytes(b"not parquet")  # damaged: recomputed
-    run_ensemble(_scenario(), tmp_path, out, threads=2)
+    counts = []
+    run_ensemble(_scenario(), tmp_path, out, threads=2,
+                 members_done=lambda done, members: counts.append((done, members)))
     assert "1 damaged member(s)" in capsys.readouterr().err
+    assert counts == [(1, 3), (2, 3), (3, 3)]  # member 1 resumed, then one line per member
     manifest = json.loads((out / "manifest.json").read_text())
     assert (manifest["members_computed"], manifest["members_resumed"]) == (2, 1)
     assert (out / "ensemble.parquet").read_bytes() == (reference / "ensemble.parquet").read_bytes()

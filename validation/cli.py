@@ -147,11 +147,12 @@ def _run_ensemble(args, scenario, base, out, plan) -> int:
         raise InputError("--rerun", "streams one replay's satellites; an ensemble keeps only each "
                          "member's scores", "drop --rerun, or run the scenario without monte_carlo")
     print(f"{scenario.name}: ensemble of {mc.members} members -> {out}", flush=True)
-    progress = Progress(f"{scenario.name} ({mc.members} members)")
+    progress = Progress(scenario.name)
     try:
         with dask_client(args.dask) as client:
             run_dir = run_ensemble(scenario, base, out, progress=progress, threads=args.threads,
-                                   executor=client, plan=plan, allow_large=args.yes_large)
+                                   executor=client, plan=plan, allow_large=args.yes_large,
+                                   members_done=progress.members)
     finally:
         progress.close()
     m = json.loads((run_dir / "manifest.json").read_text())
@@ -170,10 +171,11 @@ def _run_closed_loop(args, scenario, base, out, size) -> int:
         from .operations.ensemble import run_closed_loop_ensemble
 
         print(f"{scenario.name}: closed-loop ensemble of {mc.members} members -> {out}", flush=True)
-        progress = Progress(f"{scenario.name} ({mc.members} members)")
+        progress = Progress(scenario.name, unit="member loops")
         try:
             run_dir = run_closed_loop_ensemble(scenario, base, out, threads=args.threads,
-                                               progress=progress, allow_large=args.yes_large)
+                                               progress=progress, allow_large=args.yes_large,
+                                               members_done=progress.members)
         finally:
             progress.close()
         m = json.loads((run_dir / "manifest.json").read_text())

@@ -177,6 +177,23 @@ def _reuse_committed(out: Path, staging: PartialRun, members: int) -> int:
     return taken
 
 
+def member_counter(members: int, todo: int, members_done: Callable[[int, int], None] | None):
+    """A callable to call after each finished member: `members_done(finished, members)`, called
+    once now with the members already finished (resumed)."""
+    finished = [members - todo]
+    lock = threading.Lock()
+
+    def count() -> None:
+        with lock:
+            finished[0] += 1
+            if members_done is not None:
+                members_done(finished[0], members)
+
+    if members_done is not None:
+        members_done(finished[0], members)
+    return count
+
+
 def with_members(scenario: Scenario, members: int | None) -> Scenario:
     """`scenario` with `members` ensemble members (a quicker regeneration); None: as it is."""
     if members is None:
@@ -191,11 +208,13 @@ def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
                  progress: Callable[[float, float], None] | None = None,
                  threads: int | None = None, executor=None, plan=None,
                  allow_large: bool = False,
-                 on_member: Callable[[int], None] | None = None) -> Path:
+                 on_member: Callable[[int], None] | None = None,
+                 members_done: Callable[[int, int], None] | None = None) -> Path:
     """Plan `scenario` once (when it names a planner, or use `plan`), replay every member of
     its `monte_carlo` block and write the ensemble run folder `out` (folder.ENSEMBLE_WRITTEN,
     the plan's tables and figures/). `progress(done, total)` in satellite-days; `on_member(m)`
-    after member m's pieces are on disk. `executor`: a Dask client (or anything with
+    after member m's pieces are on disk; `members_done(finished, members)` at the start
+    (the resumed ones) and after each member. `executor`: a Dask client (or anything with
     `submit`); default local threads."""
     from ..planners.adapters import plan_scenario
 
@@ -241,7 +260,9 @@ def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
             write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
             if on_member is not None:
                 on_member(member)
+            count_member()
 
+        count_member = member_counter(block.members, len(todo), members_done)
         if progress is not None:
             progress(done[0], total)
         tasks = {m: [_Task(m, d.label, k) for d in densities for k in range(n_sats)] for m in todo}
@@ -330,5 +351,5 @@ def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, compute
     })
 
 
-__all__ = ["run_ensemble", "ensemble_key", "apply_draw", "flown_profile", "member_state",
+__all__ = ["run_ensemble", "member_counter", "ensemble_key", "apply_draw", "flown_profile", "member_state",
            "member_piece", "with_members", "unfinished_members", "KEPT_COLUMNS"]

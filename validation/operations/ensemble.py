@@ -39,7 +39,13 @@ from ..config.scenario import Scenario
 from ..config.timeutil import iso_utc
 from ..ensemble import outputs
 from ..ensemble.dispersions import MemberDraw, draw_columns, sample_member
-from ..ensemble.run import ensemble_key, flown_profile, member_state, unfinished_members
+from ..ensemble.run import (
+    ensemble_key,
+    flown_profile,
+    member_counter,
+    member_state,
+    unfinished_members,
+)
 from ..orekit import runtime
 from ..runs.comparison import separation_series
 from ..runs.folder import (
@@ -145,11 +151,13 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
                              threads: int | None = None,
                              progress: Callable[[float, float], None] | None = None,
                              on_member: Callable[[int], None] | None = None,
+                             members_done: Callable[[int, int], None] | None = None,
                              allow_large: bool = False) -> Path:
     """Fly every member of `scenario`'s `monte_carlo` block as a closed loop in every density
     case and write the ensemble run folder `out` (module docstring). `threads`: members in
     parallel (default the scenario's execution.threads); `progress(done, total)` in member
-    loops; `on_member(m)` after member m's pieces are on disk."""
+    loops; `on_member(m)` after member m's pieces are on disk; `members_done(finished, members)`
+    at the start (the resumed ones) and after each member."""
     block = scenario.monte_carlo
     if block is None:
         raise InputError("monte_carlo", "is missing: there is no ensemble to run",
@@ -173,6 +181,7 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
         total = block.members * len(cases)
         done = [total - len(todo) * len(cases)]
         lock = threading.Lock()
+        count_member = member_counter(block.members, len(todo), members_done)
         if progress is not None:
             progress(done[0], total)
 
@@ -201,6 +210,7 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
                 write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
                 if on_member is not None:
                     on_member(m)
+                count_member()
             except BaseException:
                 stop.set()  # before the pool's next worker takes up another member
                 raise

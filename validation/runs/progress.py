@@ -134,22 +134,26 @@ class Pace:
         rate = self._rate(self._mark)
         return (self.total - self.done) / rate if rate else None
 
-    def stats(self) -> str:
+    def stats(self, unit: str = "sat-days") -> str:
         """', 12.3 sat-days/min, ETA 4:10' (the parts known so far)."""
         rate, eta = self.rate_per_s(), self.eta_s()
-        return ((f", {rate * 60:.3g} sat-days/min" if rate else "")
+        return ((f", {rate * 60:.3g} {unit}/min" if rate else "")
                 + (f", ETA {clock_text(eta)}" if eta is not None and self.done < self.total else ""))
 
 
 class Progress:
-    """`progress(done, total)` in satellite-days, shown as a bar on a terminal and as plain
-    lines elsewhere. `clock`, `every_s` and `bar` are for tests (default: time.monotonic,
-    DRAGVAL_PROGRESS_EVERY_S or 30 s, whether `stream` is a terminal)."""
+    """`progress(done, total)` in satellite-days (or `unit`: a closed-loop ensemble counts
+    member loops), shown as a bar on a terminal and as plain lines elsewhere. `members(finished,
+    members)` puts an ensemble's finished members into the label. `clock`, `every_s` and `bar`
+    are for tests (default: time.monotonic, DRAGVAL_PROGRESS_EVERY_S or 30 s, whether `stream`
+    is a terminal)."""
 
     def __init__(self, label: str, *, total: float = 0.0, stream=None, clock=time.monotonic,
-                 every_s: float | None = None, bar: bool | None = None):
+                 every_s: float | None = None, bar: bool | None = None, unit: str = "sat-days"):
         self.stream = stream if stream is not None else sys.stderr
         self.label = label
+        self.base_label = label
+        self.unit = unit
         self.clock = clock
         self.every_s = every_s_from_env() if every_s is None else every_s
         self.pace = Pace(total)
@@ -162,10 +166,10 @@ class Progress:
         if bar:
             from tqdm import tqdm
 
-            self._bar = tqdm(total=total or 1.0, unit="sat-day", desc=label, file=self.stream,
+            self._bar = tqdm(total=total or 1.0, unit=unit, desc=label, file=self.stream,
                              dynamic_ncols=True,
                              bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} "
-                                        "sat-days [{elapsed}{postfix}]")
+                                        f"{unit} [{{elapsed}}{{postfix}}]")
 
     def __call__(self, done: float, total: float) -> None:
         self.pace.observe(self.clock(), done, total)
@@ -176,6 +180,10 @@ class Progress:
         self.pace.skip_to(self.clock(), done)
         self._show()
 
+    def members(self, finished: int, members: int) -> None:
+        """An ensemble's count: 'name: 12/100 members' from the next line on."""
+        self.set_label(f"{self.base_label}: {finished}/{members} members")
+
     def set_label(self, label: str) -> None:
         self.label = label
         if self._bar is not None:
@@ -185,15 +193,15 @@ class Progress:
         p = self.pace
         elapsed = p.t - self._t0 if self._t0 is not None else 0.0
         finished = p.total > 0 and p.done >= p.total
-        return (f"{self.label}: {100 * p.fraction:3.0f}% {p.done:.1f}/{p.total:.1f} sat-days "
-                f"{'done in' if finished else 'after'} {clock_text(elapsed)}{p.stats()}")
+        return (f"{self.label}: {100 * p.fraction:3.0f}% {p.done:.1f}/{p.total:.1f} {self.unit} "
+                f"{'done in' if finished else 'after'} {clock_text(elapsed)}{p.stats(self.unit)}")
 
     def _show(self) -> None:
         p = self.pace
         if self._t0 is None:
             self._t0 = p.t
         if self._bar is not None:
-            stats = p.stats() + (", ETA ?" if p.eta_s() is None else "")
+            stats = p.stats(self.unit) + (", ETA ?" if p.eta_s() is None else "")
             self._bar.total = p.total or 1.0
             self._bar.n = p.done
             self._bar.set_postfix_str(stats[2:], refresh=False)
