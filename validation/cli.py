@@ -155,12 +155,17 @@ def _run_ensemble(args, scenario, base, out, plan) -> int:
                                    members_done=progress.members)
     finally:
         progress.close()
+    _print_ensemble(scenario.name, run_dir)
+    return 0
+
+
+def _print_ensemble(name: str, run_dir: Path) -> None:
+    """An ensemble's last words: members computed and resumed, and ensemble.md's targets."""
     m = json.loads((run_dir / "manifest.json").read_text())
-    print(f"{scenario.name}: {m['members_computed']} members computed ({m['members_resumed']} "
+    print(f"{name}: {m['members_computed']} members computed ({m['members_resumed']} "
           f"resumed), {m['sat_days_computed']:g} sat-days in {m['wall_s']:.1f} s -> {run_dir}")
     text = (run_dir / "ensemble.md").read_text()
     print("\n".join(line for line in text.splitlines() if line.startswith(("## ", "Target"))))
-    return 0
 
 
 def _run_closed_loop(args, scenario, base, out, size) -> int:
@@ -178,11 +183,7 @@ def _run_closed_loop(args, scenario, base, out, size) -> int:
                                                members_done=progress.members)
         finally:
             progress.close()
-        m = json.loads((run_dir / "manifest.json").read_text())
-        print(f"{scenario.name}: {m['members_computed']} members computed "
-              f"({m['members_resumed']} resumed) in {m['wall_s']:.1f} s -> {run_dir}")
-        text = (run_dir / "ensemble.md").read_text()
-        print("\n".join(line for line in text.splitlines() if line.startswith(("## ", "Target"))))
+        _print_ensemble(scenario.name, run_dir)
         return 0
     from .operations.runfolder import run_closed_loop_folder
 

@@ -14,7 +14,6 @@ from __future__ import annotations
 import functools
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -22,7 +21,7 @@ from typing import Callable
 
 import pandas as pd
 
-from ..config.errors import InputError, warn
+from ..config.errors import InputError
 from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import AreaProfile, dispersed_profile, intervals_from_frame
 from ..config.timeutil import iso_utc, to_absolute_date
@@ -41,7 +40,7 @@ from ..runs.folder import (
     RunLock,
     check_out,
 )
-from ..runs.progress import interruptible_result
+from ..runs.progress import interruptible_result, worker_pool
 from ..runs.replay import (
     check_resources,
     check_scenario,
@@ -126,21 +125,8 @@ def unfinished_members(staging: PartialRun, members: int, rows: int,
                        pieces: Callable[[int], tuple[str, ...]] = _pieces) -> list[int]:
     """Members without all their sound pieces (`pieces(m)`: their names, the summary first,
     written last); a damaged one is deleted, warned about, recomputed."""
-    done = staging.finished_pieces()
-    todo, damaged = [], []
-    for m in range(members):
-        names = pieces(m)
-        if not any(n in done for n in names):
-            todo.append(m)
-        elif not _sound_member(staging, m, rows, names):
-            damaged.append(m)
-            todo.append(m)
-            for n in names:
-                staging.piece(n).unlink(missing_ok=True)
-    if damaged:
-        warn(f"{len(damaged)} damaged member(s) in '{staging.dir}' (e.g. member {damaged[0]}) "
-             "are recomputed")
-    return todo
+    return staging.unfinished(range(members), pieces,
+                              lambda m: _sound_member(staging, m, rows, pieces(m)), "member")
 
 
 def ensemble_key(scenario: Scenario, base: Path, intervals=None) -> RunKey:
@@ -291,19 +277,11 @@ def _run_local(scenario, base, profiles, densities, tasks, draws, keep, finished
         finished_task()
         return table
 
-    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-ensemble")
-    try:
+    with worker_pool(workers, "dragval-ensemble") as pool:
         futures = {m: [pool.submit(work, t) for t in ts] for m, ts in tasks.items()}
         for m, fs in futures.items():
             keep(m, draws[m], [interruptible_result(f) for f in fs])
             futures[m] = None  # its trajectories can go
-    except KeyboardInterrupt:
-        pool.shutdown(wait=False, cancel_futures=True)  # finished members are on disk
-        raise
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)  # no writer outlives the lock
-        raise
-    pool.shutdown()
 
 
 def _run_on(executor, scenario, base, intervals, tasks, draws, keep, finished_task):

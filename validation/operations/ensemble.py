@@ -26,7 +26,6 @@ from __future__ import annotations
 import copy
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Callable
@@ -61,7 +60,7 @@ from ..runs.folder import (
     RunLock,
     check_out,
 )
-from ..runs.progress import interruptible_result
+from ..runs.progress import interruptible_result, worker_pool
 from ..runs.replay import manifest_head
 from ..runs.storage import (
     write_json_atomic,
@@ -227,17 +226,9 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
 
 
 def _run_members(todo: list[int], member: Callable[[int], None], workers: int) -> None:
-    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-loop")
-    try:
+    with worker_pool(workers, "dragval-loop") as pool:
         for future in [pool.submit(member, m) for m in todo]:
             interruptible_result(future)
-    except KeyboardInterrupt:
-        pool.shutdown(wait=False, cancel_futures=True)  # finished members are on disk
-        raise
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)  # no writer outlives the lock
-        raise
-    pool.shutdown()
 
 
 def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: dict) -> None:

@@ -90,23 +90,8 @@ def _sound(staging: PartialRun, case: str, rows: int) -> bool:
 
 
 def _unfinished(staging: PartialRun, cases: list[str], rows: int) -> list[str]:
-    from ..config.errors import warn
-
-    done = staging.finished_pieces()
-    todo, damaged = [], []
-    for case in cases:
-        names = _pieces(case)
-        if not any(n in done for n in names):
-            todo.append(case)
-        elif not _sound(staging, case, rows):
-            damaged.append(case)
-            todo.append(case)
-            for n in names:
-                staging.piece(n).unlink(missing_ok=True)
-    if damaged:
-        warn(f"{len(damaged)} damaged closed loop(s) in '{staging.dir}' (e.g. case {damaged[0]}) "
-             "are recomputed")
-    return todo
+    return staging.unfinished(cases, _pieces, lambda case: _sound(staging, case, rows),
+                              "closed loop")
 
 
 def run_closed_loop_folder(scenario: Scenario, base: Path, out: Path, *, threads: int | None = None,

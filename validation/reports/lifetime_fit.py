@@ -10,7 +10,6 @@ metres over a lifetime of ~10⁴ km of cumulative decay, while they would triple
 from __future__ import annotations
 
 import math
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,7 +25,7 @@ from ..orekit.forces import environment
 from ..orekit.sampling import COLUMNS
 from ..orekit.space_weather import weather_step_s
 from ..runs.folder import check_plain_name
-from ..runs.progress import interruptible_result
+from ..runs.progress import interruptible_result, worker_pool
 from ..runs.replay import propagate_satellite
 from ..runs.specs import density_specs
 from ..runs.storage import TMP_NAME
@@ -108,18 +107,9 @@ def decay_lifetimes(altitudes_km, *, epoch: str = "2014-02-11T00:00:00Z", floor_
         return LifetimeSample(altitude_km, math.sqrt(env.mu_m3_s2 / a0),
                               float(rows[-1, t_col] / 86400.0) if reached else math.nan, bool(reached))
 
-    pool = ThreadPoolExecutor(max_workers=threads)
-    try:
+    with worker_pool(threads, "dragval-lifetime") as pool:
         futures = [pool.submit(one, h) for h in altitudes_km]
-        samples = [interruptible_result(f) for f in futures]
-    except KeyboardInterrupt:
-        pool.shutdown(wait=False, cancel_futures=True)  # the CLI exits at once
-        raise
-    except BaseException:
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown()
-    return samples
+        return [interruptible_result(f) for f in futures]
 
 
 def fit_samples(samples: list[LifetimeSample]):

@@ -381,6 +381,26 @@ class PartialRun:
         folder = self.dir / self.PIECES
         return {p.stem for p in folder.glob("*.parquet")} if folder.exists() else set()
 
+    def unfinished(self, keys, pieces, sound, what: str) -> list:
+        """The `keys` (members, cases) still to compute: those without any of their pieces
+        (`pieces(key)`: the names), and those whose pieces are not `sound(key)` (truncated,
+        garbage, someone else's), which are deleted, warned about in one line and recomputed."""
+        done = self.finished_pieces()
+        todo, damaged = [], []
+        for key in keys:
+            names = pieces(key)
+            if not any(n in done for n in names):
+                todo.append(key)
+            elif not sound(key):
+                damaged.append(key)
+                todo.append(key)
+                for n in names:
+                    self.piece(n).unlink(missing_ok=True)
+        if damaged:
+            warn(f"{len(damaged)} damaged {what}(s) in '{self.dir}' (e.g. {what} {damaged[0]}) "
+                 "are recomputed")
+        return todo
+
     def start_result(self) -> Path:
         """An empty result folder (what an earlier, interrupted assembly left is dropped)."""
         _remove_run(self.result_dir)

@@ -21,7 +21,8 @@ import math
 import os
 import sys
 import time
-from concurrent.futures import wait
+from concurrent.futures import ThreadPoolExecutor, wait
+from contextlib import contextmanager
 
 from ..config.errors import InputError
 
@@ -45,6 +46,24 @@ def interruptible_result(future, poll_s: float = 0.5):
     while not future.done():
         wait([future], timeout=poll_s)
     return future.result()
+
+
+@contextmanager
+def worker_pool(workers: int, prefix: str = "dragval"):
+    """A ThreadPoolExecutor whose end follows the run-folder contract: on Ctrl-C it does not
+    wait for running propagations (they cannot be interrupted; the CLI exits at once, and
+    finished pieces are on disk); on any other error it cancels what has not started and waits
+    for the rest, so no writer outlives the folder's lock."""
+    pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=prefix)
+    try:
+        yield pool
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown()
 
 
 def every_s_from_env() -> float:

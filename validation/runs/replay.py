@@ -14,7 +14,6 @@ import json
 import platform
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from importlib import metadata
@@ -47,7 +46,7 @@ from .folder import (
     check_out,
     write_comparison,
 )
-from .progress import interruptible_result
+from .progress import interruptible_result, worker_pool
 from .specs import (
     check_initial_states,
     density_specs,
@@ -447,19 +446,9 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
     poller.start()
     try:
         if executor is None:
-            pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="dragval-prop")
-            try:
+            with worker_pool(workers, "dragval-prop") as pool:
                 for future in [pool.submit(work, t) for t in todo]:
                     interruptible_result(future)
-            except KeyboardInterrupt:
-                # Running propagations cannot be interrupted: do not wait for them (the CLI
-                # exits at once); finished pieces are on disk.
-                pool.shutdown(wait=False, cancel_futures=True)
-                raise
-            except BaseException:
-                pool.shutdown(wait=True, cancel_futures=True)  # no writer outlives the lock
-                raise
-            pool.shutdown()
         else:
             doc = scenario.resolved_dict()
             futures = [(t, executor.submit(compute_piece, doc, str(base), t.case, t.sat_index,
