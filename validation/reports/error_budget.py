@@ -67,7 +67,8 @@ N5_PLANS = {
     "sin_mpc_n5": "sin_2017_n5_mpc.yaml",
     "sin_nlp_n5": "sin_2017_n5_nlp.yaml",
 }
-# 105 satellites x 71 days x 7 rungs each: hours on 2 cores, so only on request (`--n105`)
+# 105 satellites x 71 days x 8 rungs each: 80 min of rung time on 2 cores (reports/error_budget),
+# so only on request (`--n105`)
 N105_PLANS = {
     "sin_lp_n105": "sin_2017_n105_lp.yaml",
     "sin_mpc_n105": "sin_2017_n105_mpc.yaml",
