@@ -289,3 +289,19 @@ def test_a_larger_ensemble_takes_over_a_smaller_ones_members(reference, tmp_path
     manifest = json.loads((out / "manifest.json").read_text())
     assert (manifest["members"], manifest["members_computed"], manifest["members_resumed"]) == (3, 1, 2)
     assert (out / "ensemble.parquet").read_bytes() == (reference / "ensemble.parquet").read_bytes()
+
+
+def test_an_ensemble_without_a_monte_carlo_block_names_the_field_and_the_single_run(tmp_path):
+    from test_closed_loop_ensemble import TINY
+
+    from validation.config.errors import InputError
+    from validation.ensemble.run import run_ensemble
+    from validation.operations.ensemble import run_closed_loop_ensemble
+
+    for run, scenario, single in [
+            (run_ensemble, _scenario(block=None), "runs.pipeline.run_scenario"),
+            (run_closed_loop_ensemble, parse_scenario(copy.deepcopy(TINY)),
+             "operations.runfolder.run_closed_loop_folder")]:
+        with pytest.raises(InputError, match=f"monte_carlo.*{single}"):
+            run(scenario, tmp_path, tmp_path / "out")
+    assert list(tmp_path.iterdir()) == []  # nothing written

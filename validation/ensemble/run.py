@@ -163,6 +163,15 @@ def _reuse_committed(out: Path, staging: PartialRun, members: int) -> int:
     return taken
 
 
+def monte_carlo_block(scenario: Scenario, single: str):
+    """The scenario's `monte_carlo` block; without one, the InputError that names `single`, the
+    call that runs the scenario once."""
+    if scenario.monte_carlo is None:
+        raise InputError("monte_carlo", "is missing: there is no ensemble to run",
+                         f"add a monte_carlo block, or use {single}")
+    return scenario.monte_carlo
+
+
 def member_counter(members: int, todo: int, members_done: Callable[[int, int], None] | None):
     """A callable to call after each finished member: `members_done(finished, members)`, called
     once now with the members already finished (resumed)."""
@@ -204,10 +213,7 @@ def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
     `submit`); default local threads."""
     from ..planners.adapters import plan_scenario
 
-    block = scenario.monte_carlo
-    if block is None:
-        raise InputError("monte_carlo", "is missing: there is no ensemble to run",
-                         "add a monte_carlo block, or use runs.pipeline.run_scenario")
+    block = monte_carlo_block(scenario, "runs.pipeline.run_scenario")
     out = Path(out)
     check_out(out, scenario.name)
     check_resources(scenario, allow_large)
@@ -329,5 +335,5 @@ def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, compute
     })
 
 
-__all__ = ["run_ensemble", "member_counter", "ensemble_key", "apply_draw", "flown_profile", "member_state",
+__all__ = ["run_ensemble", "member_counter", "monte_carlo_block", "ensemble_key", "apply_draw", "flown_profile", "member_state",
            "member_piece", "with_members", "unfinished_members", "KEPT_COLUMNS"]

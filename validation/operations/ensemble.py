@@ -33,7 +33,6 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from ..config.errors import InputError
 from ..config.scenario import Scenario
 from ..config.timeutil import iso_utc
 from ..ensemble import outputs
@@ -43,6 +42,7 @@ from ..ensemble.run import (
     flown_profile,
     member_counter,
     member_state,
+    monte_carlo_block,
     unfinished_members,
 )
 from ..orekit import runtime
@@ -157,10 +157,7 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
     parallel (default the scenario's execution.threads); `progress(done, total)` in member
     loops; `on_member(m)` after member m's pieces are on disk; `members_done(finished, members)`
     at the start (the resumed ones) and after each member."""
-    block = scenario.monte_carlo
-    if block is None:
-        raise InputError("monte_carlo", "is missing: there is no ensemble to run",
-                         "add a monte_carlo block, or use operations.runfolder.run_closed_loop_folder")
+    block = monte_carlo_block(scenario, "operations.runfolder.run_closed_loop_folder")
     out = Path(out)
     check_out(out, scenario.name)
     planner = check_closed_loop(scenario, base, allow_large=allow_large)
