@@ -29,3 +29,13 @@ BASE_SCENARIO = {
 @pytest.fixture
 def scenario_doc():
     return copy.deepcopy(BASE_SCENARIO)
+
+
+def restore_sigint():
+    """`preexec_fn` of a child that a test interrupts with SIGINT: a shell without job control
+    starts background jobs (`cmd &`, nohup) with SIGINT ignored, the child inherits that, and
+    neither Python nor the JVM installs a handler for an ignored signal, so the ^C the test
+    sends would do nothing and the run would finish."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

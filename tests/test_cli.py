@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import BASE_SCENARIO, ROOT
+from conftest import BASE_SCENARIO, ROOT, restore_sigint
 
 from validation import cli
 from validation.config.errors import InputError
@@ -320,7 +320,7 @@ def test_ctrl_c_in_a_nightly_prints_one_line_and_exits_130(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "validation", "nightly", "scenarios", "--out",
                              str(out), "--baselines", str(tmp_path / "baselines")], cwd=tmp_path,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env=_env(**{progress_mod.EVERY_ENV: "0.5"}))
+                            env=_env(**{progress_mod.EVERY_ENV: "0.5"}), preexec_fn=restore_sigint)
     err = ""
     try:
         while not LINE.match(err.rsplit("\n", 2)[-2] if err.count("\n") else ""):

@@ -14,7 +14,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-from conftest import BASE_SCENARIO, ROOT
+from conftest import BASE_SCENARIO, ROOT, restore_sigint
 
 from validation import load_run
 from validation.cli import main
@@ -258,7 +258,7 @@ def test_ctrl_c_or_sigterm_prints_one_line_and_exits(tmp_path, sig, code, word):
     scenario = _write(tmp_path / "long.yaml", doc)
     proc = subprocess.Popen([sys.executable, "-m", "validation", "run", str(scenario), "--out",
                              str(tmp_path / "long")], cwd=tmp_path, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=restore_sigint)
     try:
         # the size line is printed once the scenario is checked, before propagation starts
         assert "rows" in proc.stdout.readline()
