@@ -21,8 +21,9 @@ from dL/dt = -1, both small (zero for linear and inverse parabola).
 from __future__ import annotations
 
 import math
+import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import casadi as ca
 import numpy as np
@@ -64,14 +65,20 @@ def check_horizon(problem: PhasingProblem) -> float:
     return bound
 
 
-def _dynamics(problem: PhasingProblem, utility):
-    """CasADi function xdot(x, u) in Appendix units; x = [dw (n), Theta (n-1), q], u in [0, 1]."""
+def _dynamics(problem: PhasingProblem, utility, parametric: bool = False):
+    """CasADi function xdot(x, u) in Appendix units; x = [dw (n), Theta (n-1), q], u in [0, 1].
+
+    `parametric`: xdot(x, u, p) with p = [v0 (m/s), rho (kg/m^3)] in place of the problem's
+    initial speed and density (the replan solver's parameters), the arithmetic otherwise the same."""
     sc = problem.spacecraft
-    rho = problem.density.density_kg_m3
     n = problem.n_sat
-    omega0 = problem.initial_speed_m_s / SPEED_SCALE_M_S
     x = ca.SX.sym("x", 2 * n)
     u = ca.SX.sym("u", n)
+    p = ca.SX.sym("p", 2)
+    if parametric:
+        omega0, rho = p[0] / SPEED_SCALE_M_S, p[1]
+    else:
+        omega0, rho = problem.initial_speed_m_s / SPEED_SCALE_M_S, problem.density.density_kg_m3
     omega = omega0 + x[:n]
     area = sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2)
     # Eq 8, dv/dt = C_D rho A v^2 / (2 m), in tau and omega
@@ -88,22 +95,24 @@ def _dynamics(problem: PhasingProblem, utility):
         dtheta = dtheta + (TIME_SCALE_S * DEG * SPEED_SCALE_M_S**7 * k) * a7_b7
     theta_t = problem.theta_target_rad
     dq = ca.sum1(DEG * utility(x[n:2 * n - 1] / DEG, theta_t, xp=ca))  # deg per tau
-    return ca.Function("xdot", [x, u], [ca.vertcat(domega, dtheta, dq)])
+    return ca.Function("xdot", [x, u, p] if parametric else [x, u], [ca.vertcat(domega, dtheta, dq)])
 
 
 def _rk4_interval(xdot, substeps: int):
+    """interval(x, u, h[, p]): `substeps` RK4 steps of `xdot` over h (p: a parametric xdot's)."""
     x = ca.MX.sym("x", xdot.size1_in(0))
     u = ca.MX.sym("u", xdot.size1_in(1))
     h = ca.MX.sym("h")
+    p = [ca.MX.sym("p", xdot.size1_in(2))] if xdot.n_in() > 2 else []
     dt = h / substeps
     y = x
     for _ in range(substeps):
-        k1 = xdot(y, u)
-        k2 = xdot(y + dt / 2 * k1, u)
-        k3 = xdot(y + dt / 2 * k2, u)
-        k4 = xdot(y + dt * k3, u)
+        k1 = xdot(y, u, *p)
+        k2 = xdot(y + dt / 2 * k1, u, *p)
+        k3 = xdot(y + dt / 2 * k2, u, *p)
+        k4 = xdot(y + dt * k3, u, *p)
         y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("interval", [x, u, h], [y])
+    return ca.Function("interval", [x, u, h, *p], [y])
 
 
 def _fallback_guess(problem: PhasingProblem) -> Plan:
@@ -190,46 +199,128 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
 
     `start` replans from a fleet already under way (`StartState`: speeds, separations and a
     guess of the remaining plan, e.g. the previous replan's); the deployment-only parts drop out:
-    the analytic time bound (it assumes co-located satellites) and the SBB guess.
+    the analytic time bound (it assumes co-located satellites) and the SBB guess. Such a replan
+    is solved by the `ReplanSolver` for the problem's shape, built once and reused.
     """
     if not isinstance(problem.density, ConstantDensity):
         raise ValueError("the optimal-control planner assumes constant density (as the paper)")
+    with _CASADI:
+        if start is not None:
+            return replan_solver(problem, utility, lifetime, n_intervals, rk4_substeps,
+                                 ipopt_options).solve(problem, start)
+        return _solve_from_deployment(problem, utility, lifetime, n_intervals, rk4_substeps,
+                                      initial_guess, ipopt_options)
+
+
+# CasADi's symbolic core is not thread-safe, and an ensemble's members replan on threads (two
+# of them expanding NLPs at once crashed in SXElem::is_constant): every solve holds this lock.
+_CASADI = threading.RLock()
+
+
+def _solve_from_deployment(problem, utility, lifetime, n_intervals, rk4_substeps, initial_guess,
+                           ipopt_options) -> Plan:
+    """The paper's problem from co-located satellites (`solve_optimal_control` without `start`)."""
     started = time.perf_counter()
-    if start is None:
-        bound = check_horizon(problem)
-        if initial_guess is None:
-            try:
-                initial_guess = plan_sbb(problem, utility, lifetime, n_curve=9).plan
-            except InfeasiblePlan:
-                initial_guess = _fallback_guess(problem)
-
-    n, N = problem.n_sat, n_intervals
-    sc = problem.spacecraft
-    theta_t_deg = problem.theta_target_deg
-    tau_h = problem.horizon_s / TIME_SCALE_S
+    bound = check_horizon(problem)
+    if initial_guess is None:
+        try:
+            initial_guess = plan_sbb(problem, utility, lifetime, n_curve=9).plan
+        except InfeasiblePlan:
+            initial_guess = _fallback_guess(problem)
     step = _rk4_interval(_dynamics(problem, utility), rk4_substeps)
-
     opti = ca.Opti()
+    nlp = _transcribe(opti, problem, utility, lifetime, n_intervals, step, (), 0,
+                      0.25 * bound / TIME_SCALE_S, problem.horizon_s / TIME_SCALE_S,
+                      problem.initial_speed_m_s, problem.density.density_kg_m3)
+    opti.solver("ipopt", {**IPOPT_OPTIONS, **(ipopt_options or {})})
+    return nlp.solve(problem, _guess_on_grid(initial_guess, problem, utility, n_intervals),
+                     rk4_substeps, started)
+
+
+# IPOPT's settings for every solve; `ipopt_options` adds to them
+IPOPT_OPTIONS = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                 "ipopt.tol": 1e-10, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 3000,
+                 "ipopt.max_cpu_time": 55.0,
+                 "ipopt.acceptable_tol": 1e-7, "ipopt.acceptable_constr_viol_tol": 1e-9}
+
+
+@dataclass
+class _Transcription:
+    """The multiple-shooting NLP on an `Opti`: its variables and objective."""
+
+    opti: ca.Opti
+    X: ca.MX
+    U: ca.MX
+    tau_f: ca.MX
+    objective: ca.MX
+    utility_name: str
+
+    def solve(self, problem: PhasingProblem, guess, rk4_substeps: int, started: float) -> Plan:
+        """IPOPT from `guess` = (t_f, controls, node states); the plan, or InfeasiblePlan /
+        SolverFailure."""
+        opti, X, U, tau_f = self.opti, self.X, self.U, self.tau_f
+        n, sc = problem.n_sat, problem.spacecraft
+        N = U.shape[1]
+        tf0, u0, x0 = guess
+        opti.set_initial(tau_f, tf0 / TIME_SCALE_S)
+        opti.set_initial(U, u0)
+        opti.set_initial(X, x0)
+        try:
+            sol = opti.solve()
+        except RuntimeError as exc:
+            status = opti.stats().get("return_status", "unknown")
+            if status in ("Infeasible_Problem_Detected", "Restoration_Failed"):
+                raise InfeasiblePlan("planner.horizon_days", f"IPOPT found no plan meeting Eq 11 within "
+                                     f"{problem.horizon_days:g} days ({status})",
+                                     "lengthen the horizon or lower theta_target_deg") from exc
+            raise SolverFailure(f"IPOPT ended with {status}") from exc
+        elapsed = time.perf_counter() - started
+
+        tf_s = float(sol.value(tau_f)) * TIME_SCALE_S
+        u = np.clip(np.atleast_2d(sol.value(U)), 0, 1)
+        # the interior point stops ~1e-9 inside its bounds; those are bang commands, not new areas
+        u[u < 1e-7] = 0.0
+        u[u > 1 - 1e-7] = 1.0
+        x = np.atleast_2d(sol.value(X))
+        speeds = problem.initial_speed_m_s + SPEED_SCALE_M_S * x[:n]
+        breaks = np.linspace(0.0, tf_s, N + 1)
+        info = {
+            "status": opti.stats()["return_status"], "iterations": opti.stats()["iter_count"],
+            "solve_time_s": elapsed,
+            "objective_deg_days": float(sol.value(self.objective)) * TIME_SCALE_S / 86400,
+            "discretisation": f"multiple shooting, {N} uniform intervals over free t_f, piecewise-"
+                              f"constant area, {rk4_substeps} RK4 steps per interval",
+            "node_times_s": breaks, "node_speeds_m_s": speeds, "node_theta_deg": x[n:2 * n - 1],
+            "final_theta_error_deg": (x[n:2 * n - 1, -1] - problem.theta_target_deg).tolist(),
+            "final_speed_spread_m_s": float(np.ptp(speeds[:, -1])),
+        }
+        return Plan("optimal", self.utility_name, breaks,
+                    sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2), tf_s, info)
+
+
+def _transcribe(opti: ca.Opti, problem: PhasingProblem, utility, lifetime, N: int, step, step_p,
+                x_start, tau_lo, tau_h, v0_m_s, rho_kg_m3) -> _Transcription:
+    """Eqs 8 (`step`, with the extra inputs `step_p`), 10, 11 and Eq 12's objective on `opti`.
+    The start node `x_start`, t_f's bounds `tau_lo`, `tau_h`, the initial speed and the density
+    are numbers, or `opti` parameters for a solver that is reused (`ReplanSolver`)."""
+    n, sc = problem.n_sat, problem.spacecraft
     X = opti.variable(2 * n, N + 1)
     U = opti.variable(n, N)
     tau_f = opti.variable()
     h = tau_f / N
-    x_start = 0 if start is None else start.node(problem)
     opti.subject_to(X[:, 0] == x_start)
-    opti.subject_to(step.map(N)(X[:, :N], U, h) == X[:, 1:])  # multiple-shooting continuity
+    opti.subject_to(step.map(N)(X[:, :N], U, h, *step_p) == X[:, 1:])  # multiple-shooting continuity
     opti.subject_to(opti.bounded(0, ca.vec(U), 1))  # Eq 10
-    opti.subject_to(X[n:2 * n - 1, N] == theta_t_deg)  # Eq 11: final separations
+    opti.subject_to(X[n:2 * n - 1, N] == problem.theta_target_deg)  # Eq 11: final separations
     opti.subject_to(X[:n - 1, N] == X[1:n, N])  # Eq 11: equal final speeds
-    # from a state under way the fleet may be a day from its target: only t_f > 0 is known
-    tau_lo = 0.25 * bound / TIME_SCALE_S if start is None else start.min_final_time_s / TIME_SCALE_S
     opti.subject_to(opti.bounded(tau_lo, tau_f, tau_h))
 
     theta_t = problem.theta_target_rad
     f_target_deg = DEG * float(utility(np.array(theta_t), theta_t))
     f_max_deg = DEG * utility.f_max(theta_t)
-    v_final = problem.initial_speed_m_s + SPEED_SCALE_M_S * X[0, N]
+    v_final = v0_m_s + SPEED_SCALE_M_S * X[0, N]
     coast_s = (tau_h - tau_f) * TIME_SCALE_S
-    rho_coast = problem.density.density_kg_m3
+    rho_coast = rho_kg_m3
     if problem.corotating_atmosphere:  # F at the coast's start speed (~6e-5 less after 20 days)
         rho_coast = rho_coast * problem.drag_factor(v_final)
     v_horizon = eq4_speed(v_final, coast_s, sc.area_min_m2, rho_coast,
@@ -237,48 +328,64 @@ def solve_optimal_control(problem: PhasingProblem, utility, lifetime, n_interval
     objective = (X[2 * n - 1, N] + (n - 1) * f_target_deg * (tau_h - tau_f)
                  + (n - 1) * f_max_deg * lifetime(v_horizon, xp=ca) / TIME_SCALE_S)  # deg*tau
     opti.minimize(-objective)
+    return _Transcription(opti, X, U, tau_f, objective, utility.name)
 
-    if start is None:
-        tf0, u0, x0 = _guess_on_grid(initial_guess, problem, utility, N)
-    else:
-        tf0, u0, x0 = start.guess_on_grid(problem, step, N)
-    opti.set_initial(tau_f, tf0 / TIME_SCALE_S)
-    opti.set_initial(U, u0)
-    opti.set_initial(X, x0)
-    options = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
-               "ipopt.tol": 1e-10, "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 3000,
-               "ipopt.max_cpu_time": 55.0,
-               "ipopt.acceptable_tol": 1e-7, "ipopt.acceptable_constr_viol_tol": 1e-9}
-    options.update(ipopt_options or {})
-    opti.solver("ipopt", options)
-    try:
-        sol = opti.solve()
-    except RuntimeError as exc:
-        status = opti.stats().get("return_status", "unknown")
-        if status in ("Infeasible_Problem_Detected", "Restoration_Failed"):
-            raise InfeasiblePlan("planner.horizon_days", f"IPOPT found no plan meeting Eq 11 within "
-                                 f"{problem.horizon_days:g} days ({status})",
-                                 "lengthen the horizon or lower theta_target_deg") from exc
-        raise SolverFailure(f"IPOPT ended with {status}") from exc
-    elapsed = time.perf_counter() - started
 
-    tf_s = float(sol.value(tau_f)) * TIME_SCALE_S
-    u = np.clip(np.atleast_2d(sol.value(U)), 0, 1)
-    # the interior point stops ~1e-9 inside its bounds; those are bang commands, not new areas
-    u[u < 1e-7] = 0.0
-    u[u > 1 - 1e-7] = 1.0
-    x = np.atleast_2d(sol.value(X))
-    speeds = problem.initial_speed_m_s + SPEED_SCALE_M_S * x[:n]
-    breaks = np.linspace(0.0, tf_s, N + 1)
-    info = {
-        "status": opti.stats()["return_status"], "iterations": opti.stats()["iter_count"],
-        "solve_time_s": elapsed,
-        "objective_deg_days": float(sol.value(objective)) * TIME_SCALE_S / 86400,
-        "discretisation": f"multiple shooting, {N} uniform intervals over free t_f, piecewise-"
-                          f"constant area, {rk4_substeps} RK4 steps per interval",
-        "node_times_s": breaks, "node_speeds_m_s": speeds, "node_theta_deg": x[n:2 * n - 1],
-        "final_theta_error_deg": (x[n:2 * n - 1, -1] - theta_t_deg).tolist(),
-        "final_speed_spread_m_s": float(np.ptp(speeds[:, -1])),
-    }
-    return Plan("optimal", utility.name, breaks,
-                sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2), tf_s, info)
+class ReplanSolver:
+    """The replan NLP of one problem shape, built once and solved again and again.
+
+    A closed loop replans every day from a new state, horizon and density scale, and nothing
+    else changes; building the NLP (and IPOPT's derivatives) each time cost as much as solving
+    it. Here the start node, t_f's bounds, the initial speed and the density are `Opti`
+    parameters, and the graph is expanded to scalar operations once (`expand`), which makes each
+    IPOPT iteration's Jacobian and Hessian ~4x cheaper (benchmarks/bench_replan.py: 1.6 s ->
+    0.33 s a replan). Not thread-safe: `solve_optimal_control` solves under a lock."""
+
+    def __init__(self, template: PhasingProblem, utility, lifetime, n_intervals: int,
+                 rk4_substeps: int, ipopt_options: dict | None = None):
+        self.n_intervals, self.rk4_substeps = n_intervals, rk4_substeps
+        self.utility = utility
+        opti = ca.Opti()
+        self.p_x0 = opti.parameter(2 * template.n_sat)
+        self.p_tau = opti.parameter(2)  # t_f's bounds, tau
+        self.p_model = opti.parameter(2)  # v0 (m/s), rho (kg/m^3)
+        self.step = _rk4_interval(_dynamics(template, utility, parametric=True), rk4_substeps)
+        self.nlp = _transcribe(opti, template, utility, lifetime, n_intervals, self.step,
+                               (self.p_model,), self.p_x0, self.p_tau[0], self.p_tau[1],
+                               self.p_model[0], self.p_model[1])
+        # IPOPT's default barrier start (0.1) is for a cold start: from yesterday's plan a
+        # smaller one halves the iterations (70 -> 40 in bench_replan's case)
+        opti.solver("ipopt", {**IPOPT_OPTIONS, "expand": True, "ipopt.mu_init": 1e-3,
+                              **(ipopt_options or {})})
+
+    def solve(self, problem: PhasingProblem, start: StartState) -> Plan:
+        started = time.perf_counter()
+        opti = self.nlp.opti
+        model = [problem.initial_speed_m_s, problem.density.density_kg_m3]
+        opti.set_value(self.p_x0, start.node(problem))
+        opti.set_value(self.p_tau, [start.min_final_time_s / TIME_SCALE_S,
+                                    problem.horizon_s / TIME_SCALE_S])
+        opti.set_value(self.p_model, model)
+        guess = start.guess_on_grid(problem, lambda x, u, h: self.step(x, u, h, model),
+                                    self.n_intervals)
+        return self.nlp.solve(problem, guess, self.rk4_substeps, started)
+
+
+def _shape(problem: PhasingProblem) -> PhasingProblem:
+    """`problem` without what a `ReplanSolver` takes as parameters."""
+    return replace(problem, initial_altitude_m=0.0, horizon_days=1.0, density=ConstantDensity(1.0))
+
+
+_solvers: dict = {}
+
+
+def replan_solver(problem: PhasingProblem, utility, lifetime, n_intervals: int, rk4_substeps: int,
+                  ipopt_options: dict | None = None) -> ReplanSolver:
+    """The `ReplanSolver` for `problem`'s shape (built on first use, kept for the process)."""
+    key = (_shape(problem), utility, lifetime, n_intervals, rk4_substeps,
+           tuple(sorted((ipopt_options or {}).items())))
+    with _CASADI:
+        if key not in _solvers:
+            _solvers[key] = ReplanSolver(problem, utility, lifetime, n_intervals, rk4_substeps,
+                                         ipopt_options)
+        return _solvers[key]
