@@ -210,3 +210,39 @@ def test_an_infeasible_ring_moves_the_target_date_and_the_loop_reaches_it():
     # frozen-sensitivity LP mispredicts of the nonlinear model over the last replan's 2 days
     final = spacing_error_rad(truth.dtheta[round(end_day)])
     assert np.degrees(np.max(np.abs(final))) < 0.15
+
+
+def test_per_satellite_drag_factors_are_recovered_from_each_satellites_decay():
+    """a_i = c_i + alpha_i N_i + beta_i E_i with known factors and 1 m of noise per fix: the fit
+    recovers each alpha and beta; a satellite that flew no high drag keeps its previous
+    authority (beta = authority alpha), and the fleet-wide scale alone cannot say any of it."""
+    from validation.operations.estimate import fit_density_scale, fit_drag_factors
+
+    t = np.arange(5) * 86400.0
+    nominal = -np.outer([420.0, 450.0, 480.0], t / 86400.0)  # m, the model's decay at A_nom
+    hours_high = np.array([[0, 6, 10, 10, 14], [0, 2, 2, 9, 12], [0, 0, 0, 0, 0]], float)
+    excess = -5.0 * 420.0 * hours_high / 24.0  # 5x the nominal area's decay while high
+    alpha, beta = np.array([1.3, 0.8, 1.1]), np.array([0.6, 0.9, 0.0])
+    rng = np.random.default_rng(7)
+    sma = (6.778e6 + np.array([[0.0], [-50.0], [20.0]]) + alpha[:, None] * nominal
+           + beta[:, None] * excess + rng.normal(0.0, 1.0, nominal.shape))
+    got_alpha, got_beta = fit_drag_factors(sma, nominal, excess, np.array([1.0, 1.0, 0.7]))
+    np.testing.assert_allclose(got_alpha, alpha, rtol=0.01)
+    np.testing.assert_allclose(got_beta[:2], beta[:2], rtol=0.03)
+    assert got_beta[2] == pytest.approx(0.7 * got_alpha[2])  # unobserved: the previous authority
+    common = fit_density_scale(sma, nominal + excess)
+    assert np.max(np.abs(common * np.array([1.0, 1.0]) - alpha[:2])) > 0.2
+    # too little high drag in the window to see: alpha alone, with the authority given
+    a2, b2 = fit_drag_factors(sma[:, :2], nominal[:, :2], excess[:, :2], np.ones(3),
+                              min_excess_m=1e9)
+    assert np.array_equal(a2, b2)
+
+
+def test_per_satellite_drag_is_refused_for_a_planner_that_cannot_use_it():
+    from validation.config.errors import InputError
+    from validation.operations.runfolder import check_operations
+
+    doc = copy.deepcopy(SIN2)
+    doc["operations"] = {"density": {"kind": "estimated", "per_satellite": True}}
+    with pytest.raises(InputError, match="operations.density.per_satellite"):
+        check_operations(Scenario.model_validate(doc))

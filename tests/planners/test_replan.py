@@ -106,10 +106,38 @@ def test_li_mason_replan_under_way_reaches_the_target_in_its_model(li_mason):
     assert np.max(np.abs(drift_deg_day)) < 1e-3
 
 
-def _from_state(problem, snap, replan, duration_s):
+def test_li_mason_replan_flies_each_satellites_own_drag(li_mason):
+    """Satellites whose C_D and high-drag authority differ from the planner's spacecraft, as
+    the navigation estimates them (FleetSnapshot.drag_low / drag_authority): the replan,
+    integrated with each satellite's own effective area, ends on 20 deg with matched speeds;
+    the same plan flown as if every satellite were nominal does not."""
+    from validation.planners.li_mason.optimal_control import _fallback_guess
+
+    scenario, planner = li_mason
+    guess = _fallback_guess(planner.problem)
+    previous = Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
+                      guess.areas_m2, info={"elapsed_s": 0.0})
+    r0 = EARTH_RADIUS_M + 400e3
+    low, authority = np.array([1.05, 0.95, 1.1, 0.9, 1.0]), np.array([0.5, 0.8, 1.0, 0.6, 0.45])
+    snap = FleetSnapshot(5 * DAY, np.radians([0.0, -3.0, -5.0, -6.0, -6.5]),
+                         r0 - np.array([900.0, 600.0, 300.0, 100.0, 0.0]), r0, np.full(5, 0.0371),
+                         drag_low=low, drag_authority=authority)
+    replan = planner.replan(snap, 55 * DAY, 1.2, previous)
+    assert replan.status == PLANNED, replan.reason
+    dense = replace(planner.problem, density=ConstantDensity(1.2 * 2.5e-12))
+    a_min = planner.problem.spacecraft.area_min_m2
+    own = lambda area: low * (a_min + authority * (area - a_min))  # noqa: E731
+    seps_end, speeds_end = _from_state(dense, snap, replan, replan.info["final_time_s"], own)
+    assert np.max(np.abs(np.degrees(seps_end) - 20.0)) < 1e-3
+    assert np.max(np.abs(np.degrees(np.diff(mean_motion(speeds_end))) * DAY)) < 1e-3
+    seps_nominal, _ = _from_state(dense, snap, replan, replan.info["final_time_s"])
+    assert np.max(np.abs(np.degrees(seps_nominal) - 20.0)) > 0.5
+
+
+def _from_state(problem, snap, replan, duration_s, effective=lambda area: area):
     """Integrate the replan from the snapshot's state, independently of IPOPT's transcription:
-    midpoint steps of 600 s of Eq 8 (speeds) and Eq 2 (phases); separations and speeds at the
-    end."""
+    midpoint steps of 600 s of Eq 8 (speeds) and Eq 2 (phases), each satellite flying
+    `effective(commanded areas)`; separations and speeds at the end."""
     sc = problem.spacecraft
     v = circular_speed(EARTH_RADIUS_M + 400e3 + snap.sma_offset_m)
     phi = snap.along_track_rad.copy()
@@ -117,7 +145,7 @@ def _from_state(problem, snap, replan, duration_s):
     grid = np.unique(np.concatenate([np.arange(0.0, duration_s, 600.0), [duration_s],
                                      replan.breaks_s[replan.breaks_s < duration_s]]))
     for t, h in zip(grid[:-1], np.diff(grid)):
-        area = replan.area_at(t + 0.5 * h, sc.area_min_m2)[:, 0]
+        area = effective(replan.area_at(t + 0.5 * h, sc.area_min_m2)[:, 0])
         rho = problem.density.density_kg_m3
         k1v = speed_rate(v, area, rho, sc.drag_coefficient, sc.mass_kg)
         vm = v + 0.5 * h * k1v

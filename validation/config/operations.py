@@ -54,6 +54,9 @@ class EstimatedDensity(_Strict):
     minimum_days: float = Field(1.0, gt=0, le=60, description=(
         "decay observed before the first estimate, 0 ... 60 days; before it the planner's "
         "density holds"))
+    per_satellite: bool = Field(False, description=(
+        "also fit each satellite's own low-drag factor and high-drag authority to its decay, "
+        "and plan each satellite with them (Li & Mason optimal control only)"))
 
     @model_validator(mode="after")
     def _minimum_within_window(self):

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -35,13 +35,15 @@ from ..config.scenario import Scenario
 from ..config.schedule import AreaProfile
 from ..planners.registry import horizon_days
 from ..planners.replan import replan_or_shortest, replanner
-from .estimate import fit_density_scale, predicted_decay_m
+from .estimate import fit_density_scale, fit_drag_factors, predicted_decay_m
 from .navigation import NavigationModel
 
 DAY_S = 86400.0
 # A fitted scale outside this is a failed fit (no decay seen yet, or noise dominating it), not
 # the air: the estimate keeps its previous value then.
 SCALE_RANGE = (0.05, 20.0)
+# A fitted high-drag authority outside this is a failed fit too (1: the planner's spacecraft)
+AUTHORITY_RANGE = (0.05, 3.0)
 
 
 class FlownSchedule:
@@ -112,7 +114,36 @@ class ClosedLoopResult:
 REPLAN_COLUMNS = ("replan", "elapsed_s", "command_s", "status", "solver", "reason", "horizon_days",
                   "shortest_feasible_days", "horizon_end_days", "density_scale", "solve_time_s",
                   "snapshot_along_track_rad", "snapshot_sma_m", "snapshot_area_m2",
-                  "navigation_error_m", "plan_breaks_s", "plan_areas_m2", "applied")
+                  "navigation_error_m", "plan_breaks_s", "plan_areas_m2", "applied",
+                  "drag_low", "drag_authority")
+
+
+@dataclass
+class DragEstimate:
+    """What the planner believes of the drag: its density times `scale`, and per satellite its
+    low-drag factor `low` and high-drag authority `authority` (ones unless `per_satellite`)."""
+
+    scale: float
+    low: np.ndarray
+    authority: np.ndarray
+    per_satellite: bool = False
+
+    def rate(self, planner, sma_reference_m: float, nominal_m2: float):
+        """The believed decay rate (t, a (n, m), area (n, m)) -> (n, m) m/s."""
+        if not self.per_satellite:
+            return lambda t, a, area: self.scale * planner.decay_rate_m_s(a - sma_reference_m, area)
+
+        def rate(t, a, area):
+            base = planner.decay_rate_m_s(a - sma_reference_m, np.full_like(area, nominal_m2))
+            extra = planner.decay_rate_m_s(a - sma_reference_m, area) - base
+            return self.scale * self.low[:, None] * (base + self.authority[:, None] * extra)
+        return rate
+
+    def snapshot(self, snap):
+        """`snap` carrying the per-satellite factors (unchanged without them)."""
+        if not self.per_satellite:
+            return snap
+        return replace(snap, drag_low=self.low, drag_authority=self.authority)
 
 
 def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, sma_ref: float,
@@ -127,6 +158,44 @@ def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, 
     if not (math.isfinite(scale) and SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]):
         return previous
     return scale
+
+
+def _drag_estimate(est: EstimatedDensity, fixes, schedule: FlownSchedule, planner, sma_ref: float,
+                   t_s: float, previous: DragEstimate, scales: list) -> DragEstimate:
+    """`previous` refitted: the fleet's density scale over the trailing window (as `assumed`
+    satellites would have it, each with its current factors), then each satellite's factors
+    (`estimate.fit_drag_factors`) over every fix since deployment, with the density scale each
+    day had (`scales`: (t_j, scale estimated at t_j)). A satellite's C_D and authority do not
+    change, the air does: a window of a few days cannot tell a satellite's low-drag decay from
+    a high-drag duty it flew every day alike, the whole history (its early, long manoeuvres)
+    can. A fit that fails keeps the previous value."""
+    window = [(t, a) for t, a in fixes if t >= t_s - est.window_days * DAY_S - 1e-6]
+    if len(window) < 2 or window[-1][0] - window[0][0] < est.minimum_days * DAY_S - 1e-6:
+        return previous
+    unscaled = replace(previous, scale=1.0).rate(planner, sma_ref, schedule.nominal_m2)
+    times = np.array([t for t, _ in window])
+    sma = np.column_stack([a for _, a in window])
+    scale = fit_density_scale(sma, predicted_decay_m(times, sma, schedule.area_at, unscaled))
+    if not (math.isfinite(scale) and SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]):
+        scale = previous.scale
+    days = np.array([t for t, _ in scales] + [t_s])
+    values = np.array([s for _, s in scales] + [scale])
+    scale_at = lambda t: values[np.minimum(np.searchsorted(days, t, side="left"), days.size - 1)]  # noqa: E731
+    times = np.array([t for t, _ in fixes])
+    sma = np.column_stack([a for _, a in fixes])
+    rate = lambda t, a, area: scale_at(t)[None, :] * planner.decay_rate_m_s(a - sma_ref, area)  # noqa: E731
+    nominal = predicted_decay_m(
+        times, sma, lambda t: np.full((sma.shape[0], np.size(t)), schedule.nominal_m2), rate)
+    total = predicted_decay_m(times, sma, schedule.area_at, rate)
+    alpha, beta = fit_drag_factors(sma, nominal, total - nominal, previous.authority)
+    low, authority = previous.low.copy(), previous.authority.copy()
+    for i in range(alpha.size):
+        if math.isfinite(alpha[i]) and SCALE_RANGE[0] <= alpha[i] <= SCALE_RANGE[1]:
+            low[i] = alpha[i]
+            ratio = beta[i] / alpha[i]
+            if math.isfinite(ratio) and AUTHORITY_RANGE[0] <= ratio <= AUTHORITY_RANGE[1]:
+                authority[i] = ratio
+    return DragEstimate(scale, low, authority, per_satellite=True)
 
 
 def _window(truth, t_s: float, window_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -173,23 +242,32 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     sc = scenario.spacecraft
     schedule = FlownSchedule(truth.n_sat, sc.area_nominal_m2)
     estimated = isinstance(operations.density, EstimatedDensity)
-    scale, fixes, rows, previous = 1.0, [], [], None
+    per_satellite = estimated and operations.density.per_satellite
+    belief = DragEstimate(1.0, np.ones(truth.n_sat), np.ones(truth.n_sat), per_satellite)
+    fixes, rows, previous, scales = [], [], None, []
     t_s, j = 0.0, 0
     while t_s < min(horizon_end_s, end_s) - 1e-6:
         areas = schedule.area_at([t_s])[:, 0]
         if nav.fit_window_h > 0 and t_s > 0:
             times, sma = _window(truth, t_s, nav.fit_window_h * 3600.0)
-            decay = predicted_decay_m(times, sma, schedule.area_at, lambda t, a, area: (
-                scale * planner.decay_rate_m_s(a - truth.sma_reference_m, area)))
+            decay = predicted_decay_m(times, sma, schedule.area_at,
+                                      belief.rate(planner, truth.sma_reference_m, sc.area_nominal_m2))
             snap, err = nav.observe_fitted(t_s, truth.along_track_rad, times, sma, decay,
                                            truth.sma_reference_m, areas)
         else:
             snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m,
                                     truth.sma_reference_m, areas)
         fixes.append((t_s, snap.sma_m))
-        if estimated:
-            scale = _density_scale(operations.density, fixes, schedule, planner.decay_rate_m_s,
-                                   truth.sma_reference_m, t_s, scale)
+        if per_satellite:
+            belief = _drag_estimate(operations.density, fixes, schedule, planner,
+                                    truth.sma_reference_m, t_s, belief, scales)
+            scales.append((t_s, belief.scale))
+            snap = belief.snapshot(snap)
+        elif estimated:
+            belief = replace(belief, scale=_density_scale(
+                operations.density, fixes, schedule, planner.decay_rate_m_s,
+                truth.sma_reference_m, t_s, belief.scale))
+        scale = belief.scale
         remaining = horizon_end_s - t_s
         result, shortest = replan_or_shortest(planner, snap, remaining, scale, previous,
                                               duration_s - t_s)
@@ -212,7 +290,9 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
                "navigation_error_m": err.ravel().tolist(),
                "plan_breaks_s": [] if not applied.feasible else applied.breaks_s.tolist(),
                "plan_areas_m2": "" if not applied.feasible else json.dumps(applied.areas_m2.tolist()),
-               "applied": bool(applied.feasible)}
+               "applied": bool(applied.feasible),
+               "drag_low": belief.low.tolist() if per_satellite else [],
+               "drag_authority": belief.authority.tolist() if per_satellite else []}
         rows.append(row)
         if on_replan is not None:
             on_replan(row)

@@ -59,6 +59,10 @@ def check_operations(scenario: Scenario):
         raise InputError("operations", "is missing: there is no closed loop to fly",
                          "add an operations block, or use runs.pipeline.run_scenario")
     horizon_days(scenario)
+    if getattr(ops.density, "per_satellite", False) and scenario.planner.method != "li-mason-optimal":
+        raise InputError("operations.density.per_satellite", "is true, but only Li & Mason's "
+                         f"optimal control plans each satellite's own drag, not {scenario.planner.method}",
+                         "set per_satellite: false, or planner.method: li-mason-optimal")
     if scenario.planner.method in SIN2017_METHODS:
         if abs(ops.replan_every_days - round(ops.replan_every_days)) > 1e-9:
             raise InputError("operations.replan_every_days", f"is {ops.replan_every_days:g} d; a "

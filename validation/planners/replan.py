@@ -191,7 +191,8 @@ class LiMasonOptimalReplanner:
                 first = max(int(np.searchsorted(keep, 0.0, side="right")) - 1, 0)
                 guess_breaks = np.concatenate([[0.0], keep[first + 1:]])
                 guess_areas = previous.areas_m2[:, first:]
-        start = StartState(circular_speed(radii), snapshot.separations_rad, guess_breaks, guess_areas)
+        start = StartState(circular_speed(radii), snapshot.separations_rad, guess_breaks, guess_areas,
+                           drag_low=snapshot.drag_low, drag_authority=snapshot.drag_authority)
         return solve_optimal_control(pr, self.utility, self.lifetime,
                                      n_intervals=self.replan_intervals,
                                      rk4_substeps=self.rk4_substeps, start=start)

@@ -39,13 +39,23 @@ class FleetSnapshot:
     sma_m: np.ndarray
     sma_reference_m: float
     area_m2: np.ndarray
+    # the navigation's estimate of each satellite's drag relative to the planner's spacecraft
+    # (operations.estimate.fit_drag_factors): low-drag factor, high-drag authority; None: 1
+    drag_low: np.ndarray | None = None
+    drag_authority: np.ndarray | None = None
 
     def __post_init__(self):
-        for name in ("along_track_rad", "sma_m", "area_m2"):
+        for name in ("along_track_rad", "sma_m", "area_m2", "drag_low", "drag_authority"):
+            if getattr(self, name) is None:
+                continue
             value = np.asarray(getattr(self, name), dtype=float)
             value.setflags(write=False)
             object.__setattr__(self, name, value)
         n = self.sma_m.size
+        for name in ("drag_low", "drag_authority"):
+            value = getattr(self, name)
+            if value is not None and (value.shape != (n,) or not np.all(value > 0)):
+                raise ValueError(f"a snapshot's {name} is one positive factor per satellite")
         if n < 2 or self.along_track_rad.shape != (n,) or self.area_m2.shape != (n,):
             raise ValueError("a snapshot needs one angle, semi-major axis and area per satellite "
                              f"(>= 2), got {self.along_track_rad.shape}, {self.sma_m.shape}, "

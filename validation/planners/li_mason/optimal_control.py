@@ -68,19 +68,24 @@ def check_horizon(problem: PhasingProblem) -> float:
 def _dynamics(problem: PhasingProblem, utility, parametric: bool = False):
     """CasADi function xdot(x, u) in Appendix units; x = [dw (n), Theta (n-1), q], u in [0, 1].
 
-    `parametric`: xdot(x, u, p) with p = [v0 (m/s), rho (kg/m^3)] in place of the problem's
-    initial speed and density (the replan solver's parameters), the arithmetic otherwise the same."""
+    `parametric`: xdot(x, u, p) with p = [v0 (m/s), rho (kg/m^3), low (n), authority (n)] in
+    place of the problem's initial speed and density (the replan solver's parameters), and each
+    satellite's drag area low_i (A_min + authority_i u_i (A_max - A_min)): its own low-drag
+    factor and high-drag authority (`StartState`), the arithmetic otherwise the same."""
     sc = problem.spacecraft
     n = problem.n_sat
     x = ca.SX.sym("x", 2 * n)
     u = ca.SX.sym("u", n)
-    p = ca.SX.sym("p", 2)
+    p = ca.SX.sym("p", 2 + 2 * n)
     if parametric:
         omega0, rho = p[0] / SPEED_SCALE_M_S, p[1]
     else:
         omega0, rho = problem.initial_speed_m_s / SPEED_SCALE_M_S, problem.density.density_kg_m3
     omega = omega0 + x[:n]
-    area = sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2)
+    if parametric:
+        area = p[2:2 + n] * (sc.area_min_m2 + p[2 + n:] * u * (sc.area_max_m2 - sc.area_min_m2))
+    else:
+        area = sc.area_min_m2 + u * (sc.area_max_m2 - sc.area_min_m2)
     # Eq 8, dv/dt = C_D rho A v^2 / (2 m), in tau and omega
     domega = TIME_SCALE_S * SPEED_SCALE_M_S * sc.drag_coefficient * rho * area * omega**2 / (2 * sc.mass_kg)
     if problem.corotating_atmosphere:
@@ -158,6 +163,16 @@ class StartState:
     guess_breaks_s: np.ndarray | None = None
     guess_areas_m2: np.ndarray | None = None
     min_final_time_s: float = 0.0
+    # each satellite's drag relative to the problem's spacecraft (FleetSnapshot's): its area
+    # is drag_low (A_min + drag_authority u (A_max - A_min)); None: 1 (the spacecraft's own)
+    drag_low: np.ndarray | None = None
+    drag_authority: np.ndarray | None = None
+
+    def drag_factors(self, n_sat: int) -> list[float]:
+        """[low (n), authority (n)], ones where not given."""
+        one = np.ones(n_sat)
+        return [*(one if self.drag_low is None else np.asarray(self.drag_low, float)),
+                *(one if self.drag_authority is None else np.asarray(self.drag_authority, float))]
 
     def node(self, problem: PhasingProblem) -> np.ndarray:
         """X(0) in the transcription's units: speed deviations, separations in deg, q = 0."""
@@ -336,8 +351,8 @@ class ReplanSolver:
 
     A closed loop replans every day from a new state, horizon and density scale, and nothing
     else changes; building the NLP (and IPOPT's derivatives) each time cost as much as solving
-    it. Here the start node, t_f's bounds, the initial speed and the density are `Opti`
-    parameters, and the graph is expanded to scalar operations once (`expand`), which makes each
+    it. Here the start node, t_f's bounds, the initial speed, the density and each satellite's
+    drag factors are `Opti` parameters, and the graph is expanded to scalar operations once (`expand`), which makes each
     IPOPT iteration's Jacobian and Hessian ~4x cheaper (benchmarks/bench_replan.py: 1.6 s ->
     0.33 s a replan). Not thread-safe: `solve_optimal_control` solves under a lock."""
 
@@ -348,11 +363,13 @@ class ReplanSolver:
         opti = ca.Opti()
         self.p_x0 = opti.parameter(2 * template.n_sat)
         self.p_tau = opti.parameter(2)  # t_f's bounds, tau
-        self.p_model = opti.parameter(2)  # v0 (m/s), rho (kg/m^3)
+        # v0 (m/s), rho (kg/m^3), each satellite's low-drag factor and high-drag authority
+        self.p_model = opti.parameter(2 + 2 * template.n_sat)
         self.step = _rk4_interval(_dynamics(template, utility, parametric=True), rk4_substeps)
+        # the coast after t_f (Eq 12's window) is satellite 0's at its own nominal drag
         self.nlp = _transcribe(opti, template, utility, lifetime, n_intervals, self.step,
                                (self.p_model,), self.p_x0, self.p_tau[0], self.p_tau[1],
-                               self.p_model[0], self.p_model[1])
+                               self.p_model[0], self.p_model[1] * self.p_model[2])
         # IPOPT's default barrier start (0.1) is for a cold start: from yesterday's plan a
         # smaller one halves the iterations (70 -> 40 in bench_replan's case)
         opti.solver("ipopt", {**IPOPT_OPTIONS, "expand": True, "ipopt.mu_init": 1e-3,
@@ -361,7 +378,8 @@ class ReplanSolver:
     def solve(self, problem: PhasingProblem, start: StartState) -> Plan:
         started = time.perf_counter()
         opti = self.nlp.opti
-        model = [problem.initial_speed_m_s, problem.density.density_kg_m3]
+        model = [problem.initial_speed_m_s, problem.density.density_kg_m3,
+                 *start.drag_factors(problem.n_sat)]
         opti.set_value(self.p_x0, start.node(problem))
         opti.set_value(self.p_tau, [start.min_final_time_s / TIME_SCALE_S,
                                     problem.horizon_s / TIME_SCALE_S])
