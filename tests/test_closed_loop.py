@@ -246,3 +246,51 @@ def test_per_satellite_drag_is_refused_for_a_planner_that_cannot_use_it():
     doc["operations"] = {"density": {"kind": "estimated", "per_satellite": True}}
     with pytest.raises(InputError, match="operations.density.per_satellite"):
         check_operations(Scenario.model_validate(doc))
+
+
+def test_the_drift_at_the_horizon_end_is_the_free_days_slope_there():
+    """Three satellites whose separations after the horizon (day 2) are parabolas, as free
+    differential decay makes them, plus 0.003 deg of mean-element noise: the drift at the horizon
+    end is each parabola's slope there, the free drift the day's whole change."""
+    from validation.operations.metrics import phasing_metrics
+
+    t = np.arange(0.0, 3 * 86400.0 + 1, 600.0)
+    x = np.clip(t / 86400.0 - 2.0, 0.0, None)  # days after the horizon
+    rng = np.random.default_rng(3)
+    rate, accel = np.array([0.02, -0.01]), np.array([0.1, -0.06])  # deg/day, deg/day^2
+    seps = 20.0 + rate[None, :] * x[:, None] + 0.5 * accel[None, :] * x[:, None] ** 2
+    seps = seps + rng.normal(0.0, 0.001, seps.shape)
+    u = np.column_stack([np.zeros_like(t), -seps[:, 0], -seps[:, 0] - seps[:, 1]]) + 1e-3 * t[:, None]
+    rows = [pd.DataFrame({"elapsed_s": t, "satellite": f"s{k}", "sat_index": k,
+                          "arglat_mean_deg": np.mod(u[:, k], 360.0),
+                          "sma_mean_km": 6778.0 - 1e-5 * t}) for k in range(3)]
+    m = phasing_metrics(pd.concat(rows, ignore_index=True), 20.0, False, 2 * 86400.0)
+    assert m["max_drift_deg_day"] == pytest.approx(0.02, abs=3e-3)
+    assert m["max_free_drift_deg_day"] == pytest.approx(0.07, abs=5e-3)  # 0.02 + 0.1 / 2
+    assert "rate at the horizon end" in m["drift_over"]
+
+
+def test_an_arrival_margin_asks_for_arrival_early_and_holds_the_target_to_the_end():
+    """Sin 2017 on its own model (3 satellites, 71 days) with a 5-day arrival margin: every
+    replan but the last 5 asks for arrival 5 days before the horizon end, the last ones plan
+    to the end, and the ring is closed at the end as without a margin."""
+    from validation.planners.sin2017.adapter import sin2017_params
+    from validation.planners.sin2017.model import spacing_error_rad
+
+    doc = copy.deepcopy(SIN2)
+    doc["fleet"]["count"], doc["duration_days"] = 3, 71
+    doc["planner"]["options"] = {"eps_omega_rad_s": 1e-9}
+    scenario = Scenario.model_validate(doc)
+    p, _ = sin2017_params(scenario)
+    truth = _ModelTruth(p, 1.0)
+    res = run_closed_loop(scenario, None, Operations(replan_every_days=1, arrival_margin_days=5),
+                          truth=truth)
+    rep = res.replans
+    remaining = 71 - rep["elapsed_s"].to_numpy() / 86400.0
+    early = remaining - 5 >= 1
+    np.testing.assert_allclose(rep["horizon_days"][early], remaining[early] - 5)
+    np.testing.assert_allclose(rep["horizon_days"][~early], remaining[~early])
+    assert (rep["status"] == "planned").all() and rep["horizon_end_days"].iloc[-1] == 71
+    assert np.degrees(np.max(np.abs(spacing_error_rad(truth.dtheta[71])))) < 0.15
+    with pytest.raises(ValueError, match="whole days"):
+        Operations(arrival_margin_days=1.5)

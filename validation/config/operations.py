@@ -80,6 +80,15 @@ class Operations(_Strict):
     density: AssumedDensity | EstimatedDensity = Field(
         default_factory=lambda: AssumedDensity(kind="assumed"), discriminator="kind",
         description="the density the planner replans with: assumed or estimated")
+    arrival_margin_days: float = Field(0.0, ge=0, le=60, description=(
+        "the planner aims to arrive this long before the horizon end, 0 ... 60 whole days, and "
+        "holds the target (replanning) through it, so that the last days' corrections are small"))
+
+    @model_validator(mode="after")
+    def _whole_margin(self):
+        if abs(self.arrival_margin_days - round(self.arrival_margin_days)) > 1e-9:
+            raise ValueError(f"arrival_margin_days is {self.arrival_margin_days:g}; give whole days")
+        return self
 
     @model_validator(mode="after")
     def _latency_within_cadence(self):

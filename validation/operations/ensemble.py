@@ -76,6 +76,7 @@ from .runfolder import check_closed_loop
 SCORES = (
     ("max_error_deg", "worst separation error at the horizon end (deg)"),
     ("max_drift_deg_day", "worst drift at the horizon end (deg/day)"),
+    ("max_free_drift_deg_day", "worst free drift over the day after the horizon (deg/day)"),
     ("mean_altitude_spent_km", "mean altitude spent (km)"),
     ("max_altitude_spent_km", "largest altitude spent in the fleet (km)"),
     ("horizon_end_days", "horizon end (days)"),

@@ -16,6 +16,11 @@ the previous schedule in force, recorded. The bisection looks as far as the trut
 the scenario a `duration_days` beyond the planner's `horizon_days` to let the loop fly a longer
 horizon than the paper's.
 
+With an arrival margin the planner is asked to arrive that long before the horizon end (the
+target date does not move): a big last manoeuvre, flown with what the planner's model misses
+of the air and the satellites, would leave its error as drift; arriving early leaves the last
+days small corrections. Through the margin (the last replans) it plans to the horizon end.
+
 With a latency the planner still plans from its navigation instant t_j (the previous schedule
 flies until t_j + latency_h): the loop measures what the delay costs such a planner.
 """
@@ -233,6 +238,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     if abs(cadence_s / scenario.sample_step_s - round(cadence_s / scenario.sample_step_s)) > 1e-9:
         raise ValueError("replan_every_days is not a whole number of sample steps")
     latency_s = operations.latency_h * 3600.0
+    margin_s = operations.arrival_margin_days * DAY_S
     duration_s = scenario.duration_days * DAY_S
     end_s = duration_s if stop_after_s is None else min(float(stop_after_s), duration_s)
     horizon_end_s = horizon_days(scenario) * DAY_S
@@ -269,11 +275,13 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
                 truth.sma_reference_m, t_s, belief.scale))
         scale = belief.scale
         remaining = horizon_end_s - t_s
-        result, shortest = replan_or_shortest(planner, snap, remaining, scale, previous,
+        early = remaining - margin_s >= cadence_s - 1e-6 and margin_s > 0
+        asked = remaining - margin_s if early else remaining
+        result, shortest = replan_or_shortest(planner, snap, asked, scale, previous,
                                               duration_s - t_s)
         status, applied = result.status, result
         if not result.feasible and shortest is not None:
-            horizon_end_s = t_s + shortest
+            horizon_end_s = t_s + shortest + (margin_s if early else 0.0)
             applied = planner.replan(snap, shortest, scale, previous)
         command_s = t_s + latency_s
         if applied.feasible:
@@ -281,7 +289,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
             previous = applied
         row = {"replan": j, "elapsed_s": t_s, "command_s": command_s, "status": status,
                "solver": result.solver, "reason": result.reason,
-               "horizon_days": remaining / DAY_S,
+               "horizon_days": asked / DAY_S,
                "shortest_feasible_days": math.nan if shortest is None else shortest / DAY_S,
                "horizon_end_days": horizon_end_s / DAY_S, "density_scale": scale,
                "solve_time_s": result.solve_time_s + (applied.solve_time_s if applied is not result else 0.0),

@@ -2,7 +2,14 @@
 horizon end, their drift, the altitude spent, and whether the issue's criterion is met.
 
 The criterion: every successive separation (Sin 2017: every ring spacing) within the tolerance
-of the target at the horizon end, and drifting by less than DRIFT_LIMIT_DEG_DAY. The tolerance
+of the target at the horizon end, and drifting by less than DRIFT_LIMIT_DEG_DAY there.
+
+The drift there is a rate at an instant. When the truth flies on for a day past the horizon at
+nominal area, each separation is free: satellites whose C_D differ decay apart at a constant
+rate, so the separation is a parabola, and its slope at the horizon end (a quadratic fitted to
+the day's samples) is the drift the loop left. The change over that day is kept beside it
+(`max_free_drift_deg_day`): it adds what the C_D spread does once the loop stops (with C_D
++-10 %, up to ~0.07 deg/day at 400 km in 2014), which no plan that ends at the horizon controls. The tolerance
 is the scenario's `comparison.tolerance_deg` (default 0.5 deg, the issue's Li & Mason number;
 the Sin 2017 ensemble scenario sets the issue's 1 deg).
 """
@@ -41,13 +48,21 @@ def phasing_metrics(trajectory: pd.DataFrame, target_deg: float, ring: bool, end
     # drift: over the day after the horizon when the truth flies on (nominal area, free drift),
     # else over the horizon's last day (which still holds the last day's manoeuvres)
     after = t[-1] >= end_s + DAY_S - 1e-6
-    drift = at(end_s + DAY_S) - final if after else final - at(end_s - DAY_S)
+    if after:
+        free = at(end_s + DAY_S) - final
+        day = (t >= end_s - 1e-6) & (t <= end_s + DAY_S + 1e-6)
+        x = (t[day] - end_s) / DAY_S
+        drift = np.array([np.polyfit(x, v, 2)[1] for v in values[day].T])
+    else:
+        drift, free = final - at(end_s - DAY_S), np.full(final.shape, np.nan)
     sma = wide(trajectory, "sma_mean_km")
     spent = sma.iloc[0].to_numpy() - sma.loc[sma.index[int(np.argmin(np.abs(sma.index - end_s)))]].to_numpy()
     return {"separations_deg": [round(float(x), 3) for x in final],
             "max_error_deg": float(np.max(np.abs(final - target_deg))),
             "max_drift_deg_day": float(np.max(np.abs(drift))),
-            "drift_over": "the day after the horizon" if after else "the horizon's last day",
+            "max_free_drift_deg_day": float(np.max(np.abs(free))),
+            "drift_over": ("the rate at the horizon end (the free day after, fitted)" if after
+                           else "the horizon's last day"),
             "mean_altitude_spent_km": float(np.mean(spent)),
             "max_altitude_spent_km": float(np.max(spent))}
 

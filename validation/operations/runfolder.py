@@ -58,7 +58,10 @@ def check_operations(scenario: Scenario):
     if ops is None:
         raise InputError("operations", "is missing: there is no closed loop to fly",
                          "add an operations block, or use runs.pipeline.run_scenario")
-    horizon_days(scenario)
+    days = horizon_days(scenario)
+    if ops.arrival_margin_days >= days:
+        raise InputError("operations.arrival_margin_days", f"is {ops.arrival_margin_days:g} d, not "
+                         f"shorter than the {days:g}-day horizon", "give a shorter margin")
     if getattr(ops.density, "per_satellite", False) and scenario.planner.method != "li-mason-optimal":
         raise InputError("operations.density.per_satellite", "is true, but only Li & Mason's "
                          f"optimal control plans each satellite's own drag, not {scenario.planner.method}",

@@ -101,6 +101,8 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
     from ..ensemble.outputs import case_summary
     from ..ensemble.run import with_members
     from ..operations.ensemble import SCORES, run_closed_loop_ensemble
+    from ..operations.metrics import DRIFT_LIMIT_DEG_DAY
+    from ..planners.registry import horizon_days
     from ..runs.folder import ENSEMBLE
 
     scenario, base = load_scenario(Path(scenarios) / f"{name}_ensemble.yaml")
@@ -110,14 +112,23 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
                                        threads=threads)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     rows = []
-    for r in case_summary(pd.read_parquet(run_dir / ENSEMBLE), SCORES).to_dict("records"):
+    members = pd.read_parquet(run_dir / ENSEMBLE)
+    for r in case_summary(members, SCORES).to_dict("records"):
+        case = members[members["case"] == r["case"]]
+        free = int(((case["max_error_deg"] <= case["tolerance_deg"])
+                    & (case["max_free_drift_deg_day"] < DRIFT_LIMIT_DEG_DAY)).sum())
+        # on target at the planner's own horizon, not at one a verdict moved
+        kept = int((case["on_target"] & (case["horizon_end_days"]
+                                         <= horizon_days(scenario) + 1e-9)).sum())
         rows.append({"study": name, "run": f"closed loop, {r['members']} members", "truth": r["case"],
                      **{column: r[f"{column}_p50"] for column, _ in SCORES},
                      "target_deg": r["target_deg"], "tolerance_deg": r["tolerance_deg"],
                      "max_error_deg_p95": r["max_error_deg_p95"], "members": r["members"],
                      "on_target_members": r["on_target"], "p_on_target": r["p_on_target"],
                      "p_on_target_low": r["p_on_target_low"],
-                     "p_on_target_high": r["p_on_target_high"], "wall_s": wall, "python_cpu_s": cpu})
+                     "p_on_target_high": r["p_on_target_high"], "on_target_free_members": free,
+                     "on_target_by_horizon_members": kept,
+                     "wall_s": wall, "python_cpu_s": cpu})
     return rows
 
 
@@ -198,8 +209,9 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
         lines += [f"- Li & Mason N = 5, NRLMSISE-00 2014, closed loop: worst separation error "
                   f"{lm['max_error_deg']:.3f} deg at day {lm['horizon_end_days']:g} (target 0.5: "
                   f"{'met' if lm['max_error_deg'] <= 0.5 else 'missed'}); drift "
-                  f"{lm['max_drift_deg_day']:.3f} deg/day over {lm['drift_over']} (target 0.05: "
-                  f"{'met' if lm['max_drift_deg_day'] < 0.05 else 'missed'}); altitude spent "
+                  f"{lm['max_drift_deg_day']:.3f} deg/day, {lm['drift_over']} (target 0.05: "
+                  f"{'met' if lm['max_drift_deg_day'] < 0.05 else 'missed'}; free over that day: "
+                  f"{lm.get('max_free_drift_deg_day', float('nan')):.3f}); altitude spent "
                   f"{lm['mean_altitude_spent_km']:.2f} km against the open-loop replay's "
                   f"{lm_open['mean_altitude_spent_km']:.2f} km in the same air ({100 * (ratio - 1):+.0f} %, "
                   f"target within 20 %: {'met' if abs(ratio - 1) <= 0.2 else 'missed'})."]
@@ -232,7 +244,15 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
             lines += [f"  Ensemble: {ens['on_target_members']} of {ens['members']} members meet "
                       f"both (P = {ens['p_on_target']:.2f}, 95 % Wilson interval "
                       f"{ens['p_on_target_low']:.2f} ... {ens['p_on_target_high']:.2f}; target "
-                      f"at least 0.95: {'met' if ens['p_on_target'] >= 0.95 else 'missed'})."]
+                      f"at least 0.95: {'met' if ens['p_on_target'] >= 0.95 else 'missed'}); "
+                      f"with the free drift over the day after the horizon in place of the drift "
+                      f"at its end, {ens['on_target_free_members']} of {ens['members']}; on "
+                      f"target by day {lm['horizon_end_days']:g} itself (no verdict moving the "
+                      f"date), {ens['on_target_by_horizon_members']} of {ens['members']}. Each "
+                      "member's truth carries its own C_D (+-10 %) and high-drag authority "
+                      "(0.4-1), which the loop fits per satellite "
+                      "(`operations.density.per_satellite`), and the planner is asked to arrive "
+                      "`arrival_margin_days` early."]
     sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
     if sin:
         lines += [f"- Sin 2017 N = 5, NRLMSISE-00 2018: the 71-day ring is proven infeasible in "
