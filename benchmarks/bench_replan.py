@@ -95,7 +95,10 @@ def main() -> None:
     lines = ["# One daily replan: cost (issue #20)", "",
              f"`.venv/bin/python benchmarks/bench_replan.py --repeats {args.repeats}`, "
              f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC, {os.cpu_count()} CPUs, load average "
-             f"{load0[0]:.1f} before and {load1[0]:.1f} after (1 min). Medians of {args.repeats}.", "",
+             f"{load0[0]:.1f} before and {load1[0]:.1f} after (1 min). Medians of {args.repeats}.",
+             "The Li & Mason replan reuses one NLP per process, built by its first replan "
+             "(~2 s: `optimal_control.ReplanSolver`, here the warm-up's 'yesterday'); the "
+             "medians are of replans that reuse it, as a closed loop's daily ones do.", "",
              "| case | wall s | CPU s | target s | status |", "|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['case']} | {r['wall_s']:.2f} | {r['cpu_s']:.2f} | < {r['target_s']:g} | "
