@@ -182,20 +182,25 @@ class _ModelTruth:
         return np.vstack(self.rows[k])
 
 
+def _three_on_the_model(days: int, scale: float):
+    """A 3-satellite Sin 2017 scenario of `days` and its model truth at `scale` x the density."""
+    from validation.planners.sin2017.adapter import sin2017_params
+
+    doc = copy.deepcopy(SIN2)
+    doc["fleet"]["count"], doc["duration_days"] = 3, days
+    doc["planner"]["options"] = {"eps_omega_rad_s": 1e-9}
+    scenario = Scenario.model_validate(doc)
+    return scenario, _ModelTruth(sin2017_params(scenario)[0], scale)
+
+
 def test_an_infeasible_ring_moves_the_target_date_and_the_loop_reaches_it():
     """The truth's air is 0.3x the planner's: the estimate finds 0.3, the planner proves the
     71-day ring unreachable, the loop flies the shortest feasible horizon it finds (recorded,
     not relaxed), and the ring closes to the LP's tolerance in that truth."""
     from validation.config.operations import EstimatedDensity
-    from validation.planners.sin2017.adapter import sin2017_params
     from validation.planners.sin2017.model import spacing_error_rad
 
-    doc = copy.deepcopy(SIN2)
-    doc["fleet"]["count"], doc["duration_days"] = 3, 130
-    doc["planner"]["options"] = {"eps_omega_rad_s": 1e-9}
-    scenario = Scenario.model_validate(doc)
-    p, _ = sin2017_params(scenario)
-    truth = _ModelTruth(p, 0.3)
+    scenario, truth = _three_on_the_model(130, 0.3)
     ops = Operations(replan_every_days=2,
                      density=EstimatedDensity(kind="estimated", window_days=4, minimum_days=2))
     res = run_closed_loop(scenario, None, ops, truth=truth)
@@ -274,15 +279,9 @@ def test_an_arrival_margin_asks_for_arrival_early_and_holds_the_target_to_the_en
     """Sin 2017 on its own model (3 satellites, 71 days) with a 5-day arrival margin: every
     replan but the last 5 asks for arrival 5 days before the horizon end, the last ones plan
     to the end, and the ring is closed at the end as without a margin."""
-    from validation.planners.sin2017.adapter import sin2017_params
     from validation.planners.sin2017.model import spacing_error_rad
 
-    doc = copy.deepcopy(SIN2)
-    doc["fleet"]["count"], doc["duration_days"] = 3, 71
-    doc["planner"]["options"] = {"eps_omega_rad_s": 1e-9}
-    scenario = Scenario.model_validate(doc)
-    p, _ = sin2017_params(scenario)
-    truth = _ModelTruth(p, 1.0)
+    scenario, truth = _three_on_the_model(71, 1.0)
     res = run_closed_loop(scenario, None, Operations(replan_every_days=1, arrival_margin_days=5),
                           truth=truth)
     rep = res.replans

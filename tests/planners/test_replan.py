@@ -88,12 +88,8 @@ def test_li_mason_replan_under_way_reaches_the_target_in_its_model(li_mason):
     """From a fleet already spreading (separations 0-3 deg, satellite 0 fastest) at 1.2x the
     density, the replan, integrated independently of IPOPT's transcription, ends on 20 deg with
     matched speeds. The warm start is the staggered fallback plan (no SBB: it costs ~25 s)."""
-    from validation.planners.li_mason.optimal_control import _fallback_guess
-
     scenario, planner = li_mason
-    guess = _fallback_guess(planner.problem)
-    previous = Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
-                      guess.areas_m2, info={"elapsed_s": 0.0})
+    previous = _fallback_replan(planner)
     r0 = EARTH_RADIUS_M + 400e3
     snap = FleetSnapshot(5 * DAY, np.radians([0.0, -3.0, -5.0, -6.0, -6.5]),
                          r0 - np.array([900.0, 600.0, 300.0, 100.0, 0.0]), r0, np.full(5, 0.0371))
@@ -111,12 +107,8 @@ def test_li_mason_replan_flies_each_satellites_own_drag(li_mason):
     the navigation estimates them (FleetSnapshot.drag_low / drag_authority): the replan,
     integrated with each satellite's own effective area, ends on 20 deg with matched speeds;
     the same plan flown as if every satellite were nominal does not."""
-    from validation.planners.li_mason.optimal_control import _fallback_guess
-
     scenario, planner = li_mason
-    guess = _fallback_guess(planner.problem)
-    previous = Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
-                      guess.areas_m2, info={"elapsed_s": 0.0})
+    previous = _fallback_replan(planner)
     r0 = EARTH_RADIUS_M + 400e3
     low, authority = np.array([1.05, 0.95, 1.1, 0.9, 1.0]), np.array([0.5, 0.8, 1.0, 0.6, 0.45])
     snap = FleetSnapshot(5 * DAY, np.radians([0.0, -3.0, -5.0, -6.0, -6.5]),
@@ -132,6 +124,15 @@ def test_li_mason_replan_flies_each_satellites_own_drag(li_mason):
     assert np.max(np.abs(np.degrees(np.diff(mean_motion(speeds_end))) * DAY)) < 1e-3
     seps_nominal, _ = _from_state(dense, snap, replan, replan.info["final_time_s"])
     assert np.max(np.abs(np.degrees(seps_nominal) - 20.0)) > 0.5
+
+
+def _fallback_replan(planner) -> Replan:
+    """The staggered fallback plan as a previous replan (no SBB guess: it costs ~25 s)."""
+    from validation.planners.li_mason.optimal_control import _fallback_guess
+
+    guess = _fallback_guess(planner.problem)
+    return Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
+                  guess.areas_m2, info={"elapsed_s": 0.0})
 
 
 def _from_state(problem, snap, replan, duration_s, effective=lambda area: area):
@@ -194,12 +195,8 @@ def test_snapshot_refuses_mismatched_or_non_physical_values():
 def test_li_mason_unreachable_target_is_ipopts_verdict_not_a_plan(li_mason):
     """Four successive 1 deg separations cannot grow to 20 deg in 3 days: IPOPT proves it, and
     the replan says so instead of returning whatever point IPOPT stopped at."""
-    from validation.planners.li_mason.optimal_control import _fallback_guess
-
     _, planner = li_mason
-    guess = _fallback_guess(planner.problem)
-    previous = Replan(PLANNED, "li-mason-optimal", 60 * DAY, "guess", guess.breaks_s,
-                      guess.areas_m2, info={"elapsed_s": 0.0})
+    previous = _fallback_replan(planner)
     r0 = EARTH_RADIUS_M + 400e3
     snap = FleetSnapshot(5 * DAY, np.radians([0.0, -1.0, -2.0, -3.0, -4.0]), np.full(5, r0), r0,
                          np.full(5, 0.0371))
