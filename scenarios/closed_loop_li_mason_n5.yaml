@@ -6,8 +6,9 @@ description: >
   Five Flock 1 Doves co-deployed from an ISS-like 400 km, 51.6 deg orbit on 2014-02-11, phased
   to 20 deg successive separations by Li & Mason's optimal control (HBT utility), replanned
   every day from navigation with 1 km (1 sigma) along-track error per fix, the mean semi-major
-  axis fitted over a trailing 24 h of fixes, and each satellite's low-drag factor and
-  high-drag authority fitted to its own observed decay over 3 days; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
+  axis fitted over a trailing 24 h of fixes, a density scale fitted to the fleet's decay over
+  3 days and each satellite's low-drag factor and high-drag authority to its own decay since
+  deployment, arriving 5 days before the horizon end; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
   one day past the 60-day horizon at nominal area, so the drift after arrival is measured.
 tags: [closed-loop, li-mason-2014]
 epoch: "2014-02-11T00:00:00Z"

@@ -287,7 +287,8 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
                         f"Infeasible verdicts in the closed loop: {summary['verdicts']}"
                         + ("" if not first else
                            f" (first on day {first['day']:g}: {first['reason'][:240]}; shortest "
-                           f"feasible horizon {first['shortest_feasible_days']:g} days)") + ".\n")
+                           f"feasible horizon {first['shortest_feasible_days']:g} days)") + ".\n"
+                        + "".join(f"\n{note}\n" for note in summary.get("notes", [])))
     table = pd.DataFrame(rows)
     table.to_csv(out / "results.csv", index=False)
     shown = table.drop(columns=["separations_deg"], errors="ignore")
@@ -296,18 +297,22 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
             "N-member ensemble, `<study>_ensemble.yaml`, run folders in runs/closed_loop/; "
             "library: `validation.reports.closed_loop."
             "main(Path('scenarios'), Path('reports/closed_loop'), threads=2)`).",
-            f"Wall time of these runs: {wall:.0f} s, on a shared 2-core machine (load average "
-            "7-11 while they ran: wall times are inflated; CPU cost of a replan: bench_replan.md).",
+            f"Wall time of these runs: {wall:.0f} s, on a shared 2-core machine (other jobs ran "
+            "beside them: wall times are inflated; CPU cost of a replan: bench_replan.md).",
             "",
             "Open loop: one plan at deployment from the exact state and the planner's own density, "
             "flown to the end. Closed loop: the scenario's `operations` block (daily replans from "
             "navigation with 1 km along-track error per fix and the mean semi-major axis fitted "
             "over a trailing 24 h of fixes, the density scale fitted to the fleet's "
             "decay over a trailing window: 3 days for Li & Mason at 400 km, 10 for Sin 2017 at "
-            "475 km in 2018). Separations are of the Eckstein-Hechler mean argument of latitude at "
+            "475 km in 2018; Li & Mason also fits each satellite's low-drag factor and high-drag "
+            "authority to its decay since deployment and aims to arrive 5 days early). "
+            "Separations are of the Eckstein-Hechler mean argument of latitude at "
             "the planner's horizon end (where a verdict moved it: the end it moved to); drift is "
-            "their change over one day (`drift_over`); altitude spent is the mean drop of the mean "
-            "semi-major axis to the horizon end.", "",
+            "their rate there, fitted to the free day after the horizon when the truth flies one, "
+            "else their change over the horizon's last day (`drift_over`; "
+            "`max_free_drift_deg_day`: the free day's whole change); altitude spent is the mean "
+            "drop of the mean semi-major axis to the horizon end.", "",
             _markdown(shown), "", "Separations at the horizon end (deg):", ""]
     text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows
              if "separations_deg" in r]  # (an ensemble's row has its medians only)
