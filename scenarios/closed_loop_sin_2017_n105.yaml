@@ -5,9 +5,9 @@
 # reports/sin_2017/planner_table.md), and the issue's target is the ring within 1 deg; half of
 # that leaves the truth's last day room (even in the paper's air 71 days give 0.98 deg at best,
 # so the first replan, before any estimate, is already a verdict). In 2018's air it costs no
-# horizon: from the
-# deployment at 0.27x the density (2018's air, the N = 5 loop's estimate) the shortest feasible
-# horizon is 138 days for 0.1, 0.5 and 1 deg alike (131 at 0.3x, 146 at 0.24x).
+# horizon: from the deployment at 0.27x the density (2018's air, the N = 5 loop's estimate)
+# the shortest feasible horizon is 138 days for 0.1, 0.5 and 1 deg alike (131 at 0.3x, 146
+# at 0.24x).
 # duration_days 150: that 138 plus the days the loop's estimate moves it (N = 5: from 124 at
 # deployment to 150); each further day is 105 satellite-days of truth per run.
 name: closed_loop_sin_2017_n105
