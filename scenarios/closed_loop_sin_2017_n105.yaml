@@ -47,3 +47,4 @@ operations:
                fit_window_h: 24}
   latency_h: 0
   density: {kind: estimated, window_days: 10, minimum_days: 3}
+comparison: {tolerance_deg: 1.0}  # issue #20: the ring within 1 deg of its spacing
