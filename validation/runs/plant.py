@@ -15,6 +15,15 @@ fleet state the MPC replans from, built from Eckstein-Hechler mean elements: rad
 r = r₀ + (a_mean − a_mean(0)), rate ω = √(μ/r³) (the planner's own relation), along-track angle
 θ = the unwrapped mean argument of latitude relative to satellite 0's. J2's common-mode drift
 never enters a relative angle.
+
+A mean-element conversion that does not converge is a NaN in the samples (the sampler never
+writes a wrong number). Eckstein-Hechler's fixed point converges in ~5 iterations, but over
+millions of conversions (N = 105 for 150 days: 2.3 million) one can stall at the round-off level
+of its 1e-12 threshold, and a closed loop's navigation cannot fit through a NaN (the first N =
+105 study stopped on one). So `FleetTruth` converts such samples again from their own
+position and velocity with the same theory, damped and then with a looser threshold
+(`PATIENT`: 1e-10 relative is < 1 mm of semi-major axis), and the segment-end states the same
+way; a sample no setting converts stays NaN, never a guessed value.
 """
 
 from __future__ import annotations
@@ -32,11 +41,54 @@ from ..config.timeutil import to_absolute_date
 from ..orekit import runtime
 from ..orekit.forces import environment
 from ..orekit.propagation import build_propagator, initial_orbit
-from ..orekit.sampling import make_sampler, mean_circular_orbit, mean_converter, sampler_values
+from ..orekit.sampling import (
+    COLUMNS,
+    make_sampler,
+    mean_circular_orbit,
+    mean_converter,
+    sampler_values,
+)
 from ..orekit.space_weather import weather_grid_detector, weather_step_s
 from .specs import density_spec, force_model_spec, member_orbit, spacecraft_spec
 
 TWO_PI = 2 * math.pi
+_T, _A_MEAN, _U_MEAN = (COLUMNS.index(c) for c in ("elapsed_s", "sma_mean_m", "arglat_mean_rad"))
+_POS = slice(COLUMNS.index("x_m"), COLUMNS.index("z_m") + 1)
+_VEL = slice(COLUMNS.index("vx_m_s"), COLUMNS.index("vz_m_s") + 1)
+# (threshold, max iterations, damping) for a conversion that failed at Orekit's defaults
+# (1e-12, 100, 1): the same fixed point, reached damped, then to a looser threshold
+PATIENT = ((1e-12, 1000, 0.5), (1e-10, 1000, 0.5))
+
+
+def _unwrapped(values: np.ndarray, row: int, alpha: float, mu: float) -> float:
+    """`alpha` (rad, Orekit's [-pi, pi)) on the branch of the samples' unwrapped mean argument of
+    latitude: nearest the nearest converted sample's value moved by the mean motion (0.7 rad
+    per 600 s step at 475 km, well inside pi)."""
+    ok = np.flatnonzero(np.isfinite(values[:, _U_MEAN]) & np.isfinite(values[:, _A_MEAN]))
+    if ok.size == 0:
+        return alpha
+    near = ok[np.argmin(np.abs(ok - row))]
+    n = math.sqrt(mu / values[near, _A_MEAN] ** 3)
+    guess = values[near, _U_MEAN] + n * (values[row, _T] - values[near, _T])
+    return alpha + TWO_PI * round((guess - alpha) / TWO_PI)
+
+
+def _patient_mean(converter, orbit):
+    """`sampling.mean_circular_orbit` of `orbit`, retried with the `PATIENT` settings of the same
+    theory when the converter's own fails; the last failure is raised."""
+    from org.orekit.propagation.conversion.osc2mean import FixedPointConverter
+
+    try:
+        return mean_circular_orbit(converter, orbit)
+    except Exception as exc:  # a Java exception: the fixed point did not converge
+        failure = exc
+    for threshold, iterations, damping in PATIENT:
+        patient = FixedPointConverter(converter.getMeanTheory(), threshold, iterations, damping)
+        try:
+            return mean_circular_orbit(patient, orbit)
+        except Exception as exc:
+            failure = exc
+    raise failure
 
 
 class FleetTruth:
@@ -81,8 +133,31 @@ class FleetTruth:
         return len(self.orbits)
 
     def _mean(self, k: int, orbit) -> tuple[float, float]:
-        mean = mean_circular_orbit(self.converters[k], orbit)
+        mean = _patient_mean(self.converters[k], orbit)
         return float(mean.getA()), float(mean.getAlphaM())
+
+    def _converted_again(self, k: int, values: np.ndarray, mu: float) -> np.ndarray:
+        """`values` with the mean columns of samples whose conversion failed (NaN) converted
+        again by `_patient_mean` from the sample's own GCRF position and velocity."""
+        bad = np.flatnonzero(~np.isfinite(values[:, _A_MEAN]) | ~np.isfinite(values[:, _U_MEAN]))
+        if bad.size == 0 or self.converters[k] is None:
+            return values
+        from org.hipparchus.geometry.euclidean.threed import Vector3D
+        from org.orekit.orbits import CartesianOrbit
+        from org.orekit.utils import PVCoordinates
+
+        values = values.copy()
+        for row in bad:
+            x = values[row]
+            pv = PVCoordinates(Vector3D(*map(float, x[_POS])), Vector3D(*map(float, x[_VEL])))
+            orbit = CartesianOrbit(pv, self.env.inertial, self.epoch.shiftedBy(float(x[_T])), mu)
+            try:
+                mean = _patient_mean(self.converters[k], orbit)
+            except Exception:
+                continue  # stays NaN: a missing fix, never a guessed one
+            values[row, _A_MEAN] = mean.getA()
+            values[row, _U_MEAN] = _unwrapped(values, row, float(mean.getAlphaM()), mu)
+        return values
 
     def _propagator(self, k: int, profile: AreaProfile, stop_s: float):
         """The replay's propagator (`replay._propagator`'s parts, in its order) from the current
@@ -121,7 +196,9 @@ class FleetTruth:
                 prop, sampler = self._propagator(k, profiles[k], stop_s)
             final = prop.propagate(end)  # stops on the detector at stop_s
             with runtime.jpype_lock:
-                return final.getOrbit(), sampler_values(sampler), self._mean(k, final.getOrbit())
+                orbit = final.getOrbit()
+                values = self._converted_again(k, sampler_values(sampler), float(orbit.getMu()))
+                return orbit, values, self._mean(k, orbit)
 
         with ThreadPoolExecutor(max_workers=self.threads) as pool:
             out = list(pool.map(advance, range(self.n_sat)))
