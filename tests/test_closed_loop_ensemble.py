@@ -212,3 +212,38 @@ def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path)
                                                  method="inverted_cdf")
     assert "closed loop, 2 members" in (tmp_path / "report" / "README.md").read_text()
     assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 3
+
+
+def test_a_member_whose_truth_fails_is_kept_off_target_and_the_ensemble_goes_on(
+        reference, tmp_path, monkeypatch):
+    """Member 1's truth raises a Java exception (as NRLMSISE-00 does for a satellite decayed out
+    of its range) after its first replan: the ensemble finishes, keeps member 1 off target with
+    the error and the replan it made, and members 0 and 2 are the reference's to the bit."""
+    import jpype
+
+    from validation.operations import ensemble as ens
+
+    real = ens.member_loop
+
+    def member_loop(scenario, base, case, draw, **kw):
+        if draw.member != 1:
+            return real(scenario, base, case, draw, **kw)
+        kw["on_replan"]({c: None for c in ens.REPLAN_COLUMNS} | {"replan": 0, "status": "planned"})
+        raise jpype.JClass("java.lang.IllegalStateException")("Infinite value appears (test)")
+
+    monkeypatch.setattr(ens, "member_loop", member_loop)
+    out = ens.run_closed_loop_ensemble(tiny(BLOCK), tmp_path, tmp_path / "cl_tiny", threads=1)
+    table = pd.read_parquet(out / "ensemble.parquet")
+    ref = pd.read_parquet(reference / "ensemble.parquet")
+    failed = table[table["member"] == 1].iloc[0]
+    assert not failed["on_target"] and "Infinite value appears (test)" in failed["failure"]
+    assert np.isnan(failed["max_error_deg"])
+    # the reference's numbers (the failed member's NaN row makes its integer columns floats)
+    numeric = [c for c in ref.columns if ref[c].dtype.kind in "fiub"]
+    for m in (0, 2):
+        ours, theirs = table[table["member"] == m], ref[ref["member"] == m]
+        assert np.array_equal(ours[numeric].to_numpy(float), theirs[numeric].to_numpy(float),
+                              equal_nan=True)
+    replans = pd.read_parquet(out / "replans.parquet")
+    assert len(replans[replans["member"] == 1]) == 1
+    assert "Members whose truth failed (1" in (out / "ensemble.md").read_text()

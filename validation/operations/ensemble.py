@@ -26,6 +26,7 @@ from __future__ import annotations
 import copy
 import threading
 import time
+from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Callable
@@ -69,7 +70,7 @@ from ..runs.storage import (
     write_yaml_atomic,
 )
 from .loop import REPLAN_COLUMNS, ClosedLoopResult, run_closed_loop
-from .metrics import DRIFT_LIMIT_DEG_DAY, loop_scores
+from .metrics import DRIFT_LIMIT_DEG_DAY, loop_scores, phasing_target
 from .runfolder import check_closed_loop
 
 # ensemble.md rows: column of ensemble.parquet, label
@@ -132,18 +133,50 @@ def member_columns(draw: MemberDraw) -> dict:
             for key in per_sat[0]}
 
 
+@dataclass
+class FailedLoop:
+    """A member's loop whose truth could not be flown (a Java exception from Orekit, e.g.
+    NRLMSISE-00's 'infinite value' for a satellite decayed out of its range): the member is kept,
+    off target, with the error and the replans made before it."""
+
+    case: str
+    failure: str
+    replans: pd.DataFrame
+
+
+def _truth_failure(exc: BaseException) -> str | None:
+    """The first line of a Java exception's message (the truth failed), else None."""
+    from jpype import JException
+
+    if not isinstance(exc, JException) or "InterruptedException" in type(exc).__name__:
+        return None
+    return (str(exc).strip().splitlines() or [type(exc).__name__])[0][:300]
+
+
 def _member_tables(scenario: Scenario, draw: MemberDraw, nav_seed: int,
-                   results: list[ClosedLoopResult]) -> tuple[pd.DataFrame, ...]:
+                   results: list) -> tuple[pd.DataFrame, ...]:
     tolerance = scenario.comparison.tolerance_deg
+    target, _ = phasing_target(scenario)
     rows, series, replans = [], [], []
     for res in results:
-        rows.append({"member": np.int32(draw.member), "case": res.case, **member_columns(draw),
-                     "navigation_seed": np.int64(nav_seed), **loop_scores(res, tolerance)})
+        head = {"member": np.int32(draw.member), "case": res.case, **member_columns(draw),
+                "navigation_seed": np.int64(nav_seed)}
+        if isinstance(res, FailedLoop):
+            rows.append({**head, "target_deg": target, "tolerance_deg": float(tolerance),
+                         "on_target": False, "failure": res.failure})
+            replans.append(res.replans.assign(case=res.case))
+            continue
+        rows.append({**head, **loop_scores(res, tolerance), "failure": ""})
         series.append(outputs.member_series(draw.member, res.trajectory,
                                             separation_series(res.trajectory), None))
         replans.append(res.replans.assign(case=res.case))
     rep = pd.concat(replans, ignore_index=True)[["case", *REPLAN_COLUMNS]]
     rep.insert(0, "member", np.int32(draw.member))
+    if not series:  # every case failed: an empty piece, the columns of a flown one
+        series = [pd.DataFrame({"member": pd.Series(dtype=np.int32), "case": pd.Series(dtype=str),
+                                "quantity": pd.Series(dtype=str), "name": pd.Series(dtype=str),
+                                **{c: pd.Series(dtype=float)
+                                   for c in ("elapsed_s", "achieved", "planned")}})]
     return pd.DataFrame(rows), pd.concat(series, ignore_index=True), rep
 
 
@@ -192,8 +225,17 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
                 seed = member_navigation_seed(scenario.operations.navigation.seed, m)
                 results = []
                 for case in cases:
-                    results.append(member_loop(scenario, base, case, draw, navigation_seed=seed,
-                                               planner=copy.copy(planner)))
+                    made: list[dict] = []
+                    try:
+                        results.append(member_loop(scenario, base, case, draw,
+                                                   navigation_seed=seed, planner=copy.copy(planner),
+                                                   on_replan=made.append))
+                    except Exception as exc:
+                        failure = None if stop.is_set() else _truth_failure(exc)
+                        if failure is None:
+                            raise
+                        results.append(FailedLoop(case, failure, pd.DataFrame(
+                            made, columns=list(REPLAN_COLUMNS))))
                     with lock:
                         done[0] += 1
                         if progress is not None:
@@ -246,6 +288,11 @@ def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: di
              "(a seed per member); each member's truth carries its dispersions, its planner the "
              "nominal spacecraft. Scores at the planner's horizon end (where a verdict moved it, "
              "the end it moved to).", "")
+    failed = ensemble[ensemble["failure"].fillna("") != ""] if "failure" in ensemble else ensemble[:0]
+    if len(failed):
+        notes += (f"Members whose truth failed ({len(failed)}; kept, off target, out of the "
+                  "percentiles): " + "; ".join(f"{int(r.member)} ({r.case}): {r.failure}"
+                                              for r in failed.itertuples()) + ".", "")
     write_text_atomic(result / ENSEMBLE_MD, outputs.markdown(
         scenario, ensemble, scores=SCORES, criterion=CRITERION, notes=notes) + "\n")
     (result / FIGURES).mkdir(exist_ok=True)
