@@ -58,9 +58,11 @@ class FlownSchedule:
     def __init__(self, n_sat: int, nominal_m2: float):
         self.nominal_m2 = nominal_m2
         self.runs: list[list[tuple[float, float]]] = [[] for _ in range(n_sat)]
+        self._profiles: list[AreaProfile] | None = None  # until the next command
 
     def command(self, from_s: float, breaks_abs_s: np.ndarray, areas_m2: np.ndarray) -> None:
         """From `from_s` on, area `areas_m2[i, k]` on [breaks[k], breaks[k+1]), nominal after."""
+        self._profiles = None
         for i, runs in enumerate(self.runs):
             kept = [r for r in runs if r[0] < from_s]
             k = int(np.searchsorted(breaks_abs_s, from_s, side="right")) - 1
@@ -72,7 +74,10 @@ class FlownSchedule:
             self.runs[i] = kept + [r for r in new if r[0] >= from_s]
 
     def profiles(self) -> list[AreaProfile]:
-        """`AreaProfile`s: one switch per real change of area, as the replay's."""
+        """`AreaProfile`s: one switch per real change of area, as the replay's (kept until the
+        next command: the estimators ask for the areas ~150 times a replan)."""
+        if self._profiles is not None:
+            return self._profiles
         out = []
         for runs in self.runs:
             by_start = dict(runs)  # a later command at the same instant wins
@@ -83,6 +88,7 @@ class FlownSchedule:
                     switch.append(start)
                     areas.append(current)
             out.append(AreaProfile(self.nominal_m2, tuple(switch), tuple(areas)))
+        self._profiles = out
         return out
 
     def area_at(self, t_s) -> np.ndarray:

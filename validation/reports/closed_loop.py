@@ -24,7 +24,7 @@ from ..runs.comparison import ring_spacings_deg, successive_separations_deg
 from ..runs.metrics import wide
 
 DAY_S = 86400.0
-STUDIES = ("closed_loop_li_mason_n5", "closed_loop_sin_2017_n5")
+STUDIES = ("closed_loop_li_mason_n5", "closed_loop_sin_2017_n5", "closed_loop_sin_2017_n105")
 
 
 def _series(trajectory, ring):
@@ -266,9 +266,27 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   f"{sin['max_drift_deg_day']:.3f} deg/day over {sin['drift_over']}, is not a target "
                   "of the issue's; the last replans before the truth's end are infeasible (too few "
                   "days left for 0.1 deg), so the last plan flies on."]
-    lines += ["- N = 105 was not run (7,455 satellite-days per run on a shared 2-core machine); the "
-              "replan cost at N = 105 is in bench_replan.md.", ""]
-    return lines
+    big = by.get(("closed_loop_sin_2017_n105", "closed loop"))
+    big_open = by.get(("closed_loop_sin_2017_n105", "open loop"))
+    if big and big_open:
+        lines += [f"- Sin 2017 N = 105, NRLMSISE-00 2018 (spacing tolerance 0.5 deg: the paper's "
+                  "0.1 deg cannot be met at N = 105 in 71 days): the 71-day ring is proven "
+                  f"infeasible from the first replan; {big['infeasible_verdicts']} verdicts in all "
+                  f"moved the target date to day {big['horizon_end_days']:g}, and the ring ends "
+                  f"within {big['max_error_deg']:.2f} deg of its {big['target_deg']:.2f} deg "
+                  f"spacing (target 1: {'met' if big['max_error_deg'] <= 1 else 'missed'}), "
+                  f"drifting {big['max_drift_deg_day']:.3f} deg/day over {big['drift_over']}, "
+                  f"against {big_open['max_error_deg']:.1f} deg for the open-loop plan. Altitude "
+                  f"spent {big['mean_altitude_spent_km']:.2f} km (open loop "
+                  f"{big_open['mean_altitude_spent_km']:.2f} km); daily replans "
+                  f"{big['median_replan_s']:.2f} s median, {big['max_replan_s']:.2f} s max, the "
+                  "infeasibility bisections included (bench_closed_loop_n105.md: CPU per replan). "
+                  "Verdicts late in the run that find no feasible horizon within the truth's 150 "
+                  "days leave the last plan flying."]
+    else:
+        lines += ["- N = 105 was not run (7,455 satellite-days per run on a shared 2-core "
+                  "machine); the replan cost at N = 105 is in bench_replan.md."]
+    return lines + [""]
 
 
 def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -> pd.DataFrame:
