@@ -22,7 +22,7 @@ def test_the_n105_closed_loop_validates_and_writes_nothing(tmp_path, capsys, ore
 
 def test_the_n105_truth_covers_the_shortest_feasible_horizon_in_2018_air():
     # The N = 5 loop estimated 2018's air at 0.26-0.40x the planner's Harris-Priester minimum
-    # (reports/closed_loop/replans_closed_loop_sin_2017_n5.csv). Differential drag scales with
+    # (reports/closed_loop/replans_closed_loop_sin_2017_n5.csv.gz). Differential drag scales with
     # the density, so at 0.26x the paper's 71 days cannot spread 105 satellites; the LP's own
     # verdicts (bisection) must find a horizon the truth still covers.
     from validation.config.scenario import load_scenario

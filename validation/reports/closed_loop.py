@@ -24,6 +24,7 @@ from ..runs.comparison import ring_spacings_deg, successive_separations_deg
 from ..runs.metrics import wide
 
 DAY_S = 86400.0
+REPLANS_CSV = "replans_{name}.csv.gz"
 STUDIES = ("closed_loop_li_mason_n5", "closed_loop_sin_2017_n5", "closed_loop_sin_2017_n105")
 
 
@@ -135,7 +136,7 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
 def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members: int | None = None,
                 runs: Path = Path("runs")) -> list[dict]:
     """Run one study and write its measured pieces at once: results_<name>.json (its rows),
-    replans_<name>.csv (every replan: snapshot, scale, verdict, plan), fig_<name>.png. With
+    replans_<name>.csv.gz (every replan: snapshot, scale, verdict, plan), fig_<name>.png. With
     `members`, also its `members`-member ensemble (`ensemble_rows`)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -146,7 +147,10 @@ def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members
     for col in ("snapshot_along_track_rad", "snapshot_sma_m", "snapshot_area_m2",
                 "navigation_error_m", "plan_breaks_s"):
         replans[col] = replans[col].map(json.dumps)
-    replans.to_csv(out / f"replans_{name}.csv", index=False)
+    # gzip (N = 105: 10 MB of per-satellite lists as text, 1.1 MB packed), mtime 0 so that
+    # the same replans give the same bytes
+    replans.to_csv(out / REPLANS_CSV.format(name=name), index=False,
+                   compression={"method": "gzip", "mtime": 0})
     _figure(out / f"fig_{name}.png", name, study["runs"], study["target"], study["ring"],
             closed.replans)
     verdicts = closed.replans[closed.replans["status"] != "planned"]
@@ -182,7 +186,7 @@ def planned_drop_km(path: Path) -> float:
 def _fix_scatter_m(out: Path, name: str = "closed_loop_sin_2017_n5") -> float:
     """Median scatter (m) of the daily navigation fixes' mean semi-major axes about a smooth
     decay: |second difference| / sqrt(6) (white scatter of sigma gives variance 6 sigma^2)."""
-    path = Path(out) / f"replans_{name}.csv"
+    path = Path(out) / REPLANS_CSV.format(name=name)
     if not path.is_file():
         return float("nan")
     sma = np.array([json.loads(x) for x in pd.read_csv(path)["snapshot_sma_m"]])
