@@ -139,16 +139,18 @@ class DragEstimate:
     authority: np.ndarray
     per_satellite: bool = False
 
-    def rate(self, planner, sma_reference_m: float, nominal_m2: float):
-        """The believed decay rate (t, a (n, m), area (n, m)) -> (n, m) m/s."""
+    def decay_rate_m_s(self, planner, offset_m, area_m2, nominal_m2: float):
+        """The believed da/dt (n, m) m/s at semi-major-axis offsets and areas (n, m)."""
         if not self.per_satellite:
-            return lambda t, a, area: self.scale * planner.decay_rate_m_s(a - sma_reference_m, area)
+            return self.scale * planner.decay_rate_m_s(offset_m, area_m2)
+        base = planner.decay_rate_m_s(offset_m, np.full_like(area_m2, nominal_m2))
+        extra = planner.decay_rate_m_s(offset_m, area_m2) - base
+        return self.scale * self.low[:, None] * (base + self.authority[:, None] * extra)
 
-        def rate(t, a, area):
-            base = planner.decay_rate_m_s(a - sma_reference_m, np.full_like(area, nominal_m2))
-            extra = planner.decay_rate_m_s(a - sma_reference_m, area) - base
-            return self.scale * self.low[:, None] * (base + self.authority[:, None] * extra)
-        return rate
+    def rate(self, planner, sma_reference_m: float, nominal_m2: float):
+        """`decay_rate_m_s` as `estimate.predicted_decay_m` takes it: (t, a, area) -> m/s."""
+        return lambda t, a, area: self.decay_rate_m_s(planner, a - sma_reference_m, area,
+                                                      nominal_m2)
 
     def snapshot(self, snap):
         """`snap` carrying the per-satellite factors (unchanged without them)."""
@@ -157,13 +159,21 @@ class DragEstimate:
         return replace(snap, drag_low=self.low, drag_authority=self.authority)
 
 
-def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, sma_ref: float,
-                   t_s: float, previous: float) -> float:
+def _fix_window(est: EstimatedDensity, fixes, t_s: float):
+    """The fixes of the estimate's trailing window as (times (K,), sma (n, K)); None while
+    less than `minimum_days` of decay has been seen."""
     window = [(t, a) for t, a in fixes if t >= t_s - est.window_days * DAY_S - 1e-6]
     if len(window) < 2 or window[-1][0] - window[0][0] < est.minimum_days * DAY_S - 1e-6:
+        return None
+    return np.array([t for t, _ in window]), np.column_stack([a for _, a in window])
+
+
+def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, sma_ref: float,
+                   t_s: float, previous: float) -> float:
+    window = _fix_window(est, fixes, t_s)
+    if window is None:
         return previous
-    times = np.array([t for t, _ in window])
-    sma = np.column_stack([a for _, a in window])
+    times, sma = window
     pred = predicted_decay_m(times, sma, schedule.area_at, lambda t, a, area: rate(a - sma_ref, area))
     scale = fit_density_scale(sma, pred)
     if not (math.isfinite(scale) and SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]):
@@ -180,15 +190,11 @@ def _drag_estimate(est: EstimatedDensity, fixes, schedule: FlownSchedule, planne
     change, the air does: a window of a few days cannot tell a satellite's low-drag decay from
     a high-drag duty it flew every day alike, the whole history (its early, long manoeuvres)
     can. A fit that fails keeps the previous value."""
-    window = [(t, a) for t, a in fixes if t >= t_s - est.window_days * DAY_S - 1e-6]
-    if len(window) < 2 or window[-1][0] - window[0][0] < est.minimum_days * DAY_S - 1e-6:
+    if _fix_window(est, fixes, t_s) is None:
         return previous
-    unscaled = replace(previous, scale=1.0).rate(planner, sma_ref, schedule.nominal_m2)
-    times = np.array([t for t, _ in window])
-    sma = np.column_stack([a for _, a in window])
-    scale = fit_density_scale(sma, predicted_decay_m(times, sma, schedule.area_at, unscaled))
-    if not (math.isfinite(scale) and SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]):
-        scale = previous.scale
+    unscaled = replace(previous, scale=1.0)
+    scale = _density_scale(est, fixes, schedule, lambda offset, area: unscaled.decay_rate_m_s(
+        planner, offset, area, schedule.nominal_m2), sma_ref, t_s, previous.scale)
     days = np.array([t for t, _ in scales] + [t_s])
     values = np.array([s for _, s in scales] + [scale])
     scale_at = lambda t: values[np.minimum(np.searchsorted(days, t, side="left"), days.size - 1)]  # noqa: E731

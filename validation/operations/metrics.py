@@ -9,8 +9,8 @@ nominal area, each separation is free: satellites whose C_D differ decay apart a
 rate, so the separation is a parabola, and its slope at the horizon end (a quadratic fitted to
 the day's samples) is the drift the loop left. The change over that day is kept beside it
 (`max_free_drift_deg_day`): it adds what the C_D spread does once the loop stops (with C_D
-+-10 %, up to ~0.07 deg/day at 400 km in 2014), which no plan that ends at the horizon controls. The tolerance
-is the scenario's `comparison.tolerance_deg` (default 0.5 deg, the issue's Li & Mason number;
++-10 %, up to ~0.07 deg/day at 400 km in 2014), which no plan that ends at the horizon
+controls. The tolerance is the scenario's `comparison.tolerance_deg` (default 0.5 deg, the issue's Li & Mason number;
 the Sin 2017 ensemble scenario sets the issue's 1 deg).
 """
 
@@ -45,8 +45,8 @@ def phasing_metrics(trajectory: pd.DataFrame, target_deg: float, ring: bool, end
         values = ring_spacings_deg(values)
     at = lambda s: values[int(np.argmin(np.abs(t - s)))]  # noqa: E731
     final = at(end_s)
-    # drift: over the day after the horizon when the truth flies on (nominal area, free drift),
-    # else over the horizon's last day (which still holds the last day's manoeuvres)
+    # drift: the slope at the horizon end of the free day after it when the truth flies on
+    # (nominal area), else the change over the horizon's last day (with its manoeuvres)
     after = t[-1] >= end_s + DAY_S - 1e-6
     if after:
         free = at(end_s + DAY_S) - final
