@@ -116,6 +116,26 @@ def test_orbit_determination_over_a_window_resolves_the_semi_major_axis_and_its_
     assert np.all(np.abs(snap.sma_m - (truth[-1] - np.array([0.0, 100.0]))) < 8.0)
 
 
+def test_a_non_finite_fix_is_left_out_of_its_own_satellite_only():
+    """A NaN fix (a mean-element conversion that did not converge) drops out of its satellite's
+    line: that satellite's estimate equals the fit over its other fixes, the other satellite's
+    is unchanged, and a satellite with a single finite fix gets NaN rather than a guess."""
+    t = np.arange(0.0, DAY + 1, 3600.0)
+    model = -5.0 / 3600.0 * t
+    rng = np.random.default_rng(3)
+    fixes = 6.778e6 + model + rng.normal(0.0, 10.0, (2, t.size))
+    clean = fit_sma_m(t, fixes, np.vstack([model, model]))
+    holed = fixes.copy()
+    holed[0, 5] = np.nan
+    value = fit_sma_m(t, holed, np.vstack([model, model]))
+    keep = np.isfinite(holed[0])
+    alone = fit_sma_m(t[keep], fixes[:1, keep], model[None, keep])
+    assert value[1] == clean[1] and np.isfinite(value[0])
+    assert abs(value[0] - alone[0]) < 1e-6 and value[0] != clean[0]
+    holed[1, 1:] = np.nan
+    assert np.isnan(fit_sma_m(t, holed, np.vstack([model, model]))[1])
+
+
 def test_operations_refuse_a_latency_past_the_next_replan_and_loose_types():
     with pytest.raises(ValueError, match="latency_h"):
         Operations(replan_every_days=1, latency_h=24)

@@ -103,7 +103,18 @@ def fit_sma_m(times_s, sma_m, model_decay_m, return_rate: bool = False):
         return (last, np.full(a.shape[0], np.nan)) if return_rate else last
     x = t - t[-1]
     design = np.column_stack([np.ones_like(x), x])
-    coef, *_ = np.linalg.lstsq(design, (a - p).T, rcond=None)
+    residual = a - p
+    finite = np.isfinite(residual)
+    if finite.all():
+        coef, *_ = np.linalg.lstsq(design, residual.T, rcond=None)
+    else:
+        # a fix whose mean elements did not converge is left out of its satellite's line
+        # alone; a satellite with fewer than two finite fixes gets NaN (no line to fit)
+        coef = np.full((2, a.shape[0]), np.nan)
+        for i in range(a.shape[0]):
+            keep = finite[i]
+            if keep.sum() >= 2:
+                coef[:, i] = np.linalg.lstsq(design[keep], residual[i, keep], rcond=None)[0]
     value = coef[0] + p[:, -1]
     if not return_rate:
         return value
