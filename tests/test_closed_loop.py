@@ -237,6 +237,26 @@ def test_an_infeasible_ring_moves_the_target_date_and_the_loop_reaches_it():
     assert np.degrees(np.max(np.abs(final))) < 0.15
 
 
+def test_an_infeasible_early_arrival_uses_the_margin_and_keeps_the_target_date():
+    """The truth's air is 0.7x the planner's: the ring is out of reach 5 days early (the margin)
+    but not by day 71 itself. The loop keeps the verdict, flies the shortest feasible plan, and
+    the date holds (it moved past 71 before: the margin was added after the shortest horizon);
+    the ring closes by day 71."""
+    from validation.config.operations import EstimatedDensity
+    from validation.planners.sin2017.model import spacing_error_rad
+
+    scenario, truth = _three_on_the_model(80, 0.7)
+    ops = Operations(replan_every_days=2, arrival_margin_days=5,
+                     density=EstimatedDensity(kind="estimated", window_days=4, minimum_days=2))
+    rep = run_closed_loop(scenario, None, ops, truth=truth).replans
+    verdicts = rep[rep["status"] == "infeasible"]
+    assert not verdicts.empty
+    assert (verdicts["elapsed_s"] / DAY + verdicts["shortest_feasible_days"] <= 71 + 1e-9).all()
+    assert (rep["horizon_end_days"] == 71).all()
+    final = spacing_error_rad(truth.dtheta[71])
+    assert np.degrees(np.max(np.abs(final))) < 0.15
+
+
 def test_per_satellite_drag_factors_are_recovered_from_each_satellites_decay():
     """a_i = c_i + alpha_i N_i + beta_i E_i with known factors and 1 m of noise per fix: the fit
     recovers each alpha and beta; a satellite that flew no high drag keeps its previous

@@ -19,7 +19,11 @@ horizon than the paper's.
 With an arrival margin the planner is asked to arrive that long before the horizon end (the
 target date does not move): a big last manoeuvre, flown with what the planner's model misses
 of the air and the satellites, would leave its error as drift; arriving early leaves the last
-days small corrections. Through the margin (the last replans) it plans to the horizon end.
+days small corrections. Through the margin (the last replans) it plans to the horizon end. The
+margin is a wish and the target date the requirement: when the early arrival is proven
+infeasible but the shortest feasible horizon still ends by the target date, the loop flies that
+plan (the verdict is kept), later replans aim at that arrival, and the date holds; only a
+shortest horizon past the date moves it (with the margin after it again).
 
 With a latency the planner still plans from its navigation instant t_j (the previous schedule
 flies until t_j + latency_h): the loop measures what the delay costs such a planner.
@@ -254,6 +258,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     duration_s = scenario.duration_days * DAY_S
     end_s = duration_s if stop_after_s is None else min(float(stop_after_s), duration_s)
     horizon_end_s = horizon_days(scenario) * DAY_S
+    arrive_s = horizon_end_s - margin_s  # what the planner is asked for (module docstring)
     planner = planner or replanner(scenario)
     truth = truth or FleetTruth(scenario, densities[case], threads, base)
     nav = NavigationModel.from_block(operations.navigation)
@@ -287,13 +292,16 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
                 truth.sma_reference_m, t_s, belief.scale))
         scale = belief.scale
         remaining = horizon_end_s - t_s
-        early = remaining - margin_s >= cadence_s - 1e-6 and margin_s > 0
-        asked = remaining - margin_s if early else remaining
+        early = arrive_s - t_s >= cadence_s - 1e-6 and arrive_s < horizon_end_s - 1e-6
+        asked = arrive_s - t_s if early else remaining
         result, shortest = replan_or_shortest(planner, snap, asked, scale, previous,
                                               duration_s - t_s)
         status, applied = result.status, result
         if not result.feasible and shortest is not None:
-            horizon_end_s = t_s + shortest + (margin_s if early else 0.0)
+            if not (early and t_s + shortest <= horizon_end_s + 1e-6):
+                # the date itself is out of reach: it moves, the margin after it again
+                horizon_end_s = t_s + shortest + (margin_s if early else 0.0)
+            arrive_s = t_s + shortest if early else horizon_end_s - margin_s
             applied = planner.replan(snap, shortest, scale, previous)
         command_s = t_s + latency_s
         if applied.feasible:
