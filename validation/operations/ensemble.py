@@ -265,6 +265,43 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
         return staging.commit(CLOSED_LOOP_ENSEMBLE_WRITTEN)
 
 
+def rerun_members(scenario: Scenario, base: Path, members: list[int], *,
+                  threads: int = 2) -> pd.DataFrame:
+    """Members `members` of `scenario`'s ensemble flown again, nothing written: one row per
+    member and density case (the draws, `metrics.loop_scores` or the truth's failure), in
+    member order. Member m has the draws and navigation seed it has in the whole ensemble, so
+    a scenario that changes only its `operations` asks what those members would have done
+    under other operations (`reports.closed_loop.what_if`)."""
+    block = monte_carlo_block(scenario, "operations.loop.run_closed_loop")
+    planner = check_closed_loop(scenario, base)
+    n_sat = len(scenario.fleet.members())
+    if hasattr(planner, "paper_plan"):
+        planner.paper_plan(n_sat)  # as run_closed_loop_ensemble: the same bits per member
+    cases = [d.label for d in scenario.truth.density]
+    tolerance = scenario.comparison.tolerance_deg
+    rows: dict[int, list[dict]] = {}
+
+    def member(m: int) -> None:
+        draw = sample_member(block, m, n_sat, scenario.duration_days)
+        seed = member_navigation_seed(scenario.operations.navigation.seed, m)
+        out = []
+        for case in cases:
+            head = {"member": m, "case": case, **member_columns(draw)}
+            try:
+                res = member_loop(scenario, base, case, draw, navigation_seed=seed,
+                                  planner=copy.copy(planner))
+                out.append({**head, **loop_scores(res, tolerance), "failure": ""})
+            except Exception as exc:
+                failure = _truth_failure(exc)
+                if failure is None:
+                    raise
+                out.append({**head, "on_target": False, "failure": failure})
+        rows[m] = out
+
+    _run_members(sorted(set(int(m) for m in members)), member, threads)
+    return pd.DataFrame([r for m in sorted(rows) for r in rows[m]])
+
+
 def _run_members(todo: list[int], member: Callable[[int], None], workers: int) -> None:
     with worker_pool(workers, "dragval-loop") as pool:
         for future in [pool.submit(member, m) for m in todo]:
@@ -313,5 +350,5 @@ def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: di
     })
 
 
-__all__ = ["run_closed_loop_ensemble", "member_loop", "member_navigation_seed", "member_columns",
-           "SCORES", "CRITERION"]
+__all__ = ["run_closed_loop_ensemble", "rerun_members", "member_loop", "member_navigation_seed",
+           "member_columns", "SCORES", "CRITERION"]
