@@ -203,12 +203,16 @@ def test_an_interrupted_closed_loop_ensemble_resumes_with_only_its_unfinished_me
     assert not (tmp_path / "cl_tiny.partial").exists()
 
 
-def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path):
+def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path, monkeypatch):
     """`dragval tables closed-loop --members N`'s code path on the tiny study: its ensemble's
-    row beside the open and closed loops, P(criterion) as the ensemble's members have it."""
+    row beside the open and closed loops (and the closed loop with a 6 h command latency),
+    P(criterion) as the ensemble's members have it."""
     import yaml
 
+    from validation.reports import closed_loop
     from validation.reports.closed_loop import write_closed_loop_report
+
+    monkeypatch.setattr(closed_loop, "LATENCY_H", {"cl_tiny": 6.0})
 
     scenarios = tmp_path / "scenarios"
     scenarios.mkdir()
@@ -217,15 +221,18 @@ def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path)
         {**TINY, "name": "cl_tiny_ensemble", "monte_carlo": BLOCK}))
     table = write_closed_loop_report(scenarios, tmp_path / "report", threads=2,
                                      studies=("cl_tiny",), members=2, runs=tmp_path / "runs")
-    assert list(table["run"]) == ["open loop", "closed loop", "closed loop, 2 members"]
+    assert list(table["run"]) == ["open loop", "closed loop", "closed loop, latency 6 h",
+                                  "closed loop, 2 members"]
+    late, prompt = table.iloc[2], table.iloc[1]
+    assert late["replans"] == prompt["replans"] and late["max_error_deg"] != prompt["max_error_deg"]
     members = pd.read_parquet(tmp_path / "runs" / "closed_loop" / "cl_tiny_ensemble" /
                               "ensemble.parquet")
-    row = table.iloc[2]
+    row = table.iloc[3]
     assert row["members"] == 2 and row["p_on_target"] == members["on_target"].mean()
     assert row["max_error_deg"] == np.percentile(members["max_error_deg"], 50,
                                                  method="inverted_cdf")
     assert "closed loop, 2 members" in (tmp_path / "report" / "README.md").read_text()
-    assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 3
+    assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 4
     # what would make it work: the off-target members (and on-target ones as a check) flown
     # again twice a day, each beside its ensemble scores
     what_if = json.loads((tmp_path / "report" / "results_cl_tiny.json").read_text())["what_if"]

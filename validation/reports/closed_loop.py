@@ -41,7 +41,7 @@ def _figure(path: Path, title: str, runs: dict, target_deg: float, ring: bool, r
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
-    for (label, res), style in zip(runs.items(), ("--", "-")):
+    for (label, res), style in zip(runs.items(), ("--", "-", ":")):
         days, values = _series(res.trajectory, ring)
         for i in range(values.shape[1]):
             axes[0].plot(days, values[:, i], style, lw=1, color=f"C{i}",
@@ -57,8 +57,18 @@ def _figure(path: Path, title: str, runs: dict, target_deg: float, ring: bool, r
     plt.close(fig)
 
 
-def run_study(path: Path, threads: int = 2) -> dict:
-    """Open and closed loop of one closed-loop scenario: rows, result objects and wall times."""
+# A command latency: a new schedule applies from the next contact, here 6 h after its fix
+# (Planet's Doves had a few ground contacts a day). Studies listed fly the closed loop so too.
+LATENCY_H = {"closed_loop_li_mason_n5": 6.0}
+
+
+def _latency_label(hours: float) -> str:
+    return f"closed loop, latency {hours:g} h"
+
+
+def run_study(path: Path, threads: int = 2, latency_only: bool = False) -> dict:
+    """Open and closed loop of one closed-loop scenario (and the closed loop with its LATENCY_H,
+    if listed; `latency_only`: that run alone): rows, result objects and wall times."""
     from ..operations.loop import load_closed_loop, run_closed_loop
     from ..planners.replan import replanner
 
@@ -69,7 +79,13 @@ def run_study(path: Path, threads: int = 2) -> dict:
     horizon_s = (scenario.planner.horizon_days or scenario.duration_days) * DAY_S
     runs, rows = {}, []
     open_ops = Operations(replan_every_days=scenario.duration_days)
-    for label, ops in (("open loop", open_ops), ("closed loop", operations)):
+    flights = [("open loop", open_ops), ("closed loop", operations)]
+    if scenario.name in LATENCY_H:
+        hours = LATENCY_H[scenario.name]
+        flights.append((_latency_label(hours), operations.model_copy(update={"latency_h": hours})))
+    if latency_only:
+        flights = flights[2:]
+    for label, ops in flights:
         t0, c0 = time.perf_counter(), time.process_time()
         res = run_closed_loop(scenario, base, ops, case, threads=threads, planner=planner)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
@@ -309,6 +325,16 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path,
                       "NRLMSISE-00 in February-April 2014 is 1.7-2.7x that (the estimated scale), so "
                       "any plan flown in it, open or closed, spends about twice the predicted "
                       "altitude: the like-for-like comparison is with the open-loop replay."]
+        lat = by.get(("closed_loop_li_mason_n5", _latency_label(LATENCY_H["closed_loop_li_mason_n5"])))
+        if lat:
+            lines += [f"  With a {LATENCY_H['closed_loop_li_mason_n5']:g} h command latency (each "
+                      "schedule applies that long after the fix it was planned from, the previous "
+                      "one flying meanwhile; the planner does not predict its state over the "
+                      f"delay): {lat['max_error_deg']:.3f} deg at day {lat['horizon_end_days']:g}, "
+                      f"drifting {lat['max_drift_deg_day']:.3f} deg/day "
+                      f"({'on' if lat['on_target'] else 'off'} target), altitude spent "
+                      f"{lat['mean_altitude_spent_km']:.2f} km, {lat['infeasible_verdicts']} "
+                      "infeasible verdicts."]
         a_m = 6378137.0 + 400e3
         dn_da = 1.5 * np.sqrt(3.986004418e14 / a_m**3) / a_m  # |dn/da|, rad/s per m
         da_m = np.radians(lm["max_drift_deg_day"]) / DAY_S / dn_da
