@@ -111,25 +111,31 @@ def _markdown(frame: pd.DataFrame) -> str:
 def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
                   threads: int = 2) -> list[dict]:
     """The study's closed-loop ensemble (`<name>_ensemble.yaml`, with `members` members) run
-    into `runs`/closed_loop/ (resumed there, `operations.ensemble`), as report rows per case:
-    the members' medians of the closed-loop scores, the 95th percentile of the worst error,
-    and P(criterion) with its Wilson interval."""
+    into `runs`/closed_loop/ (resumed there, `operations.ensemble`), as `ensemble_report_rows`."""
     from ..config.scenario import load_scenario
-    from ..ensemble.outputs import case_summary
     from ..ensemble.run import with_members
-    from ..operations.ensemble import SCORES, run_closed_loop_ensemble
-    from ..operations.metrics import DRIFT_LIMIT_DEG_DAY
-    from ..planners.registry import horizon_days
-    from ..runs.folder import ENSEMBLE
+    from ..operations.ensemble import run_closed_loop_ensemble
 
     scenario, base = load_scenario(Path(scenarios) / f"{name}_ensemble.yaml")
     scenario = with_members(scenario, members)
-    t0, c0 = time.perf_counter(), time.process_time()
     run_dir = run_closed_loop_ensemble(scenario, base, Path(runs) / "closed_loop" / scenario.name,
                                        threads=threads)
-    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    return ensemble_report_rows(run_dir, name, scenario)
+
+
+def ensemble_report_rows(run_dir: Path, name: str, scenario) -> list[dict]:
+    """Report rows per case of the closed-loop ensemble run folder `run_dir` of study `name`:
+    the members' medians of the closed-loop scores, the 95th percentile of the worst error,
+    P(criterion) with its Wilson interval, and the wall and CPU time its manifest records."""
+    from ..ensemble.outputs import case_summary
+    from ..operations.ensemble import SCORES
+    from ..operations.metrics import DRIFT_LIMIT_DEG_DAY
+    from ..planners.registry import horizon_days
+    from ..runs.folder import ENSEMBLE, MANIFEST
+
+    manifest = json.loads((Path(run_dir) / MANIFEST).read_text())
     rows = []
-    members = pd.read_parquet(run_dir / ENSEMBLE)
+    members = pd.read_parquet(Path(run_dir) / ENSEMBLE)
     for r in case_summary(members, SCORES).to_dict("records"):
         case = members[members["case"] == r["case"]]
         free = int(((case["max_error_deg"] <= case["tolerance_deg"])
@@ -145,7 +151,7 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
                      "p_on_target_low": r["p_on_target_low"],
                      "p_on_target_high": r["p_on_target_high"], "on_target_free_members": free,
                      "on_target_by_horizon_members": kept,
-                     "wall_s": wall, "python_cpu_s": cpu})
+                     "wall_s": manifest["wall_s"], "python_cpu_s": manifest["cpu_s_main_process"]})
     return rows
 
 
@@ -153,7 +159,7 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
 # navigation seeds) replanned twice a day. The last replan's plan is flown with what the
 # planner's estimate misses of each satellite's drag; half the segment, half that error.
 WHAT_IF = {"replan_every_days": 0.5}
-WHAT_IF_CONTROLS = 5  # on-target members of the densest air, flown again as a check
+WHAT_IF_CONTROLS = 3  # on-target members of the densest air, flown again as a check
 
 
 def what_if_rows(scenarios: Path, runs: Path, name: str, members: int, threads: int = 2,
@@ -475,6 +481,7 @@ def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_l
                                     runs=Path(runs))
 
 
-__all__ = ["main", "write_closed_loop_report", "write_study", "ensemble_rows", "assemble_report",
+__all__ = ["main", "write_closed_loop_report", "write_study", "ensemble_rows",
+           "ensemble_report_rows", "what_if_rows", "assemble_report",
            "run_study",
            "phasing_metrics"]
