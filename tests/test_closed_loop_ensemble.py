@@ -167,8 +167,8 @@ def test_one_or_two_threads_give_the_same_closed_loop_ensemble_bytes(reference, 
 
 def test_a_member_flown_again_is_its_ensemble_row(reference, tmp_path):
     """`rerun_members` gives member 2 the draws and navigation seed it had in the ensemble:
-    with the same operations its scores are the ensemble's to the bit (what `what_if_rows`
-    relies on when it changes only the operations)."""
+    with the same operations its scores are the ensemble's to the bit (what
+    benchmarks/closed_loop_oracle.py relies on when it changes only the operations)."""
     from validation.operations.ensemble import rerun_members
 
     again = rerun_members(tiny(BLOCK), tmp_path, [2], threads=1)
@@ -233,16 +233,6 @@ def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path,
                                                  method="inverted_cdf")
     assert "closed loop, 2 members" in (tmp_path / "report" / "README.md").read_text()
     assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 4
-    # what would make it work: the off-target members (and on-target ones as a check) flown
-    # again twice a day, each beside its ensemble scores
-    what_if = json.loads((tmp_path / "report" / "results_cl_tiny.json").read_text())["what_if"]
-    assert what_if["update"] == {"replan_every_days": 0.5}
-    assert sorted(r["member"] for r in what_if["rows"]) == [0, 1]  # 2 members: all are chosen
-    for r in what_if["rows"]:
-        was = members.set_index("member").loc[r["member"]]
-        assert r["on_target_ensemble"] == bool(was["on_target"])
-        assert r["max_drift_deg_day_ensemble"] == was["max_drift_deg_day"]
-        assert r["max_drift_deg_day"] != was["max_drift_deg_day"]  # flown otherwise
 
 
 def test_a_member_whose_truth_fails_is_kept_off_target_and_the_ensemble_goes_on(

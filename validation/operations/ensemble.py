@@ -271,7 +271,7 @@ def rerun_members(scenario: Scenario, base: Path, members: list[int], *,
     member and density case (the draws, `metrics.loop_scores` or the truth's failure), in
     member order. Member m has the draws and navigation seed it has in the whole ensemble, so
     a scenario that changes only its `operations` asks what those members would have done
-    under other operations (`reports.closed_loop.what_if`)."""
+    under other operations (benchmarks/closed_loop_oracle.py)."""
     block = monte_carlo_block(scenario, "operations.loop.run_closed_loop")
     planner = check_closed_loop(scenario, base)
     n_sat = len(scenario.fleet.members())

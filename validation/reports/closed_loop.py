@@ -155,55 +155,6 @@ def ensemble_report_rows(run_dir: Path, name: str, scenario) -> list[dict]:
     return rows
 
 
-# What would make the off-target members work: the same members (the same draws and
-# navigation seeds) replanned twice a day. The last replan's plan is flown with what the
-# planner's estimate misses of each satellite's drag; half the segment, half that error.
-WHAT_IF = {"replan_every_days": 0.5}
-WHAT_IF_CONTROLS = 3  # on-target members of the densest air, flown again as a check
-
-
-def what_if_rows(scenarios: Path, runs: Path, name: str, members: int, threads: int = 2,
-                 update: dict | None = None) -> dict:
-    """The study's ensemble members off target (from its run folder in `runs`/closed_loop/, run
-    by `ensemble_rows`), and the WHAT_IF_CONTROLS on-target members of the densest air, flown
-    again with `operations` updated by `update` (default WHAT_IF): {"update", "rows"}, a row per
-    member and case with its scores in the ensemble and under the update."""
-    from ..config.scenario import load_scenario
-    from ..ensemble.run import with_members
-    from ..operations.ensemble import rerun_members
-    from ..runs.folder import ENSEMBLE
-
-    update = dict(WHAT_IF if update is None else update)
-    scenario, base = load_scenario(Path(scenarios) / f"{name}_ensemble.yaml")
-    scenario = with_members(scenario, members)
-    done = pd.read_parquet(Path(runs) / "closed_loop" / scenario.name / ENSEMBLE)
-    off = done[~done["on_target"]]
-    controls = done[done["on_target"]].nlargest(WHAT_IF_CONTROLS, "density_scale")
-    chosen = sorted(set(off["member"]) | set(controls["member"]))
-    ops = scenario.operations.model_copy(update=update)
-    again = rerun_members(scenario.model_copy(update={"operations": ops}), base, chosen,
-                          threads=threads)
-    keep = ["max_error_deg", "max_drift_deg_day", "horizon_end_days", "on_target", "failure"]
-    before = done.set_index(["member", "case"])
-    rows = []
-    for r in again.to_dict("records"):
-        was = before.loc[(r["member"], r["case"])]
-        rows.append({"member": int(r["member"]), "case": r["case"],
-                     "density_scale": float(was["density_scale"]),
-                     **{f"{k}_ensemble": _plain(was.get(k)) for k in keep},
-                     **{k: _plain(r.get(k)) for k in keep}})
-    return {"update": update, "rows": rows}
-
-
-def _plain(value):
-    """A JSON-ready scalar (numpy and NaN-safe)."""
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, (int, float, np.integer, np.floating)):
-        return float(value) if np.isfinite(value) else None
-    return None if value is None else str(value)
-
-
 def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members: int | None = None,
                 runs: Path = Path("runs")) -> list[dict]:
     """Run one study and write its measured pieces at once: results_<name>.json (its rows),
@@ -225,12 +176,10 @@ def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members
     _figure(out / f"fig_{name}.png", name, study["runs"], study["target"], study["ring"],
             closed.replans)
     verdicts = closed.replans[closed.replans["status"] != "planned"]
-    summary = {}
     if members is not None:
         study["rows"] += ensemble_rows(scenarios, runs, name, members, threads)
-        summary["what_if"] = what_if_rows(scenarios, runs, name, members, threads)
-    summary.update({"rows": study["rows"], "description": study["scenario"].description.strip(),
-                    "verdicts": int(len(verdicts)), "wall_s": time.perf_counter() - started})
+    summary = {"rows": study["rows"], "description": study["scenario"].description.strip(),
+               "verdicts": int(len(verdicts)), "wall_s": time.perf_counter() - started}
     if not verdicts.empty:
         summary["first_verdict"] = {"day": float(verdicts["elapsed_s"].iloc[0] / DAY_S),
                                     "reason": str(verdicts["reason"].iloc[0]),
@@ -275,41 +224,8 @@ def _fit_window_h(scenarios: Path | None, name: str) -> float:
     return load_closed_loop(Path(scenarios) / f"{name}.yaml")[2].navigation.fit_window_h
 
 
-def _what_if_line(what_if: dict | None) -> str:
-    """The ensemble's off-target members (and the densest on-target ones, as a check) under
-    `what_if_rows`' update, one sentence."""
-    if not what_if or not what_if["rows"]:
-        return ""
-    rows = what_if["rows"]
-    update = ", ".join(f"`{k}: {v:g}`" for k, v in what_if["update"].items())
-    off = [r for r in rows if not r["on_target_ensemble"]]
-    checks = [r for r in rows if r["on_target_ensemble"]]
-    fixed = [r["member"] for r in off if r["on_target"]]
-    broken = [r["member"] for r in checks if not r["on_target"]]
-    worst = max((r["max_drift_deg_day"] or float("nan")) for r in off) if off else float("nan")
-    return (f" What would make it work: the {len(off)} off-target members flown again with "
-            f"{update} (the same draws and navigation seeds): {len(fixed)} of them meet both "
-            f"(members {', '.join(map(str, fixed)) or 'none'}; the worst drift left "
-            f"{worst:.3f} deg/day), and of the {len(checks)} on-target members of the densest air "
-            f"flown so as a check, {len(checks) - len(broken)} still do.")
-
-
-def _what_if_total(what_if: dict, ens: dict) -> str:
-    """The ensemble's count under the update, if its on-target members not flown again stay
-    on target (as the densest did), one clause."""
-    rows = what_if["rows"]
-    fixed = sum(1 for r in rows if not r["on_target_ensemble"] and r["on_target"])
-    broken = sum(1 for r in rows if r["on_target_ensemble"] and not r["on_target"])
-    total = ens["on_target_members"] + fixed - broken
-    return (f" If the other on-target members stay so, {total} of {ens['members']} "
-            f"(P = {total / ens['members']:.2f}) would meet both: not measured as a whole "
-            "ensemble.")
-
-
-def _targets(rows: list[dict], scenarios: Path | None, out: Path,
-             what_if: dict | None = None) -> list[str]:
-    """The issue's numbers to reach against the measured rows, each with its verdict (and the
-    `what_if_rows` sentence of a study that has one)."""
+def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
+    """The issue's numbers to reach against the measured rows, each with its verdict."""
     by = {(r["study"], r["run"]): r for r in rows}
     lines = ["## Against the issue's targets", ""]
     lm = by.get(("closed_loop_li_mason_n5", "closed loop"))
@@ -373,9 +289,6 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path,
                       "(0.4-1), which the loop fits per satellite "
                       "(`operations.density.per_satellite`), and the planner is asked to arrive "
                       "`arrival_margin_days` early."]
-            mine = (what_if or {}).get("closed_loop_li_mason_n5")
-            if mine and mine["rows"]:
-                lines[-1] += _what_if_line(mine) + _what_if_total(mine, ens)
     sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
     if sin:
         lines += [f"- Sin 2017 N = 5, NRLMSISE-00 2018: the 71-day ring is proven infeasible in "
@@ -415,15 +328,13 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path,
 def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -> pd.DataFrame:
     """README.md and results.csv from the studies' results_<name>.json."""
     out = Path(out)
-    rows, sections, wall, what_if = [], [], 0.0, {}
+    rows, sections, wall = [], [], 0.0
     for name in studies:
         path = out / f"results_{name}.json"
         if not path.is_file():
             continue
         summary = json.loads(path.read_text())
         rows += summary["rows"]
-        if "what_if" in summary:
-            what_if[name] = summary["what_if"]
         wall += summary["wall_s"]
         first = summary.get("first_verdict")
         sections.append(f"### {name}\n\n{summary['description']}\n\n![{name}](fig_{name}.png)\n\n"
@@ -459,7 +370,7 @@ def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -
             _markdown(shown), "", "Separations at the horizon end (deg):", ""]
     text += [f"- {r['study']}, {r['run']}: {r['separations_deg']}" for r in rows
              if "separations_deg" in r]  # (an ensemble's row has its medians only)
-    text += ["", *_targets(rows, scenarios, out, what_if), *sections]
+    text += ["", *_targets(rows, scenarios, out), *sections]
     (out / "README.md").write_text("\n".join(text) + "\n")
     return table
 
@@ -482,6 +393,6 @@ def main(scenarios: Path = Path("scenarios"), out: Path = Path("reports/closed_l
 
 
 __all__ = ["main", "write_closed_loop_report", "write_study", "ensemble_rows",
-           "ensemble_report_rows", "what_if_rows", "assemble_report",
+           "ensemble_report_rows", "assemble_report",
            "run_study",
            "phasing_metrics"]
