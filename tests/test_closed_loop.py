@@ -283,6 +283,44 @@ def test_per_satellite_drag_factors_are_recovered_from_each_satellites_decay():
     assert np.array_equal(a2, b2)
 
 
+def test_the_drag_history_fit_reads_each_manoeuvre_against_its_own_days_air():
+    """Five satellites, 40 days of air that changes by sigma(ln) 0.2 from day to day, staggered
+    phasing manoeuvres and then small daily duties, 1 m of noise per fix: the joint fit of
+    every day's fleet scale and the factors recovers each C_D ratio to 0.1 % and each authority
+    to 1 %, where the factors fitted against the air one day late (what a trailing estimate
+    gives) are off by per cents and tens of per cents; a satellite that never flew high drag
+    keeps its previous authority."""
+    from validation.operations.estimate import fit_drag_factors, fit_drag_history
+
+    rng = np.random.default_rng(7)
+    n, k = 5, 40
+    air = np.exp(rng.normal(0.0, 0.2, k))
+    alpha = np.array([1.05, 0.95, 1.02, 0.91, 1.08])
+    authority = np.array([0.5, 0.9, 0.45, 0.95, 0.75])
+    d_nominal = np.full((n, k), -300.0)  # m a day at nominal area, unit scale
+    hours = np.zeros((n, k))
+    for i in range(n - 1):
+        hours[i, 2 * i:2 * i + 3] = 20.0 - 3 * i
+    hours[:n - 1, 12:] = rng.uniform(0.0, 3.0, (n - 1, k - 12))  # the last: never high
+    d_excess = -5.06 * 300.0 * hours / 24.0
+    decay = air * (alpha[:, None] * d_nominal + (alpha * authority)[:, None] * d_excess)
+    zero = np.zeros((n, 1))
+    sma = 6.778e6 + np.hstack([zero, np.cumsum(decay, 1)]) + rng.normal(0.0, 1.0, (n, k + 1))
+    nominal = np.hstack([zero, np.cumsum(d_nominal, 1)])
+    excess = np.hstack([zero, np.cumsum(d_excess, 1)])
+    start = np.full(n, 0.7)
+    scales, a, b = fit_drag_history(sma, nominal, excess, np.ones(n), start)
+    np.testing.assert_allclose(a / a.mean(), alpha / alpha.mean(), rtol=1e-3)
+    np.testing.assert_allclose((b / a)[:n - 1], authority[:n - 1], rtol=1e-2)
+    assert (b / a)[n - 1] == pytest.approx(0.7, abs=1e-6)  # unobserved: the previous one
+    np.testing.assert_allclose(scales * a.mean(), air * alpha.mean(), rtol=1e-2)
+    late = np.concatenate([[1.0], air[:-1]])[None, :]
+    a2, b2 = fit_drag_factors(sma, np.hstack([zero, np.cumsum(late * d_nominal, 1)]),
+                              np.hstack([zero, np.cumsum(late * d_excess, 1)]), start)
+    assert np.max(np.abs((a2 / a2.mean()) / (alpha / alpha.mean()) - 1)) > 0.01
+    assert np.max(np.abs((b2 / a2)[:n - 1] / authority[:n - 1] - 1)) > 0.05
+
+
 def test_per_satellite_drag_is_refused_for_a_planner_that_cannot_use_it():
     from validation.config.errors import InputError
     from validation.operations.runfolder import check_operations

@@ -55,8 +55,10 @@ class EstimatedDensity(_Strict):
         "decay observed before the first estimate, 0 ... 60 days; before it the planner's "
         "density holds"))
     per_satellite: bool = Field(False, description=(
-        "also fit each satellite's own low-drag factor and high-drag authority to its decay, "
-        "and plan each satellite with them (Li & Mason optimal control only)"))
+        "also fit each satellite's own low-drag factor and high-drag authority to its decay "
+        "since deployment, jointly with the air of every day between fixes "
+        "(operations.estimate.fit_drag_history), and plan each satellite with them (Li & "
+        "Mason optimal control only)"))
 
     @model_validator(mode="after")
     def _minimum_within_window(self):

@@ -23,6 +23,17 @@ fitted per satellite (`fit_drag_factors`): alpha_i is its low-drag factor (densi
 beta_i / alpha_i its high-drag authority relative to the planner's spacecraft. A window in
 which a satellite flew (almost) no high drag says nothing of its authority: the previous
 authority is kept and alpha_i alone fitted.
+
+Over a whole history the air changes from day to day (tens of per cent at 400 km in 2014), and
+a satellite's authority is seen on the days it flew high drag: it is read against that day's
+density. `fit_drag_history` therefore fits, in hindsight, one fleet scale s_d per interval
+between fixes (the fleet's decay over that interval alone, with the satellites' current
+factors), together with the factors:
+
+    a_i(t_k) = c_i + sum_{d < k} s_d (alpha_i dN_id + beta_i dE_id),
+
+fitted jointly (the product s_d alpha_i is what the fixes determine, so the factors are
+normalised to the starting fleet mean of alpha; the planner's own scale carries the rest).
 """
 
 from __future__ import annotations
@@ -97,4 +108,49 @@ def fit_drag_factors(sma_m, nominal_m, excess_m, authority, min_excess_m: float 
     return alpha, beta
 
 
-__all__ = ["predicted_decay_m", "fit_density_scale", "fit_drag_factors", "MIN_EXCESS_M"]
+# The weight of the previous authority in `fit_drag_history`: an authority 1 away from it costs
+# as much as this misfit of one fix. It holds the authority of a satellite that has flown no
+# high drag (its excess decay is metres) and is nothing against the kilometres of one that has.
+PRIOR_AUTHORITY_M = 5.0
+
+
+def fit_drag_history(sma_m, nominal_m, excess_m, low, authority,
+                     prior_m: float = PRIOR_AUTHORITY_M):
+    """(scales (K-1), alpha (n), beta (n)) of the module docstring's hindsight fit from fixes a
+    (n, K) and the model's running decays at unit scale, at nominal area N (n, K) and of the
+    area above it E (n, K): one joint least-squares problem in every interval's fleet scale and
+    every satellite's factors (scipy's Levenberg-Marquardt, from scales 1 and the factors `low`
+    (n) and `authority` (n)), on the decays over the intervals, with the previous authority as
+    a prior of weight `prior_m`. alpha is normalised to mean(low), the scales carrying the
+    rest. NaN factors when the fit fails."""
+    from scipy.optimize import least_squares
+
+    a, nom, exc = (np.atleast_2d(np.asarray(x, float)) for x in (sma_m, nominal_m, excess_m))
+    d_a, d_n, d_e = np.diff(a, axis=1), np.diff(nom, axis=1), np.diff(exc, axis=1)
+    n, k = d_a.shape
+    low = np.asarray(low, float)
+    prior = np.asarray(authority, float)
+    mean_low = float(np.mean(low))
+
+    def unpack(x):
+        alpha = x[k:k + n] * (mean_low / np.mean(x[k:k + n]))  # the gauge s alpha fixed here
+        return x[:k], alpha, x[k + n:] * alpha
+
+    def residual(x):
+        scales, alpha, beta = unpack(x)
+        decay = scales[None, :] * (alpha[:, None] * d_n + beta[:, None] * d_e)
+        return np.concatenate([(decay - d_a).ravel(), prior_m * (x[k + n:] - prior)])
+
+    nothing = np.full(n, np.nan)
+    if k < 1 or not np.all(np.isfinite(d_a)):
+        return np.full(k, np.nan), nothing, nothing
+    x0 = np.concatenate([np.ones(k), low, prior])
+    # Levenberg-Marquardt needs as many residuals as unknowns (not so after the first day)
+    sol = least_squares(residual, x0, method="lm" if n * k + n >= k + 2 * n else "trf")
+    if not sol.success:
+        return np.full(k, np.nan), nothing, nothing
+    return unpack(sol.x)
+
+
+__all__ = ["predicted_decay_m", "fit_density_scale", "fit_drag_factors", "fit_drag_history",
+           "MIN_EXCESS_M", "PRIOR_AUTHORITY_M"]

@@ -44,7 +44,7 @@ from ..config.scenario import Scenario
 from ..config.schedule import AreaProfile
 from ..planners.registry import horizon_days
 from ..planners.replan import replan_or_shortest, replanner
-from .estimate import fit_density_scale, fit_drag_factors, predicted_decay_m
+from .estimate import fit_density_scale, fit_drag_history, predicted_decay_m
 from .navigation import NavigationModel
 
 DAY_S = 86400.0
@@ -186,29 +186,25 @@ def _density_scale(est: EstimatedDensity, fixes, schedule: FlownSchedule, rate, 
 
 
 def _drag_estimate(est: EstimatedDensity, fixes, schedule: FlownSchedule, planner, sma_ref: float,
-                   t_s: float, previous: DragEstimate, scales: list) -> DragEstimate:
-    """`previous` refitted: the fleet's density scale over the trailing window (as `assumed`
-    satellites would have it, each with its current factors), then each satellite's factors
-    (`estimate.fit_drag_factors`) over every fix since deployment, with the density scale each
-    day had (`scales`: (t_j, scale estimated at t_j)). A satellite's C_D and authority do not
-    change, the air does: a window of a few days cannot tell a satellite's low-drag decay from
-    a high-drag duty it flew every day alike, the whole history (its early, long manoeuvres)
-    can. A fit that fails keeps the previous value."""
+                   t_s: float, previous: DragEstimate) -> DragEstimate:
+    """`previous` refitted: each satellite's factors over every fix since deployment, jointly
+    with the fleet's density scale in each interval between fixes (`estimate.
+    fit_drag_history`), then the fleet's density scale over the trailing window with those
+    factors (the scale the planner plans with). A satellite's C_D and authority do not change,
+    the air does: a window of a few days cannot tell a satellite's low-drag decay from a
+    high-drag duty it flew every day alike, the whole history (its early, long manoeuvres) can,
+    each manoeuvre read against the air of its own day. A fit that fails keeps the previous
+    value."""
     if _fix_window(est, fixes, t_s) is None:
         return previous
-    unscaled = replace(previous, scale=1.0)
-    scale = _density_scale(est, fixes, schedule, lambda offset, area: unscaled.decay_rate_m_s(
-        planner, offset, area, schedule.nominal_m2), sma_ref, t_s, previous.scale)
-    days = np.array([t for t, _ in scales] + [t_s])
-    values = np.array([s for _, s in scales] + [scale])
-    scale_at = lambda t: values[np.minimum(np.searchsorted(days, t, side="left"), days.size - 1)]  # noqa: E731
     times = np.array([t for t, _ in fixes])
     sma = np.column_stack([a for _, a in fixes])
-    rate = lambda t, a, area: scale_at(t)[None, :] * planner.decay_rate_m_s(a - sma_ref, area)  # noqa: E731
+    unit = lambda t, a, area: planner.decay_rate_m_s(a - sma_ref, area)  # noqa: E731
     nominal = predicted_decay_m(
-        times, sma, lambda t: np.full((sma.shape[0], np.size(t)), schedule.nominal_m2), rate)
-    total = predicted_decay_m(times, sma, schedule.area_at, rate)
-    alpha, beta = fit_drag_factors(sma, nominal, total - nominal, previous.authority)
+        times, sma, lambda t: np.full((sma.shape[0], np.size(t)), schedule.nominal_m2), unit)
+    total = predicted_decay_m(times, sma, schedule.area_at, unit)
+    _, alpha, beta = fit_drag_history(sma, nominal, total - nominal, previous.low,
+                                      previous.authority)
     low, authority = previous.low.copy(), previous.authority.copy()
     for i in range(alpha.size):
         if math.isfinite(alpha[i]) and SCALE_RANGE[0] <= alpha[i] <= SCALE_RANGE[1]:
@@ -216,7 +212,10 @@ def _drag_estimate(est: EstimatedDensity, fixes, schedule: FlownSchedule, planne
             ratio = beta[i] / alpha[i]
             if math.isfinite(ratio) and AUTHORITY_RANGE[0] <= ratio <= AUTHORITY_RANGE[1]:
                 authority[i] = ratio
-    return DragEstimate(scale, low, authority, per_satellite=True)
+    factors = DragEstimate(1.0, low, authority, per_satellite=True)
+    scale = _density_scale(est, fixes, schedule, lambda offset, area: factors.decay_rate_m_s(
+        planner, offset, area, schedule.nominal_m2), sma_ref, t_s, previous.scale)
+    return replace(factors, scale=scale)
 
 
 def _window(truth, t_s: float, window_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -267,7 +266,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     estimated = isinstance(operations.density, EstimatedDensity)
     per_satellite = estimated and operations.density.per_satellite
     belief = DragEstimate(1.0, np.ones(truth.n_sat), np.ones(truth.n_sat), per_satellite)
-    fixes, rows, previous, scales = [], [], None, []
+    fixes, rows, previous = [], [], None
     t_s, j = 0.0, 0
     while t_s < min(horizon_end_s, end_s) - 1e-6:
         areas = schedule.area_at([t_s])[:, 0]
@@ -283,8 +282,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
         fixes.append((t_s, snap.sma_m))
         if per_satellite:
             belief = _drag_estimate(operations.density, fixes, schedule, planner,
-                                    truth.sma_reference_m, t_s, belief, scales)
-            scales.append((t_s, belief.scale))
+                                    truth.sma_reference_m, t_s, belief)
             snap = belief.snapshot(snap)
         elif estimated:
             belief = replace(belief, scale=_density_scale(
