@@ -205,6 +205,34 @@ def test_li_mason_unreachable_target_is_ipopts_verdict_not_a_plan(li_mason):
     assert "Infeasible_Problem_Detected" in result.reason
 
 
+def test_a_warm_start_ipopt_calls_infeasible_is_solved_once_more_before_a_verdict(li_mason):
+    """IPOPT's infeasibility is local to its start: a replan whose warm start (the previous plan)
+    is declared infeasible is solved again from no previous plan, and only a second proof is a
+    verdict (the unreachable target above is one); SBB, which re-targets, does not retry."""
+    from validation.config.errors import InfeasiblePlan
+
+    _, planner = li_mason
+    mine = copy.copy(planner)
+    calls, real = [], planner._solve
+
+    def warm_start_fails(snapshot, horizon_s, scale, previous):
+        calls.append(previous)
+        if previous is not None:
+            raise InfeasiblePlan("planner.horizon_days", "warm start (test)", "")
+        return real(snapshot, horizon_s, scale, previous)
+
+    mine._solve = warm_start_fails
+    previous = _fallback_replan(planner)
+    r0 = EARTH_RADIUS_M + 400e3
+    snap = FleetSnapshot(5 * DAY, np.radians([0.0, -5.0, -10.0, -15.0, -20.0]), np.full(5, r0),
+                         r0, np.full(5, 0.0371))
+    result = mine.replan(snap, 40 * DAY, 1.0, previous)
+    assert result.status == PLANNED and calls == [previous, None]
+    from validation.planners.replan import LiMasonSbbReplanner
+
+    assert not LiMasonSbbReplanner.retry_unguessed
+
+
 @pytest.fixture(scope="module")
 def sbb():
     """An SBB replanner and a plan in force at a fixed t1 (the t1 search alone takes ~1 min)."""

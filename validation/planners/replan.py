@@ -8,7 +8,8 @@ Each family maps the snapshot into its own model's state and solves its own prob
   from the LP. HiGHS's or IPOPT's proof of infeasibility is the verdict.
 - Li & Mason optimal control: speeds v_i = sqrt(mu / r_i), r_i the model's radius plus the
   offset, and the successive separations; IPOPT from the previous replan's plan
-  (`optimal_control.StartState`).
+  (`optimal_control.StartState`), and when IPOPT calls that start infeasible, once more from
+  no previous plan: its infeasibility is local to where it started, the verdict is the second.
 - Li & Mason SBB: the same speeds and separations; the remaining single manoeuvres are
   re-targeted pair by pair from the state (`sbb.retarget_times`), the leader keeping what
   remains of its t1; a pair that one remaining manoeuvre cannot bring to Eq 11 in the
@@ -140,6 +141,7 @@ class LiMasonOptimalReplanner:
     rk4_substeps: int = 2
     replan_intervals: int = 40
     method: str = "li-mason-optimal"
+    retry_unguessed: bool = True  # a warm start proven infeasible is solved once more unguessed
 
     def decay_rate_m_s(self, sma_offset_m, area_m2) -> np.ndarray:
         """The Taylor model's da/dt (m/s) at radius r0 + offset flying `area_m2`: Eq 8's dv/dt
@@ -217,7 +219,14 @@ class LiMasonOptimalReplanner:
 
         started = time.perf_counter()
         try:
-            plan = self._solve(snapshot, horizon_s, density_scale, previous)
+            try:
+                plan = self._solve(snapshot, horizon_s, density_scale, previous)
+            except InfeasiblePlan:
+                if previous is None or not self.retry_unguessed:
+                    raise
+                # IPOPT's infeasibility is local to where it started: before a verdict, the
+                # problem once more from no previous plan (as the shortest-horizon search has it)
+                plan = self._solve(snapshot, horizon_s, density_scale, None)
         except InfeasiblePlan as exc:
             return Replan(INFEASIBLE, self.method, horizon_s, "IPOPT: infeasible",
                           reason=exc.problem, solve_time_s=time.perf_counter() - started,
@@ -243,6 +252,7 @@ class LiMasonSbbReplanner(LiMasonOptimalReplanner):
     (the paper's plan before any replan) re-targeted by `sbb.retarget_times`."""
 
     method: str = "li-mason-sbb"
+    retry_unguessed: bool = False  # SBB re-targets; the paper's plan is no fresh start
 
     def _status(self, plan) -> str:
         return "SBB: " + ("t1 searched" if "t1_s" in plan.info else "re-targeted")
