@@ -136,6 +136,51 @@ def test_a_non_finite_fix_is_left_out_of_its_own_satellite_only():
     assert np.isnan(fit_sma_m(t, holed, np.vstack([model, model]))[1])
 
 
+def test_the_state_at_the_command_time_is_the_fix_flown_on_with_the_schedule_in_force():
+    """`predict_state` over 6 h: without drag the angles advance by the mean-motion differences
+    alone; with the planner's decay, a satellite at nominal area decays at its believed rate and
+    one switched to high drag for the last 3 h of the 6 by the extra the belief gives it."""
+    from validation.operations.loop import MU_M3_S2, DragEstimate, predict_state
+    from validation.planners.replan import replanner
+    from validation.planners.snapshot import FleetSnapshot
+
+    doc = copy.deepcopy(SIN2)
+    doc.update(planner={"method": "li-mason-optimal", "theta_target_deg": 20, "horizon_days": 60,
+                        "density_kg_m3": 2.5e-12}, duration_days=60,
+               utility={"kind": "hbt", "params": {"steepness": 10.0, "centre_fraction": 0.75}})
+    planner = replanner(Scenario.model_validate(doc))
+    a0 = 6.778e6
+    snap = FleetSnapshot(DAY, np.array([0.0, -0.1]), np.array([a0, a0 - 2000.0]), a0,
+                         np.full(2, 0.0371))
+    flown = FlownSchedule(2, 0.0371)
+    hours = 6 * 3600.0
+    none = predict_state(snap, flown, DragEstimate(0.0, np.ones(2), np.ones(2)), planner, 0.0371,
+                         hours)
+    n = np.sqrt(MU_M3_S2 / snap.sma_m**3)
+    assert none.elapsed_s == DAY + hours and np.array_equal(none.sma_m, snap.sma_m)
+    assert none.along_track_rad[1] == pytest.approx(-0.1 + (n[1] - n[0]) * hours, rel=1e-12)
+    flown.command(DAY, np.array([DAY, DAY + hours / 2, DAY + hours]),
+                  np.array([[0.0371, 0.0371], [0.0371, 0.225]]))
+    belief = DragEstimate(1.5, np.array([1.0, 1.2]), np.array([1.0, 0.5]), per_satellite=True)
+    got = predict_state(snap, flown, belief, planner, 0.0371, hours)
+    rate = lambda a, area, k: belief.decay_rate_m_s(  # noqa: E731
+        planner, np.array([[a - a0]] * 2), np.array([[area]] * 2), 0.0371)[k, 0]
+    assert got.sma_m[0] - a0 == pytest.approx(rate(a0, 0.0371, 0) * hours, rel=1e-3)
+    expected = (rate(a0 - 2000.0, 0.0371, 1) + rate(a0 - 2000.0, 0.225, 1)) * hours / 2
+    assert got.sma_m[1] - (a0 - 2000.0) == pytest.approx(expected, rel=1e-3)
+    assert list(got.area_m2) == [0.0371, 0.0371]  # nominal after the commanded breaks
+
+
+def test_a_predicted_latency_is_refused_for_sin_2017_whose_replans_cover_whole_days():
+    from validation.config.errors import InputError
+    from validation.operations.runfolder import check_operations
+
+    doc = copy.deepcopy(SIN2)
+    doc["operations"] = {"latency_h": 6, "predict_latency": True}
+    with pytest.raises(InputError, match="operations.predict_latency"):
+        check_operations(Scenario.model_validate(doc))
+
+
 def test_operations_refuse_a_latency_past_the_next_replan_and_loose_types():
     with pytest.raises(ValueError, match="latency_h"):
         Operations(replan_every_days=1, latency_h=24)

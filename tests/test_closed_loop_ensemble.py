@@ -222,17 +222,18 @@ def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path,
     table = write_closed_loop_report(scenarios, tmp_path / "report", threads=2,
                                      studies=("cl_tiny",), members=2, runs=tmp_path / "runs")
     assert list(table["run"]) == ["open loop", "closed loop", "closed loop, latency 6 h",
-                                  "closed loop, 2 members"]
-    late, prompt = table.iloc[2], table.iloc[1]
+                                  "closed loop, latency 6 h, predicted", "closed loop, 2 members"]
+    prompt, late, ahead = table.iloc[1], table.iloc[2], table.iloc[3]
     assert late["replans"] == prompt["replans"] and late["max_error_deg"] != prompt["max_error_deg"]
+    assert ahead["max_error_deg"] not in (late["max_error_deg"], prompt["max_error_deg"])
     members = pd.read_parquet(tmp_path / "runs" / "closed_loop" / "cl_tiny_ensemble" /
                               "ensemble.parquet")
-    row = table.iloc[3]
+    row = table.iloc[4]
     assert row["members"] == 2 and row["p_on_target"] == members["on_target"].mean()
     assert row["max_error_deg"] == np.percentile(members["max_error_deg"], 50,
                                                  method="inverted_cdf")
     assert "closed loop, 2 members" in (tmp_path / "report" / "README.md").read_text()
-    assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 4
+    assert len(pd.read_csv(tmp_path / "report" / "results.csv")) == 5
 
 
 def test_a_member_whose_truth_fails_is_kept_off_target_and_the_ensemble_goes_on(

@@ -79,6 +79,10 @@ class Operations(_Strict):
     latency_h: float = Field(0.0, ge=0, le=240, description=(
         "command latency, 0 ... 240 h: a new schedule applies from the next contact, this long "
         "after its navigation state; shorter than the cadence"))
+    predict_latency: bool = Field(False, description=(
+        "plan from the state predicted at the command time (the navigation state flown on over "
+        "the latency with the schedule in force and the estimated drag) rather than from the "
+        "navigation state itself (Li & Mason only: a Sin 2017 replan covers whole days)"))
     density: AssumedDensity | EstimatedDensity = Field(
         default_factory=lambda: AssumedDensity(kind="assumed"), discriminator="kind",
         description="the density the planner replans with: assumed or estimated")

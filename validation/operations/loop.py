@@ -26,7 +26,10 @@ plan (the verdict is kept), later replans aim at that arrival, and the date hold
 shortest horizon past the date moves it (with the margin after it again).
 
 With a latency the planner still plans from its navigation instant t_j (the previous schedule
-flies until t_j + latency_h): the loop measures what the delay costs such a planner.
+flies until t_j + latency_h): the loop measures what the delay costs such a planner. With
+`predict_latency` it plans from the state at t_j + latency_h that it predicts (`predict_state`:
+the navigation state flown on with the schedule in force and its drag estimate), as an operator
+whose command waits for the next contact would.
 """
 
 from __future__ import annotations
@@ -218,6 +221,33 @@ def _drag_estimate(est: EstimatedDensity, fixes, schedule: FlownSchedule, planne
     return replace(factors, scale=scale)
 
 
+MU_M3_S2 = 3.986004418e14  # the phase rates of `predict_state`
+
+
+def predict_state(snap, schedule: FlownSchedule, belief: DragEstimate, planner, nominal_m2: float,
+                  duration_s: float, step_s: float = 60.0):
+    """`snap` flown on for `duration_s` with the areas `schedule` holds and the decay `belief`
+    gives (midpoint steps of at most `step_s`): semi-major axes decay, relative angles advance
+    by the satellites' mean-motion differences (their Keplerian n; the J2 part of the rate is
+    common to satellites this close). The snapshot at `snap.elapsed_s + duration_s`."""
+    steps = max(1, int(math.ceil(duration_s / step_s)))
+    h = duration_s / steps
+    a = np.asarray(snap.sma_m, float).copy()
+    theta = np.asarray(snap.along_track_rad, float).copy()
+    for k in range(steps):
+        t = snap.elapsed_s + (k + 0.5) * h
+        area = schedule.area_at([t])
+        rate = lambda a_: belief.decay_rate_m_s(  # noqa: E731
+            planner, (a_ - snap.sma_reference_m)[:, None], area, nominal_m2)[:, 0]
+        mid = a + 0.5 * h * rate(a)
+        n = np.sqrt(MU_M3_S2 / mid**3)
+        theta += (n - n[0]) * h
+        a = a + h * rate(mid)
+    end = snap.elapsed_s + duration_s
+    return replace(snap, elapsed_s=end, sma_m=a, along_track_rad=theta,
+                   area_m2=schedule.area_at([end])[:, 0])
+
+
 def _window(truth, t_s: float, window_s: float) -> tuple[np.ndarray, np.ndarray]:
     """The truth's sampled fixes in [t_s - window_s, t_s]: times (K,) and mean semi-major axes
     (n, K), the last the state at t_s (every satellite is sampled on the same grid)."""
@@ -289,21 +319,25 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
                 operations.density, fixes, schedule, planner.decay_rate_m_s,
                 truth.sma_reference_m, t_s, belief.scale))
         scale = belief.scale
-        remaining = horizon_end_s - t_s
-        early = arrive_s - t_s >= cadence_s - 1e-6 and arrive_s < horizon_end_s - 1e-6
-        asked = arrive_s - t_s if early else remaining
+        command_s = t_s + latency_s
+        t_plan = t_s  # the instant the plan starts from
+        if operations.predict_latency and latency_s > 0:
+            snap = predict_state(snap, schedule, belief, planner, sc.area_nominal_m2, latency_s)
+            t_plan = command_s
+        remaining = horizon_end_s - t_plan
+        early = arrive_s - t_plan >= cadence_s - 1e-6 and arrive_s < horizon_end_s - 1e-6
+        asked = arrive_s - t_plan if early else remaining
         result, shortest = replan_or_shortest(planner, snap, asked, scale, previous,
-                                              duration_s - t_s)
+                                              duration_s - t_plan)
         status, applied = result.status, result
         if not result.feasible and shortest is not None:
-            if not (early and t_s + shortest <= horizon_end_s + 1e-6):
+            if not (early and t_plan + shortest <= horizon_end_s + 1e-6):
                 # the date itself is out of reach: it moves, the margin after it again
-                horizon_end_s = t_s + shortest + (margin_s if early else 0.0)
-            arrive_s = t_s + shortest if early else horizon_end_s - margin_s
+                horizon_end_s = t_plan + shortest + (margin_s if early else 0.0)
+            arrive_s = t_plan + shortest if early else horizon_end_s - margin_s
             applied = planner.replan(snap, shortest, scale, previous)
-        command_s = t_s + latency_s
         if applied.feasible:
-            schedule.command(command_s, t_s + applied.breaks_s, applied.areas_m2)
+            schedule.command(command_s, t_plan + applied.breaks_s, applied.areas_m2)
             previous = applied
         row = {"replan": j, "elapsed_s": t_s, "command_s": command_s, "status": status,
                "solver": result.solver, "reason": result.reason,
@@ -335,8 +369,8 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
                             pd.DataFrame(rows, columns=list(REPLAN_COLUMNS)), profiles)
 
 
-__all__ = ["run_closed_loop", "load_closed_loop", "ClosedLoopResult", "FlownSchedule",
-           "REPLAN_COLUMNS"]
+__all__ = ["run_closed_loop", "load_closed_loop", "predict_state", "ClosedLoopResult",
+           "FlownSchedule", "REPLAN_COLUMNS"]
 
 
 def load_closed_loop(path: str | Path) -> tuple[Scenario, Path, Operations]:

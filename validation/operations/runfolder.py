@@ -67,6 +67,10 @@ def check_operations(scenario: Scenario):
                          f"optimal control plans each satellite's own drag, not {scenario.planner.method}",
                          "set per_satellite: false, or planner.method: li-mason-optimal")
     if scenario.planner.method in SIN2017_METHODS:
+        if ops.predict_latency and ops.latency_h > 0:
+            raise InputError("operations.predict_latency", "is true, but a Sin 2017 replan covers "
+                             "whole days and cannot start at the command time",
+                             "set predict_latency: false, or latency_h: 0")
         if abs(ops.replan_every_days - round(ops.replan_every_days)) > 1e-9:
             raise InputError("operations.replan_every_days", f"is {ops.replan_every_days:g} d; a "
                              "Sin 2017 replan covers whole days", "replan every 1, 2, ... days")

@@ -58,12 +58,13 @@ def _figure(path: Path, title: str, runs: dict, target_deg: float, ring: bool, r
 
 
 # A command latency: a new schedule applies from the next contact, here 6 h after its fix
-# (Planet's Doves had a few ground contacts a day). Studies listed fly the closed loop so too.
+# (Planet's Doves had a few ground contacts a day). Studies listed fly the closed loop so too,
+# planned from the fix and from the state predicted at the command time (`predict_latency`).
 LATENCY_H = {"closed_loop_li_mason_n5": 6.0}
 
 
-def _latency_label(hours: float) -> str:
-    return f"closed loop, latency {hours:g} h"
+def _latency_label(hours: float, predicted: bool = False) -> str:
+    return f"closed loop, latency {hours:g} h" + (", predicted" if predicted else "")
 
 
 def run_study(path: Path, threads: int = 2, latency_only: bool = False) -> dict:
@@ -82,7 +83,9 @@ def run_study(path: Path, threads: int = 2, latency_only: bool = False) -> dict:
     flights = [("open loop", open_ops), ("closed loop", operations)]
     if scenario.name in LATENCY_H:
         hours = LATENCY_H[scenario.name]
-        flights.append((_latency_label(hours), operations.model_copy(update={"latency_h": hours})))
+        for predicted in (False, True):
+            flights.append((_latency_label(hours, predicted), operations.model_copy(
+                update={"latency_h": hours, "predict_latency": predicted})))
     if latency_only:
         flights = flights[2:]
     for label, ops in flights:
@@ -247,16 +250,20 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                       "NRLMSISE-00 in February-April 2014 is 1.7-2.7x that (the estimated scale), so "
                       "any plan flown in it, open or closed, spends about twice the predicted "
                       "altitude: the like-for-like comparison is with the open-loop replay."]
-        lat = by.get(("closed_loop_li_mason_n5", _latency_label(LATENCY_H["closed_loop_li_mason_n5"])))
+        hours = LATENCY_H["closed_loop_li_mason_n5"]
+        lat = by.get(("closed_loop_li_mason_n5", _latency_label(hours)))
+        ahead = by.get(("closed_loop_li_mason_n5", _latency_label(hours, True)))
+        said = lambda r: (f"{r['max_error_deg']:.3f} deg at day {r['horizon_end_days']:g}, "  # noqa: E731
+                          f"drifting {r['max_drift_deg_day']:.3f} deg/day "
+                          f"({'on' if r['on_target'] else 'off'} target), altitude spent "
+                          f"{r['mean_altitude_spent_km']:.2f} km, {r['infeasible_verdicts']} "
+                          "infeasible verdicts")
         if lat:
-            lines += [f"  With a {LATENCY_H['closed_loop_li_mason_n5']:g} h command latency (each "
-                      "schedule applies that long after the fix it was planned from, the previous "
-                      "one flying meanwhile; the planner does not predict its state over the "
-                      f"delay): {lat['max_error_deg']:.3f} deg at day {lat['horizon_end_days']:g}, "
-                      f"drifting {lat['max_drift_deg_day']:.3f} deg/day "
-                      f"({'on' if lat['on_target'] else 'off'} target), altitude spent "
-                      f"{lat['mean_altitude_spent_km']:.2f} km, {lat['infeasible_verdicts']} "
-                      "infeasible verdicts."]
+            lines += [f"  With a {hours:g} h command latency (each schedule applies that long "
+                      "after the fix it was planned from, the previous one flying meanwhile): "
+                      f"planned from the fix, {said(lat)}"
+                      + (f"; planned from the state predicted at the command time "
+                         f"(`operations.predict_latency`), {said(ahead)}." if ahead else ".")]
         a_m = 6378137.0 + 400e3
         dn_da = 1.5 * np.sqrt(3.986004418e14 / a_m**3) / a_m  # |dn/da|, rad/s per m
         da_m = np.radians(lm["max_drift_deg_day"]) / DAY_S / dn_da
