@@ -302,32 +302,6 @@ def test_an_infeasible_early_arrival_uses_the_margin_and_keeps_the_target_date()
     assert np.degrees(np.max(np.abs(final))) < 0.15
 
 
-def test_per_satellite_drag_factors_are_recovered_from_each_satellites_decay():
-    """a_i = c_i + alpha_i N_i + beta_i E_i with known factors and 1 m of noise per fix: the fit
-    recovers each alpha and beta; a satellite that flew no high drag keeps its previous
-    authority (beta = authority alpha), and the fleet-wide scale alone cannot say any of it."""
-    from validation.operations.estimate import fit_density_scale, fit_drag_factors
-
-    t = np.arange(5) * 86400.0
-    nominal = -np.outer([420.0, 450.0, 480.0], t / 86400.0)  # m, the model's decay at A_nom
-    hours_high = np.array([[0, 6, 10, 10, 14], [0, 2, 2, 9, 12], [0, 0, 0, 0, 0]], float)
-    excess = -5.0 * 420.0 * hours_high / 24.0  # 5x the nominal area's decay while high
-    alpha, beta = np.array([1.3, 0.8, 1.1]), np.array([0.6, 0.9, 0.0])
-    rng = np.random.default_rng(7)
-    sma = (6.778e6 + np.array([[0.0], [-50.0], [20.0]]) + alpha[:, None] * nominal
-           + beta[:, None] * excess + rng.normal(0.0, 1.0, nominal.shape))
-    got_alpha, got_beta = fit_drag_factors(sma, nominal, excess, np.array([1.0, 1.0, 0.7]))
-    np.testing.assert_allclose(got_alpha, alpha, rtol=0.01)
-    np.testing.assert_allclose(got_beta[:2], beta[:2], rtol=0.03)
-    assert got_beta[2] == pytest.approx(0.7 * got_alpha[2])  # unobserved: the previous authority
-    common = fit_density_scale(sma, nominal + excess)
-    assert np.max(np.abs(common * np.array([1.0, 1.0]) - alpha[:2])) > 0.2
-    # too little high drag in the window to see: alpha alone, with the authority given
-    a2, b2 = fit_drag_factors(sma[:, :2], nominal[:, :2], excess[:, :2], np.ones(3),
-                              min_excess_m=1e9)
-    assert np.array_equal(a2, b2)
-
-
 def test_the_drag_history_fit_reads_each_manoeuvre_against_its_own_days_air():
     """Five satellites, 40 days of air that changes by sigma(ln) 0.2 from day to day, staggered
     phasing manoeuvres and then small daily duties, 1 m of noise per fix: the joint fit of
@@ -335,7 +309,7 @@ def test_the_drag_history_fit_reads_each_manoeuvre_against_its_own_days_air():
     to 1 %, where the factors fitted against the air one day late (what a trailing estimate
     gives) are off by per cents and tens of per cents; a satellite that never flew high drag
     keeps its previous authority."""
-    from validation.operations.estimate import fit_drag_factors, fit_drag_history
+    from validation.operations.estimate import fit_drag_history
 
     rng = np.random.default_rng(7)
     n, k = 5, 40
@@ -359,9 +333,15 @@ def test_the_drag_history_fit_reads_each_manoeuvre_against_its_own_days_air():
     np.testing.assert_allclose((b / a)[:n - 1], authority[:n - 1], rtol=1e-2)
     assert (b / a)[n - 1] == pytest.approx(0.7, abs=1e-6)  # unobserved: the previous one
     np.testing.assert_allclose(scales * a.mean(), air * alpha.mean(), rtol=1e-2)
+    # the same factors fitted linearly (an offset per satellite) against the air one day late
     late = np.concatenate([[1.0], air[:-1]])[None, :]
-    a2, b2 = fit_drag_factors(sma, np.hstack([zero, np.cumsum(late * d_nominal, 1)]),
-                              np.hstack([zero, np.cumsum(late * d_excess, 1)]), start)
+    a2, b2 = np.empty(n), np.empty(n)
+    for i in range(n - 1):
+        design = np.column_stack([np.ones(k + 1),
+                                  np.concatenate([[0], np.cumsum(late[0] * d_nominal[i])]),
+                                  np.concatenate([[0], np.cumsum(late[0] * d_excess[i])])])
+        _, a2[i], b2[i] = np.linalg.lstsq(design, sma[i], rcond=None)[0]
+    a2[n - 1], b2[n - 1] = alpha[n - 1], alpha[n - 1] * authority[n - 1]
     assert np.max(np.abs((a2 / a2.mean()) / (alpha / alpha.mean()) - 1)) > 0.01
     assert np.max(np.abs((b2 / a2)[:n - 1] / authority[:n - 1] - 1)) > 0.05
 

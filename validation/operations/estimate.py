@@ -19,10 +19,9 @@ would give, and E_i, the extra of the area it flew above nominal; then
 
     a_i(t) = c_i + alpha_i N_i(t) + beta_i E_i(t),
 
-fitted per satellite (`fit_drag_factors`): alpha_i is its low-drag factor (density and C_D),
-beta_i / alpha_i its high-drag authority relative to the planner's spacecraft. A window in
-which a satellite flew (almost) no high drag says nothing of its authority: the previous
-authority is kept and alpha_i alone fitted.
+where alpha_i is its low-drag factor (density and C_D) and beta_i / alpha_i its high-drag
+authority relative to the planner's spacecraft. A satellite that flew (almost) no high drag
+says nothing of its authority: the previous authority holds it (a weak prior).
 
 Over a whole history the air changes from day to day (tens of per cent at 400 km in 2014), and
 a satellite's authority is seen on the days it flew high drag: it is read against that day's
@@ -77,37 +76,6 @@ def fit_density_scale(sma_m, predicted_m) -> float:
     return float(np.sum(da * dp)) / denominator
 
 
-# A satellite's extra (high-drag) decay spanning less than this over the window leaves its
-# authority unobserved: the daily fits scatter by ~2 m (reports/closed_loop/README.md), so
-# 50 m measures the authority to a few per cent.
-MIN_EXCESS_M = 50.0
-
-
-def fit_drag_factors(sma_m, nominal_m, excess_m, authority, min_excess_m: float = MIN_EXCESS_M):
-    """(alpha (n), beta (n)) of the module docstring from fixes a (n, K) and the model's running
-    decays at nominal area N (n, K) and of the area above it E (n, K); where E_i spans less than
-    `min_excess_m`, beta_i = authority_i alpha_i (`authority` (n), the previous estimate). NaN
-    for a satellite whose window holds no decay to fit."""
-    a, nom, exc = (np.atleast_2d(np.asarray(x, float)) for x in (sma_m, nominal_m, excess_m))
-    centre = lambda x: x - x.mean(axis=1, keepdims=True)  # noqa: E731 (the offsets c_i)
-    y, x1, x2 = centre(a), centre(nom), centre(exc)
-    alpha = np.full(a.shape[0], np.nan)
-    beta = np.full(a.shape[0], np.nan)
-    if a.shape[1] < 2:
-        return alpha, beta
-    for i in range(a.shape[0]):
-        if np.ptp(exc[i]) >= min_excess_m and a.shape[1] >= 3:
-            design = np.column_stack([x1[i], x2[i]])
-            if np.linalg.matrix_rank(design) == 2:
-                alpha[i], beta[i] = np.linalg.lstsq(design, y[i], rcond=None)[0]
-                continue
-        x = x1[i] + authority[i] * x2[i]
-        if float(x @ x) > 0.0:
-            alpha[i] = float(x @ y[i]) / float(x @ x)
-            beta[i] = authority[i] * alpha[i]
-    return alpha, beta
-
-
 # The weight of the previous authority in `fit_drag_history`: an authority 1 away from it costs
 # as much as this misfit of one fix. It holds the authority of a satellite that has flown no
 # high drag (its excess decay is metres) and is nothing against the kilometres of one that has.
@@ -152,5 +120,4 @@ def fit_drag_history(sma_m, nominal_m, excess_m, low, authority,
     return unpack(sol.x)
 
 
-__all__ = ["predicted_decay_m", "fit_density_scale", "fit_drag_factors", "fit_drag_history",
-           "MIN_EXCESS_M", "PRIOR_AUTHORITY_M"]
+__all__ = ["predicted_decay_m", "fit_density_scale", "fit_drag_history", "PRIOR_AUTHORITY_M"]

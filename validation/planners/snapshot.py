@@ -40,7 +40,7 @@ class FleetSnapshot:
     sma_reference_m: float
     area_m2: np.ndarray
     # the navigation's estimate of each satellite's drag relative to the planner's spacecraft
-    # (operations.estimate.fit_drag_factors): low-drag factor, high-drag authority; None: 1
+    # (operations.estimate.fit_drag_history): low-drag factor, high-drag authority; None: 1
     drag_low: np.ndarray | None = None
     drag_authority: np.ndarray | None = None
 
