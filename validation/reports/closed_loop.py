@@ -41,7 +41,7 @@ def _figure(path: Path, title: str, runs: dict, target_deg: float, ring: bool, r
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
-    for (label, res), style in zip(runs.items(), ("--", "-", ":")):
+    for (label, res), style in zip(runs.items(), ("--", "-", ":", "-.")):
         days, values = _series(res.trajectory, ring)
         for i in range(values.shape[1]):
             axes[0].plot(days, values[:, i], style, lw=1, color=f"C{i}",
