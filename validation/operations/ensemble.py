@@ -194,13 +194,7 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
     block = monte_carlo_block(scenario, "operations.runfolder.run_closed_loop_folder")
     out = Path(out)
     check_out(out, scenario.name)
-    planner = check_closed_loop(scenario, base, allow_large=allow_large)
-    n_sat = len(scenario.fleet.members())
-    if hasattr(planner, "paper_plan"):
-        # a member's first fix is not the deployment's (navigation, initial-state errors), and
-        # the Li & Mason replan from it starts IPOPT from the paper's plan: solve it once here
-        # (a deterministic computation: every member, and the single loop, get the same bits)
-        planner.paper_plan(n_sat)
+    planner = _member_planner(scenario, base, allow_large)
     cases = [d.label for d in scenario.truth.density]
     workers = threads or scenario.execution.threads
     with RunLock(out):
@@ -221,25 +215,13 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
             if stop.is_set():
                 return
             try:
-                draw = sample_member(block, m, n_sat, scenario.duration_days)
-                seed = member_navigation_seed(scenario.operations.navigation.seed, m)
-                results = []
-                for case in cases:
-                    made: list[dict] = []
-                    try:
-                        results.append(member_loop(scenario, base, case, draw,
-                                                   navigation_seed=seed, planner=copy.copy(planner),
-                                                   on_replan=made.append))
-                    except Exception as exc:
-                        failure = None if stop.is_set() else _truth_failure(exc)
-                        if failure is None:
-                            raise
-                        results.append(FailedLoop(case, failure, pd.DataFrame(
-                            made, columns=list(REPLAN_COLUMNS))))
+                def flown() -> None:
                     with lock:
                         done[0] += 1
                         if progress is not None:
                             progress(done[0], total)
+
+                draw, seed, results = _fly_member(scenario, base, planner, m, stop, flown)
                 if stop.is_set():  # the run is over: its lock may be someone else's by now
                     return
                 summary, series, replans = _member_tables(scenario, draw, seed, results)
@@ -265,41 +247,59 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
         return staging.commit(CLOSED_LOOP_ENSEMBLE_WRITTEN)
 
 
+def _member_planner(scenario: Scenario, base: Path, allow_large: bool = False):
+    """The scenario's replanner after every check a closed-loop run makes, its paper plan solved."""
+    planner = check_closed_loop(scenario, base, allow_large=allow_large)
+    if hasattr(planner, "paper_plan"):
+        # a member's first fix is not the deployment's (navigation, initial-state errors), and
+        # the Li & Mason replan from it starts IPOPT from the paper's plan: solve it once here
+        # (a deterministic computation: every member, and the single loop, get the same bits)
+        planner.paper_plan(len(scenario.fleet.members()))
+    return planner
+
+
+def _fly_member(scenario: Scenario, base: Path, planner, m: int,
+                stop: threading.Event | None = None, flown: Callable[[], None] | None = None):
+    """Member m's (draw, navigation seed, results): its closed loop in every density case, a
+    `FailedLoop` where its truth fails (unless `stop` is set: then the error is the run's);
+    `flown()` after each case."""
+    block = scenario.monte_carlo
+    draw = sample_member(block, m, len(scenario.fleet.members()), scenario.duration_days)
+    seed = member_navigation_seed(scenario.operations.navigation.seed, m)
+    results = []
+    for density in scenario.truth.density:
+        made: list[dict] = []
+        try:
+            results.append(member_loop(scenario, base, density.label, draw, navigation_seed=seed,
+                                       planner=copy.copy(planner), on_replan=made.append))
+        except Exception as exc:
+            failure = None if stop is not None and stop.is_set() else _truth_failure(exc)
+            if failure is None:
+                raise
+            results.append(FailedLoop(density.label, failure,
+                                      pd.DataFrame(made, columns=list(REPLAN_COLUMNS))))
+        if flown is not None:
+            flown()
+    return draw, seed, results
+
+
 def rerun_members(scenario: Scenario, base: Path, members: list[int], *,
                   threads: int = 2) -> pd.DataFrame:
-    """Members `members` of `scenario`'s ensemble flown again, nothing written: one row per
-    member and density case (the draws, `metrics.loop_scores` or the truth's failure), in
+    """Members `members` of `scenario`'s ensemble flown again, nothing written: their rows as
+    ensemble.parquet has them (the draws, `metrics.loop_scores` or the truth's failure), in
     member order. Member m has the draws and navigation seed it has in the whole ensemble, so
     a scenario that changes only its `operations` asks what those members would have done
     under other operations (benchmarks/closed_loop_oracle.py)."""
-    block = monte_carlo_block(scenario, "operations.loop.run_closed_loop")
-    planner = check_closed_loop(scenario, base)
-    n_sat = len(scenario.fleet.members())
-    if hasattr(planner, "paper_plan"):
-        planner.paper_plan(n_sat)  # as run_closed_loop_ensemble: the same bits per member
-    cases = [d.label for d in scenario.truth.density]
-    tolerance = scenario.comparison.tolerance_deg
-    rows: dict[int, list[dict]] = {}
+    monte_carlo_block(scenario, "operations.loop.run_closed_loop")
+    planner = _member_planner(scenario, base)
+    rows: dict[int, pd.DataFrame] = {}
 
     def member(m: int) -> None:
-        draw = sample_member(block, m, n_sat, scenario.duration_days)
-        seed = member_navigation_seed(scenario.operations.navigation.seed, m)
-        out = []
-        for case in cases:
-            head = {"member": m, "case": case, **member_columns(draw)}
-            try:
-                res = member_loop(scenario, base, case, draw, navigation_seed=seed,
-                                  planner=copy.copy(planner))
-                out.append({**head, **loop_scores(res, tolerance), "failure": ""})
-            except Exception as exc:
-                failure = _truth_failure(exc)
-                if failure is None:
-                    raise
-                out.append({**head, "on_target": False, "failure": failure})
-        rows[m] = out
+        draw, seed, results = _fly_member(scenario, base, planner, m)
+        rows[m] = _member_tables(scenario, draw, seed, results)[0]
 
     _run_members(sorted(set(int(m) for m in members)), member, threads)
-    return pd.DataFrame([r for m in sorted(rows) for r in rows[m]])
+    return pd.concat([rows[m] for m in sorted(rows)], ignore_index=True)
 
 
 def _run_members(todo: list[int], member: Callable[[int], None], workers: int) -> None:
