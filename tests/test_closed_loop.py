@@ -140,7 +140,8 @@ def test_the_state_at_the_command_time_is_the_fix_flown_on_with_the_schedule_in_
     """`predict_state` over 6 h: without drag the angles advance by the mean-motion differences
     alone; with the planner's decay, a satellite at nominal area decays at its believed rate and
     one switched to high drag for the last 3 h of the 6 by the extra the belief gives it."""
-    from validation.operations.loop import MU_M3_S2, DragEstimate, predict_state
+    from validation.config.constants import EARTH_MU_M3_S2
+    from validation.operations.loop import DragEstimate, predict_state
     from validation.planners.replan import replanner
     from validation.planners.snapshot import FleetSnapshot
 
@@ -156,7 +157,7 @@ def test_the_state_at_the_command_time_is_the_fix_flown_on_with_the_schedule_in_
     hours = 6 * 3600.0
     none = predict_state(snap, flown, DragEstimate(0.0, np.ones(2), np.ones(2)), planner, 0.0371,
                          hours)
-    n = np.sqrt(MU_M3_S2 / snap.sma_m**3)
+    n = np.sqrt(EARTH_MU_M3_S2 / snap.sma_m**3)
     assert none.elapsed_s == DAY + hours and np.array_equal(none.sma_m, snap.sma_m)
     assert none.along_track_rad[1] == pytest.approx(-0.1 + (n[1] - n[0]) * hours, rel=1e-12)
     flown.command(DAY, np.array([DAY, DAY + hours / 2, DAY + hours]),

@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..config.constants import EARTH_MU_M3_S2
 from ..config.operations import EstimatedDensity, Operations
 from ..config.scenario import Scenario
 from ..config.schedule import AreaProfile
@@ -221,9 +222,6 @@ def _drag_estimate(est: EstimatedDensity, fixes, schedule: FlownSchedule, planne
     return replace(factors, scale=scale)
 
 
-MU_M3_S2 = 3.986004418e14  # the phase rates of `predict_state`
-
-
 def predict_state(snap, schedule: FlownSchedule, belief: DragEstimate, planner, nominal_m2: float,
                   duration_s: float, step_s: float = 60.0):
     """`snap` flown on for `duration_s` with the areas `schedule` holds and the decay `belief`
@@ -240,7 +238,7 @@ def predict_state(snap, schedule: FlownSchedule, belief: DragEstimate, planner, 
         rate = lambda a_: belief.decay_rate_m_s(  # noqa: E731
             planner, (a_ - snap.sma_reference_m)[:, None], area, nominal_m2)[:, 0]
         mid = a + 0.5 * h * rate(a)
-        n = np.sqrt(MU_M3_S2 / mid**3)
+        n = np.sqrt(EARTH_MU_M3_S2 / mid**3)
         theta += (n - n[0]) * h
         a = a + h * rate(mid)
     end = snap.elapsed_s + duration_s
