@@ -39,7 +39,7 @@ truth:
 operations:
   replan_every_days: 1
   navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20,
-               fit_window_h: 24}
+               fit_window_h: 24, fit_angles: true}
   latency_h: 0
   arrival_margin_days: 5  # arrive by day 55, then small daily corrections to day 60
   density: {kind: estimated, window_days: 3, minimum_days: 1, per_satellite: true}

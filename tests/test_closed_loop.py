@@ -116,6 +116,41 @@ def test_orbit_determination_over_a_window_resolves_the_semi_major_axis_and_its_
     assert np.all(np.abs(snap.sma_m - (truth[-1] - np.array([0.0, 100.0]))) < 8.0)
 
 
+def test_the_along_track_fixes_measure_the_semi_major_axis_differences_better():
+    """`fit_sma_angles` on a two-body truth (angles: the integral of each satellite's own mean
+    motion, 1 km along-track noise per 600 s fix) whose semi-major-axis fixes carry 40 m of
+    12-hourly periodic terms, a different phase per satellite, and whose model misses 10 % of
+    the decay: over two days the satellites' differences of semi-major axis come out to 4-5 m
+    rms over 100 noise draws where the fixes alone give 10 m, and the angle to ~270 m along
+    track (one fix: 1 km); a NaN fix gives NaN (the caller's fallback)."""
+    from validation.config.constants import EARTH_MU_M3_S2
+    from validation.operations.navigation import fit_sma_angles
+
+    rng = np.random.default_rng(7)
+    t = np.arange(0.0, 2 * DAY + 1, 600.0)
+    rates = np.array([-0.02, -0.025, -0.018])  # m/s: the satellites decay apart
+    a_end = 6.7e6 + np.array([0.0, 50.0, -30.0])
+    a = a_end[:, None] + rates[:, None] * (t - t[-1])[None, :]
+    n = np.sqrt(EARTH_MU_M3_S2 / a**3)
+    u = np.concatenate([np.zeros((3, 1)), np.cumsum(0.5 * (n[:, 1:] + n[:, :-1]) * np.diff(t),
+                                                    axis=1)], axis=1) + np.array([[0.0], [0.3], [0.6]])
+    fixes = a + 40.0 * np.sin(2 * np.pi * t / 43000.0 + np.array([[0.0], [1.0], [2.0]]))
+    model = 0.9 * rates[:, None] * (t - t[0])[None, :]
+    diff = lambda x: x[1:] - x[0]  # noqa: E731
+    joint, angle = [], []
+    for _ in range(100):
+        noisy = u + rng.normal(0.0, 1000.0, u.shape) / 6.7e6
+        sma, end = fit_sma_angles(t, fixes, noisy, model, 0.0, 1000.0)
+        joint.append(diff(sma) - diff(a_end))
+        angle.append((diff(end) - diff(u[:, -1])) * 6.7e6)
+    rms = lambda e: float(np.sqrt(np.mean(np.square(e))))  # noqa: E731
+    alone = rms(diff(fit_sma_m(t, fixes, model)) - diff(a_end))
+    assert rms(joint) < 6.0 and alone > 8.0 and rms(angle) < 350.0
+    holed = fixes.copy()
+    holed[1, 3] = np.nan
+    assert np.all(np.isnan(fit_sma_angles(t, holed, u, model)[0]))
+
+
 def test_a_non_finite_fix_is_left_out_of_its_own_satellite_only():
     """A NaN fix (a mean-element conversion that did not converge) drops out of its satellite's
     line: that satellite's estimate equals the fit over its other fixes, the other satellite's
@@ -397,3 +432,38 @@ def test_an_arrival_margin_asks_for_arrival_early_and_holds_the_target_to_the_en
     assert np.degrees(np.max(np.abs(spacing_error_rad(truth.dtheta[71])))) < 0.15
     with pytest.raises(ValueError, match="whole days"):
         Operations(arrival_margin_days=1.5)
+
+
+@pytest.mark.parametrize("hold", [True, False])
+def test_with_per_satellite_drag_the_li_mason_replan_meets_the_target_at_the_horizon_end(hold):
+    """Eq 12 counts the coast after t_f as the target held, which satellites with their own drag
+    do not do. With drag factors (satellite 1's C_D 15 % above satellite 0's) the replan's t_f
+    is the horizon end and, flown in the loop's own prediction (`predict_state`), the two end
+    the 2-day horizon within 1 m of semi-major axis (0.001 deg/day); with a free t_f
+    (`hold_to_horizon` off) the plan stops early and they decay tens of metres apart by then."""
+    from validation.operations.loop import DragEstimate, predict_state
+    from validation.planners.replan import replanner
+    from validation.planners.snapshot import FleetSnapshot
+
+    doc = copy.deepcopy(SIN2)
+    doc.update(planner={"method": "li-mason-optimal", "theta_target_deg": 20, "horizon_days": 60,
+                        "density_kg_m3": 2.5e-12}, duration_days=60,
+               utility={"kind": "hbt", "params": {"steepness": 10.0, "centre_fraction": 0.75}})
+    planner = replanner(Scenario.model_validate(doc))
+    planner.hold_to_horizon = hold
+    a0 = 6.778e6
+    low, authority = np.array([1.0, 1.15]), np.array([0.8, 0.8])
+    snap = FleetSnapshot(55 * DAY, np.array([0.0, -np.radians(19.8)]), np.array([a0, a0]) - 20e3,
+                         a0, np.full(2, 0.0371), drag_low=low, drag_authority=authority)
+    horizon, scale = 2 * DAY, 4.0
+    plan = planner.replan(snap, horizon, scale)
+    assert plan.feasible
+    flown = FlownSchedule(2, 0.0371)
+    flown.command(snap.elapsed_s, snap.elapsed_s + plan.breaks_s, plan.areas_m2)
+    end = predict_state(snap, flown, DragEstimate(scale, low, authority, per_satellite=True),
+                        planner, 0.0371, horizon)
+    apart = abs(end.sma_m[1] - end.sma_m[0])
+    if hold:
+        assert plan.breaks_s[-1] == pytest.approx(horizon, rel=1e-9) and apart < 1.0
+    else:
+        assert plan.breaks_s[-1] < 0.9 * horizon and apart > 20.0

@@ -34,6 +34,10 @@ class Navigation(_Strict):
         "orbit determination's trailing window, 0 ... 240 h: the mean semi-major axis is "
         "fitted to every sampled fix in it (each with its own errors) around the planner's "
         "predicted decay; 0: the one fix at the replanning instant"))
+    fit_angles: bool = Field(False, description=(
+        "with a fit window, fit the window's along-track fixes too: the satellites' angles "
+        "advance by their mean-motion differences, which measures their semi-major-axis "
+        "differences to metres (operations.navigation.fit_sma_angles)"))
 
 
 class AssumedDensity(_Strict):

@@ -246,19 +246,22 @@ def predict_state(snap, schedule: FlownSchedule, belief: DragEstimate, planner, 
                    area_m2=schedule.area_at([end])[:, 0])
 
 
-def _window(truth, t_s: float, window_s: float) -> tuple[np.ndarray, np.ndarray]:
-    """The truth's sampled fixes in [t_s - window_s, t_s]: times (K,) and mean semi-major axes
-    (n, K), the last the state at t_s (every satellite is sampled on the same grid)."""
+def _window(truth, t_s: float, window_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The truth's sampled fixes in [t_s - window_s, t_s]: times (K,), mean semi-major axes and
+    mean arguments of latitude (n, K), the last the state at t_s (every satellite is sampled on
+    the same grid)."""
     from ..orekit.sampling import COLUMNS
 
     t_col, a_col = COLUMNS.index("elapsed_s"), COLUMNS.index("sma_mean_m")
+    u_col = COLUMNS.index("arglat_mean_rad")
     rows = [truth.values(k) for k in range(truth.n_sat)]
     times = rows[0][:, t_col]
     keep = (times >= t_s - window_s - 1e-6) & (times <= t_s + 1e-6)
     sma = np.vstack([r[keep, a_col] for r in rows])
+    arglat = np.vstack([r[keep, u_col] for r in rows])
     if not np.isclose(times[keep][-1], t_s, atol=1e-3):
         raise RuntimeError(f"the truth's last sample is at {times[keep][-1]} s, not at {t_s} s")
-    return times[keep], sma
+    return times[keep], sma, arglat
 
 
 def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case: str | None = None,
@@ -299,11 +302,11 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     while t_s < min(horizon_end_s, end_s) - 1e-6:
         areas = schedule.area_at([t_s])[:, 0]
         if nav.fit_window_h > 0 and t_s > 0:
-            times, sma = _window(truth, t_s, nav.fit_window_h * 3600.0)
+            times, sma, arglat = _window(truth, t_s, nav.fit_window_h * 3600.0)
             decay = predicted_decay_m(times, sma, schedule.area_at,
                                       belief.rate(planner, truth.sma_reference_m, sc.area_nominal_m2))
             snap, err = nav.observe_fitted(t_s, truth.along_track_rad, times, sma, decay,
-                                           truth.sma_reference_m, areas)
+                                           truth.sma_reference_m, areas, arglat)
         else:
             snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m,
                                     truth.sma_reference_m, areas)

@@ -16,15 +16,27 @@ of the trailing window, each with its own noise: a - s P = c + d (t - t_end), wh
 planner's own predicted decay for the areas flown (it carries the manoeuvres' changes of slope,
 which a bare line would smear into the end value) and c + d (t - t_end) what the model misses;
 the estimate at t_end is c + s P(t_end) (`fit_sma_m`). The angle stays the last fix's.
+
+With `fit_angles` the window's along-track fixes enter the same fit (`fit_sma_angles`): the
+angle between two satellites advances by the integral of their mean-motion difference, -3/2
+n/a times their semi-major-axis difference, so a day of angles with kilometre noise measures
+that difference to metres, where the semi-major-axis fixes, whose tesseral terms are tens of
+metres with periods of hours, give it to tens (measured on the Li & Mason ensemble's densest
+members: 50 m rms, 0.06 deg/day of drift). The semi-major axes still set the fleet's mean
+level; the angles the differences, and the angle at t_end is the fit's, not the last fix's.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..config.constants import EARTH_MU_M3_S2
 from ..planners.snapshot import FleetSnapshot
+
+TWO_PI = 2.0 * math.pi
 
 
 @dataclass
@@ -36,6 +48,7 @@ class NavigationModel:
     cross_track_sigma_m: float = 0.0
     seed: int = 0
     fit_window_h: float = 0.0
+    fit_angles: bool = False
     _rng: np.random.Generator = field(init=False, repr=False)
 
     def __post_init__(self):
@@ -48,7 +61,8 @@ class NavigationModel:
     def from_block(cls, navigation) -> "NavigationModel":
         """From the schema's `operations.navigation` block."""
         return cls(navigation.radial_sigma_m, navigation.along_track_sigma_m,
-                   navigation.cross_track_sigma_m, navigation.seed, navigation.fit_window_h)
+                   navigation.cross_track_sigma_m, navigation.seed, navigation.fit_window_h,
+                   navigation.fit_angles)
 
     def errors_m(self, n_sat: int) -> np.ndarray:
         """The next fix's errors, (n_sat, 3): radial, along-track, cross-track, metres."""
@@ -74,18 +88,34 @@ class NavigationModel:
                              np.asarray(area_m2, float)), err
 
     def observe_fitted(self, elapsed_s: float, along_track_rad, times_s, sma_samples_m,
-                       model_decay_m, sma_reference_m: float, area_m2) -> tuple[FleetSnapshot, np.ndarray]:
+                       model_decay_m, sma_reference_m: float, area_m2,
+                       arglat_samples_rad=None) -> tuple[FleetSnapshot, np.ndarray]:
         """`observe` from a window of fixes: `times_s` (K,) ending at `elapsed_s`, the truth's
         mean semi-major axes there (n, K), and the planner's predicted decay over them (n, K,
         scaled; `fit_sma_m`). Every fix gets its own errors (K draws of (n, 3)); the angle is
-        the last fix's, the semi-major axis the fit's. Returns the last fix's errors (n, 3)."""
+        the last fix's, the semi-major axis the fit's. With `fit_angles`, `arglat_samples_rad`
+        (n, K: the truth's mean arguments of latitude at the fixes) enter the fit too
+        (`fit_sma_angles`), and the angle is the fit's. Returns the last fix's errors (n, 3)."""
         t = np.asarray(times_s, float)
         sma = np.atleast_2d(np.asarray(sma_samples_m, float))
         err = self._rng.standard_normal((t.size, sma.shape[0], 3)) * np.array(
             [self.radial_sigma_m, self.along_track_sigma_m, self.cross_track_sigma_m])
-        fitted = fit_sma_m(t, sma + err[:, :, 0].T, model_decay_m)
+        observed = sma + err[:, :, 0].T
+        relative = np.asarray(along_track_rad, float)
+        if self.fit_angles and arglat_samples_rad is not None:
+            u = np.unwrap(np.atleast_2d(np.asarray(arglat_samples_rad, float)), axis=1)
+            u = u + err[:, :, 1].T / sma
+            fitted, angle_end = fit_sma_angles(t, observed, u, model_decay_m,
+                                               self.radial_sigma_m, self.along_track_sigma_m)
+            if np.all(np.isfinite(angle_end)):
+                fit_rel = angle_end - angle_end[0]
+                # the fit knows the angles modulo a revolution; the count is the truth's
+                angles = fit_rel + TWO_PI * np.round((relative - fit_rel) / TWO_PI)
+                return FleetSnapshot(elapsed_s, angles, fitted, sma_reference_m,
+                                     np.asarray(area_m2, float)), err[-1]
+        fitted = fit_sma_m(t, observed, model_decay_m)
         du = err[-1, :, 1] / fitted
-        angles = np.asarray(along_track_rad, float) + du - du[0]
+        angles = relative + du - du[0]
         return FleetSnapshot(elapsed_s, angles, fitted, sma_reference_m,
                              np.asarray(area_m2, float)), err[-1]
 
@@ -121,4 +151,69 @@ def fit_sma_m(times_s, sma_m, model_decay_m, return_rate: bool = False):
     return value, coef[1] + (p[:, -1] - p[:, -2]) / (t[-1] - t[-2])
 
 
-__all__ = ["NavigationModel", "fit_sma_m"]
+# The fixes' own scatter about the fit where the navigation sigma is smaller (the mean
+# elements' tesseral terms): the first pass's weights, which the residuals then replace.
+SCATTER_FLOOR_M = 30.0
+
+
+def fit_sma_angles(times_s, sma_m, arglat_rad, model_decay_m, sma_sigma_m: float = 0.0,
+                   along_track_sigma_m: float = 0.0):
+    """(semi-major axes (n,), arguments of latitude (n,)) at the last fix from the window's
+    semi-major-axis fixes a (n, K), mean arguments of latitude u (n, K, unwrapped in time) and
+    the model's predicted decay P (n, K): per satellite a(t) = A + P(t) - P(t_K) + D x, x = t -
+    t_K (as `fit_sma_m`), and u(t) = r(t) + phi + nu' (A x + D x^2 / 2 + Q(t)), Q the integral
+    of P - P(t_K) from t_K, nu' = -3/2 n / a the mean motion's sensitivity to a, r(t) the
+    fleet's common motion (a free value per fix: only the satellites' differences of angle are
+    fitted). Weighted least squares, the weights of each kind from its residuals (a second
+    pass; the first from the sigmas, floored at SCATTER_FLOOR_M). The common motion leaves the
+    fleet's mean of A, D to the semi-major axes alone and their differences to both, so the
+    (3n x 3n) normal equations split into one 2 x 2 system for the mean and one 3 x 3 for every
+    satellite's difference from it. NaNs when a fix is not finite or K < 3."""
+    t = np.asarray(times_s, float)
+    a = np.atleast_2d(np.asarray(sma_m, float))
+    u = np.atleast_2d(np.asarray(arglat_rad, float))
+    p = np.atleast_2d(np.asarray(model_decay_m, float))
+    n_sat = a.shape[0]
+    if t.size < 3 or not (np.all(np.isfinite(a)) and np.all(np.isfinite(u))):
+        return np.full(n_sat, np.nan), np.full(n_sat, np.nan)
+    x = t - t[-1]
+    shape = p - p[:, -1:]
+    # Q(t_k): the integral of the shape from t_K back to t_k (trapezoid on the fixes)
+    steps = 0.5 * (shape[:, 1:] + shape[:, :-1]) * np.diff(t)
+    q = -np.concatenate([np.cumsum(steps[:, ::-1], axis=1)[:, ::-1], np.zeros((n_sat, 1))], axis=1)
+    a_mean = float(np.mean(a[:, -1]))
+    nu_prime = -1.5 * math.sqrt(EARTH_MU_M3_S2 / a_mean**3) / a_mean
+    h = np.stack([np.zeros_like(x), np.ones_like(x), x])  # (3, K) on (phi, A, D)
+    g = np.stack([np.ones_like(x), nu_prime * x, 0.5 * nu_prime * x * x])
+    y_a = a - shape
+    y_u = u - nu_prime * q
+    y_u = y_u - y_u.mean(axis=0, keepdims=True)  # the common motion eliminated
+    a_mean_at = a.mean(axis=1)
+
+    def solve(w_a: float, w_u: float):
+        b = w_a * y_a @ h.T + w_u * y_u @ g.T  # (n, 3)
+        mean = b.mean(axis=0)
+        hh, gg = h @ h.T, g @ g.T
+        x_mean = np.zeros(3)
+        x_mean[1:] = np.linalg.solve(w_a * hh[1:, 1:], mean[1:])
+        dev = np.linalg.solve(w_a * hh + w_u * gg, (b - mean).T).T
+        return x_mean[None, :] + dev  # (n, 3): phi, A, D
+
+    def residual_rms(sol):
+        ra = y_a - (sol[:, 1:2] + sol[:, 2:3] * x[None, :])
+        model_u = sol[:, 0:1] + nu_prime * (sol[:, 1:2] * x + 0.5 * sol[:, 2:3] * x * x)
+        ru = y_u - (model_u - model_u.mean(axis=0, keepdims=True))
+        dof_a = max(ra.size - 2 * n_sat, 1)
+        dof_u = max(ru.size - 3 * (n_sat - 1), 1)
+        return math.sqrt(np.sum(ra * ra) / dof_a), math.sqrt(np.sum(ru * ru) / dof_u)
+
+    s_a = max(float(sma_sigma_m), SCATTER_FLOOR_M)
+    s_u = max(float(along_track_sigma_m), SCATTER_FLOOR_M) / a_mean_at.mean()
+    sol = solve(1.0 / s_a**2, 1.0 / s_u**2)
+    s_a, s_u = residual_rms(sol)
+    if s_a > 0 and s_u > 0:
+        sol = solve(1.0 / s_a**2, 1.0 / s_u**2)
+    return sol[:, 1], sol[:, 0]
+
+
+__all__ = ["NavigationModel", "fit_sma_m", "fit_sma_angles"]

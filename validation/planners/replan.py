@@ -142,6 +142,7 @@ class LiMasonOptimalReplanner:
     replan_intervals: int = 40
     method: str = "li-mason-optimal"
     retry_unguessed: bool = True  # a warm start proven infeasible is solved once more unguessed
+    hold_to_horizon: bool = True  # with per-satellite drag: t_f at the horizon end (`_solve`)
 
     def decay_rate_m_s(self, sma_offset_m, area_m2) -> np.ndarray:
         """The Taylor model's da/dt (m/s) at radius r0 + offset flying `area_m2`: Eq 8's dv/dt
@@ -193,7 +194,14 @@ class LiMasonOptimalReplanner:
                 first = max(int(np.searchsorted(keep, 0.0, side="right")) - 1, 0)
                 guess_breaks = np.concatenate([[0.0], keep[first + 1:]])
                 guess_areas = previous.areas_m2[:, first:]
+        # Eq 12 counts the coast after t_f as the target held, true of identical satellites
+        # only: with their own drag factors they decay apart from t_f on (in the densest air of
+        # the closed-loop ensemble, ~450 m of semi-major axis a day, 0.3 deg/day of drift at a
+        # horizon end reached 0.6 days after t_f). So with them the target is met at the
+        # horizon end itself, t_f fixed there; the plan holds the fleet until then.
+        hold = snapshot.drag_low is not None and self.hold_to_horizon
         start = StartState(circular_speed(radii), snapshot.separations_rad, guess_breaks, guess_areas,
+                           min_final_time_s=horizon_s if hold else 0.0,
                            drag_low=snapshot.drag_low, drag_authority=snapshot.drag_authority)
         return solve_optimal_control(pr, self.utility, self.lifetime,
                                      n_intervals=self.replan_intervals,

@@ -184,11 +184,12 @@ class StartState:
         transcription's own interval map from X(0), so the guess meets the continuity rows."""
         sc = problem.spacecraft
         if self.guess_breaks_s is None:
-            tf = 0.5 * problem.horizon_s
+            tf = max(0.5 * problem.horizon_s, min(self.min_final_time_s, problem.horizon_s))
             u = np.zeros((problem.n_sat, n_intervals))
         else:
             breaks = np.asarray(self.guess_breaks_s, float)
-            tf = float(min(max(breaks[-1], 0.05 * problem.horizon_s), problem.horizon_s))
+            tf = float(min(max(breaks[-1], 0.05 * problem.horizon_s, self.min_final_time_s),
+                           problem.horizon_s))
             mid = (np.arange(n_intervals) + 0.5) * tf / n_intervals
             k = np.clip(np.searchsorted(breaks, mid, side="right") - 1, 0, breaks.size - 2)
             area = np.where(mid < breaks[-1], np.asarray(self.guess_areas_m2, float)[:, k],
