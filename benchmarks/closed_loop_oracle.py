@@ -1,4 +1,4 @@
-"""What would make the Li & Mason closed-loop ensemble's misses work: two experiments.
+"""What would make the Li & Mason closed-loop ensemble's misses work: experiments.
 
 Members of closed_loop_li_mason_n5_ensemble are flown again with their own draws and
 navigation seeds (`operations.ensemble.rerun_members`, `member_loop`):
@@ -10,9 +10,17 @@ navigation seeds (`operations.ensemble.rerun_members`, `member_loop`):
   not with the estimate, misses for want of drag knowledge. (An experiment, not a capability:
   the loop's estimate is replaced by patching `operations.loop._drag_estimate`.)
 - `--replan-every-days D`: the same operations replanning every D days.
+- `--fit-window-h H`, `--fit-angles` / `--no-fit-angles`: the navigation's fit window and
+  whether the along-track fixes enter it.
+- `--free-final-time`: the Li & Mason replans end at their free t_f, as before the planner
+  held the target to the horizon end (`LiMasonOptimalReplanner.hold_to_horizon` off).
+- `--zonal-truth`: the truth's gravity field without its tesseral terms (order 0), which
+  tells the navigation's share of a miss (its semi-major-axis fixes then carry none of them).
+- `--no-markov`: the members' day-to-day density multiplier off (their scale kept).
 
     python benchmarks/closed_loop_oracle.py --told 4 10 12
     python benchmarks/closed_loop_oracle.py --replan-every-days 0.5 4
+    python benchmarks/closed_loop_oracle.py --free-final-time --zonal-truth 4 61
 
 Prints a markdown table (one row per member, the scores of `operations.metrics.loop_scores`).
 """
@@ -72,28 +80,63 @@ def told(scenario, base, members: list[int]) -> None:
         loop._drag_estimate = estimate
 
 
+def _varied(scenario, args):
+    """`scenario` with the experiment's changes of operations, truth and dispersions."""
+    ops, nav = scenario.operations, scenario.operations.navigation
+    nav = nav.model_copy(update={k: v for k, v in (("fit_window_h", args.fit_window_h),
+                                                   ("fit_angles", args.fit_angles))
+                                 if v is not None})
+    ops = ops.model_copy(update={"navigation": nav, **({} if args.replan_every_days is None else
+                                 {"replan_every_days": args.replan_every_days})})
+    update = {"operations": ops}
+    if args.zonal_truth:
+        gravity = scenario.truth.gravity.model_copy(update={"order": 0})
+        update["truth"] = scenario.truth.model_copy(update={"gravity": gravity})
+    if args.no_markov:
+        mc = scenario.monte_carlo
+        update["monte_carlo"] = mc.model_copy(update={"density": mc.density.model_copy(
+            update={"markov_log_sigma": 0.0})})
+    return scenario.model_copy(update=update)
+
+
 def main() -> None:
     from validation.config.scenario import load_scenario
-    from validation.operations.ensemble import rerun_members
+    from validation.operations import ensemble
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("members", type=int, nargs="+")
-    how = parser.add_mutually_exclusive_group(required=True)
-    how.add_argument("--told", action="store_true", help="tell the planner the drag shape")
-    how.add_argument("--replan-every-days", type=float, help="replan at this cadence")
-    parser.add_argument("--threads", type=int, default=2, help="members in parallel (cadence)")
+    parser.add_argument("--told", action="store_true", help="tell the planner the drag shape")
+    parser.add_argument("--replan-every-days", type=float, help="replan at this cadence")
+    parser.add_argument("--fit-window-h", type=float, help="the navigation's fit window (h)")
+    parser.add_argument("--fit-angles", action=argparse.BooleanOptionalAction, default=None,
+                        help="fit the along-track fixes too (default: the scenario's)")
+    parser.add_argument("--free-final-time", action="store_true",
+                        help="Li & Mason replans end at their free t_f")
+    parser.add_argument("--zonal-truth", action="store_true", help="truth gravity of order 0")
+    parser.add_argument("--no-markov", action="store_true", help="no day-to-day multiplier")
+    parser.add_argument("--threads", type=int, default=2, help="members in parallel")
     args = parser.parse_args()
     scenario, base = load_scenario(SCENARIO)
     if not (scenario.operations.density.kind == "estimated" and scenario.operations.density.per_satellite):
         raise SystemExit("the scenario's planner does not estimate per-satellite drag")
+    scenario = _varied(scenario, args)
+    if args.free_final_time:
+        made = ensemble._member_planner
+
+        def free(*a, **k):
+            planner = made(*a, **k)
+            planner.hold_to_horizon = False
+            return planner
+
+        ensemble._member_planner = free
     started = time.perf_counter()
     print(HEAD)
     if args.told:
+        if args.free_final_time:
+            raise SystemExit("--told flies its own members: no --free-final-time with it")
         told(scenario, base, args.members)
     else:
-        ops = scenario.operations.model_copy(update={"replan_every_days": args.replan_every_days})
-        rows = rerun_members(scenario.model_copy(update={"operations": ops}), base, args.members,
-                             threads=args.threads)
+        rows = ensemble.rerun_members(scenario, base, args.members, threads=args.threads)
         for r in rows.to_dict("records"):
             print(_row(int(r["member"]), float(r["density_scale"]), r))
     print(f"\n{time.perf_counter() - started:.0f} s wall")

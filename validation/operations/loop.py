@@ -19,7 +19,9 @@ horizon than the paper's.
 With an arrival margin the planner is asked to arrive that long before the horizon end (the
 target date does not move): a big last manoeuvre, flown with what the planner's model misses
 of the air and the satellites, would leave its error as drift; arriving early leaves the last
-days small corrections. Through the margin (the last replans) it plans to the horizon end. The
+days small corrections. Through the margin (the last replans) it plans to the horizon end (a
+Li & Mason planner told per-satellite drag meets its target at the end of whatever horizon it
+is asked, not at a free earlier t_f: `planners.replan.LiMasonOptimalReplanner`). The
 margin is a wish and the target date the requirement: when the early arrival is proven
 infeasible but the shortest feasible horizon still ends by the target date, the loop flies that
 plan (the verdict is kept), later replans aim at that arrival, and the date holds; only a

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..config.constants import EARTH_MU_M3_S2
 from ..config.operations import Operations
 from ..operations.metrics import loop_scores, phasing_metrics, phasing_target
 from ..runs.comparison import ring_spacings_deg, successive_separations_deg
@@ -218,13 +219,19 @@ def _fix_scatter_m(out: Path, name: str = "closed_loop_sin_2017_n5") -> float:
     return float(np.median(np.abs(np.diff(sma, 2, axis=0))) / np.sqrt(6))
 
 
-def _fit_window_h(scenarios: Path | None, name: str) -> float:
-    """The study's orbit-determination window (h), NaN without its scenario."""
+def _navigation(scenarios: Path | None, name: str):
+    """The study's `operations.navigation` block, None without its scenario."""
     if scenarios is None:
-        return float("nan")
+        return None
     from ..operations.loop import load_closed_loop
 
-    return load_closed_loop(Path(scenarios) / f"{name}.yaml")[2].navigation.fit_window_h
+    return load_closed_loop(Path(scenarios) / f"{name}.yaml")[2].navigation
+
+
+def _fit_window_h(scenarios: Path | None, name: str) -> float:
+    """The study's orbit-determination window (h), NaN without its scenario."""
+    nav = _navigation(scenarios, name)
+    return float("nan") if nav is None else nav.fit_window_h
 
 
 def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
@@ -265,18 +272,25 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                       + (f"; planned from the state predicted at the command time "
                          f"(`operations.predict_latency`), {said(ahead)}." if ahead else ".")]
         a_m = 6378137.0 + 400e3
-        dn_da = 1.5 * np.sqrt(3.986004418e14 / a_m**3) / a_m  # |dn/da|, rad/s per m
+        dn_da = 1.5 * np.sqrt(EARTH_MU_M3_S2 / a_m**3) / a_m  # |dn/da|, rad/s per m
         da_m = np.radians(lm["max_drift_deg_day"]) / DAY_S / dn_da
-        window = _fit_window_h(scenarios, "closed_loop_li_mason_n5")
+        nav = _navigation(scenarios, "closed_loop_li_mason_n5")
+        window = float("nan") if nav is None else nav.fit_window_h
+        angles = ("; with `navigation.fit_angles`, as here, the window's along-track fixes enter "
+                  "the same fit (`navigation.fit_sma_angles`): the satellites' angles advance by "
+                  "their mean-motion differences, which measures their differences of semi-major "
+                  "axis better than the fixes of it, whose short-period terms are 60-80 m rms"
+                  ) if nav is not None and nav.fit_angles else ""
         lines += [f"  The drift after arrival is what {da_m:.0f} m of mean semi-major-axis "
                   "difference gives (d theta/dt = 1.5 n da / a). The planner matches speeds in its "
                   "own model from its navigation's semi-major axes: a single Eckstein-Hechler fix "
                   "carries the 10x10 field's tesseral terms, which the zonal-only theory leaves in "
                   "(tens of metres), so the navigation fits the semi-major axis to every 600 s fix "
                   f"of a trailing {window:g} h window around the planner's predicted decay "
-                  "(`operations.navigation.fit_window_h`, `navigation.fit_sma_m`); the fitted "
-                  f"values scatter by {_fix_scatter_m(out):.1f} m from replan to replan (median "
-                  "over the Sin 2017 fleet's daily replans, from their second differences)."]
+                  f"(`operations.navigation.fit_window_h`, `navigation.fit_sma_m`){angles}; the "
+                  f"fitted values scatter by {_fix_scatter_m(out):.1f} m from replan to replan "
+                  "(median over the Sin 2017 fleet's daily replans, which fit the fixes of a "
+                  "alone, from their second differences)."]
         ens = next((r for r in rows if r["study"] == "closed_loop_li_mason_n5" and "members" in r),
                    None)
         if ens is None:
@@ -294,8 +308,10 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                       f"date), {ens['on_target_by_horizon_members']} of {ens['members']}. Each "
                       "member's truth carries its own C_D (+-10 %) and high-drag authority "
                       "(0.4-1), which the loop fits per satellite "
-                      "(`operations.density.per_satellite`), and the planner is asked to arrive "
-                      "`arrival_margin_days` early."]
+                      "(`operations.density.per_satellite`); the planner is asked to arrive "
+                      "`arrival_margin_days` early and, its satellites differing, to meet the "
+                      "target at the horizon end itself (a free t_f's coast would be no hold: "
+                      "`hold_to_horizon`)."]
     sin = by.get(("closed_loop_sin_2017_n5", "closed loop"))
     if sin:
         lines += [f"- Sin 2017 N = 5, NRLMSISE-00 2018: the 71-day ring is proven infeasible in "
