@@ -10,6 +10,7 @@ navigation seeds (`operations.ensemble.rerun_members`, `member_loop`):
   not with the estimate, misses for want of drag knowledge. (An experiment, not a capability:
   the loop's estimate is replaced by patching `operations.loop._drag_estimate`.)
 - `--replan-every-days D`: the same operations replanning every D days.
+- `--margin-replan-every-days D`: replanning every D days through the arrival margin alone.
 - `--fit-window-h H`, `--fit-angles` / `--no-fit-angles`: the navigation's fit window and
   whether the along-track fixes enter it.
 - `--free-final-time`: the Li & Mason replans end at their free t_f, as before the planner
@@ -86,8 +87,10 @@ def _varied(scenario, args):
     nav = nav.model_copy(update={k: v for k, v in (("fit_window_h", args.fit_window_h),
                                                    ("fit_angles", args.fit_angles))
                                  if v is not None})
-    ops = ops.model_copy(update={"navigation": nav, **({} if args.replan_every_days is None else
-                                 {"replan_every_days": args.replan_every_days})})
+    cadences = {k: v for k, v in (("replan_every_days", args.replan_every_days),
+                                  ("margin_replan_every_days", args.margin_replan_every_days))
+                if v is not None}
+    ops = ops.model_copy(update={"navigation": nav, **cadences})
     update = {"operations": ops}
     if args.zonal_truth:
         gravity = scenario.truth.gravity.model_copy(update={"order": 0})
@@ -107,6 +110,8 @@ def main() -> None:
     parser.add_argument("members", type=int, nargs="+")
     parser.add_argument("--told", action="store_true", help="tell the planner the drag shape")
     parser.add_argument("--replan-every-days", type=float, help="replan at this cadence")
+    parser.add_argument("--margin-replan-every-days", type=float,
+                        help="replan at this cadence through the arrival margin")
     parser.add_argument("--fit-window-h", type=float, help="the navigation's fit window (h)")
     parser.add_argument("--fit-angles", action=argparse.BooleanOptionalAction, default=None,
                         help="fit the along-track fixes too (default: the scenario's)")

@@ -467,3 +467,32 @@ def test_with_per_satellite_drag_the_li_mason_replan_meets_the_target_at_the_hor
         assert plan.breaks_s[-1] == pytest.approx(horizon, rel=1e-9) and apart < 1.0
     else:
         assert plan.breaks_s[-1] < 0.9 * horizon and apart > 20.0
+
+
+def test_the_margin_has_its_own_cadence():
+    """Sin 2017 on its own model (3 satellites, 71 days), replanning every 2 days and daily
+    through a 5-day margin: replans on days 0, 2, ..., 66 and then 67, 68, 69, 70, the ring
+    closed at the end. A margin cadence longer than the cadence, off the sample grid, or not whole days
+    for Sin 2017 is refused, naming the field."""
+    from validation.config.errors import InputError
+    from validation.config.scenario import parse_scenario
+    from validation.operations.runfolder import check_operations
+    from validation.planners.sin2017.model import spacing_error_rad
+
+    scenario, truth = _three_on_the_model(71, 1.0)
+    ops = Operations(replan_every_days=2, arrival_margin_days=5, margin_replan_every_days=1)
+    rep = run_closed_loop(scenario, None, ops, truth=truth).replans
+    days = (rep["elapsed_s"] / DAY).round(6).tolist()
+    assert days == list(range(0, 67, 2)) + [67, 68, 69, 70]
+    assert (rep["status"] == "planned").all()
+    assert np.degrees(np.max(np.abs(spacing_error_rad(truth.dtheta[71])))) < 0.15
+    with pytest.raises(ValueError, match="margin_replan_every_days is longer"):
+        Operations(replan_every_days=1, margin_replan_every_days=2)
+    doc = copy.deepcopy(SIN2)
+    doc["operations"] = {"replan_every_days": 1, "margin_replan_every_days": 0.5,
+                         "arrival_margin_days": 2}
+    with pytest.raises(InputError, match="operations.margin_replan_every_days"):
+        check_operations(Scenario.model_validate(doc))
+    doc["operations"]["margin_replan_every_days"] = 0.0001
+    with pytest.raises(InputError, match="operations.margin_replan_every_days"):
+        parse_scenario(doc)

@@ -88,7 +88,9 @@ def _cmd_validate(args) -> int:
         per_sat = " and per-satellite drag" if getattr(ops.density, "per_satellite", False) else ""
         print(f"  operations: closed loop, a replan every {ops.replan_every_days:g} d from "
               f"navigation, {ops.density.kind} density{per_sat}, latency {ops.latency_h:g} h, "
-              f"arrival {ops.arrival_margin_days:g} d before the horizon end")
+              f"arrival {ops.arrival_margin_days:g} d before the horizon end"
+              + (f" (replanned every {ops.margin_cadence_days:g} d through it)"
+                 if ops.margin_cadence_days != ops.replan_every_days else ""))
     if scenario.monte_carlo is not None:
         mc = scenario.monte_carlo
         print(f"  monte_carlo: {mc.members} members (seed {mc.seed}) x {size.sat_days:,.6g} "

@@ -93,6 +93,10 @@ class Operations(_Strict):
     arrival_margin_days: float = Field(0.0, ge=0, le=60, description=(
         "the planner aims to arrive this long before the horizon end, 0 ... 60 whole days, and "
         "holds the target (replanning) through it, so that the last days' corrections are small"))
+    margin_replan_every_days: float | None = Field(None, gt=0, le=365, description=(
+        "replanning cadence through the arrival margin (from the early arrival to the horizon "
+        "end), not longer than replan_every_days and a whole number of sample steps; default: "
+        "replan_every_days"))
 
     @model_validator(mode="after")
     def _whole_margin(self):
@@ -105,7 +109,19 @@ class Operations(_Strict):
         if self.latency_h >= self.replan_every_days * 24.0:
             raise ValueError("latency_h is not shorter than replan_every_days; a schedule would "
                              "arrive after the next replan (lower latency_h)")
+        if self.margin_replan_every_days is not None:
+            if self.margin_replan_every_days > self.replan_every_days:
+                raise ValueError("margin_replan_every_days is longer than replan_every_days; "
+                                 "the margin's cadence is the finer one (lower it)")
+            if self.latency_h >= self.margin_replan_every_days * 24.0:
+                raise ValueError("latency_h is not shorter than margin_replan_every_days; a "
+                                 "schedule would arrive after the next replan (lower latency_h)")
         return self
+
+    @property
+    def margin_cadence_days(self) -> float:
+        """The cadence through the arrival margin: `margin_replan_every_days`, else the cadence."""
+        return self.margin_replan_every_days or self.replan_every_days
 
 
 __all__ = ["Operations", "Navigation", "AssumedDensity", "EstimatedDensity"]

@@ -22,6 +22,8 @@ of the air and the satellites, would leave its error as drift; arriving early le
 days small corrections. Through the margin (the last replans) it plans to the horizon end (a
 Li & Mason planner told per-satellite drag meets its target at the end of whatever horizon it
 is asked, not at a free earlier t_f: `planners.replan.LiMasonOptimalReplanner`). The
+margin has its own cadence (`margin_replan_every_days`, e.g. twice a day where the cadence is
+daily: the last correction is then half a day's prediction of the air). The
 margin is a wish and the target date the requirement: when the early arrival is proven
 infeasible but the shortest feasible horizon still ends by the target date, the loop flies that
 plan (the verdict is kept), later replans aim at that arrival, and the date holds; only a
@@ -283,8 +285,10 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     if case not in densities:
         raise ValueError(f"density case {case!r} is not one of {sorted(densities)}")
     cadence_s = operations.replan_every_days * DAY_S
-    if abs(cadence_s / scenario.sample_step_s - round(cadence_s / scenario.sample_step_s)) > 1e-9:
-        raise ValueError("replan_every_days is not a whole number of sample steps")
+    margin_cadence_s = operations.margin_cadence_days * DAY_S
+    for name, step in (("replan_every_days", cadence_s), ("margin_replan_every_days", margin_cadence_s)):
+        if abs(step / scenario.sample_step_s - round(step / scenario.sample_step_s)) > 1e-9:
+            raise ValueError(f"{name} is not a whole number of sample steps")
     latency_s = operations.latency_h * 3600.0
     margin_s = operations.arrival_margin_days * DAY_S
     duration_s = scenario.duration_days * DAY_S
@@ -359,7 +363,9 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
         rows.append(row)
         if on_replan is not None:
             on_replan(row)
-        stop = min(t_s + cadence_s, end_s)
+        # through the margin (arrived early, holding to the horizon end) its own cadence
+        holding = margin_s > 0 and t_s >= arrive_s - 1e-6
+        stop = min(t_s + (margin_cadence_s if holding else cadence_s), end_s)
         truth.fly(stop, schedule.profiles())
         t_s, j = stop, j + 1
     if t_s < end_s - 1e-6:

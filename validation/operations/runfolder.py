@@ -71,9 +71,11 @@ def check_operations(scenario: Scenario):
             raise InputError("operations.predict_latency", "is true, but a Sin 2017 replan covers "
                              "whole days and cannot start at the command time",
                              "set predict_latency: false, or latency_h: 0")
-        if abs(ops.replan_every_days - round(ops.replan_every_days)) > 1e-9:
-            raise InputError("operations.replan_every_days", f"is {ops.replan_every_days:g} d; a "
-                             "Sin 2017 replan covers whole days", "replan every 1, 2, ... days")
+        for field in ("replan_every_days", "margin_replan_every_days"):
+            days = getattr(ops, field)
+            if days is not None and abs(days - round(days)) > 1e-9:
+                raise InputError(f"operations.{field}", f"is {days:g} d; a Sin 2017 replan "
+                                 "covers whole days", "replan every 1, 2, ... days")
     return replanner(scenario)  # options, the model's orbit range: InputErrors
 
 
