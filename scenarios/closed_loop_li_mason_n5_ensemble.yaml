@@ -9,7 +9,7 @@ description: >
   every day from navigation with 1 km (1 sigma) along-track error per fix, the mean semi-major
   axis fitted over a trailing 24 h of fixes, a density scale fitted to the fleet's decay over
   3 days and each satellite's low-drag factor and high-drag authority to its own decay since
-  deployment, arriving 5 days before the horizon end; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
+  deployment, arriving 5 days before the horizon end and replanning twice a day from then; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
   one day past the 60-day horizon at nominal area, so the drift after arrival is measured.
 tags: [closed-loop, robustness, li-mason-2014]
 epoch: "2014-02-11T00:00:00Z"
@@ -41,7 +41,8 @@ operations:
   navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20,
                fit_window_h: 24, fit_angles: true}
   latency_h: 0
-  arrival_margin_days: 5  # arrive by day 55, then small daily corrections to day 60
+  arrival_margin_days: 5  # arrive by day 55, then hold the target to day 60
+  margin_replan_every_days: 0.5  # replanned twice a day through the margin
   density: {kind: estimated, window_days: 3, minimum_days: 1, per_satellite: true}
 monte_carlo:
   # As the robustness scenarios (reports/robustness/README.md): density forecast error ~30 % RMS
