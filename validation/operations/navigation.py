@@ -19,11 +19,12 @@ the estimate at t_end is c + s P(t_end) (`fit_sma_m`). The angle stays the last 
 
 With `fit_angles` the window's along-track fixes enter the same fit (`fit_sma_angles`): the
 angle between two satellites advances by the integral of their mean-motion difference, -3/2
-n/a times their semi-major-axis difference, so a day of angles with kilometre noise measures
-that difference to metres, where the semi-major-axis fixes, whose tesseral terms are tens of
-metres with periods of hours, give it to tens (measured on the Li & Mason ensemble's densest
-members: 50 m rms, 0.06 deg/day of drift). The semi-major axes still set the fleet's mean
-level; the angles the differences, and the angle at t_end is the fit's, not the last fix's.
+n/a times their semi-major-axis difference, so the angles measure that difference without the
+short-period terms of the semi-major-axis fixes (60-80 m rms about the model on the Li &
+Mason ensemble's densest members). With the fit's free rate term the gain is a factor ~2, not
+more (tests: 4-5 m rms where the fixes of a alone give 10 m). The semi-major axes still set the
+fleet's mean level, the angles the differences; the angle at t_end is the fit's, not the last
+fix's (~270 m along track where one fix is 1 km).
 """
 
 from __future__ import annotations
@@ -35,8 +36,6 @@ import numpy as np
 
 from ..config.constants import EARTH_MU_M3_S2
 from ..planners.snapshot import FleetSnapshot
-
-TWO_PI = 2.0 * math.pi
 
 
 @dataclass
@@ -110,7 +109,7 @@ class NavigationModel:
             if np.all(np.isfinite(angle_end)):
                 fit_rel = angle_end - angle_end[0]
                 # the fit knows the angles modulo a revolution; the count is the truth's
-                angles = fit_rel + TWO_PI * np.round((relative - fit_rel) / TWO_PI)
+                angles = fit_rel + math.tau * np.round((relative - fit_rel) / math.tau)
                 return FleetSnapshot(elapsed_s, angles, fitted, sma_reference_m,
                                      np.asarray(area_m2, float)), err[-1]
         fitted = fit_sma_m(t, observed, model_decay_m)
@@ -188,12 +187,11 @@ def fit_sma_angles(times_s, sma_m, arglat_rad, model_decay_m, sma_sigma_m: float
     y_a = a - shape
     y_u = u - nu_prime * q
     y_u = y_u - y_u.mean(axis=0, keepdims=True)  # the common motion eliminated
-    a_mean_at = a.mean(axis=1)
+    hh, gg = h @ h.T, g @ g.T
 
     def solve(w_a: float, w_u: float):
         b = w_a * y_a @ h.T + w_u * y_u @ g.T  # (n, 3)
         mean = b.mean(axis=0)
-        hh, gg = h @ h.T, g @ g.T
         x_mean = np.zeros(3)
         x_mean[1:] = np.linalg.solve(w_a * hh[1:, 1:], mean[1:])
         dev = np.linalg.solve(w_a * hh + w_u * gg, (b - mean).T).T
@@ -208,7 +206,7 @@ def fit_sma_angles(times_s, sma_m, arglat_rad, model_decay_m, sma_sigma_m: float
         return math.sqrt(np.sum(ra * ra) / dof_a), math.sqrt(np.sum(ru * ru) / dof_u)
 
     s_a = max(float(sma_sigma_m), SCATTER_FLOOR_M)
-    s_u = max(float(along_track_sigma_m), SCATTER_FLOOR_M) / a_mean_at.mean()
+    s_u = max(float(along_track_sigma_m), SCATTER_FLOOR_M) / a.mean(axis=1).mean()
     sol = solve(1.0 / s_a**2, 1.0 / s_u**2)
     s_a, s_u = residual_rms(sol)
     if s_a > 0 and s_u > 0:
