@@ -242,7 +242,8 @@ def test_a_closed_loop_scenario_validates_and_writes_nothing(tmp_path, capsys, o
 
 
 def test_replanning_cadence_off_the_sample_grid_is_refused(tmp_path, capsys):
-    doc = _closed_loop_doc(replan_every_days=0.3)  # 25,920 s: not a multiple of 600 s samples
+    # 25,920 s: not a multiple of 600 s samples (the margin keeps the cadence: not finer)
+    doc = _closed_loop_doc(replan_every_days=0.3, margin_replan_every_days=None)
     doc["sample_step_s"] = 600
     path = tmp_path / "loop.yaml"
     path.write_text(yaml.safe_dump(doc))
