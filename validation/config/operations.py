@@ -37,7 +37,8 @@ class Navigation(_Strict):
     fit_angles: bool = Field(False, description=(
         "with a fit window, fit the window's along-track fixes too: the satellites' angles "
         "advance by their mean-motion differences, which measures their semi-major-axis "
-        "differences to metres (operations.navigation.fit_sma_angles)"))
+        "differences without the fixes' short-period terms, about twice as well "
+        "(operations.navigation.fit_sma_angles)"))
 
 
 class AssumedDensity(_Strict):
