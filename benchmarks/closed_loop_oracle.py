@@ -13,6 +13,10 @@ navigation seeds (`operations.ensemble.rerun_members`, `member_loop`):
 - `--margin-replan-every-days D`: replanning every D days through the arrival margin alone.
 - `--fit-window-h H`, `--fit-angles` / `--no-fit-angles`: the navigation's fit window and
   whether the along-track fixes enter it.
+- `--margin-hold`: through the margin, each replan asks for the target at the next replan
+  (`operations.margin_hold`), not only at the horizon end.
+- `--density-window-days D`: the density scale the planner plans with fitted over a trailing
+  D days (the scenario's `operations.density.window_days`).
 - `--free-final-time`: the Li & Mason replans end at their free t_f, as before the planner
   held the target to the horizon end (`LiMasonOptimalReplanner.hold_to_horizon` off).
 - `--zonal-truth`: the truth's gravity field without its tesseral terms (order 0), which
@@ -90,6 +94,12 @@ def _varied(scenario, args):
     cadences = {k: v for k, v in (("replan_every_days", args.replan_every_days),
                                   ("margin_replan_every_days", args.margin_replan_every_days))
                 if v is not None}
+    if args.margin_hold:
+        cadences["margin_hold"] = True
+    if args.density_window_days is not None:
+        cadences["density"] = ops.density.model_copy(update={
+            "window_days": args.density_window_days,
+            "minimum_days": min(ops.density.minimum_days, args.density_window_days)})
     ops = ops.model_copy(update={"navigation": nav, **cadences})
     update = {"operations": ops}
     if args.zonal_truth:
@@ -115,6 +125,10 @@ def main() -> None:
     parser.add_argument("--fit-window-h", type=float, help="the navigation's fit window (h)")
     parser.add_argument("--fit-angles", action=argparse.BooleanOptionalAction, default=None,
                         help="fit the along-track fixes too (default: the scenario's)")
+    parser.add_argument("--margin-hold", action="store_true",
+                        help="through the margin, back on target by every next replan")
+    parser.add_argument("--density-window-days", type=float,
+                        help="the trailing window of the density-scale fit (days)")
     parser.add_argument("--free-final-time", action="store_true",
                         help="Li & Mason replans end at their free t_f")
     parser.add_argument("--zonal-truth", action="store_true", help="truth gravity of order 0")

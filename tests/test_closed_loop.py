@@ -496,3 +496,25 @@ def test_the_margin_has_its_own_cadence():
     doc["operations"]["margin_replan_every_days"] = 0.0001
     with pytest.raises(InputError, match="operations.margin_replan_every_days"):
         parse_scenario(doc)
+
+
+def test_a_margin_hold_is_back_on_target_by_every_next_replan():
+    """Sin 2017 on its own model (3 satellites, 71 days) with a 5-day margin and `margin_hold`:
+    the replans before the margin ask for the early arrival, those in it for the target at the
+    next replan (1 day), the last for the horizon end, and the ring is closed at every replan
+    of the margin and at the end. Without the hold the margin's replans ask the horizon end."""
+    from validation.planners.sin2017.model import spacing_error_rad
+
+    scenario, truth = _three_on_the_model(71, 1.0)
+    ops = Operations(replan_every_days=1, arrival_margin_days=5, margin_hold=True)
+    rep = run_closed_loop(scenario, None, ops, truth=truth).replans
+    days = rep["elapsed_s"].to_numpy() / DAY
+    margin = days >= 66 - 1e-9
+    np.testing.assert_allclose(rep["horizon_days"][~margin], 66 - days[~margin])
+    np.testing.assert_allclose(rep["horizon_days"][margin], np.ones(margin.sum()))
+    assert (rep["status"] == "planned").all() and rep["horizon_end_days"].iloc[-1] == 71
+    for day in range(66, 72):
+        assert np.degrees(np.max(np.abs(spacing_error_rad(truth.dtheta[day])))) < 0.15, day
+    off = run_closed_loop(scenario, None, ops.model_copy(update={"margin_hold": False}),
+                          truth=_three_on_the_model(71, 1.0)[1]).replans
+    np.testing.assert_allclose(off["horizon_days"][margin], 71 - days[margin])

@@ -98,6 +98,11 @@ class Operations(_Strict):
         "replanning cadence through the arrival margin (from the early arrival to the horizon "
         "end), not longer than replan_every_days and a whole number of sample steps; default: "
         "replan_every_days"))
+    margin_hold: bool = Field(False, description=(
+        "through the arrival margin, each replan asks for the target at the next replan's "
+        "command (a hold re-arrived every margin cadence), so the fleet stays on target and "
+        "the last replan's correction is small; a replan that cannot re-arrive by then plans "
+        "to the horizon end. Off: every margin replan plans to the horizon end"))
 
     @model_validator(mode="after")
     def _whole_margin(self):

@@ -23,7 +23,11 @@ days small corrections. Through the margin (the last replans) it plans to the ho
 Li & Mason planner told per-satellite drag meets its target at the end of whatever horizon it
 is asked, not at a free earlier t_f: `planners.replan.LiMasonOptimalReplanner`). The
 margin has its own cadence (`margin_replan_every_days`, e.g. twice a day where the cadence is
-daily: the last correction is then half a day's prediction of the air). The
+daily: the last correction is then half a day's prediction of the air). With
+`margin_hold` each replan in the margin asks for the target at the next replan's command: the
+fleet is held on target, not let to wander and brought back by the end, so the last replan
+corrects what one cadence's errors left, not days of accumulated differential decay (a
+replan that cannot re-arrive so soon plans to the horizon end instead). The
 margin is a wish and the target date the requirement: when the early arrival is proven
 infeasible but the shortest feasible horizon still ends by the target date, the loop flies that
 plan (the verdict is kept), later replans aim at that arrival, and the date holds; only a
@@ -334,8 +338,17 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
         remaining = horizon_end_s - t_plan
         early = arrive_s - t_plan >= cadence_s - 1e-6 and arrive_s < horizon_end_s - 1e-6
         asked = arrive_s - t_plan if early else remaining
-        result, shortest = replan_or_shortest(planner, snap, asked, scale, previous,
-                                              duration_s - t_plan)
+        result = None
+        if operations.margin_hold and margin_s > 0 and t_s >= arrive_s - 1e-6:
+            # on target again by the next replan's command, if the planner can
+            held = min(t_s + margin_cadence_s + latency_s, horizon_end_s) - t_plan
+            if held < remaining - 1e-6:
+                attempt = planner.replan(snap, held, scale, previous)
+                if attempt.feasible:
+                    result, shortest, asked = attempt, None, held
+        if result is None:
+            result, shortest = replan_or_shortest(planner, snap, asked, scale, previous,
+                                                  duration_s - t_plan)
         status, applied = result.status, result
         if not result.feasible and shortest is not None:
             if not (early and t_plan + shortest <= horizon_end_s + 1e-6):
