@@ -17,6 +17,8 @@ navigation seeds (`operations.ensemble.rerun_members`, `member_loop`):
   (`operations.margin_hold`), not only at the horizon end.
 - `--density-window-days D`: the density scale the planner plans with fitted over a trailing
   D days (the scenario's `operations.density.window_days`).
+- `--margin-window-days D`: that window through the arrival margin alone
+  (`operations.density.margin_window_days`).
 - `--free-final-time`: the Li & Mason replans end at their free t_f, as before the planner
   held the target to the horizon end (`LiMasonOptimalReplanner.hold_to_horizon` off).
 - `--zonal-truth`: the truth's gravity field without its tesseral terms (order 0), which
@@ -96,10 +98,13 @@ def _varied(scenario, args):
                 if v is not None}
     if args.margin_hold:
         cadences["margin_hold"] = True
-    if args.density_window_days is not None:
-        cadences["density"] = ops.density.model_copy(update={
-            "window_days": args.density_window_days,
-            "minimum_days": min(ops.density.minimum_days, args.density_window_days)})
+    density = {k: v for k, v in (("window_days", args.density_window_days),
+                                 ("margin_window_days", args.margin_window_days))
+               if v is not None}
+    if density:
+        if args.density_window_days is not None:
+            density["minimum_days"] = min(ops.density.minimum_days, args.density_window_days)
+        cadences["density"] = ops.density.model_copy(update=density)
     ops = ops.model_copy(update={"navigation": nav, **cadences})
     update = {"operations": ops}
     if args.zonal_truth:
@@ -129,6 +134,8 @@ def main() -> None:
                         help="through the margin, back on target by every next replan")
     parser.add_argument("--density-window-days", type=float,
                         help="the trailing window of the density-scale fit (days)")
+    parser.add_argument("--margin-window-days", type=float,
+                        help="the density window through the arrival margin (days)")
     parser.add_argument("--free-final-time", action="store_true",
                         help="Li & Mason replans end at their free t_f")
     parser.add_argument("--zonal-truth", action="store_true", help="truth gravity of order 0")

@@ -518,3 +518,45 @@ def test_a_margin_hold_is_back_on_target_by_every_next_replan():
     off = run_closed_loop(scenario, None, ops.model_copy(update={"margin_hold": False}),
                           truth=_three_on_the_model(71, 1.0)[1]).replans
     np.testing.assert_allclose(off["horizon_days"][margin], 71 - days[margin])
+
+
+class _AirDropsTruth(_ModelTruth):
+    """`_ModelTruth` whose air falls to `after` x the planner's on day `day`."""
+
+    def __init__(self, p, day, after):
+        super().__init__(p, 1.0)
+        self.day, self.after = day, after
+
+    def fly(self, stop_s, profiles):
+        from dataclasses import replace
+
+        if stop_s > self.day * DAY + 1e-6 and self.t_s < self.day * DAY + 1e-6:
+            super().fly(self.day * DAY, profiles)
+            self.p = replace(self.p, density_scale=self.after)
+        return super().fly(stop_s, profiles)
+
+
+@pytest.mark.parametrize("margin_window", [1.0, None])
+def test_the_margins_own_density_window_plans_the_last_days_with_the_last_days_air(margin_window):
+    """The air falls to 0.6x on day 68 of 71, inside the 5-day margin. With a 1-day
+    `margin_window_days` the last replan (day 70) fits its scale over the last day alone and
+    finds 0.6; with the 4-day window alone it averages the fall away. A margin window shorter
+    than minimum_days is refused."""
+    from validation.config.operations import EstimatedDensity
+    from validation.planners.sin2017.adapter import sin2017_params
+
+    scenario, _ = _three_on_the_model(71, 1.0)
+    truth = _AirDropsTruth(sin2017_params(scenario)[0], 68, 0.6)
+    density = EstimatedDensity(kind="estimated", window_days=4, minimum_days=1,
+                               margin_window_days=margin_window)
+    ops = Operations(replan_every_days=1, arrival_margin_days=5, density=density)
+    rep = run_closed_loop(scenario, None, ops, truth=truth).replans
+    before = rep[rep["elapsed_s"] < 66 * DAY - 1e-6]["density_scale"]
+    assert before.iloc[-1] == pytest.approx(1.0, rel=1e-2)  # the 4-day window before the margin
+    last = rep["density_scale"].iloc[-1]
+    if margin_window:
+        assert last == pytest.approx(0.6, rel=0.02)
+    else:
+        assert last > 0.65
+    with pytest.raises(ValueError, match="margin_window_days"):
+        EstimatedDensity(kind="estimated", minimum_days=1, margin_window_days=0.5)

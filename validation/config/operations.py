@@ -64,12 +64,20 @@ class EstimatedDensity(_Strict):
         "since deployment, jointly with the air of every day between fixes "
         "(operations.estimate.fit_drag_history), and plan each satellite with them (Li & "
         "Mason optimal control only)"))
+    margin_window_days: float | None = Field(None, gt=0, le=60, description=(
+        "the trailing window through the arrival margin (operations.arrival_margin_days), "
+        "0 ... 60 days, not shorter than minimum_days; default window_days. The margin's "
+        "replans look a few days ahead at most: a short window plans them with the last "
+        "day's air, where a longer one lags a change of the air by days"))
 
     @model_validator(mode="after")
     def _minimum_within_window(self):
         if self.minimum_days > self.window_days:
             raise ValueError("minimum_days is longer than window_days; give minimum_days <= "
                              "window_days")
+        if self.margin_window_days is not None and self.minimum_days > self.margin_window_days:
+            raise ValueError("minimum_days is longer than margin_window_days; give "
+                             "minimum_days <= margin_window_days")
         return self
 
 

@@ -27,7 +27,9 @@ daily: the last correction is then half a day's prediction of the air). With
 `margin_hold` each replan in the margin asks for the target at the next replan's command: the
 fleet is held on target, not let to wander and brought back by the end, so the last replan
 corrects what one cadence's errors left, not days of accumulated differential decay (a
-replan that cannot re-arrive so soon plans to the horizon end instead). The
+replan that cannot re-arrive so soon plans to the horizon end instead). The density
+estimate has its own window through the margin (`margin_window_days`): its replans look a few
+days ahead at most, and a window of days would plan them with air that has since changed. The
 margin is a wish and the target date the requirement: when the early arrival is proven
 infeasible but the shortest feasible horizon still ends by the target date, the loop flies that
 plan (the verdict is kept), later replans aim at that arrival, and the date holds; only a
@@ -321,13 +323,16 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
             snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m,
                                     truth.sma_reference_m, areas)
         fixes.append((t_s, snap.sma_m))
+        density = operations.density
+        if estimated and density.margin_window_days and margin_s > 0 and t_s >= arrive_s - 1e-6:
+            density = density.model_copy(update={"window_days": density.margin_window_days})
         if per_satellite:
-            belief = _drag_estimate(operations.density, fixes, schedule, planner,
+            belief = _drag_estimate(density, fixes, schedule, planner,
                                     truth.sma_reference_m, t_s, belief)
             snap = belief.snapshot(snap)
         elif estimated:
             belief = replace(belief, scale=_density_scale(
-                operations.density, fixes, schedule, planner.decay_rate_m_s,
+                density, fixes, schedule, planner.decay_rate_m_s,
                 truth.sma_reference_m, t_s, belief.scale))
         scale = belief.scale
         command_s = t_s + latency_s
