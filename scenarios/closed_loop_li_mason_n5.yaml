@@ -7,7 +7,7 @@ description: >
   to 20 deg successive separations by Li & Mason's optimal control (HBT utility), replanned
   every day from navigation with 1 km (1 sigma) along-track error per fix, the mean semi-major
   axis fitted over a trailing 24 h of fixes, a density scale fitted to the fleet's decay over
-  3 days and each satellite's low-drag factor and high-drag authority to its own decay since
+  3 days (the last day through the margin) and each satellite's low-drag factor and high-drag authority to its own decay since
   deployment, arriving 5 days before the horizon end and replanning twice a day from then; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The truth flies
   one day past the 60-day horizon at nominal area, so the drift after arrival is measured.
 tags: [closed-loop, li-mason-2014]
@@ -42,4 +42,5 @@ operations:
   latency_h: 0
   arrival_margin_days: 5  # arrive by day 55, then hold the target to day 60
   margin_replan_every_days: 0.5  # replanned twice a day through the margin
-  density: {kind: estimated, window_days: 3, minimum_days: 1, per_satellite: true}
+  density: {kind: estimated, window_days: 3, minimum_days: 1, per_satellite: true,
+            margin_window_days: 1}  # through the margin, the last day's air
