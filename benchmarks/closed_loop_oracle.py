@@ -93,19 +93,19 @@ def _varied(scenario, args):
     nav = nav.model_copy(update={k: v for k, v in (("fit_window_h", args.fit_window_h),
                                                    ("fit_angles", args.fit_angles))
                                  if v is not None})
-    cadences = {k: v for k, v in (("replan_every_days", args.replan_every_days),
-                                  ("margin_replan_every_days", args.margin_replan_every_days))
-                if v is not None}
+    changes = {k: v for k, v in (("replan_every_days", args.replan_every_days),
+                                 ("margin_replan_every_days", args.margin_replan_every_days))
+               if v is not None}
     if args.margin_hold:
-        cadences["margin_hold"] = True
+        changes["margin_hold"] = True
     density = {k: v for k, v in (("window_days", args.density_window_days),
                                  ("margin_window_days", args.margin_window_days))
                if v is not None}
     if density:
         if args.density_window_days is not None:
             density["minimum_days"] = min(ops.density.minimum_days, args.density_window_days)
-        cadences["density"] = ops.density.model_copy(update=density)
-    ops = ops.model_copy(update={"navigation": nav, **cadences})
+        changes["density"] = ops.density.model_copy(update=density)
+    ops = ops.model_copy(update={"navigation": nav, **changes})
     update = {"operations": ops}
     if args.zonal_truth:
         gravity = scenario.truth.gravity.model_copy(update={"order": 0})

@@ -518,6 +518,8 @@ def test_a_margin_hold_is_back_on_target_by_every_next_replan():
     off = run_closed_loop(scenario, None, ops.model_copy(update={"margin_hold": False}),
                           truth=_three_on_the_model(71, 1.0)[1]).replans
     np.testing.assert_allclose(off["horizon_days"][margin], 71 - days[margin])
+    with pytest.raises(ValueError, match="margin_hold acts through the arrival margin"):
+        Operations(margin_hold=True)
 
 
 class _AirDropsTruth(_ModelTruth):
@@ -560,3 +562,5 @@ def test_the_margins_own_density_window_plans_the_last_days_with_the_last_days_a
         assert last > 0.65
     with pytest.raises(ValueError, match="margin_window_days"):
         EstimatedDensity(kind="estimated", minimum_days=1, margin_window_days=0.5)
+    with pytest.raises(ValueError, match="density.margin_window_days acts through"):
+        Operations(density=density.model_copy(update={"margin_window_days": 1.0}))

@@ -132,6 +132,17 @@ class Operations(_Strict):
                                  "schedule would arrive after the next replan (lower latency_h)")
         return self
 
+    @model_validator(mode="after")
+    def _margin_settings_need_a_margin(self):
+        window = getattr(self.density, "margin_window_days", None)
+        for name, given in (("margin_hold", self.margin_hold),
+                            ("density.margin_window_days", window is not None)):
+            if given and self.arrival_margin_days == 0:
+                raise ValueError(f"{name} acts through the arrival margin, and "
+                                 "arrival_margin_days is 0 (give it whole days, or drop "
+                                 f"{name})")
+        return self
+
     @property
     def margin_cadence_days(self) -> float:
         """The cadence through the arrival margin: `margin_replan_every_days`, else the cadence."""

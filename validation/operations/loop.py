@@ -323,8 +323,9 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
             snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m,
                                     truth.sma_reference_m, areas)
         fixes.append((t_s, snap.sma_m))
+        in_margin = margin_s > 0 and t_s >= arrive_s - 1e-6
         density = operations.density
-        if estimated and density.margin_window_days and margin_s > 0 and t_s >= arrive_s - 1e-6:
+        if estimated and density.margin_window_days and in_margin:
             density = density.model_copy(update={"window_days": density.margin_window_days})
         if per_satellite:
             belief = _drag_estimate(density, fixes, schedule, planner,
@@ -344,7 +345,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
         early = arrive_s - t_plan >= cadence_s - 1e-6 and arrive_s < horizon_end_s - 1e-6
         asked = arrive_s - t_plan if early else remaining
         result = None
-        if operations.margin_hold and margin_s > 0 and t_s >= arrive_s - 1e-6:
+        if operations.margin_hold and in_margin:
             # on target again by the next replan's command, if the planner can
             held = min(t_s + margin_cadence_s + latency_s, horizon_end_s) - t_plan
             if held < remaining - 1e-6:
