@@ -7,8 +7,9 @@ description: >
   Five 3U CubeSats co-deployed at 475 km (above the recreation's 6371 km sphere) in a polar
   orbit on 2018-01-01, spread to the 72 deg ring by Sin 2017's LP over the remaining horizon,
   replanned every day from navigation with 1 km (1 sigma) along-track error per fix, the mean
-  semi-major axis fitted over a trailing 24 h of fixes, and a density scale
-  fitted to the observed decay over a 10-day window (at 475 km in 2018 the fleet decays ~15 m a
+  semi-major axis fitted over a trailing 24 h of fixes, a density scale
+  fitted to the observed decay over a 10-day window and each satellite's low-drag factor and
+  high-drag authority to its own decay since deployment (at 475 km in 2018 the fleet decays ~15 m a
   day, against mean-element scatter of tens of metres); truth: 10x10 gravity, SRP, Sun/Moon,
   NRLMSISE-00. The planner's horizon is the paper's 71 days; the truth runs 150, so that when
   the planner proves the ring unreachable in the remaining horizon the loop can fly the
@@ -39,7 +40,9 @@ operations:
   navigation: {radial_sigma_m: 0, along_track_sigma_m: 1000, cross_track_sigma_m: 0, seed: 20,
                fit_window_h: 24}
   latency_h: 0
-  density: {kind: estimated, window_days: 10, minimum_days: 3}
+  # each member's satellites differ (C_D, authority: monte_carlo below): the loop fits each
+  # satellite's factors to its decay since deployment and the LP plans with them
+  density: {kind: estimated, window_days: 10, minimum_days: 3, per_satellite: true}
 comparison: {tolerance_deg: 1.0}  # issue #20: the ring within 1 deg of its spacing
 monte_carlo:
   # As the robustness scenarios (reports/robustness/README.md): density forecast error ~30 % RMS

@@ -382,11 +382,37 @@ def test_the_drag_history_fit_reads_each_manoeuvre_against_its_own_days_air():
     assert np.max(np.abs((b2 / a2)[:n - 1] / authority[:n - 1] - 1)) > 0.05
 
 
+def test_the_sin_2017_loop_fits_each_satellites_drag_and_closes_the_ring():
+    """Three satellites whose truth differs from the planner's spacecraft (C_D 0.93-1.08x,
+    high-drag authority 0.6-1) in 0.7x its air: the loop's per-satellite fit recovers every
+    factor (up to the fleet's scale, which the air absorbs) to 1 %, the LP plans with them, and
+    the ring closes at the horizon end the verdicts moved it to."""
+    from dataclasses import replace
+
+    from validation.config.operations import EstimatedDensity
+    from validation.planners.sin2017.model import spacing_error_rad
+
+    low, authority = np.array([0.93, 1.0, 1.08]), np.array([0.6, 1.0, 0.8])
+    scenario, truth = _three_on_the_model(130, 0.7)
+    truth.p = replace(truth.p, drag_low=tuple(low), drag_authority=tuple(authority))
+    density = EstimatedDensity(kind="estimated", window_days=4, minimum_days=2, per_satellite=True)
+    rep = run_closed_loop(scenario, None, Operations(replan_every_days=2, density=density),
+                          truth=truth).replans
+    fitted = np.array(rep["drag_low"].iloc[-1])
+    np.testing.assert_allclose(fitted / fitted.mean(), low / low.mean(), rtol=1e-2)
+    np.testing.assert_allclose(rep["drag_authority"].iloc[-1], authority, rtol=1e-2)
+    assert rep["density_scale"].iloc[-1] * fitted.mean() == pytest.approx(0.7 * low.mean(), rel=1e-2)
+    end_day = rep["horizon_end_days"].iloc[-1]
+    assert 71 < end_day <= 130
+    assert np.degrees(np.max(np.abs(spacing_error_rad(truth.dtheta[round(end_day)])))) < 0.15
+
+
 def test_per_satellite_drag_is_refused_for_a_planner_that_cannot_use_it():
     from validation.config.errors import InputError
     from validation.operations.runfolder import check_operations
 
     doc = copy.deepcopy(SIN2)
+    doc["planner"]["method"] = "sin2017-nlp"  # the NLP plans identical satellites
     doc["operations"] = {"density": {"kind": "estimated", "per_satellite": True}}
     with pytest.raises(InputError, match="operations.density.per_satellite"):
         check_operations(Scenario.model_validate(doc))

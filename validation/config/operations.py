@@ -63,7 +63,7 @@ class EstimatedDensity(_Strict):
         "also fit each satellite's own low-drag factor and high-drag authority to its decay "
         "since deployment, jointly with the air of every day between fixes "
         "(operations.estimate.fit_drag_history), and plan each satellite with them (Li & "
-        "Mason optimal control only)"))
+        "Mason optimal control, Sin 2017 LP and MPC)"))
     margin_window_days: float | None = Field(None, gt=0, le=60, description=(
         "the trailing window through the arrival margin (operations.arrival_margin_days), "
         "0 ... 60 days, not shorter than minimum_days; default window_days. The margin's "

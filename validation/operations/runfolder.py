@@ -44,6 +44,8 @@ from .loop import REPLAN_COLUMNS, run_closed_loop
 from .metrics import loop_scores
 
 DAY_S = 86400.0
+# the planners whose models take each satellite's own drag (operations.density.per_satellite)
+PER_SATELLITE = ("li-mason-optimal", "sin2017-lp", "sin2017-mpc")
 
 
 def check_operations(scenario: Scenario):
@@ -62,10 +64,11 @@ def check_operations(scenario: Scenario):
     if ops.arrival_margin_days >= days:
         raise InputError("operations.arrival_margin_days", f"is {ops.arrival_margin_days:g} d, not "
                          f"shorter than the {days:g}-day horizon", "give a shorter margin")
-    if getattr(ops.density, "per_satellite", False) and scenario.planner.method != "li-mason-optimal":
+    if getattr(ops.density, "per_satellite", False) and scenario.planner.method not in PER_SATELLITE:
         raise InputError("operations.density.per_satellite", "is true, but only Li & Mason's "
-                         f"optimal control plans each satellite's own drag, not {scenario.planner.method}",
-                         "set per_satellite: false, or planner.method: li-mason-optimal")
+                         "optimal control and Sin 2017's LP and MPC plan each satellite's own drag, "
+                         f"not {scenario.planner.method}",
+                         "set per_satellite: false, or planner.method: " + " / ".join(PER_SATELLITE))
     if scenario.planner.method in SIN2017_METHODS:
         if ops.predict_latency and ops.latency_h > 0:
             raise InputError("operations.predict_latency", "is true, but a Sin 2017 replan covers "

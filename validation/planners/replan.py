@@ -5,7 +5,9 @@ Each family maps the snapshot into its own model's state and solves its own prob
 - Sin 2017 (LP, MPC, NLP): radii r_i = r0 + (a_i - a_ref) on the model's 6371 km sphere, rates
   from the model's own r -> w relation, angles theta_i = the snapshot's along-track angles; the
   LP (and the MPC, whose day is that LP) over the remaining whole days, the NLP warm-started
-  from the LP. HiGHS's or IPOPT's proof of infeasibility is the verdict.
+  from the LP. HiGHS's or IPOPT's proof of infeasibility is the verdict. A snapshot's
+  per-satellite drag factors enter the LP's model (`sin2017.model`, module docstring; the
+  NLP plans identical satellites and refuses them).
 - Li & Mason optimal control: speeds v_i = sqrt(mu / r_i), r_i the model's radius plus the
   offset, and the successive separations; IPOPT from the previous replan's plan
   (`optimal_control.StartState`), and when IPOPT calls that start infeasible, once more from
@@ -90,17 +92,24 @@ class Sin2017Replanner:
                 raise
             return prob, try_solve_lp(prob, "highs-ds")
 
+    def _params(self, snapshot: FleetSnapshot, density_scale: float):
+        """The scenario's parameters in the replan's air, with the snapshot's drag factors."""
+        p = replace(self.params, density_scale=float(density_scale))
+        if snapshot.drag_low is None:
+            return p
+        return replace(p, drag_low=tuple(snapshot.drag_low),
+                       drag_authority=tuple(snapshot.drag_authority))
+
     def feasible(self, snapshot: FleetSnapshot, horizon_s: float, density_scale: float = 1.0) -> bool:
         """The LP's own verdict (HiGHS status) over `horizon_s`."""
-        p = replace(self.params, density_scale=float(density_scale))
-        return self._lp(snapshot, horizon_s, p)[1] is not None
+        return self._lp(snapshot, horizon_s, self._params(snapshot, density_scale))[1] is not None
 
     def replan(self, snapshot: FleetSnapshot, horizon_s: float, density_scale: float = 1.0,
                previous: Replan | None = None) -> Replan:
         from .sin2017.lp import diagnose_infeasibility
 
         started = time.perf_counter()
-        p = replace(self.params, density_scale=float(density_scale))
+        p = self._params(snapshot, density_scale)
         h = self._steps(horizon_s)
         prob, plan = self._lp(snapshot, horizon_s, p)
         breaks = np.arange(h + 1) * p.dt_s

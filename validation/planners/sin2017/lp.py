@@ -220,7 +220,8 @@ def _assemble(prob: LPProblem, *, spacing: str, rate: str, objective: str) -> _A
         at += mat.shape[0]
 
     if objective == "drop":
-        add(ALTITUDE, widen(-_block_rows(prob.coeffs.a_r), d=-ones), prob.state.dr_m)
+        add(ALTITUDE, widen(-_block_rows(prob.coeffs.a_r), d=-ones),
+            prob.state.dr_m + prob.coeffs.bias_r)
     for fam, mode, off, eps, slack in (
             (SPACING, spacing, prob.spacing_offset_rad, p.eps_theta_rad, "s_theta"),
             (RATE, rate, prob.rate_offset_rad_s, p.eps_omega_rad_s, "s_omega")):

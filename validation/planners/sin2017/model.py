@@ -28,6 +28,14 @@ of latitude, n g(r), so S^W = (dw/dr) S^R gains G(r) (-3.3e-3 there); drag then 
 two-body speed sqrt(mu / r) rather than r w. `density_constant_kg_m3` replaces the
 Harris-Priester table by one density (`planner.density_kg_m3`), the atmosphere of a
 constant-density replay.
+
+Per-satellite drag (`drag_low`, `drag_authority`; None: the paper's identical satellites): the
+closed loop's estimate of each satellite's drag relative to the spacecraft (its C_D, and how much
+of the area above the minimum it really presents), as Li & Mason's optimal control takes it:
+satellite i flying area u decays as the model's spacecraft flying the effective area
+drag_low_i (A_min + drag_authority_i (u - A_min)) (`effective_area_m2`). The map is affine in u,
+so the LP stays an LP: its terminal coefficients carry the gain drag_low_i drag_authority_i and a
+constant per satellite (`TerminalCoefficients.bias_*`).
 """
 
 from __future__ import annotations
@@ -67,6 +75,9 @@ class Sin2017Params:
     density_constant_kg_m3: float | None = None  # None: the simplified Harris-Priester table
     # multiplies the model's density: the closed loop's estimate of the true air (1: the paper's)
     density_scale: float = 1.0
+    # per satellite (module docstring): low-drag factor and high-drag authority; None: 1
+    drag_low: tuple[float, ...] | None = None
+    drag_authority: tuple[float, ...] | None = None
 
     def __post_init__(self):
         if self.n_sat < 2:
@@ -79,6 +90,18 @@ class Sin2017Params:
             raise ValueError("tolerances must be >= 0")
         if not self.density_scale > 0:
             raise ValueError("density_scale must be > 0")
+        if (self.drag_low is None) != (self.drag_authority is None):
+            raise ValueError("drag_low and drag_authority are given together or not at all")
+        for name in ("drag_low", "drag_authority"):
+            value = getattr(self, name)
+            if value is not None:
+                if len(value) != self.n_sat or not all(v > 0 for v in value):
+                    raise ValueError(f"{name} is one positive factor per satellite ({self.n_sat})")
+                object.__setattr__(self, name, tuple(float(v) for v in value))
+
+    @property
+    def per_satellite(self) -> bool:
+        return self.drag_low is not None
 
     def with_edges(self, *, n_sat: int | None = None, duration_days: float | None = None,
                    eps_theta_deg: float | None = None, **si_fields) -> "Sin2017Params":
@@ -113,6 +136,23 @@ class Sin2017Params:
         return rho if self.density_scale == 1.0 else rho * self.density_scale
 
 
+def drag_gain_bias(p: Sin2017Params) -> tuple[np.ndarray, np.ndarray]:
+    """Per satellite (gain, bias m^2) with effective area = gain u + bias (module docstring)."""
+    low, authority = np.asarray(p.drag_low, float), np.asarray(p.drag_authority, float)
+    return low * authority, low * (1.0 - authority) * p.area_min_m2
+
+
+def effective_area_m2(u_m2, p: Sin2017Params):
+    """The area each satellite's drag amounts to on the model's spacecraft: u itself unless
+    `p.per_satellite`; u is (N,) or (N, H), numpy (the NLP plans identical satellites only)."""
+    if not p.per_satellite:
+        return u_m2
+    gain, bias = drag_gain_bias(p)
+    u = np.asarray(u_m2, float)
+    shape = (-1,) + (1,) * (u.ndim - 1)
+    return gain.reshape(shape) * u + bias.reshape(shape)
+
+
 def drag_sensitivities(r_m, omega_rad_s, rho_kg_m3, p: Sin2017Params):
     """(S^R, S^W): rates of r [m/s] and w [rad/s^2] per m^2 of area (Sin 2017, from Vallado).
 
@@ -140,8 +180,10 @@ def step_deviations(dr, domega, dtheta, u, r_base_m, omega_base_rad_s,
                     rho_of_altitude: Callable, p: Sin2017Params):
     """One day of the discrete nonlinear model, on deviations from the base orbit.
 
-    Returns (dr, dw, dtheta, S^R, S^W) with S evaluated at the start of the step.
+    Returns (dr, dw, dtheta, S^R, S^W) with S evaluated at the start of the step; u is the
+    commanded area, which drags as `effective_area_m2`.
     """
+    u = effective_area_m2(u, p)
     r = r_base_m + dr
     s_r, s_w = drag_sensitivities(r, omega_base_rad_s + domega, rho_of_altitude(r - p.r_earth_m), p)
     return (dr + p.dt_s * s_r * u,
@@ -237,7 +279,7 @@ def propagate_frozen(state: FleetState, u_m2: np.ndarray, s_r: np.ndarray, s_w: 
                      p: Sin2017Params) -> Trajectory:
     """The model with S^R, S^W frozen (N x H, e.g. on `min_area_reference`): the linear
     time-varying prediction the LP plans with, at every step (its end is `predict_terminal`)."""
-    u = np.asarray(u_m2, float)
+    u = np.asarray(effective_area_m2(np.asarray(u_m2, float), p), float)
     dr = state.dr_m[:, None] + np.hstack([np.zeros((u.shape[0], 1)), np.cumsum(p.dt_s * s_r * u, axis=1)])
     dw = state.domega_rad_s[:, None] + np.hstack([np.zeros((u.shape[0], 1)),
                                                   np.cumsum(p.dt_s * s_w * u, axis=1)])
@@ -253,15 +295,22 @@ def min_area_reference(state: FleetState, horizon: int, p: Sin2017Params) -> Tra
 
 @dataclass(frozen=True)
 class TerminalCoefficients:
-    """Terminal deviation = offset + sum_k coeff[i, k] u[i, k], for each satellite i."""
+    """Terminal deviation = offset + bias + sum_k coeff[i, k] u[i, k], for each satellite i
+    (u the commanded area; the bias is per-satellite drag's constant part, else 0)."""
 
     a_r: np.ndarray      # m per m^2
     a_w: np.ndarray      # rad/s per m^2
     a_theta: np.ndarray  # rad per m^2
+    bias_r: np.ndarray | None = None      # m
+    bias_w: np.ndarray | None = None      # rad/s
+    bias_theta: np.ndarray | None = None  # rad
     horizon: int = field(init=False)
 
     def __post_init__(self):
         object.__setattr__(self, "horizon", self.a_r.shape[1])
+        for name in ("bias_r", "bias_w", "bias_theta"):
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, np.zeros(self.a_r.shape[0]))
 
 
 def terminal_coefficients(s_r: np.ndarray, s_w: np.ndarray, p: Sin2017Params) -> TerminalCoefficients:
@@ -272,15 +321,21 @@ def terminal_coefficients(s_r: np.ndarray, s_w: np.ndarray, p: Sin2017Params) ->
     """
     h = s_r.shape[1]
     remaining = h - np.arange(h) - 0.5
-    return TerminalCoefficients(p.dt_s * s_r, p.dt_s * s_w, p.dt_s**2 * s_w * remaining)
+    a = (p.dt_s * s_r, p.dt_s * s_w, p.dt_s**2 * s_w * remaining)
+    if not p.per_satellite:
+        return TerminalCoefficients(*a)
+    gain, bias = drag_gain_bias(p)
+    return TerminalCoefficients(*(c * gain[:, None] for c in a),
+                                *(np.sum(c, axis=1) * bias for c in a))
 
 
 def predict_terminal(state: FleetState, u_m2: np.ndarray, c: TerminalCoefficients, p: Sin2017Params):
     """(dr, dw, dtheta) at the horizon predicted by the frozen-sensitivity model."""
     u = np.asarray(u_m2, float)
-    return (state.dr_m + np.sum(c.a_r * u, axis=1),
-            state.domega_rad_s + np.sum(c.a_w * u, axis=1),
-            state.dtheta_rad + c.horizon * p.dt_s * state.domega_rad_s + np.sum(c.a_theta * u, axis=1))
+    return (state.dr_m + c.bias_r + np.sum(c.a_r * u, axis=1),
+            state.domega_rad_s + c.bias_w + np.sum(c.a_w * u, axis=1),
+            state.dtheta_rad + c.horizon * p.dt_s * state.domega_rad_s + c.bias_theta
+            + np.sum(c.a_theta * u, axis=1))
 
 
 def separation_matrix(n: int) -> sp.csr_matrix:

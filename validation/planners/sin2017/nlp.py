@@ -102,6 +102,9 @@ def solve_nlp(p: Sin2017Params, u_guess: np.ndarray | None = None,
     reproduces what a solver with an absolute constraint tolerance of ~1e-6 (MATLAB fmincon's
     default, used by the recreation) does with a 1e-18 rad/s bound: it never sees it.
     """
+    if p.per_satellite:
+        raise ValueError("the NLP plans identical satellites: per-satellite drag (drag_low, "
+                         "drag_authority) is the LP's and the MPC's")
     t0 = time.perf_counter()
     n, t_steps = p.n_sat, p.n_steps
     state0 = initial_state(p) if state0 is None else state0
