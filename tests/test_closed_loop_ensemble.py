@@ -269,3 +269,29 @@ def test_a_member_whose_truth_fails_is_kept_off_target_and_the_ensemble_goes_on(
     replans = pd.read_parquet(out / "replans.parquet")
     assert len(replans[replans["member"] == 1]) == 1
     assert "Members whose truth failed (1" in (out / "ensemble.md").read_text()
+
+
+def test_the_report_counts_the_members_within_tolerance_and_those_proven_out_of_reach(tmp_path):
+    """Four members: on target; within the tolerance but drifting; off, with a verdict that
+    found no feasible horizon within the truth (out of reach, proven); off, every verdict
+    with a horizon (a miss)."""
+    from validation.config.scenario import parse_scenario
+    from validation.operations.ensemble import SCORES
+    from validation.reports.closed_loop import ensemble_report_rows
+
+    error = [0.2, 0.5, 40.0, 3.0]
+    members = pd.DataFrame({"member": range(4), "case": "c", "target_deg": 1.0,
+                            "tolerance_deg": 1.0, "on_target": [True, False, False, False],
+                            **{column: 0.0 for column, _ in SCORES}})
+    members["max_error_deg"] = error
+    members["horizon_end_days"] = 2.0
+    replans = pd.DataFrame({"member": [0, 2, 2, 3], "case": "c",
+                            "status": ["planned", "infeasible", "infeasible", "infeasible"],
+                            "shortest_feasible_days": [np.nan, 30.0, np.nan, 12.0]})
+    members.to_parquet(tmp_path / "ensemble.parquet")
+    replans.to_parquet(tmp_path / "replans.parquet")
+    (tmp_path / "manifest.json").write_text(json.dumps({"wall_s": 1.0, "cpu_s_main_process": 1.0}))
+    (row,) = ensemble_report_rows(tmp_path, "study", parse_scenario(TINY))
+    assert (row["members"], row["on_target_members"]) == (4, 1)
+    assert row["within_tolerance_members"] == 2
+    assert row["unreachable_in_truth_members"] == 1

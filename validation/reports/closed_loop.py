@@ -130,18 +130,27 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
 def ensemble_report_rows(run_dir: Path, name: str, scenario) -> list[dict]:
     """Report rows per case of the closed-loop ensemble run folder `run_dir` of study `name`:
     the members' medians of the closed-loop scores, the 95th percentile of the worst error,
-    P(criterion) with its Wilson interval, and the wall and CPU time its manifest records."""
+    P(criterion) with its Wilson interval, and the wall and CPU time its manifest records.
+    Also counted: the members within the tolerance at the horizon end whatever their drift
+    (`within_tolerance_members`), and of the others those a verdict proved unreachable within
+    the truth's days (no feasible horizon before its end: `unreachable_in_truth_members`)."""
     from ..ensemble.outputs import case_summary
     from ..operations.ensemble import SCORES
     from ..operations.metrics import DRIFT_LIMIT_DEG_DAY
     from ..planners.registry import horizon_days
-    from ..runs.folder import ENSEMBLE, MANIFEST
+    from ..runs.folder import ENSEMBLE, MANIFEST, REPLANS
 
     manifest = json.loads((Path(run_dir) / MANIFEST).read_text())
     rows = []
     members = pd.read_parquet(Path(run_dir) / ENSEMBLE)
+    replans = pd.read_parquet(Path(run_dir) / REPLANS, columns=["member", "case", "status",
+                                                                "shortest_feasible_days"])
     for r in case_summary(members, SCORES).to_dict("records"):
         case = members[members["case"] == r["case"]]
+        within = case["max_error_deg"] <= case["tolerance_deg"]
+        verdicts = replans[(replans["case"] == r["case"]) & (replans["status"] != "planned")]
+        no_horizon = set(verdicts[verdicts["shortest_feasible_days"].isna()]["member"])
+        unreachable = int((~within & case["member"].isin(no_horizon)).sum())
         free = int(((case["max_error_deg"] <= case["tolerance_deg"])
                     & (case["max_free_drift_deg_day"] < DRIFT_LIMIT_DEG_DAY)).sum())
         # on target at the planner's own horizon, not at one a verdict moved
@@ -155,6 +164,8 @@ def ensemble_report_rows(run_dir: Path, name: str, scenario) -> list[dict]:
                      "p_on_target_low": r["p_on_target_low"],
                      "p_on_target_high": r["p_on_target_high"], "on_target_free_members": free,
                      "on_target_by_horizon_members": kept,
+                     "within_tolerance_members": int(within.sum()),
+                     "unreachable_in_truth_members": unreachable,
                      "wall_s": manifest["wall_s"], "python_cpu_s": manifest["cpu_s_main_process"]})
     return rows
 
@@ -325,6 +336,22 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   f"{sin['max_drift_deg_day']:.3f} deg/day over {sin['drift_over']}, is not a target "
                   "of the issue's; the last replans before the truth's end are infeasible (too few "
                   "days left for 0.1 deg), so the last plan flies on."]
+    sin_ens = next((r for r in rows if r["study"] == "closed_loop_sin_2017_n5" and "members" in r),
+                   None)
+    if sin_ens:
+        n, within = sin_ens["members"], sin_ens["within_tolerance_members"]
+        lines += [f"  Ensemble: {within} of {n} members end within {sin_ens['tolerance_deg']:g} deg "
+                  f"of the ring at the horizon end (the issue's criterion; "
+                  f"{sin_ens['on_target_members']} of them also drifting by less than 0.05 "
+                  f"deg/day, P = {sin_ens['p_on_target']:.2f}, 95 % Wilson interval "
+                  f"{sin_ens['p_on_target_low']:.2f} ... {sin_ens['p_on_target_high']:.2f}); of "
+                  f"the {n - within} others, {sin_ens['unreachable_in_truth_members']} were proven "
+                  "unreachable within the truth's 150 days (a verdict with no feasible horizon "
+                  "before its end: the issue's verdict, which the truth is too short to follow to "
+                  "the ring). Each member's truth carries its own air (a scale of sigma(ln) 0.3 "
+                  "and a daily multiplier of sigma(ln) 0.2), C_D (+-10 %) and high-drag "
+                  "authority (0.4-1), which the loop fits per satellite "
+                  "(`operations.density.per_satellite`) for the LP to plan with."]
     big = by.get(("closed_loop_sin_2017_n105", "closed loop"))
     big_open = by.get(("closed_loop_sin_2017_n105", "open loop"))
     if big and big_open:
