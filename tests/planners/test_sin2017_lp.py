@@ -119,3 +119,33 @@ def test_n105_t71_is_infeasible_at_0_1_deg():
     relaxed = plan_open_loop(p.with_edges(eps_theta_deg=e_min_deg * (1 + 1e-6)))
     # at the smallest feasible tolerance the drop is the recreation's 11.55 km
     assert relaxed.predicted_drop_m / 1e3 == pytest.approx(11.55, abs=0.01)
+
+
+@pytest.mark.parametrize("n_sat, per_satellite", [(5, False), (105, True)])
+def test_the_equilibration_is_diag_products_of_max_norms_bit_for_bit(n_sat, per_satellite):
+    """`_ruiz` works on the stored entries for speed; it must give the factors of the plain
+    definition (R <- R / sqrt(row max), C <- C / sqrt(col max), A <- diag A diag) exactly."""
+    from dataclasses import replace
+
+    import scipy.sparse as sp
+
+    from validation.planners.sin2017.lp import _assemble, _ruiz
+
+    p = Sin2017Params(n_sat=n_sat, n_steps=40, eps_omega_rad_s=1e-9)
+    if per_satellite:
+        rng = np.random.default_rng(1)
+        p = replace(p, drag_low=tuple(rng.uniform(0.9, 1.1, n_sat)),
+                    drag_authority=tuple(rng.uniform(0.4, 1.0, n_sat)))
+    a = _assemble(build_problem(initial_state(p), p), spacing="soft", rate="soft",
+                  objective="drop").a
+    r, c = np.ones(a.shape[0]), np.ones(a.shape[1])
+    work = abs(a).tocsr()
+    for _ in range(12):
+        dr = 1 / np.sqrt(work.max(axis=1).toarray().ravel())
+        dc = 1 / np.sqrt(work.max(axis=0).toarray().ravel())
+        r, c = r * dr, c * dc
+        work = sp.diags(dr) @ work @ sp.diags(dc)
+    got_r, got_c = _ruiz(a)
+    np.testing.assert_array_equal(got_r, r)
+    np.testing.assert_array_equal(got_c, c)
+    assert np.max(np.abs(work)) == pytest.approx(1.0, rel=1e-2)  # equilibrated

@@ -145,17 +145,30 @@ def _block_rows(a: np.ndarray) -> sp.csr_matrix:
 
 
 def _ruiz(a: sp.csr_matrix, iterations: int = 12) -> tuple[np.ndarray, np.ndarray]:
-    """Row and column factors R, C so that R A C has row and column max-norms near 1."""
+    """Row and column factors R, C so that R A C has row and column max-norms near 1.
+
+    On the matrix's stored entries (each scaled as (|a_ij| dr_i) dc_j, as diag(dr) A diag(dc)
+    would): scipy's sparse products and axis maxima cost more than HiGHS's solve here."""
     m, n = a.shape
     r, c = np.ones(m), np.ones(n)
     work = abs(a).tocsr()
+    work.sum_duplicates()
+    rows = np.repeat(np.arange(m), np.diff(work.indptr))
+    cols, data = work.indices, work.data
+    # maxima by segments: the rows' entries are contiguous; the columns' once sorted by column
+    row_has = np.flatnonzero(np.diff(work.indptr))
+    by_col = np.argsort(cols, kind="stable")
+    col_sorted = cols[by_col]
+    col_starts = np.flatnonzero(np.r_[True, col_sorted[1:] != col_sorted[:-1]]) if cols.size else cols
     for _ in range(iterations):
-        row_max = work.max(axis=1).toarray().ravel()
-        col_max = work.max(axis=0).toarray().ravel()
+        row_max, col_max = np.zeros(m), np.zeros(n)
+        if data.size:
+            row_max[row_has] = np.maximum.reduceat(data, work.indptr[row_has])
+            col_max[col_sorted[col_starts]] = np.maximum.reduceat(data[by_col], col_starts)
         dr = 1 / np.sqrt(np.where(row_max > 0, row_max, 1.0))
         dc = 1 / np.sqrt(np.where(col_max > 0, col_max, 1.0))
         r, c = r * dr, c * dc
-        work = sp.diags(dr) @ work @ sp.diags(dc)
+        data = data * dr[rows] * dc[cols]
     return r, c
 
 
