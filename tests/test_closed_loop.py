@@ -590,3 +590,29 @@ def test_the_margins_own_density_window_plans_the_last_days_with_the_last_days_a
         EstimatedDensity(kind="estimated", minimum_days=1, margin_window_days=0.5)
     with pytest.raises(ValueError, match="density.margin_window_days acts through"):
         Operations(density=density.model_copy(update={"margin_window_days": 1.0}))
+
+
+def test_a_members_shortest_horizon_knows_its_draws():
+    """Without dispersions a member's shortest horizon is the plain LP's in the same air; half
+    the high-drag authority takes longer (the differential drag is halved), a denser air
+    shorter; an air too thin for the longest horizon asked is NaN."""
+    from validation.planners.sin2017.adapter import sin2017_params
+    from validation.planners.sin2017.lp import shortest_feasible_duration_days
+    from validation.reports.closed_loop import member_shortest_horizons
+
+    doc = copy.deepcopy(SIN2)
+    doc["fleet"]["count"] = 3
+    doc["planner"]["options"] = {"eps_omega_rad_s": 1e-9}
+    block = {"members": 1, "seed": 1, "density": {"scale_log_sigma": 0.0, "markov_log_sigma": 0.0},
+             "drag_coefficient_scale_range": [1.0, 1.0], "high_drag_area_scale_range": [1.0, 1.0]}
+    plain = Scenario.model_validate({**doc, "monte_carlo": block})
+    from dataclasses import replace
+
+    p = replace(sin2017_params(plain)[0], density_scale=0.3)
+    want = shortest_feasible_duration_days(p, 1, 300)
+    assert member_shortest_horizons(plain, 0.3, 300)["shortest_days"].iloc[0] == want
+    half = Scenario.model_validate({**doc, "monte_carlo": {
+        **block, "high_drag_area_scale_range": [0.5, 0.5]}})
+    assert member_shortest_horizons(half, 0.3, 300)["shortest_days"].iloc[0] > want
+    assert member_shortest_horizons(plain, 0.6, 300)["shortest_days"].iloc[0] < want
+    assert np.isnan(member_shortest_horizons(plain, 0.3, want - 1)["shortest_days"].iloc[0])

@@ -295,3 +295,37 @@ def test_the_report_counts_the_members_within_tolerance_and_those_proven_out_of_
     assert (row["members"], row["on_target_members"]) == (4, 1)
     assert row["within_tolerance_members"] == 2
     assert row["unreachable_in_truth_members"] == 1
+
+
+def test_the_report_counts_the_members_any_loop_could_bring_to_the_ring(tmp_path):
+    """With the air's scale a Sin 2017 ensemble's row says how many members reach the ring in
+    the truth's days knowing their draws, and how many of those the loop brought there."""
+    from validation.operations.ensemble import SCORES
+    from validation.reports.closed_loop import ensemble_report_rows, member_shortest_horizons
+
+    doc = {"name": "sin3", "epoch": "2018-01-01T00:00:00Z", "duration_days": 120,
+           "sample_step_s": 600,
+           "spacecraft": {"mass_kg": 4.9, "drag_coefficient": 2.2, "area_nominal_m2": 0.0371,
+                          "area_max_m2": 0.225, "srp_area_m2": 0.0371},
+           "fleet": {"count": 3, "orbit": {"semi_major_axis_km": 6846.0, "inclination_deg": 90.0}},
+           "schedule": {"kind": "planner"},
+           "planner": {"method": "sin2017-lp", "horizon_days": 71,
+                       "options": {"eps_omega_rad_s": 1e-9}},
+           "truth": {"density": {"mode": "constant", "rho_kg_m3": 5.9616e-13}},
+           "monte_carlo": {"members": 3, "seed": 4, "density": {"scale_log_sigma": 0.3},
+                           "high_drag_area_scale_range": [0.4, 1.0]}}
+    scenario = parse_scenario(doc)
+    days = member_shortest_horizons(scenario, 0.3)["shortest_days"].to_numpy()
+    assert np.nanmin(days) <= 120 < np.nanmax(days)  # the seed gives both kinds
+    members = pd.DataFrame({"member": range(3), "case": "c", "target_deg": 120.0,
+                            "tolerance_deg": 1.0, "on_target": False,
+                            **{column: 0.0 for column, _ in SCORES}})
+    members["max_error_deg"] = 0.5  # every member within the tolerance
+    members.to_parquet(tmp_path / "ensemble.parquet")
+    pd.DataFrame({"member": [0], "case": "c", "status": ["planned"],
+                  "shortest_feasible_days": [np.nan]}).to_parquet(tmp_path / "replans.parquet")
+    (tmp_path / "manifest.json").write_text(json.dumps({"wall_s": 1.0, "cpu_s_main_process": 1.0}))
+    (row,) = ensemble_report_rows(tmp_path, "sin3", scenario, 0.3)
+    reachable = int(np.sum(days <= 120))
+    assert row["reachable_in_truth_members"] == row["within_of_reachable_members"] == reachable
+    assert "reachable_in_truth_members" not in ensemble_report_rows(tmp_path, "sin3", scenario)[0]

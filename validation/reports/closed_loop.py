@@ -12,6 +12,7 @@ Every number in the README is measured here, from the trajectories these runs pr
 from __future__ import annotations
 
 import json
+import math
 import time
 from pathlib import Path
 
@@ -21,6 +22,7 @@ import pandas as pd
 from ..config.constants import EARTH_MU_M3_S2
 from ..config.operations import Operations
 from ..operations.metrics import loop_scores, phasing_metrics, phasing_target
+from ..planners.registry import SIN2017_METHODS
 from ..runs.comparison import ring_spacings_deg, successive_separations_deg
 from ..runs.metrics import wide
 
@@ -113,7 +115,7 @@ def _markdown(frame: pd.DataFrame) -> str:
 
 
 def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
-                  threads: int = 2) -> list[dict]:
+                  threads: int = 2, air_scale: float | None = None) -> list[dict]:
     """The study's closed-loop ensemble (`<name>_ensemble.yaml`, with `members` members) run
     into `runs`/closed_loop/ (resumed there, `operations.ensemble`), as `ensemble_report_rows`."""
     from ..config.scenario import load_scenario
@@ -124,16 +126,22 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
     scenario = with_members(scenario, members)
     run_dir = run_closed_loop_ensemble(scenario, base, Path(runs) / "closed_loop" / scenario.name,
                                        threads=threads)
-    return ensemble_report_rows(run_dir, name, scenario)
+    return ensemble_report_rows(run_dir, name, scenario, air_scale)
 
 
-def ensemble_report_rows(run_dir: Path, name: str, scenario) -> list[dict]:
+def ensemble_report_rows(run_dir: Path, name: str, scenario,
+                         air_scale: float | None = None) -> list[dict]:
     """Report rows per case of the closed-loop ensemble run folder `run_dir` of study `name`:
     the members' medians of the closed-loop scores, the 95th percentile of the worst error,
     P(criterion) with its Wilson interval, and the wall and CPU time its manifest records.
     Also counted: the members within the tolerance at the horizon end whatever their drift
     (`within_tolerance_members`), and of the others those a verdict proved unreachable within
-    the truth's days (no feasible horizon before its end: `unreachable_in_truth_members`)."""
+    the truth's days (no feasible horizon before its end: `unreachable_in_truth_members`).
+    With `air_scale` (a Sin 2017 study: the air's ratio to its model, e.g. the single closed
+    loop's final estimate), each member's shortest horizon knowing its draws
+    (`member_shortest_horizons`): how many could reach the ring within the truth's days at
+    all (`reachable_in_truth_members`), how many of those the loop brought within the
+    tolerance (`within_of_reachable_members`), and the horizons' median and 95th percentile."""
     from ..ensemble.outputs import case_summary
     from ..operations.ensemble import SCORES
     from ..operations.metrics import DRIFT_LIMIT_DEG_DAY
@@ -166,8 +174,53 @@ def ensemble_report_rows(run_dir: Path, name: str, scenario) -> list[dict]:
                      "on_target_by_horizon_members": kept,
                      "within_tolerance_members": int(within.sum()),
                      "unreachable_in_truth_members": unreachable,
+                     **_reachable(scenario, air_scale, case, within),
                      "wall_s": manifest["wall_s"], "python_cpu_s": manifest["cpu_s_main_process"]})
     return rows
+
+
+def _reachable(scenario, air_scale: float | None, case: pd.DataFrame, within: pd.Series) -> dict:
+    """`ensemble_report_rows`' columns of the members' shortest horizons ({} without air)."""
+    if air_scale is None or not math.isfinite(air_scale):
+        return {}
+    horizons = member_shortest_horizons(scenario, air_scale).set_index("member")["shortest_days"]
+    days = horizons.reindex(case["member"]).to_numpy()
+    reachable = days <= scenario.duration_days  # NaN: not within the longest horizon asked
+    return {"reachable_in_truth_members": int(reachable.sum()),
+            "within_of_reachable_members": int((reachable & within.to_numpy()).sum()),
+            # each percentile a member's value, as the ensemble's tables have them
+            "shortest_horizon_days_p50": float(np.nanpercentile(days, 50, method="inverted_cdf")),
+            "shortest_horizon_days_p95": float(np.nanpercentile(days, 95, method="inverted_cdf")),
+            "shortest_horizon_air_scale": float(air_scale)}
+
+
+def member_shortest_horizons(scenario, air_scale: float, longest_days: int = 400) -> pd.DataFrame:
+    """Per member of a Sin 2017 closed-loop ensemble `scenario`: the shortest whole-day horizon
+    from the deployment in which its LP reaches the ring knowing the member's truth, its
+    satellites' C_D and high-drag authority draws and its air (`air_scale`, the air's ratio to
+    the planner's model, times the member's density scale and mean daily multiplier); NaN when
+    not within `longest_days`. What no loop can beat, to the LP model's accuracy: the days a
+    member needs beside the days its truth flies."""
+    from dataclasses import replace
+
+    from ..ensemble.dispersions import sample_member
+    from ..planners.sin2017.adapter import sin2017_params
+    from ..planners.sin2017.lp import is_feasible, shortest_feasible_duration_days
+
+    p0 = sin2017_params(scenario)[0]
+    n = len(scenario.fleet.members())
+    rows = []
+    for m in range(scenario.monte_carlo.members):
+        draw = sample_member(scenario.monte_carlo, m, n, scenario.duration_days)
+        air = air_scale * draw.density_scale * float(np.mean(draw.density_multipliers))
+        p = replace(p0, density_scale=air,
+                    drag_low=tuple(s.drag_coefficient_scale for s in draw.satellites),
+                    drag_authority=tuple(s.high_drag_area_scale for s in draw.satellites))
+        far = p.with_edges(duration_days=longest_days)
+        days = (shortest_feasible_duration_days(p, 1, longest_days) if is_feasible(far)
+                else float("nan"))
+        rows.append({"member": m, "air_scale": air, "shortest_days": float(days)})
+    return pd.DataFrame(rows)
 
 
 def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members: int | None = None,
@@ -192,7 +245,10 @@ def write_study(scenarios: Path, out: Path, name: str, threads: int = 2, members
             closed.replans)
     verdicts = closed.replans[closed.replans["status"] != "planned"]
     if members is not None:
-        study["rows"] += ensemble_rows(scenarios, runs, name, members, threads)
+        # a Sin 2017 ensemble's members' shortest horizons in the air the single loop found
+        air = (closed.replans["density_scale"].iloc[-1]
+               if study["scenario"].planner.method in SIN2017_METHODS else None)
+        study["rows"] += ensemble_rows(scenarios, runs, name, members, threads, air)
     summary = {"rows": study["rows"], "description": study["scenario"].description.strip(),
                "verdicts": int(len(verdicts)), "wall_s": time.perf_counter() - started}
     if not verdicts.empty:
@@ -352,6 +408,19 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   "and a daily multiplier of sigma(ln) 0.2), C_D (+-10 %) and high-drag "
                   "authority (0.4-1), which the loop fits per satellite "
                   "(`operations.density.per_satellite`) for the LP to plan with."]
+        if "reachable_in_truth_members" in sin_ens:
+            lines += [f"  What any loop could do: knowing a member's draws and its air (the "
+                      f"single loop's {sin_ens['shortest_horizon_air_scale']:.3f}x the model's, "
+                      "times the member's scale and mean multiplier), its LP reaches the ring "
+                      f"from the deployment within the truth's days in "
+                      f"{sin_ens['reachable_in_truth_members']} of {n} members (shortest "
+                      f"horizons: median {sin_ens['shortest_horizon_days_p50']:g} days, 95th "
+                      f"percentile {sin_ens['shortest_horizon_days_p95']:g}; "
+                      "`reports.closed_loop.member_shortest_horizons`); of those, the loop "
+                      f"brought {sin_ens['within_of_reachable_members']} within the tolerance. "
+                      "A truth this short cannot show the rest reach the ring after their "
+                      "verdicts: it would need the 95th percentile's days and the loop's own "
+                      "delay in learning each satellite's authority."]
     big = by.get(("closed_loop_sin_2017_n105", "closed loop"))
     big_open = by.get(("closed_loop_sin_2017_n105", "open loop"))
     if big and big_open:
