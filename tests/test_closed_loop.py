@@ -616,3 +616,30 @@ def test_a_members_shortest_horizon_knows_its_draws():
     assert member_shortest_horizons(half, 0.3, 300)["shortest_days"].iloc[0] > want
     assert member_shortest_horizons(plain, 0.6, 300)["shortest_days"].iloc[0] < want
     assert np.isnan(member_shortest_horizons(plain, 0.3, want - 1)["shortest_days"].iloc[0])
+
+
+@pytest.mark.parametrize("calibration_h", [24.0, 0.0])
+def test_a_calibration_shows_each_satellites_authority_from_the_first_fit(calibration_h):
+    """Satellites of high-drag authority 0.5, 1 and 0.7 on the Sin 2017 model: after a day of
+    maximum area for satellites 0 and 2, then one for satellite 1 (the daily model's shortest
+    manoeuvre), the first per-satellite fit (day 3) has every authority within 3 %; without
+    it, a satellite the plan has not yet flown high keeps the authority 1 it assumed. A
+    calibration without the fit is refused."""
+    from dataclasses import replace
+
+    from validation.config.operations import EstimatedDensity
+
+    authority = np.array([0.5, 1.0, 0.7])
+    scenario, truth = _three_on_the_model(100, 0.7)
+    truth.p = replace(truth.p, drag_low=(1.0, 1.0, 1.0), drag_authority=tuple(authority))
+    density = EstimatedDensity(kind="estimated", window_days=4, minimum_days=2, per_satellite=True)
+    ops = Operations(replan_every_days=1, density=density, calibration_h=calibration_h)
+    rep = run_closed_loop(scenario, None, ops, truth=truth, stop_after_s=4 * DAY).replans
+    first = np.array(rep[rep["elapsed_s"] == 3 * DAY]["drag_authority"].iloc[0])
+    if calibration_h:
+        assert rep["elapsed_s"].iloc[0] == 2 * DAY  # no plan before the calibration's end
+        np.testing.assert_allclose(first, authority, rtol=3e-2)
+    else:
+        assert np.max(np.abs(first - authority)) > 0.1
+    with pytest.raises(ValueError, match="calibration_h measures"):
+        Operations(calibration_h=6)

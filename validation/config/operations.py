@@ -111,6 +111,12 @@ class Operations(_Strict):
         "command (a hold re-arrived every margin cadence), so the fleet stays on target and "
         "the last replan's correction is small; a replan that cannot re-arrive by then plans "
         "to the horizon end. Off: every margin replan plans to the horizon end"))
+    calibration_h: float = Field(0.0, ge=0, le=240, description=(
+        "hours each satellite flies its maximum area before the first plan, 0 ... 240 h, not "
+        "longer than the cadence: the even-numbered satellites from the deployment, the others "
+        "from the first replan instant, the first plan from the second; the per-satellite fit "
+        "(density.per_satellite) then sees each satellite's high-drag authority from its own "
+        "decay in the first days, not when a plan first flies it high"))
 
     @model_validator(mode="after")
     def _whole_margin(self):
@@ -141,6 +147,18 @@ class Operations(_Strict):
                 raise ValueError(f"{name} acts through the arrival margin, and "
                                  "arrival_margin_days is 0 (give it whole days, or drop "
                                  f"{name})")
+        return self
+
+    @model_validator(mode="after")
+    def _calibration_needs_the_fit(self):
+        if self.calibration_h > 0:
+            if not getattr(self.density, "per_satellite", False):
+                raise ValueError("calibration_h measures each satellite's authority for the "
+                                 "per-satellite fit, which is off (set density: {kind: "
+                                 "estimated, per_satellite: true}, or drop calibration_h)")
+            if self.calibration_h > self.replan_every_days * 24.0:
+                raise ValueError("calibration_h is longer than replan_every_days; the first "
+                                 "plan comes at the first replan after it (shorten it)")
         return self
 
     @property

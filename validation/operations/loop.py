@@ -35,6 +35,13 @@ infeasible but the shortest feasible horizon still ends by the target date, the 
 plan (the verdict is kept), later replans aim at that arrival, and the date holds; only a
 shortest horizon past the date moves it (with the margin after it again).
 
+With `calibration_h` each satellite first flies its maximum area that long, half the fleet
+in the first interval between replans and the other half in the second, and the first plan comes
+at the third replan instant: the per-satellite fit reads a satellite's high-drag authority only
+from its own high drag, which a plan may fly for the first time weeks in, each replan until then
+planning with the authority it assumed (1) and moving the date later when the satellite turns
+out weaker.
+
 With a latency the planner still plans from its navigation instant t_j (the previous schedule
 flies until t_j + latency_h): the loop measures what the delay costs such a planner. With
 `predict_latency` it plans from the state at t_j + latency_h that it predicts (`predict_state`:
@@ -311,6 +318,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
     belief = DragEstimate(1.0, np.ones(truth.n_sat), np.ones(truth.n_sat), per_satellite)
     fixes, rows, previous = [], [], None
     t_s, j = 0.0, 0
+    calibration_s, calibrated = operations.calibration_h * 3600.0, 0
     while t_s < min(horizon_end_s, end_s) - 1e-6:
         areas = schedule.area_at([t_s])[:, 0]
         if nav.fit_window_h > 0 and t_s > 0:
@@ -323,6 +331,18 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
             snap, err = nav.observe(t_s, truth.along_track_rad, truth.sma_m,
                                     truth.sma_reference_m, areas)
         fixes.append((t_s, snap.sma_m))
+        if calibrated < 2 and calibration_s > 0:
+            # half the fleet at its maximum area in each of the first two intervals between
+            # fixes, the other half at nominal area: each interval's air is then read from the
+            # nominal half (the fit has a fleet scale per interval) and the authorities from
+            # the high half; all at once, scale and authorities would be one unknown too many
+            high = np.arange(truth.n_sat) % 2 == calibrated
+            schedule.command(t_s, np.array([t_s, t_s + calibration_s]),
+                             np.where(high, sc.area_max_m2, sc.area_nominal_m2)[:, None])
+            stop = min(t_s + cadence_s, end_s)
+            truth.fly(stop, schedule.profiles())
+            t_s, calibrated = stop, calibrated + 1
+            continue
         in_margin = margin_s > 0 and t_s >= arrive_s - 1e-6
         density = operations.density
         if estimated and density.margin_window_days and in_margin:
