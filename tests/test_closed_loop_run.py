@@ -82,6 +82,7 @@ def test_a_foreign_out_is_refused_with_nothing_written(tmp_path, capsys):
       "planner": {"method": "sin2017-lp", "horizon_days": 2},
       "operations": {"replan_every_days": 0.5}}, [], "operations.replan_every_days"),
     ({"operations": {"replan_every_days": 1, "latency_h": 30}}, [], "operations"),
+    ({"operations": {"replan_every_days": 1, "calibration_h": 6}}, [], "operations"),  # no fit
     ({"planner": {**TINY["planner"], "options": {"n_intervals": 2}}}, [],
      "planner.options.n_intervals"),
 ])

@@ -90,7 +90,9 @@ def _cmd_validate(args) -> int:
               f"navigation, {ops.density.kind} density{per_sat}, latency {ops.latency_h:g} h, "
               f"arrival {ops.arrival_margin_days:g} d before the horizon end"
               + (f" (replanned every {ops.margin_cadence_days:g} d through it)"
-                 if ops.margin_cadence_days != ops.replan_every_days else ""))
+                 if ops.margin_cadence_days != ops.replan_every_days else "")
+              + (f"; a {ops.calibration_h:g} h high-drag calibration of each half of the fleet "
+                 "first" if ops.calibration_h else ""))
     if scenario.monte_carlo is not None:
         mc = scenario.monte_carlo
         print(f"  monte_carlo: {mc.members} members (seed {mc.seed}) x {size.sat_days:,.6g} "
