@@ -24,10 +24,16 @@ navigation seeds (`operations.ensemble.rerun_members`, `member_loop`):
 - `--zonal-truth`: the truth's gravity field without its tesseral terms (order 0), which
   tells the navigation's share of a miss (its semi-major-axis fixes then carry none of them).
 - `--no-markov`: the members' day-to-day density multiplier off (their scale kept).
+- `--calibration-h H`: a high-drag calibration before the first plan
+  (`operations.calibration_h`).
+- `--scenario PATH`: another closed-loop ensemble with per-satellite drag, e.g. the Sin 2017
+  N = 5 one (`scenarios/closed_loop_sin_2017_n5_ensemble.yaml`).
 
     python benchmarks/closed_loop_oracle.py --told 4 10 12
     python benchmarks/closed_loop_oracle.py --replan-every-days 0.5 4
     python benchmarks/closed_loop_oracle.py --free-final-time --zonal-truth 4 61
+    python benchmarks/closed_loop_oracle.py --calibration-h 24 \
+        --scenario scenarios/closed_loop_sin_2017_n5_ensemble.yaml 0 4 8 10 12 20 21 23 24
 
 Prints a markdown table (one row per member, the scores of `operations.metrics.loop_scores`).
 """
@@ -98,6 +104,8 @@ def _varied(scenario, args):
                if v is not None}
     if args.margin_hold:
         changes["margin_hold"] = True
+    if args.calibration_h is not None:
+        changes["calibration_h"] = args.calibration_h
     density = {k: v for k, v in (("window_days", args.density_window_days),
                                  ("margin_window_days", args.margin_window_days))
                if v is not None}
@@ -140,9 +148,13 @@ def main() -> None:
                         help="Li & Mason replans end at their free t_f")
     parser.add_argument("--zonal-truth", action="store_true", help="truth gravity of order 0")
     parser.add_argument("--no-markov", action="store_true", help="no day-to-day multiplier")
+    parser.add_argument("--calibration-h", type=float,
+                        help="hours of high-drag calibration before the first plan")
+    parser.add_argument("--scenario", type=Path, default=SCENARIO,
+                        help="the closed-loop ensemble (default: the Li & Mason one)")
     parser.add_argument("--threads", type=int, default=2, help="members in parallel")
     args = parser.parse_args()
-    scenario, base = load_scenario(SCENARIO)
+    scenario, base = load_scenario(args.scenario)
     if not (scenario.operations.density.kind == "estimated" and scenario.operations.density.per_satellite):
         raise SystemExit("the scenario's planner does not estimate per-satellite drag")
     scenario = _varied(scenario, args)
