@@ -401,10 +401,11 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   f"{sin_ens['on_target_members']} of them also drifting by less than 0.05 "
                   f"deg/day, P = {sin_ens['p_on_target']:.2f}, 95 % Wilson interval "
                   f"{sin_ens['p_on_target_low']:.2f} ... {sin_ens['p_on_target_high']:.2f}); of "
-                  f"the {n - within} others, {sin_ens['unreachable_in_truth_members']} were proven "
-                  "unreachable within the truth's 150 days (a verdict with no feasible horizon "
-                  "before its end: the issue's verdict, which the truth is too short to follow to "
-                  "the ring). Each member's truth carries its own air (a scale of sigma(ln) 0.3 "
+                  f"the {n - within} others, "
+                  + ("every one" if sin_ens["unreachable_in_truth_members"] == n - within
+                     else str(sin_ens["unreachable_in_truth_members"])) + " ended on "
+                  "verdicts that found no feasible horizon before the truth's end (the last plan "
+                  "flying on). Each member's truth carries its own air (a scale of sigma(ln) 0.3 "
                   "and a daily multiplier of sigma(ln) 0.2), C_D (+-10 %) and high-drag "
                   "authority (0.4-1), which the loop fits per satellite "
                   "(`operations.density.per_satellite`) for the LP to plan with."]
@@ -417,10 +418,14 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                       f"horizons: median {sin_ens['shortest_horizon_days_p50']:g} days, 95th "
                       f"percentile {sin_ens['shortest_horizon_days_p95']:g}; "
                       "`reports.closed_loop.member_shortest_horizons`); of those, the loop "
-                      f"brought {sin_ens['within_of_reachable_members']} within the tolerance. "
-                      "A truth this short cannot show the rest reach the ring after their "
-                      "verdicts: it would need the 95th percentile's days and the loop's own "
-                      "delay in learning each satellite's authority."]
+                      f"brought {sin_ens['within_of_reachable_members']} within the tolerance "
+                      f"and lost {sin_ens['reachable_in_truth_members'] - sin_ens['within_of_reachable_members']}, "
+                      f"and {within - sin_ens['within_of_reachable_members']} of the others "
+                      "reached it all the same (the shortest horizon is the LP model's, in the "
+                      "member's mean air). The rest cannot reach the ring in the truth's days "
+                      "with any plan: to follow their verdicts to it the truth must run the 95th "
+                      "percentile's days plus the loop's delay in learning each satellite's "
+                      "authority (a satellite's is seen only once it has flown high drag)."]
     big = by.get(("closed_loop_sin_2017_n105", "closed loop"))
     big_open = by.get(("closed_loop_sin_2017_n105", "open loop"))
     if big and big_open:
