@@ -294,7 +294,7 @@ def test_the_report_counts_the_members_within_tolerance_and_those_proven_out_of_
     (row,) = ensemble_report_rows(tmp_path, "study", parse_scenario(TINY))
     assert (row["members"], row["on_target_members"]) == (4, 1)
     assert row["within_tolerance_members"] == 2
-    assert row["unreachable_in_truth_members"] == 1
+    assert row["no_horizon_verdict_members"] == 1
 
 
 def test_the_report_counts_the_members_any_loop_could_bring_to_the_ring(tmp_path):

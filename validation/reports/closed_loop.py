@@ -135,8 +135,8 @@ def ensemble_report_rows(run_dir: Path, name: str, scenario,
     the members' medians of the closed-loop scores, the 95th percentile of the worst error,
     P(criterion) with its Wilson interval, and the wall and CPU time its manifest records.
     Also counted: the members within the tolerance at the horizon end whatever their drift
-    (`within_tolerance_members`), and of the others those a verdict proved unreachable within
-    the truth's days (no feasible horizon before its end: `unreachable_in_truth_members`).
+    (`within_tolerance_members`), and of the others those with a verdict that found no
+    feasible horizon before the truth's end (`no_horizon_verdict_members`).
     With `air_scale` (a Sin 2017 study: the air's ratio to its model, e.g. the single closed
     loop's final estimate), each member's shortest horizon knowing its draws
     (`member_shortest_horizons`): how many could reach the ring within the truth's days at
@@ -157,10 +157,9 @@ def ensemble_report_rows(run_dir: Path, name: str, scenario,
         case = members[members["case"] == r["case"]]
         within = case["max_error_deg"] <= case["tolerance_deg"]
         verdicts = replans[(replans["case"] == r["case"]) & (replans["status"] != "planned")]
-        no_horizon = set(verdicts[verdicts["shortest_feasible_days"].isna()]["member"])
-        unreachable = int((~within & case["member"].isin(no_horizon)).sum())
-        free = int(((case["max_error_deg"] <= case["tolerance_deg"])
-                    & (case["max_free_drift_deg_day"] < DRIFT_LIMIT_DEG_DAY)).sum())
+        stuck = set(verdicts[verdicts["shortest_feasible_days"].isna()]["member"])
+        no_horizon = int((~within & case["member"].isin(stuck)).sum())
+        free = int((within & (case["max_free_drift_deg_day"] < DRIFT_LIMIT_DEG_DAY)).sum())
         # on target at the planner's own horizon, not at one a verdict moved
         kept = int((case["on_target"] & (case["horizon_end_days"]
                                          <= horizon_days(scenario) + 1e-9)).sum())
@@ -173,7 +172,7 @@ def ensemble_report_rows(run_dir: Path, name: str, scenario,
                      "p_on_target_high": r["p_on_target_high"], "on_target_free_members": free,
                      "on_target_by_horizon_members": kept,
                      "within_tolerance_members": int(within.sum()),
-                     "unreachable_in_truth_members": unreachable,
+                     "no_horizon_verdict_members": no_horizon,
                      **_reachable(scenario, air_scale, case, within),
                      "wall_s": manifest["wall_s"], "python_cpu_s": manifest["cpu_s_main_process"]})
     return rows
@@ -402,8 +401,8 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   f"deg/day, P = {sin_ens['p_on_target']:.2f}, 95 % Wilson interval "
                   f"{sin_ens['p_on_target_low']:.2f} ... {sin_ens['p_on_target_high']:.2f}); of "
                   f"the {n - within} others, "
-                  + ("every one" if sin_ens["unreachable_in_truth_members"] == n - within
-                     else str(sin_ens["unreachable_in_truth_members"])) + " ended on "
+                  + ("every one" if sin_ens["no_horizon_verdict_members"] == n - within
+                     else str(sin_ens["no_horizon_verdict_members"])) + " ended on "
                   "verdicts that found no feasible horizon before the truth's end (the last plan "
                   "flying on). Each member's truth carries its own air (a scale of sigma(ln) 0.3 "
                   "and a daily multiplier of sigma(ln) 0.2), C_D (+-10 %) and high-drag "
