@@ -596,6 +596,8 @@ def test_a_members_shortest_horizon_knows_its_draws():
     """Without dispersions a member's shortest horizon is the plain LP's in the same air; half
     the high-drag authority takes longer (the differential drag is halved), a denser air
     shorter; an air too thin for the longest horizon asked is NaN."""
+    from dataclasses import replace
+
     from validation.planners.sin2017.adapter import sin2017_params
     from validation.planners.sin2017.lp import shortest_feasible_duration_days
     from validation.reports.closed_loop import member_shortest_horizons
@@ -606,8 +608,6 @@ def test_a_members_shortest_horizon_knows_its_draws():
     block = {"members": 1, "seed": 1, "density": {"scale_log_sigma": 0.0, "markov_log_sigma": 0.0},
              "drag_coefficient_scale_range": [1.0, 1.0], "high_drag_area_scale_range": [1.0, 1.0]}
     plain = Scenario.model_validate({**doc, "monte_carlo": block})
-    from dataclasses import replace
-
     p = replace(sin2017_params(plain)[0], density_scale=0.3)
     want = shortest_feasible_duration_days(p, 1, 300)
     assert member_shortest_horizons(plain, 0.3, 300)["shortest_days"].iloc[0] == want

@@ -275,7 +275,6 @@ def test_the_report_counts_the_members_within_tolerance_and_those_proven_out_of_
     """Four members: on target; within the tolerance but drifting; off, with a verdict that
     found no feasible horizon within the truth (out of reach, proven); off, every verdict
     with a horizon (a miss)."""
-    from validation.config.scenario import parse_scenario
     from validation.operations.ensemble import SCORES
     from validation.reports.closed_loop import ensemble_report_rows
 

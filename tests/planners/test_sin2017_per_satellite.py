@@ -92,12 +92,12 @@ def test_the_lp_with_the_factors_meets_the_ring_in_their_model_and_the_paper_lp_
 
 
 def test_factors_are_one_per_satellite_and_given_together():
+    from validation.planners.sin2017.nlp import solve_nlp
+
     with pytest.raises(ValueError, match="together"):
         replace(P, drag_low=LOW)
     with pytest.raises(ValueError, match="one positive factor per satellite"):
         replace(P, drag_low=LOW[:4], drag_authority=AUTHORITY[:4])
     with pytest.raises(ValueError, match="identical satellites"):
-        from validation.planners.sin2017.nlp import solve_nlp
-
         solve_nlp(replace(Q, n_steps=3), u_guess=np.full((5, 3), Q.area_min_m2))
     assert math.isclose(Q.drag_low[4], 1.1)
