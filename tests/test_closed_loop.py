@@ -382,6 +382,59 @@ def test_the_drag_history_fit_reads_each_manoeuvre_against_its_own_days_air():
     assert np.max(np.abs((b2 / a2)[:n - 1] / authority[:n - 1] - 1)) > 0.05
 
 
+def _drag_history(rng, n, k, noise_m):
+    """Fixes of n satellites over k days of air varying day to day, each with its own low-drag
+    factor and authority, half of them flying high drag on a random half of the days; the
+    model's running decays at nominal area and of the area above it."""
+    air = np.exp(rng.normal(0.0, 0.2, k))
+    alpha, authority = rng.uniform(0.9, 1.1, n), rng.uniform(0.4, 1.0, n)
+    d_nominal = -15.0 * (1.0 + 0.1 * rng.standard_normal((n, k)))
+    d_excess = -30.0 * rng.integers(0, 2, (n, k)) * (rng.uniform(size=(n, 1)) < 0.5)
+    decay = air * alpha[:, None] * (d_nominal + authority[:, None] * d_excess)
+    zero = np.zeros((n, 1))
+    sma = 6.846e6 + np.hstack([zero, np.cumsum(decay, 1)]) + rng.normal(0.0, noise_m, (n, k + 1))
+    return (sma, np.hstack([zero, np.cumsum(d_nominal, 1)]), np.hstack([zero, np.cumsum(d_excess, 1)]),
+            air, alpha, authority)
+
+
+def test_drag_history_fit_is_the_least_squares_minimum():
+    """The sparse fit against the same problem solved plainly (every unknown dense, the gauge in
+    the parametrisation, Levenberg-Marquardt on a numerical Jacobian, tolerances at the floor):
+    the same minimum to 1e-6. Noise-free fixes give the truth's factors to 1e-9, at N = 105
+    too (where the plain solve takes minutes)."""
+    from scipy.optimize import least_squares
+
+    from validation.operations.estimate import PRIOR_AUTHORITY_M, fit_drag_history
+
+    rng = np.random.default_rng(11)
+    n, k = 5, 60
+    sma, nominal, excess, *_ = _drag_history(rng, n, k, 3.0)
+    start = np.full(n, 0.7)
+    d_a, d_n, d_e = (np.diff(x, axis=1) for x in (sma, nominal, excess))
+
+    def plain(x):
+        alpha = x[k:k + n] / np.mean(x[k:k + n])
+        decay = x[:k][None, :] * alpha[:, None] * (d_n + x[k + n:][:, None] * d_e)
+        return np.concatenate([(decay - d_a).ravel(), PRIOR_AUTHORITY_M * (x[k + n:] - start)])
+
+    ref = least_squares(plain, np.concatenate([np.ones(k), np.ones(n), start]), method="lm",
+                        ftol=1e-15, xtol=1e-15, gtol=1e-15).x
+    ref_alpha = ref[k:k + n] / np.mean(ref[k:k + n])
+    scales, alpha, beta = fit_drag_history(sma, nominal, excess, np.ones(n), start)
+    np.testing.assert_allclose(alpha, ref_alpha, rtol=1e-6)
+    np.testing.assert_allclose(beta / alpha, ref[k + n:], rtol=1e-6)
+    np.testing.assert_allclose(scales, ref[:k], rtol=1e-6)
+
+    for n, k in ((5, 40), (105, 150)):
+        sma, nominal, excess, air, alpha_true, authority = _drag_history(rng, n, k, 0.0)
+        flew = excess[:, -1] < 0
+        # the prior pulls an authority only where the fixes leave it free: start at the truth's
+        scales, alpha, beta = fit_drag_history(sma, nominal, excess, np.ones(n), authority)
+        np.testing.assert_allclose(alpha / alpha.mean(), alpha_true / alpha_true.mean(), rtol=1e-9)
+        np.testing.assert_allclose((beta / alpha)[flew], authority[flew], rtol=1e-9)
+        np.testing.assert_allclose(scales * alpha.mean(), air * alpha_true.mean(), rtol=1e-9)
+
+
 def test_the_sin_2017_loop_fits_each_satellites_drag_and_closes_the_ring():
     """Three satellites whose truth differs from the planner's spacecraft (C_D 0.93-1.08x,
     high-drag authority 0.6-1) in 0.7x its air: the loop's per-satellite fit recovers every

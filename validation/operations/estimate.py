@@ -87,10 +87,17 @@ def fit_drag_history(sma_m, nominal_m, excess_m, low, authority,
     """(scales (K-1), alpha (n), beta (n)) of the module docstring's hindsight fit from fixes a
     (n, K) and the model's running decays at unit scale, at nominal area N (n, K) and of the
     area above it E (n, K): one joint least-squares problem in every interval's fleet scale and
-    every satellite's factors (scipy's Levenberg-Marquardt, from scales 1 and the factors `low`
-    (n) and `authority` (n)), on the decays over the intervals, with the previous authority as
-    a prior of weight `prior_m`. alpha is normalised to mean(low), the scales carrying the
-    rest. NaN factors when the fit fails."""
+    every satellite's factors (from scales 1 and the factors `low` (n) and `authority` (n)), on
+    the decays over the intervals, with the previous authority as a prior of weight `prior_m`.
+    alpha is normalised to mean(low), the scales carrying the rest. NaN factors when the fit
+    fails.
+
+    Each decay residual touches one interval's scale and one satellite's two factors, so the
+    Jacobian is analytic and sparse (3 entries a row) and the steps are LSMR's (scipy's trust
+    region reflective): a dense Levenberg-Marquardt costs O(K^2 n) per Jacobian and O(K^3 n) per
+    factorisation, minutes for 105 satellites over 150 days. The gauge (s_d alpha_i is what the
+    fixes determine) is held by one residual on mean(alpha), then fixed exactly."""
+    from scipy import sparse
     from scipy.optimize import least_squares
 
     a, nom, exc = (np.atleast_2d(np.asarray(x, float)) for x in (sma_m, nominal_m, excess_m))
@@ -99,25 +106,40 @@ def fit_drag_history(sma_m, nominal_m, excess_m, low, authority,
     low = np.asarray(low, float)
     prior = np.asarray(authority, float)
     mean_low = float(np.mean(low))
-
-    def unpack(x):
-        alpha = x[k:k + n] * (mean_low / np.mean(x[k:k + n]))  # the gauge s alpha fixed here
-        return x[:k], alpha, x[k + n:] * alpha
-
-    def residual(x):
-        scales, alpha, beta = unpack(x)
-        decay = scales[None, :] * (alpha[:, None] * d_n + beta[:, None] * d_e)
-        return np.concatenate([(decay - d_a).ravel(), prior_m * (x[k + n:] - prior)])
-
     nothing = np.full(n, np.nan)
     if k < 1 or not np.all(np.isfinite(d_a)):
         return np.full(k, np.nan), nothing, nothing
+    # unknowns x = [scales (k), alpha (n), authority u (n)]; beta = u alpha
+    sat, day = np.repeat(np.arange(n), k), np.tile(np.arange(k), n)
+    gauge_w = float(np.sqrt(np.sum(d_n * d_n) / n)) or 1.0  # an alpha column's size
+
+    def residual(x):
+        scales, alpha, u = x[:k], x[k:k + n], x[k + n:]
+        decay = scales[None, :] * alpha[:, None] * (d_n + u[:, None] * d_e)
+        return np.concatenate([(decay - d_a).ravel(), prior_m * (u - prior),
+                               [gauge_w * (np.mean(alpha) - mean_low)]])
+
+    rows = np.concatenate([np.tile(np.arange(n * k), 3), n * k + np.arange(n), np.full(n, n * k + n)])
+    cols = np.concatenate([day, k + sat, k + n + sat, k + n + np.arange(n), k + np.arange(n)])
+    fixed = np.concatenate([np.full(n, prior_m), np.full(n, gauge_w / n)])
+
+    def jacobian(x):
+        scales, alpha, u = x[:k], x[k:k + n], x[k + n:]
+        g = d_n + u[:, None] * d_e
+        values = np.concatenate([(alpha[:, None] * g).ravel(), (scales[None, :] * g).ravel(),
+                                 (scales[None, :] * alpha[:, None] * d_e).ravel(), fixed])
+        return sparse.csr_matrix((values, (rows, cols)), shape=(n * k + n + 1, k + 2 * n))
+
     x0 = np.concatenate([np.ones(k), low, prior])
-    # Levenberg-Marquardt needs as many residuals as unknowns (not so after the first day)
-    sol = least_squares(residual, x0, method="lm" if n * k + n >= k + 2 * n else "trf")
+    # tolerances past the fixes' metres, so that the answer is the minimum's, not the path's
+    sol = least_squares(residual, x0, jac=jacobian, method="trf", tr_solver="lsmr",
+                        x_scale="jac", ftol=1e-12, xtol=1e-12, gtol=1e-12,
+                        tr_options={"atol": 1e-14, "btol": 1e-14})
     if not sol.success:
         return np.full(k, np.nan), nothing, nothing
-    return unpack(sol.x)
+    scales, alpha, u = sol.x[:k], sol.x[k:k + n], sol.x[k + n:]
+    c = mean_low / float(np.mean(alpha))
+    return scales / c, alpha * c, u * alpha * c
 
 
 __all__ = ["predicted_decay_m", "fit_density_scale", "fit_drag_history", "PRIOR_AUTHORITY_M"]
