@@ -391,40 +391,7 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   f"{sin['max_drift_deg_day']:.3f} deg/day over {sin['drift_over']}, is not a target "
                   "of the issue's; the last replans before the truth's end are infeasible (too few "
                   "days left for 0.1 deg), so the last plan flies on."]
-    sin_ens = next((r for r in rows if r["study"] == "closed_loop_sin_2017_n5" and "members" in r),
-                   None)
-    if sin_ens:
-        n, within = sin_ens["members"], sin_ens["within_tolerance_members"]
-        lines += [f"  Ensemble: {within} of {n} members end within {sin_ens['tolerance_deg']:g} deg "
-                  f"of the ring at the horizon end (the issue's criterion; "
-                  f"{sin_ens['on_target_members']} of them also drifting by less than 0.05 "
-                  f"deg/day, P = {sin_ens['p_on_target']:.2f}, 95 % Wilson interval "
-                  f"{sin_ens['p_on_target_low']:.2f} ... {sin_ens['p_on_target_high']:.2f}); of "
-                  f"the {n - within} others, "
-                  + ("every one" if sin_ens["no_horizon_verdict_members"] == n - within
-                     else str(sin_ens["no_horizon_verdict_members"])) + " ended on "
-                  "verdicts that found no feasible horizon before the truth's end (the last plan "
-                  "flying on). Each member's truth carries its own air (a scale of sigma(ln) 0.3 "
-                  "and a daily multiplier of sigma(ln) 0.2), C_D (+-10 %) and high-drag "
-                  "authority (0.4-1), which the loop fits per satellite "
-                  "(`operations.density.per_satellite`) for the LP to plan with."]
-        if "reachable_in_truth_members" in sin_ens:
-            lines += [f"  What any loop could do: knowing a member's draws and its air (the "
-                      f"single loop's {sin_ens['shortest_horizon_air_scale']:.3f}x the model's, "
-                      "times the member's scale and mean multiplier), its LP reaches the ring "
-                      f"from the deployment within the truth's days in "
-                      f"{sin_ens['reachable_in_truth_members']} of {n} members (shortest "
-                      f"horizons: median {sin_ens['shortest_horizon_days_p50']:g} days, 95th "
-                      f"percentile {sin_ens['shortest_horizon_days_p95']:g}; "
-                      "`reports.closed_loop.member_shortest_horizons`); of those, the loop "
-                      f"brought {sin_ens['within_of_reachable_members']} within the tolerance "
-                      f"and lost {sin_ens['reachable_in_truth_members'] - sin_ens['within_of_reachable_members']}, "
-                      f"and {within - sin_ens['within_of_reachable_members']} of the others "
-                      "reached it all the same (the shortest horizon is the LP model's, in the "
-                      "member's mean air). The rest cannot reach the ring in the truth's days "
-                      "with any plan: to follow their verdicts to it the truth must run the 95th "
-                      "percentile's days plus the loop's delay in learning each satellite's "
-                      "authority (a satellite's is seen only once it has flown high drag)."]
+    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n5")
     big = by.get(("closed_loop_sin_2017_n105", "closed loop"))
     big_open = by.get(("closed_loop_sin_2017_n105", "open loop"))
     if big and big_open:
@@ -445,7 +412,49 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
     else:
         lines += ["- N = 105 was not run (7,455 satellite-days per run on a shared 2-core "
                   "machine); the replan cost at N = 105 is in bench_replan.md."]
+    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n105")
     return lines + [""]
+
+
+def _sin_ensemble_lines(rows: list[dict], study: str) -> list[str]:
+    """`_targets`' lines on a Sin 2017 study's ensemble row, if it has one."""
+    ens = next((r for r in rows if r["study"] == study and "members" in r), None)
+    if ens is None:
+        return []
+    n, within = ens["members"], ens["within_tolerance_members"]
+    others, stuck = n - within, ens["no_horizon_verdict_members"]
+    lines = [f"  Ensemble: {within} of {n} members end within {ens['tolerance_deg']:g} deg of the "
+             f"ring at the horizon end (the issue's criterion; {ens['on_target_members']} of "
+             "them also drifting by less than 0.05 deg/day, P = "
+             f"{ens['p_on_target']:.2f}, 95 % Wilson interval {ens['p_on_target_low']:.2f} ... "
+             f"{ens['p_on_target_high']:.2f})"
+             + (f"; of the {others} others, {'every one' if stuck == others else stuck} ended "
+                "on verdicts that found no feasible horizon before the truth's end (the last "
+                "plan flying on)" if others and stuck else "")
+             + ". Each member's truth carries its own air (a scale of sigma(ln) 0.3 and a daily "
+             "multiplier of sigma(ln) 0.2), C_D (+-10 %) and high-drag authority (0.4-1), which "
+             "the loop fits per satellite (`operations.density.per_satellite`) for the LP to "
+             "plan with."]
+    if "reachable_in_truth_members" not in ens:
+        return lines
+    reach, got = ens["reachable_in_truth_members"], ens["within_of_reachable_members"]
+    text = (f"  What any loop could do: knowing a member's draws and its air (the single loop's "
+            f"{ens['shortest_horizon_air_scale']:.3f}x the model's, times the member's scale and "
+            "mean multiplier), its LP reaches the ring from the deployment within the truth's "
+            f"days in {reach} of {n} members (shortest horizons: median "
+            f"{ens['shortest_horizon_days_p50']:g} days, 95th percentile "
+            f"{ens['shortest_horizon_days_p95']:g}; `reports.closed_loop.member_shortest_horizons`"
+            f"); of those, the loop brought {got} within the tolerance and lost {reach - got}")
+    if within > got:
+        text += (f", and {within - got} of the others reached it all the same (the shortest "
+                 "horizon is the LP model's, in the member's mean air)")
+    text += "."
+    if reach < n:
+        text += (" The rest cannot reach the ring in the truth's days with any plan: to follow "
+                 "their verdicts to it the truth must run the 95th percentile's days plus the "
+                 "loop's delay in learning each satellite's authority (a satellite's is seen only "
+                 "once it has flown high drag).")
+    return lines + [text]
 
 
 def assemble_report(out: Path, studies=STUDIES, scenarios: Path | None = None) -> pd.DataFrame:
