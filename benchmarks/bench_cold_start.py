@@ -14,11 +14,17 @@ JIT compilers, DRAGVAL_JIT: C1 then C2 or C1 only; the same for the fresh and th
 * warm: in one process, `validation.run_scenario` into one folder, then again into another; the
   second call's wall and CPU (time.process_time: every thread of the process) is the warm cost.
 
+Mode "served": the fresh `dragval run` finds a warm server (`dragval server start`, started once
+before the repeats, its warm-up included; validation.cliserver) and runs in it. Its CPU is the
+client's plus the server's over the command (/proc/<pid>/stat); no phases. Every other mode
+sets DRAGVAL_SERVER=0, so that a server the user has running changes nothing here.
+
 The machine is shared: each number is printed with the load average when it was taken, and the
 fresh / warm ratios are formed within one repeat. Output: a table on stdout and `--json`.
 
     python benchmarks/bench_cold_start.py --repeats 3 --json reports/benchmarks/cold_start.json
     python benchmarks/bench_cold_start.py --modes off,c1 --repeats 3 --json ...
+    python benchmarks/bench_cold_start.py --modes auto,served --repeats 5 --json ...
 """
 
 from __future__ import annotations
@@ -42,7 +48,7 @@ DRAGVAL = Path(sys.executable).with_name("dragval")
 ONE_DAY_ROWS = 145  # rows after one day at 600 s (the first row is the epoch)
 # mode: (DRAGVAL_AOT, DRAGVAL_JIT); "auto" leaves the JIT to the runtime (runtime.jit_mode)
 MODES = {"off": ("0", "tiered"), "on": ("1", "tiered"), "c1": ("0", "c1"), "c1-aot": ("1", "c1"),
-         "auto": ("0", "auto")}
+         "auto": ("0", "auto"), "served": ("0", "auto")}
 
 
 def _load() -> float:
@@ -168,7 +174,31 @@ def _mode_env(mode: str) -> dict:
     env = dict(os.environ)
     env.pop("PYTEST_CURRENT_TEST", None)
     env["DRAGVAL_AOT"], env["DRAGVAL_JIT"] = MODES[mode]
+    env["DRAGVAL_SERVER"] = "1" if mode == "served" else "0"
     return env
+
+
+def _server_pid(env: dict) -> int | None:
+    """The pid of the warm server of `env`'s key, if one answers."""
+    from validation import cliserver
+
+    saved = dict(os.environ)
+    os.environ.clear()
+    os.environ.update(env)
+    try:
+        asked = cliserver._ask({"op": "status"})
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)
+    if asked is None:
+        return None
+    asked[0].close()
+    return int(asked[2]["pid"])
+
+
+def _process_cpu_s(pid: int) -> float:
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime, stime
 
 
 def _ensure_cache(mode: str) -> None:
@@ -191,18 +221,22 @@ def one_repeat(mode: str, work: Path) -> dict:
     res: dict = {"mode": mode}
     out = work / f"fresh_{mode}"
     load = _load()
+    server = _server_pid(env) if mode == "served" else None
+    server_cpu = _process_cpu_s(server) if server else 0.0
     wall, cpu, _ = _child([str(DRAGVAL), "run", str(SCENARIO), "--out", str(out)], env)
     manifest = json.loads((out / "manifest.json").read_text())
+    if mode == "served":
+        if not manifest["runtime"].get("served"):
+            raise RuntimeError("the served mode's run did not run in the server")
+        cpu += _process_cpu_s(server) - server_cpu
     res["fresh"] = {"wall_s": wall, "cpu_s": cpu, "load": load, "aot": manifest["runtime"]["aot"],
-                    "jit": manifest["runtime"].get("jit"), "propagation_wall_s": manifest["wall_s"]}
+                    "jit": manifest["runtime"].get("jit"), "propagation_wall_s": manifest["wall_s"],
+                    "served": bool(manifest["runtime"].get("served"))}
     shutil.rmtree(out)
-    load = _load()
-    out = work / f"phases_{mode}"
-    wall, cpu, done = _child([sys.executable, __file__, "--child-phases", str(out),
-                              "--launched", repr(time.time())], env)
-    res["fresh_phases"] = {"wall_s": wall, "cpu_s": cpu, "load": load,
-                           **json.loads(done.stdout.strip().splitlines()[-1])}
-    shutil.rmtree(out)
+    if mode == "served":
+        res["fresh_phases"] = {"phases": {}}
+    else:
+        res.update(_fresh_phases(mode, env, work))
     load = _load()
     w = work / f"warm_{mode}"
     _, _, done = _child([sys.executable, __file__, "--child-warm", str(w)], env)
@@ -211,6 +245,16 @@ def one_repeat(mode: str, work: Path) -> dict:
     res["ratio_wall"] = res["fresh"]["wall_s"] / res["warm"]["wall_s"]
     res["ratio_cpu"] = res["fresh"]["cpu_s"] / res["warm"]["cpu_s"]
     return res
+
+
+def _fresh_phases(mode: str, env: dict, work: Path) -> dict:
+    load = _load()
+    out = work / f"phases_{mode}"
+    wall, cpu, done = _child([sys.executable, __file__, "--child-phases", str(out),
+                              "--launched", repr(time.time())], env)
+    shutil.rmtree(out)
+    return {"fresh_phases": {"wall_s": wall, "cpu_s": cpu, "load": load,
+                             **json.loads(done.stdout.strip().splitlines()[-1])}}
 
 
 PHASES = ["python_start_s", "python_import_s", "checks_s", "jvm_start_s", "orekit_init_s",
@@ -259,6 +303,9 @@ def main() -> int:
     for mode in modes:
         if MODES[mode][0] == "1":
             _ensure_cache(mode)
+    ours = "served" in modes and _server_pid(_mode_env("served")) is None
+    if ours:
+        subprocess.run([str(DRAGVAL), "server", "start"], env=_mode_env("served"), check=True)
     results = []
     with tempfile.TemporaryDirectory(prefix="dragval-cold-") as tmp:
         for k in range(args.repeats):
@@ -270,6 +317,8 @@ def main() -> int:
                       f"{r['warm']['wall_s']:.2f} s wall {r['warm']['cpu_s']:.2f} s CPU (load "
                       f"{r['warm']['load']}); ratio wall {r['ratio_wall']:.2f} CPU "
                       f"{r['ratio_cpu']:.2f}", flush=True)
+    if ours:
+        subprocess.run([str(DRAGVAL), "server", "stop"], env=_mode_env("served"), check=True)
     report(results)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)

@@ -478,6 +478,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     register_nightly(sub)
     register_view(sub)
+    from .cliserver import register as register_server
+
+    register_server(sub)
     from .runs.export import register as register_export
 
     register_export(sub)
@@ -493,6 +496,12 @@ def _on_sigterm(signum, frame):
 
 
 def main(argv: list[str] | None = None) -> int:
+    if argv is None:  # the real command: a warm server of this environment may run it
+        from .cliserver import forward
+
+        served = forward(sys.argv[1:])
+        if served is not None:
+            return served
     parser = build_parser()
     args = parser.parse_args(argv)
     if argv is None:  # the real command: its process, its signals

@@ -58,7 +58,7 @@ import tempfile
 import threading
 import time
 import zipfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import metadata
 from pathlib import Path
 
@@ -101,6 +101,7 @@ class Runtime:
     aot: str = "off"  # the ahead-of-time cache: "used" | "building" | "refused" | "off" | "training"
     startup_s: dict | None = None  # seconds per phase of start(): JVM, Orekit, data, checks
     jit: str = "tiered"  # the JIT compilers: "tiered" (C1 then C2) | "c1" (jit_mode())
+    served: bool = False  # in a warm server (validation.cliserver): startup_s is the server's
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
@@ -284,6 +285,14 @@ def _excerpt(text: str, limit: int = 160) -> str:
     """A short one-line excerpt of a tool's or Orekit's message."""
     text = text.strip().replace("\r", "\\r").replace("\n", "\\n")
     return text if len(text) <= limit else text[:limit] + "..."
+
+
+def mark_served() -> None:
+    """This process is a warm server (validation.cliserver): every manifest says so."""
+    global _runtime
+    with _lock:
+        if _runtime is not None:
+            _runtime = replace(_runtime, served=True)
 
 
 def start() -> Runtime:

@@ -9,7 +9,6 @@ Library API (a notebook calls these directly; the CLI is a thin layer over them)
 
 from __future__ import annotations
 
-import functools
 import json
 import platform
 import threading
@@ -24,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 from ..config.errors import InputError, warn
+from ..config.provenance import code_digest
 from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import AreaProfile, resolve_profiles
 from ..config.timeutil import iso_utc, to_absolute_date, utc_timestamps
@@ -122,22 +122,6 @@ def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
     for k, density in enumerate(density_specs(scenario, base)):
         check_coverage(density, scenario.epoch_utc, scenario.end_utc, f"truth.density[{k}]")
     return profiles
-
-
-@functools.lru_cache(maxsize=1)
-def code_digest() -> str:
-    """Digest of the package's own source: a code change invalidates cached results.
-
-    Computed once per process, so a long run keys its results by the code it loaded."""
-    import hashlib
-
-    h = hashlib.sha256()
-    root = Path(__file__).parents[1]  # the package: every layer
-    for p in sorted(root.rglob("*")):
-        if p.suffix in (".py", ".java", ".csv") and "__pycache__" not in p.parts:
-            h.update(str(p.relative_to(root)).encode())
-            h.update(p.read_bytes())
-    return h.hexdigest()[:16]
 
 
 def run_key(scenario: Scenario, base: Path, intervals=None) -> RunKey:
