@@ -480,7 +480,7 @@ def build_parser() -> argparse.ArgumentParser:
     register_view(sub)
     from .cliserver import register as register_server
 
-    register_server(sub)
+    register_server(sub, main, _Terminated)
     from .runs.export import register as register_export
 
     register_export(sub)

@@ -43,6 +43,7 @@ import threading
 import time
 import traceback
 from pathlib import Path
+from typing import Callable
 
 SERVED = ("run", "validate", "compare", "export", "tables")
 # what a started JVM and its Orekit data keep (runtime.start reads them once)
@@ -223,8 +224,10 @@ class Server:
     """One command at a time on the main thread (signals interrupt it there); an acceptor thread
     answers every connection at once: status, busy, or the command handed over."""
 
-    def __init__(self, path: Path, idle_s: float):
+    def __init__(self, path: Path, idle_s: float, command: Callable[[list[str]], int],
+                 terminated: type[BaseException]):
         self.path, self.idle_s = path, idle_s
+        self.command, self.terminated = command, terminated  # cli.main and its SIGTERM
         self.started = time.time()
         self.served = 0
         self.state = "starting"
@@ -277,7 +280,6 @@ class Server:
 
     def warm_up(self) -> None:
         """One small run of both density modes, before the first client."""
-        from . import cli
         from .orekit import runtime
 
         work = Path(tempfile.mkdtemp(prefix="dragval-server-"))
@@ -285,7 +287,7 @@ class Server:
             (work / "warm.yaml").write_text(runtime.AOT_TRAINING_SCENARIO)
             with open(os.devnull, "w") as null, contextlib.redirect_stdout(null), \
                     contextlib.redirect_stderr(null):
-                cli.main(["run", str(work / "warm.yaml"), "--out", str(work / "run")])
+                self.command(["run", str(work / "warm.yaml"), "--out", str(work / "run")])
         finally:
             shutil.rmtree(work, ignore_errors=True)
 
@@ -328,8 +330,6 @@ class Server:
         self.path.unlink(missing_ok=True)
 
     def _command(self, conn: socket.socket, lines: _Lines, request: dict) -> None:
-        from . import cli
-
         lock = threading.Lock()
         done, interrupted = threading.Event(), threading.Event()
 
@@ -357,11 +357,11 @@ class Server:
             with _context(request["env"], request["cwd"]), contextlib.redirect_stdout(out), \
                     contextlib.redirect_stderr(err):
                 try:
-                    code = cli.main(list(request["argv"]))
+                    code = self.command(list(request["argv"]))
                 except SystemExit as exc:  # argparse's usage errors and --version
                     code = _exit_code(exc)
                 except KeyboardInterrupt as exc:  # outside cli.main's own handler
-                    terminated = isinstance(exc, cli._Terminated)
+                    terminated = isinstance(exc, self.terminated)
                     code = 128 + (signal.SIGTERM if terminated else signal.SIGINT)
                 except Exception:  # noqa: BLE001 - as an uncaught error in its own process
                     traceback.print_exc()
@@ -380,22 +380,13 @@ class Server:
             os._exit(int(code))
 
 
-def _main(argv: list[str] | None = None) -> int:
-    """`python -m validation.cliserver [--idle-minutes M] [--no-warm-up]`: a server in the
-    foreground (`dragval server start` runs this detached)."""
-    import argparse
-
-    from . import cli
-
-    parser = argparse.ArgumentParser(prog="python -m validation.cliserver")
-    parser.add_argument("--idle-minutes", type=float, default=IDLE_MINUTES)
-    parser.add_argument("--no-warm-up", action="store_true")
-    args = parser.parse_args(argv)
-    server = Server(socket_path(), args.idle_minutes * 60.0)
+def _serve(args, command, terminated) -> int:
+    """`dragval server serve`: a server in the foreground (`start` runs this detached)."""
+    server = Server(socket_path(), args.idle_minutes * 60.0, command, terminated)
 
     def on_sigterm(signum, frame):  # `dragval server stop` of a busy server, or a client's
         server.stop_requested = True  # SIGTERM relayed (interrupt_main needs a handler)
-        raise cli._Terminated()
+        raise terminated()
 
     signal.signal(signal.SIGTERM, on_sigterm)
     server.bind()
@@ -406,9 +397,11 @@ def _main(argv: list[str] | None = None) -> int:
     return 0
 
 
-# --- `dragval server start | stop | status` ----------------------------------------------------
+# --- `dragval server start | stop | status | serve` --------------------------------------------
 
-def _cmd_server(args) -> int:
+def _cmd_server(args, command, terminated) -> int:
+    if args.action == "serve":
+        return _serve(args, command, terminated)
     path = socket_path()
     asked = _ask({"op": "status"}, path)
     running = asked[2] if asked else None
@@ -442,10 +435,10 @@ def _cmd_server(args) -> int:
     path.parent.mkdir(parents=True, exist_ok=True)
     os.chmod(path.parent, 0o700)
     log = path.parent / "server.log"
-    command = [sys.executable, "-m", "validation.cliserver", "--idle-minutes",
-               str(args.idle_minutes), *(["--no-warm-up"] if args.no_warm_up else [])]
+    argv = [sys.executable, "-m", "validation", "server", "serve", "--idle-minutes",
+            str(args.idle_minutes), *(["--no-warm-up"] if args.no_warm_up else [])]
     with open(log, "ab") as sink:
-        child = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=sink, stderr=sink,
+        child = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=sink, stderr=sink,
                                  cwd=path.parent, start_new_session=True)
     print(f"dragval: starting a server (pid {child.pid})"
           + ("" if args.no_warm_up else ", warming up on a 2-day run"), file=sys.stderr, flush=True)
@@ -469,22 +462,21 @@ def _cmd_server(args) -> int:
     return 1
 
 
-def register(subparsers) -> None:
+def register(subparsers, command: Callable[[list[str]], int],
+             terminated: type[BaseException]) -> None:
+    """`dragval server`; `command` runs a command line in this process (cli.main), `terminated`
+    is the exception its SIGTERM raises (the CLI's, so that this module needs none of it)."""
     p = subparsers.add_parser(
         "server", help="keep a warm JVM for later commands: start | stop | status",
         description="A process that has started the JVM and loaded Orekit serves later `run`, "
                     "`validate`, `compare`, `export` and `tables` commands of the same "
                     "environment, each in its turn, without their start-up cost (~4x a warm "
                     "replay for a short run). DRAGVAL_SERVER=0 runs a command in its own process.")
-    p.add_argument("action", choices=("start", "stop", "status"),
-                   help="start one (returns when it is ready), stop it, or say whether one "
-                        "runs (exit 3: none)")
+    p.add_argument("action", choices=("start", "stop", "status", "serve"),
+                   help="start one (returns when it is ready), stop it, say whether one runs "
+                        "(exit 3: none), or serve in the foreground (what start detaches)")
     p.add_argument("--idle-minutes", type=float, default=IDLE_MINUTES,
                    help="exit after this long without a command (default %(default)s)")
     p.add_argument("--no-warm-up", action="store_true",
                    help="skip the 2-day warm-up run (the first commands compile the JIT's code)")
-    p.set_defaults(func=_cmd_server)
-
-
-if __name__ == "__main__":
-    sys.exit(_main())
+    p.set_defaults(func=lambda args: _cmd_server(args, command, terminated))
