@@ -1,7 +1,7 @@
 # Closed-loop Monte-Carlo ensemble (issue #20 item 4): the N = 105 study
 # (closed_loop_sin_2017_n105.yaml) with the N = 5 ensemble's dispersions and per-satellite drag
-# fit (closed_loop_sin_2017_n5_ensemble.yaml), 100 members. Each member is 15,750 satellite-days
-# of truth: 1.58 million for the ensemble, ~9 h on 2 cores at the measured 38 ms of CPU per
+# fit (closed_loop_sin_2017_n5_ensemble.yaml), 100 members. Each member is 27,300 satellite-days
+# of truth: 2.7 million for the ensemble, ~15 h on 2 cores at the measured 38 ms of CPU per
 # satellite-day (reports/benchmarks.md, "Monte-Carlo ensembles") plus its daily replans; run it
 # on a Dask cluster (`dragval run ... --dask ADDRESS`) or with `--members` fewer.
 name: closed_loop_sin_2017_n105_ensemble
@@ -12,13 +12,14 @@ description: >
   semi-major axis fitted over a trailing 24 h of fixes, a density scale fitted to the observed
   decay over a 10-day window and each satellite's low-drag factor and high-drag authority to
   its own decay since deployment; truth: 10x10 gravity, SRP, Sun/Moon, NRLMSISE-00. The
-  planner's horizon is the paper's 71 days; the truth runs 150, so that when the planner proves
+  planner's horizon is the paper's 71 days; the truth runs 260, so that when the planner proves
   the ring unreachable in the remaining horizon the loop can fly the shortest horizon it finds
-  feasible. Terminal tolerances: 0.5 deg of spacing (the paper's 0.1 is infeasible at N = 105)
+  feasible (knowing its draws, a member's LP needs 152-241 days, median 193, in the first 20
+  members: reports.closed_loop.member_shortest_horizons). Terminal tolerances: 0.5 deg of spacing (the paper's 0.1 is infeasible at N = 105)
   and 1e-9 rad/s of rate (0.005 deg/day), as the N = 5 study's.
 tags: [closed-loop, robustness, sin-2017]
 epoch: "2018-01-01T00:00:00Z"
-duration_days: 150
+duration_days: 260
 sample_step_s: 600
 spacecraft: {mass_kg: 4.9, drag_coefficient: 2.2, reflectivity_coefficient: 1.3,
              area_nominal_m2: 0.0371, area_max_m2: 0.225, srp_area_m2: 0.0371}
