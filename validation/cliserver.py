@@ -147,6 +147,7 @@ def forward(argv: list[str]) -> int | None:
             _send(conn, {"signal": signum})
 
     previous = {s: signal.signal(s, relay) for s in (signal.SIGINT, signal.SIGTERM)}
+    reader_gone = False
     try:
         while True:
             message = lines.next()
@@ -155,10 +156,16 @@ def forward(argv: list[str]) -> int | None:
                       f"(its log: {server_dir() / 'server.log'})", file=sys.stderr)
                 return 1
             if "exit" in message:
-                return int(message["exit"])
+                return 128 + signal.SIGPIPE if reader_gone else int(message["exit"])
             stream = sys.stdout if "out" in message else sys.stderr
-            stream.write(message.get("out", message.get("err", "")))
-            stream.flush()
+            try:
+                stream.write(message.get("out", message.get("err", "")))
+                stream.flush()
+            except BrokenPipeError:
+                # `dragval run ... | head`: the reader left. The command finishes in the server
+                # (its folder whole), the rest of its output is dropped, the status says so.
+                os.dup2(os.open(os.devnull, os.O_WRONLY), stream.fileno())
+                reader_gone = True
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
