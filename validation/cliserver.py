@@ -130,6 +130,8 @@ def forward(argv: list[str]) -> int | None:
         return None
     if _command(argv) not in SERVED or any(a in ("-h", "--help") for a in argv):
         return None
+    if not any(server_dir().glob("*.sock")):  # no server at all: no key to compute (~0.1 s)
+        return None
     env = dict(os.environ)
     if sys.stdout.isatty():
         env.setdefault("COLUMNS", str(shutil.get_terminal_size().columns))
