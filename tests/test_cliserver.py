@@ -101,8 +101,9 @@ def test_a_served_run_is_the_run_of_its_own_process(server, tmp_path):
 
 
 def test_busy_goes_to_its_own_process_and_interrupt_ends_the_server(server, tmp_path):
-    # minutes of propagation, and no re-entry (400 km in 2014 comes down within a year)
-    (tmp_path / "long.yaml").write_text(TINY.format(days=1000, altitude_km=700))
+    # far longer than the run beside it takes on a loaded machine (a 1000-day run once ended
+    # as the interrupt came), and no re-entry (400 km in 2014 comes down within a year)
+    (tmp_path / "long.yaml").write_text(TINY.format(days=3650, altitude_km=800))
     (tmp_path / "tiny.yaml").write_text(TINY.format(days=0.25, altitude_km=400))
     long = subprocess.Popen([sys.executable, "-m", "validation", "run", "long.yaml", "--out",
                              "runs/long"], env=server, cwd=tmp_path, stdout=subprocess.PIPE,
@@ -120,6 +121,7 @@ def test_busy_goes_to_its_own_process_and_interrupt_ends_the_server(server, tmp_
     out, err = long.communicate(timeout=120)
     assert long.returncode == 130, err
     assert "interrupted" in err
+    assert not (tmp_path / "runs/long").exists()  # not finished: only the staging folder
     deadline = time.monotonic() + 60
     socket_dir = tmp_path / "cache" / "dragval" / "server"
     while list(socket_dir.glob("*.sock")) and time.monotonic() < deadline:
