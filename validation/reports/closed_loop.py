@@ -412,7 +412,11 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
     else:
         lines += ["- N = 105 was not run (7,455 satellite-days per run on a shared 2-core "
                   "machine); the replan cost at N = 105 is in bench_replan.md."]
-    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n105")
+    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n105") or (
+        ["  Ensemble: not run here (closed_loop_sin_2017_n105_ensemble.yaml: 100 members of "
+         "105 satellites over a 260-day truth, 2.7 million satellite-days: ~15 h of truth on 2 "
+         "cores at the measured 38 ms of CPU per satellite-day, plus the replans; "
+         "`dragval run` it with `--dask ADDRESS` or `--members` fewer)."] if big else [])
     return lines + [""]
 
 
