@@ -11,13 +11,14 @@ description: >
   fitted to the observed decay over a 10-day window and each satellite's low-drag factor and
   high-drag authority to its own decay since deployment (at 475 km in 2018 the fleet decays ~15 m a
   day, against mean-element scatter of tens of metres); truth: 10x10 gravity, SRP, Sun/Moon,
-  NRLMSISE-00. The planner's horizon is the paper's 71 days; the truth runs 150, so that when
+  NRLMSISE-00. The planner's horizon is the paper's 71 days; the truth runs 230, so that when
   the planner proves the ring unreachable in the remaining horizon the loop can fly the
-  shortest horizon it finds feasible. The terminal rate tolerance is 1e-9 rad/s (0.005 deg/day),
+  shortest horizon it finds feasible (knowing its draws, a member's LP needs 149 days at the
+  median, 190 at the 95th percentile, 212 at most). The terminal rate tolerance is 1e-9 rad/s (0.005 deg/day),
   as the MPC-on-Orekit table's: a closed loop cannot meet the paper's 1e-18 from navigation.
 tags: [closed-loop, robustness, sin-2017]
 epoch: "2018-01-01T00:00:00Z"
-duration_days: 150
+duration_days: 230
 sample_step_s: 600
 spacecraft: {mass_kg: 4.9, drag_coefficient: 2.2, reflectivity_coefficient: 1.3,
              area_nominal_m2: 0.0371, area_max_m2: 0.225, srp_area_m2: 0.0371}
