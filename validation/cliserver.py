@@ -58,7 +58,9 @@ MAX_SOCKET_PATH = 107  # bytes of an AF_UNIX path on Linux (sun_path[108], NUL-t
 
 
 def server_dir() -> Path:
-    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "dragval" / "server"
+    from .config.cache import cache_dir
+
+    return cache_dir("server")
 
 
 def server_key() -> str:

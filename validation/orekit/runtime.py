@@ -62,6 +62,7 @@ from dataclasses import dataclass, replace
 from importlib import metadata
 from pathlib import Path
 
+from ..config.cache import cache_dir
 from ..config.errors import InputError, OrekitDataError, warn
 
 _lock = threading.Lock()
@@ -261,7 +262,7 @@ def _compile_helpers() -> Path | None:
     sources = helper_sources()
     jars = _orekit_jars()
     digest = helpers_digest(sources, jars)
-    cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "dragval" / "jvm" / digest
+    cache = cache_dir("jvm", digest)
     if (cache / ".ok").exists():
         return cache
     tmp = cache.with_name(cache.name + f".tmp{os.getpid()}")
@@ -430,7 +431,7 @@ def aot_key(java_home: Path, classpath: list[Path], jvm_args: list[str]) -> str:
 
 
 def aot_dir() -> Path:
-    return Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "dragval" / "aot"
+    return cache_dir("aot")
 
 
 # The JIT (reports/benchmarks/cold_start_cpu.md). HotSpot's C2 compiler makes the propagation
