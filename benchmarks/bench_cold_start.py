@@ -182,18 +182,9 @@ def _server_pid(env: dict) -> int | None:
     """The pid of the warm server of `env`'s key, if one answers."""
     from validation import cliserver
 
-    saved = dict(os.environ)
-    os.environ.clear()
-    os.environ.update(env)
-    try:
-        asked = cliserver._ask({"op": "status"})
-    finally:
-        os.environ.clear()
-        os.environ.update(saved)
-    if asked is None:
-        return None
-    asked[0].close()
-    return int(asked[2]["pid"])
+    with cliserver._context(env, os.getcwd()):  # the key is of that environment
+        status = cliserver._reply({"op": "status"})
+    return None if status is None else int(status["pid"])
 
 
 def _process_cpu_s(pid: int) -> float:

@@ -118,6 +118,21 @@ def _ask(message: dict, path: Path | None = None, timeout_s: float = REPLY_TIMEO
     return conn, lines, reply
 
 
+def _reply(message: dict, path: Path | None = None, timeout_s: float = REPLY_TIMEOUT_S):
+    """The server's one reply to `message` (the connection closed); None when none answers."""
+    asked = _ask(message, path, timeout_s)
+    if asked is None:
+        return None
+    asked[0].close()
+    return asked[2]
+
+
+def _own_folder(path: Path) -> None:
+    """The servers' folder, created readable by its user alone."""
+    path.mkdir(parents=True, exist_ok=True)
+    os.chmod(path, 0o700)
+
+
 # --- the client ----------------------------------------------------------------------------------
 
 def _command(argv: list[str]) -> str | None:
@@ -180,7 +195,7 @@ def forward(argv: list[str]) -> int | None:
 
 class _Stream:
     """A command's stdout or stderr, sent to its client as it is written. A client gone (killed)
-    drops the rest: the command is interrupted as by SIGTERM meanwhile (`_Command.watch`)."""
+    drops the rest: the command is interrupted as by SIGTERM meanwhile (`Server._command`)."""
 
     encoding, errors = "utf-8", "strict"
 
@@ -256,9 +271,8 @@ class Server:
         if len(os.fsencode(self.path)) > MAX_SOCKET_PATH:
             raise SystemExit(f"dragval: error: the server's socket path {self.path} is longer "
                              f"than {MAX_SOCKET_PATH} bytes (fix: a shorter XDG_CACHE_HOME)")
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        os.chmod(self.path.parent, 0o700)
-        if _ask({"op": "status"}, self.path, timeout_s=2.0) is not None:
+        _own_folder(self.path.parent)
+        if _reply({"op": "status"}, self.path, timeout_s=2.0) is not None:
             raise SystemExit(f"dragval: a server of this key is running already ({self.path})")
         self.path.unlink(missing_ok=True)  # a dead server's (this folder is the servers' own)
         self._listener.bind(str(self.path))
@@ -414,10 +428,7 @@ def _cmd_server(args, command, terminated) -> int:
     if args.action == "serve":
         return _serve(args, command, terminated)
     path = socket_path()
-    asked = _ask({"op": "status"}, path)
-    running = asked[2] if asked else None
-    if asked:
-        asked[0].close()
+    running = _reply({"op": "status"}, path)
     if args.action == "status":
         if running is None:
             print(f"dragval: no server for this environment ({path.name})")
@@ -431,8 +442,8 @@ def _cmd_server(args, command, terminated) -> int:
         if running is None:
             print("dragval: no server to stop")
             return 0
-        stopped = _ask({"op": "stop"}, path)
-        if stopped is None or not stopped[2].get("stopped"):
+        stopped = _reply({"op": "stop"}, path)
+        if stopped is None or not stopped.get("stopped"):
             # busy: SIGTERM interrupts its command as a client's ^C would
             os.kill(int(running["pid"]), signal.SIGTERM)
         deadline = time.monotonic() + 30.0
@@ -443,8 +454,7 @@ def _cmd_server(args, command, terminated) -> int:
     if running is not None:
         print(f"dragval: a server is running already (pid {running['pid']}, {running['state']})")
         return 0
-    path.parent.mkdir(parents=True, exist_ok=True)
-    os.chmod(path.parent, 0o700)
+    _own_folder(path.parent)
     log = path.parent / "server.log"
     argv = [sys.executable, "-m", "validation", "server", "serve", "--idle-minutes",
             str(args.idle_minutes), *(["--no-warm-up"] if args.no_warm_up else [])]
@@ -459,14 +469,11 @@ def _cmd_server(args, command, terminated) -> int:
             print(f"dragval: error: the server exited with status {child.returncode}; its log: "
                   f"{log}", file=sys.stderr)
             return 1
-        asked = _ask({"op": "status"}, path, timeout_s=2.0)
-        if asked:
-            asked[0].close()
-            if asked[2].get("state") == "ready":
-                print(f"dragval: server ready (pid {child.pid}); `dragval run` and the other "
-                      f"Orekit commands now run in it; it exits after {args.idle_minutes:g} min "
-                      "idle or on `dragval server stop`")
-                return 0
+        if (_reply({"op": "status"}, path, timeout_s=2.0) or {}).get("state") == "ready":
+            print(f"dragval: server ready (pid {child.pid}); `dragval run` and the other "
+                  f"Orekit commands now run in it; it exits after {args.idle_minutes:g} min "
+                  "idle or on `dragval server stop`")
+            return 0
         time.sleep(0.2)
     print(f"dragval: error: the server did not get ready in {START_TIMEOUT_S:.0f} s; its log: "
           f"{log}", file=sys.stderr)
