@@ -230,6 +230,22 @@ def test_one_or_two_threads_give_the_same_ensemble_bytes(reference, tmp_path):
         assert (out / name).read_bytes() == (reference / name).read_bytes(), name
 
 
+def test_a_dask_cluster_gives_the_threads_ensemble_bytes(reference, tmp_path):
+    # members x satellites as tasks on two worker processes, each with its own JVM: the
+    # same seed must give the same bits as local threads, whichever worker flew what
+    from validation.ensemble.run import run_ensemble
+    from validation.ops.nightly import dask_client
+
+    with dask_client("local") as client:
+        out = run_ensemble(_scenario(), tmp_path, tmp_path / "ens_tiny", executor=client)
+        workers = client.scheduler_info()["workers"]
+    assert len(workers) == 2
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert (manifest["executor"], manifest["threads"]) == ("Client", None)
+    for name in ("ensemble.parquet", "ensemble_series.parquet", "ensemble.md"):
+        assert (out / name).read_bytes() == (reference / name).read_bytes(), name
+
+
 def test_a_zero_dispersion_member_is_the_plain_replay_bit_for_bit(tmp_path, orekit):
     from validation.ensemble.run import KEPT_COLUMNS, member_piece, run_ensemble
     from validation.runs.comparison import compare, scoring_for
