@@ -1,9 +1,10 @@
 # Closed-loop Monte-Carlo ensemble (issue #20 item 4): the N = 105 study
 # (closed_loop_sin_2017_n105.yaml) with the N = 5 ensemble's dispersions and per-satellite drag
-# fit (closed_loop_sin_2017_n5_ensemble.yaml), 100 members. Each member is 27,300 satellite-days
-# of truth: 2.7 million for the ensemble, ~15 h on 2 cores at the measured 38 ms of CPU per
-# satellite-day (reports/benchmarks.md, "Monte-Carlo ensembles") plus its daily replans; run it
-# on a Dask cluster (`dragval run ... --dask ADDRESS`) or with `--members` fewer.
+# fit (closed_loop_sin_2017_n5_ensemble.yaml), 100 members. Each member is up to 27,300
+# satellite-days of truth (it stops the day after the member's horizon end: ~20,400 at the
+# median date of day ~193): ~2 million for the ensemble, ~11 h on 2 cores at the measured 38 ms
+# of CPU per satellite-day (reports/benchmarks.md, "Monte-Carlo ensembles") plus its daily
+# replans; run it on a Dask cluster (`dragval run ... --dask ADDRESS`) or with `--members` fewer.
 name: closed_loop_sin_2017_n105_ensemble
 description: >
   105 3U CubeSats co-deployed at 475 km (above the recreation's 6371 km sphere) in a polar
@@ -45,6 +46,9 @@ operations:
   # each member's satellites differ (C_D, authority: monte_carlo below): the loop fits each
   # satellite's factors to its decay since deployment and the LP plans with them
   density: {kind: estimated, window_days: 10, minimum_days: 3, per_satellite: true}
+  # the scores read the horizon end and the free day after it; a member reaching its date
+  # early (median ~193 of the 260 days) stops its truth there, not at day 260
+  truth_after_horizon_days: 1
 comparison: {tolerance_deg: 1.0}  # issue #20: the ring within 1 deg of its spacing
 monte_carlo:
   # As the robustness scenarios (reports/robustness/README.md): density forecast error ~30 % RMS

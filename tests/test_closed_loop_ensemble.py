@@ -203,6 +203,35 @@ def test_an_interrupted_closed_loop_ensemble_resumes_with_only_its_unfinished_me
     assert not (tmp_path / "cl_tiny.partial").exists()
 
 
+def test_a_truth_that_stops_a_day_after_its_horizon_keeps_the_scores(orekit, tmp_path):
+    """`operations.truth_after_horizon_days: 1`: each member's truth ends the free day after its
+    own (possibly moved) horizon end instead of at duration_days, and the scores, which read
+    nothing later, are those of the truth flown to the end."""
+    from validation.config.errors import InputError
+    from validation.operations.ensemble import SCORES, run_closed_loop_ensemble
+
+    block = {**BLOCK, "members": 2}
+    long = tiny(block, duration_days=6)
+    ops = {**TINY["operations"], "truth_after_horizon_days": 1}
+    short = tiny(block, duration_days=6, operations=ops)
+    full = pd.read_parquet(run_closed_loop_ensemble(long, tmp_path, tmp_path / "a", threads=2)
+                           / "ensemble.parquet")
+    cut_dir = run_closed_loop_ensemble(short, tmp_path, tmp_path / "b", threads=2)
+    cut = pd.read_parquet(cut_dir / "ensemble.parquet")
+    assert list(full["truth_days"]) == [6.0, 6.0]
+    assert list(cut["truth_days"]) == list(cut["horizon_end_days"] + 1) and max(cut["truth_days"]) < 6
+    # the samples before the truth's last integration step are the same bits; the free day's
+    # last one is interpolated in a step the longer truth does not end there
+    for column in ("max_error_deg", "mean_altitude_spent_km", "horizon_end_days", "replans"):
+        assert list(cut[column]) == list(full[column]), column
+    for column, _ in SCORES:
+        np.testing.assert_allclose(cut[column], full[column], rtol=1e-9, atol=1e-9, err_msg=column)
+    manifest = json.loads((cut_dir / "manifest.json").read_text())
+    assert manifest["sat_days_computed"] == 2 * float(cut["truth_days"].sum())
+    with pytest.raises(InputError, match="operations.truth_after_horizon_days: is 1.001 d"):
+        tiny(operations={**ops, "truth_after_horizon_days": 1.001})
+
+
 def test_the_closed_loop_report_adds_each_studys_ensemble_rows(orekit, tmp_path, monkeypatch):
     """`dragval tables closed-loop --members N`'s code path on the tiny study: its ensemble's
     row beside the open and closed loops (and the closed loop with a 6 h command latency),

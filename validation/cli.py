@@ -92,7 +92,9 @@ def _cmd_validate(args) -> int:
               + (f" (replanned every {ops.margin_cadence_days:g} d through it)"
                  if ops.margin_cadence_days != ops.replan_every_days else "")
               + (f"; a {ops.calibration_h:g} h high-drag calibration of each half of the fleet "
-                 "first" if ops.calibration_h else ""))
+                 "first" if ops.calibration_h else "")
+              + (f"; the truth stops {ops.truth_after_horizon_days:g} d after the horizon end "
+                 "(satellite-days below: at most)" if ops.truth_after_horizon_days else ""))
     if scenario.monte_carlo is not None:
         mc = scenario.monte_carlo
         print(f"  monte_carlo: {mc.members} members (seed {mc.seed}) x {size.sat_days:,.6g} "

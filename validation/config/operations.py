@@ -118,6 +118,13 @@ class Operations(_Strict):
         "(density.per_satellite) then sees each satellite's high-drag authority from its own "
         "decay in the first days, not when a plan first flies it high"))
 
+    truth_after_horizon_days: float | None = Field(None, ge=1, le=365, description=(
+        "days the truth flies on past the horizon end (where a verdict moved it: the end it "
+        "moved to), at least 1 (the scores read the free day after it), then stops: an "
+        "ensemble's members reach their dates at different times, and truth flown after one's "
+        "scores is spent for nothing; a whole number of sample steps. Default: to the "
+        "scenario's duration_days"))
+
     @model_validator(mode="after")
     def _whole_margin(self):
         if abs(self.arrival_margin_days - round(self.arrival_margin_days)) > 1e-9:

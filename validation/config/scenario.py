@@ -822,13 +822,13 @@ class Scenario(_Strict):
         if self.planner is None:
             raise _FieldError("operations", "needs a planner to replan with",
                               "add a planner block, or drop operations")
-        for field in ("replan_every_days", "margin_replan_every_days"):
+        for field in ("replan_every_days", "margin_replan_every_days", "truth_after_horizon_days"):
             days = getattr(ops, field)
             steps = (days or 0.0) * 86400.0 / self.sample_step_s
             if abs(steps - round(steps)) > 1e-9:
                 raise _FieldError(f"operations.{field}", f"is {days:g} d, not a whole number of "
                                   f"sample_step_s ({self.sample_step_s:g} s)",
-                                  "make the replanning cadence a multiple of sample_step_s")
+                                  f"make operations.{field} a multiple of sample_step_s")
         return self
 
     @model_validator(mode="after")

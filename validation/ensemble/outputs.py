@@ -206,8 +206,10 @@ def fan_figure(series: pd.DataFrame, case: str, quantity: str, ylabel: str, memb
         one = part[part["name"] == name]
         table = one.pivot(index="elapsed_s", columns="member", values="achieved")
         t_days = table.index.to_numpy(float) / _DAY
-        # a band, so interpolated between members (numpy's default), unlike ensemble.md's values
-        low, mid, high = np.percentile(table.to_numpy(float), PERCENTILES, axis=1)
+        # a band, so interpolated between members (numpy's default), unlike ensemble.md's values;
+        # of the members flying at each time (operations.truth_after_horizon_days ends a
+        # closed loop's truth after its own horizon)
+        low, mid, high = np.nanpercentile(table.to_numpy(float), PERCENTILES, axis=1)
         ax.fill_between(t_days, low, high, color="tab:blue", alpha=0.25, lw=0, label="5–95 %")
         ax.plot(t_days, mid, color="tab:blue", lw=1.2, label="median")
         planned = one.drop_duplicates("elapsed_s").set_index("elapsed_s")["planned"]

@@ -69,7 +69,7 @@ from ..runs.storage import (
     write_text_atomic,
     write_yaml_atomic,
 )
-from .loop import REPLAN_COLUMNS, ClosedLoopResult, run_closed_loop
+from .loop import DAY_S, REPLAN_COLUMNS, ClosedLoopResult, run_closed_loop
 from .metrics import DRIFT_LIMIT_DEG_DAY, loop_scores, phasing_target
 from .runfolder import check_closed_loop
 
@@ -166,7 +166,8 @@ def _member_tables(scenario: Scenario, draw: MemberDraw, nav_seed: int,
                          "on_target": False, "failure": res.failure})
             replans.append(res.replans.assign(case=res.case))
             continue
-        rows.append({**head, **loop_scores(res, tolerance), "failure": ""})
+        rows.append({**head, **loop_scores(res, tolerance), "failure": "",
+                     "truth_days": float(res.trajectory["elapsed_s"].max()) / DAY_S})
         series.append(outputs.member_series(draw.member, res.trajectory,
                                             separation_series(res.trajectory), None))
         replans.append(res.replans.assign(case=res.case))
@@ -243,7 +244,7 @@ def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
             raise
         timing = {"started_utc": iso_utc(started), "wall_s": time.perf_counter() - wall0,
                   "cpu_s_main_process": time.process_time() - cpu0, "threads": workers}
-        _assemble(scenario, staging, len(todo), timing)
+        _assemble(scenario, staging, todo, timing)
         return staging.commit(CLOSED_LOOP_ENSEMBLE_WRITTEN)
 
 
@@ -308,7 +309,7 @@ def _run_members(todo: list[int], member: Callable[[int], None], workers: int) -
             interruptible_result(future)
 
 
-def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: dict) -> None:
+def _assemble(scenario: Scenario, staging: PartialRun, todo: list[int], timing: dict) -> None:
     rt = runtime.start()
     block = scenario.monte_carlo
     result = staging.start_result()
@@ -334,8 +335,13 @@ def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: di
         scenario, ensemble, scores=SCORES, criterion=CRITERION, notes=notes) + "\n")
     (result / FIGURES).mkdir(exist_ok=True)
     outputs.write_figures(result / FIGURES, ensemble, series, histogram=SCORES[0])
-    sats, cases = len(scenario.fleet.members()), len(scenario.truth.density)
-    sat_days = computed * sats * cases * scenario.duration_days
+    sats = len(scenario.fleet.members())
+    # the days each member's truth flew (operations.truth_after_horizon_days may end it before
+    # duration_days; a failed truth counts whole)
+    flown = ensemble.get("truth_days", pd.Series(np.nan, index=ensemble.index)).fillna(
+        float(scenario.duration_days))
+    computed = len(todo)
+    sat_days = sats * float(flown[ensemble["member"].isin(todo)].sum())
     write_json_atomic(result / MANIFEST, {
         "kind": "closed_loop_ensemble",
         **manifest_head(scenario, staging, rt, timing),
@@ -344,7 +350,7 @@ def _assemble(scenario: Scenario, staging: PartialRun, computed: int, timing: di
         "members_computed": computed,
         "members_resumed": block.members - computed,
         "replans": int(len(replans)),
-        "sat_days_total": block.members * sats * cases * scenario.duration_days,
+        "sat_days_total": sats * float(flown.sum()),
         "sat_days_computed": sat_days,
         "cpu_s_per_member_main_process": timing["cpu_s_main_process"] / computed if computed else None,
     })

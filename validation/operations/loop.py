@@ -299,7 +299,10 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
         raise ValueError(f"density case {case!r} is not one of {sorted(densities)}")
     cadence_s = operations.replan_every_days * DAY_S
     margin_cadence_s = operations.margin_cadence_days * DAY_S
-    for name, step in (("replan_every_days", cadence_s), ("margin_replan_every_days", margin_cadence_s)):
+    after_s = (math.inf if operations.truth_after_horizon_days is None
+               else operations.truth_after_horizon_days * DAY_S)
+    for name, step in (("replan_every_days", cadence_s), ("margin_replan_every_days", margin_cadence_s),
+                       ("truth_after_horizon_days", 0.0 if math.isinf(after_s) else after_s)):
         if abs(step / scenario.sample_step_s - round(step / scenario.sample_step_s)) > 1e-9:
             raise ValueError(f"{name} is not a whole number of sample steps")
     latency_s = operations.latency_h * 3600.0
@@ -407,6 +410,7 @@ def run_closed_loop(scenario: Scenario, base: Path, operations: Operations, case
         stop = min(t_s + (margin_cadence_s if holding else cadence_s), end_s)
         truth.fly(stop, schedule.profiles())
         t_s, j = stop, j + 1
+    end_s = min(end_s, horizon_end_s + after_s)  # the free flight the scores read, no more
     if t_s < end_s - 1e-6:
         truth.fly(end_s, schedule.profiles())
     profiles = schedule.profiles()

@@ -414,8 +414,9 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   "machine); the replan cost at N = 105 is in bench_replan.md."]
     lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n105") or (
         ["  Ensemble: not run here (closed_loop_sin_2017_n105_ensemble.yaml: 100 members of "
-         "105 satellites over a 260-day truth, 2.7 million satellite-days: ~15 h of truth on 2 "
-         "cores at the measured 38 ms of CPU per satellite-day, plus the replans; "
+         "105 satellites over a truth of up to 260 days, each stopping the day after its "
+         "horizon end: ~2 million satellite-days, ~11 h of truth on 2 cores at the measured 38 "
+         "ms of CPU per satellite-day, plus the replans; "
          "`dragval run` it with `--dask ADDRESS` or `--members` fewer)."] if big else [])
     return lines + [""]
 
