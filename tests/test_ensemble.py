@@ -246,6 +246,63 @@ def test_a_dask_cluster_gives_the_threads_ensemble_bytes(reference, tmp_path):
         assert (out / name).read_bytes() == (reference / name).read_bytes(), name
 
 
+def test_a_member_whose_truth_fails_is_kept_off_target_and_the_ensemble_goes_on(
+        reference, tmp_path, monkeypatch):
+    """Member 1's satellite 0 raises a Java exception (as Orekit's integrator does when a
+    satellite in a dense member's air re-enters: 'minimal step size reached'): the ensemble
+    finishes, keeps member 1 off target with the error and NaN scores (out of the percentiles),
+    members 0 and 2 are the reference's to the bit, and an ensemble interrupted after member 1
+    resumes without flying it again."""
+    import jpype
+
+    from validation.ensemble import run as ens
+
+    real_apply, real_table = ens.apply_draw, ens.satellite_table
+    flown = []
+
+    def apply_draw(draw, scenario, k, profile, base):
+        flown.append(draw.member)
+        moved = real_apply(draw, scenario, k, profile, base)
+        return (moved[0], "fail") if (draw.member, k) == (1, 0) else moved
+
+    def satellite_table(*args, initial_state=None, **kw):
+        if isinstance(initial_state, str):
+            raise jpype.JClass("java.lang.IllegalStateException")("minimal step size (test)")
+        return real_table(*args, initial_state=initial_state, **kw)
+
+    def stop_after_second(member):
+        if member == 1:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(ens, "apply_draw", apply_draw)
+    monkeypatch.setattr(ens, "satellite_table", satellite_table)
+    out = tmp_path / "ens_tiny"
+    with pytest.raises(KeyboardInterrupt):
+        ens.run_ensemble(_scenario(), tmp_path, out, threads=1, on_member=stop_after_second)
+    assert flown[:4] == [0, 0, 1, 1]
+    flown.clear()
+    ens.run_ensemble(_scenario(), tmp_path, out, threads=2)
+    assert flown == [2, 2]  # member 2's two satellites: member 1 was kept as failed
+    table = pd.read_parquet(out / "ensemble.parquet")
+    ref = pd.read_parquet(reference / "ensemble.parquet")
+    failed = table[table["member"] == 1]
+    assert len(failed) == 2 and not failed["on_target"].any()
+    assert set(failed["failure"]) == {"satellite 0: java.lang.IllegalStateException: "
+                                      "minimal step size (test)"}
+    assert failed["achieved_final_error_max_deg"].isna().all()
+    assert list(failed["density_scale"]) == list(ref[ref["member"] == 1]["density_scale"])
+    for m in (0, 2):
+        pd.testing.assert_frame_equal(
+            table[table["member"] == m].drop(columns="failure").reset_index(drop=True),
+            ref[ref["member"] == m].drop(columns="failure", errors="ignore").reset_index(drop=True))
+    assert (table[table["member"] != 1]["failure"] == "").all()
+    text = (out / "ensemble.md").read_text()
+    assert "Members whose truth failed (1; kept, off target, out of the percentiles): 1 " in text
+    # the median of the two flown members' worst errors (a member's value: the lower one)
+    worst = ref[ref["member"] != 1].drop_duplicates("member")["achieved_final_error_max_deg"]
+    assert f"| {worst.min():.4g} |" in text.split("final worst spacing error (deg)")[1].split("\n")[0]
+
+
 def test_a_zero_dispersion_member_is_the_plain_replay_bit_for_bit(tmp_path, orekit):
     from validation.ensemble.run import KEPT_COLUMNS, member_piece, run_ensemble
     from validation.runs.comparison import compare, scoring_for

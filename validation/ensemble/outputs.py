@@ -37,23 +37,61 @@ def _decimated(t: np.ndarray, step_s: float) -> np.ndarray:
 
 
 def member_tables(scenario, draw: MemberDraw, tables: list[pd.DataFrame],
-                  planned: pd.DataFrame | None, scoring) -> tuple[pd.DataFrame, pd.DataFrame]:
+                  planned: pd.DataFrame | None, scoring,
+                  failures: dict[str, str] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """One member's rows of ensemble.parquet (per case and satellite: the draws, that
     satellite's altitude spent and its case's comparison summary, SUMMARY_COLUMNS, plus
-    `on_target`) and of ensemble_series.parquet (separations per pair and mean altitude per
-    satellite every SERIES_STEP_S, achieved beside planned)."""
-    traj = pd.concat(tables, ignore_index=True)
-    result = compare(traj, planned, scoring)
-    summary = result.summary.set_index("case")
-    rows = []
-    for r in result.altitude.itertuples(index=False):
-        s = summary.loc[r.case]
-        rows.append({"member": np.int32(draw.member), "case": r.case, "satellite": r.satellite,
-                     "sat_index": np.int32(r.sat_index), **draw_columns(draw, int(r.sat_index)),
-                     "planned_drop_km": r.planned_drop_km, "achieved_drop_km": r.achieved_drop_km,
-                     **{c: s[c] for c in SUMMARY_COLUMNS if c != "case"},
-                     "on_target": bool(s["achieved_final_error_max_deg"] <= scoring.tolerance_deg)})
-    return pd.DataFrame(rows), member_series(draw.member, traj, result.separations, planned)
+    `on_target` and `failure`) and of ensemble_series.parquet (separations per pair and mean
+    altitude per satellite every SERIES_STEP_S, achieved beside planned). `failures`: case ->
+    why its truth could not be flown; such a case's rows keep the draws, are off target and
+    score NaN (left out of the percentiles), and it has no series."""
+    failures = failures or {}
+    rows, series = [], []
+    if tables:
+        traj = pd.concat(tables, ignore_index=True)
+        result = compare(traj, planned, scoring)
+        summary = result.summary.set_index("case")
+        for r in result.altitude.itertuples(index=False):
+            s = summary.loc[r.case]
+            rows.append({"member": np.int32(draw.member), "case": r.case, "satellite": r.satellite,
+                         "sat_index": np.int32(r.sat_index), **draw_columns(draw, int(r.sat_index)),
+                         "planned_drop_km": r.planned_drop_km, "achieved_drop_km": r.achieved_drop_km,
+                         **{c: s[c] for c in SUMMARY_COLUMNS if c != "case"},
+                         "on_target": bool(s["achieved_final_error_max_deg"] <= scoring.tolerance_deg),
+                         "failure": ""})
+        series.append(member_series(draw.member, traj, result.separations, planned))
+    names = [m.name for m in scenario.fleet.members()]
+    for case, failure in failures.items():
+        for k, name in enumerate(names):
+            rows.append({"member": np.int32(draw.member), "case": case, "satellite": name,
+                         "sat_index": np.int32(k), **draw_columns(draw, k),
+                         "planned_drop_km": math.nan, "achieved_drop_km": math.nan,
+                         **{c: math.nan for c in SUMMARY_COLUMNS if c != "case"},
+                         "has_plan": planned is not None,
+                         "window_days": float(scenario.duration_days),
+                         "target_deg": float(scoring.target_deg),
+                         "tolerance_deg": float(scoring.tolerance_deg),
+                         "on_target": False, "failure": failure})
+    return pd.DataFrame(rows), pd.concat(series, ignore_index=True) if series else empty_series()
+
+
+def empty_series() -> pd.DataFrame:
+    """A member's series piece when every case of it failed: no rows, a flown one's columns."""
+    return pd.DataFrame({"member": pd.Series(dtype=np.int32), "case": pd.Series(dtype=str),
+                         "quantity": pd.Series(dtype=str), "name": pd.Series(dtype=str),
+                         **{c: pd.Series(dtype=float) for c in ("elapsed_s", "achieved", "planned")}})
+
+
+def failure_note(ensemble: pd.DataFrame) -> tuple[str, ...]:
+    """ensemble.md's lines on the members whose truth failed (none: no lines)."""
+    if "failure" not in ensemble:
+        return ()
+    failed = per_member(ensemble[ensemble["failure"].fillna("") != ""])
+    if failed.empty:
+        return ()
+    return (f"Members whose truth failed ({len(failed)}; kept, off target, out of the "
+            "percentiles): " + "; ".join(f"{int(r.member)} ({r.case}): {r.failure}"
+                                        for r in failed.itertuples()) + ".", "")
 
 
 def member_series(member: int, traj: pd.DataFrame, separations: pd.DataFrame,
@@ -131,8 +169,9 @@ def case_summary(ensemble: pd.DataFrame, scores=SCORES) -> pd.DataFrame:
                "tolerance_deg": float(group["tolerance_deg"].iloc[0])}
         for column, _ in scores:
             planned = column.replace("achieved_", "planned_")
-            row[f"{column}_planned"] = (float(group[planned].iloc[0]) if planned in group
-                                        and planned != column else math.nan)
+            # the plan's own value (a member whose truth failed has none)
+            known = group[planned].dropna() if planned in group and planned != column else ()
+            row[f"{column}_planned"] = float(known.iloc[0]) if len(known) else math.nan
             never = column == "achieved_time_to_target_days"
             for q, v in zip(PERCENTILES, percentiles(group[column], nan_is_never=never)):
                 row[f"{column}_p{q}"] = v
@@ -166,7 +205,7 @@ def markdown(scenario, ensemble: pd.DataFrame, *, scores=SCORES, criterion: str 
     block = scenario.monte_carlo
     criterion = criterion or "final worst spacing error ≤ {tolerance} deg"
     lines = [f"# {scenario.name}: Monte-Carlo ensemble, {block.members} members (seed {block.seed})",
-             "", dispersions_text(block), "", *notes,
+             "", dispersions_text(block), "", *notes, *failure_note(ensemble),
              "Each percentile is a member's value; 'never': not within the tolerance at the end "
              "of the window. Planned: the plan in the planner's own model.", ""]
     for r in case_summary(ensemble, scores).to_dict("records"):
@@ -239,7 +278,8 @@ def histogram_figure(ensemble: pd.DataFrame, case: str, column: str = "achieved_
             alpha=0.8)
     ax.axvline(float(group["tolerance_deg"].iloc[0]), color="tab:red", lw=1, label="tolerance")
     twin = column.replace("achieved_", "planned_")
-    planned = float(group[twin].iloc[0]) if twin != column and twin in group else math.nan
+    known = group[twin].dropna() if twin != column and twin in group else ()
+    planned = float(known.iloc[0]) if len(known) else math.nan
     if not math.isnan(planned):
         ax.axvline(planned, color="k", ls="--", lw=1, label="planned")
     ax.set_xlabel(label)
@@ -287,4 +327,5 @@ def write_outputs(result: Path, scenario, ensemble: pd.DataFrame, series: pd.Dat
 
 
 __all__ = ["member_tables", "member_series", "case_summary", "markdown", "dispersions_text",
+           "failure_note", "empty_series",
            "write_outputs", "write_figures", "percentiles", "wilson_interval", "SERIES_STEP_S"]

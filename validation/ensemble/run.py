@@ -91,13 +91,44 @@ def apply_draw(draw: MemberDraw, scenario: Scenario, sat_index: int, profile: Ar
             member_state(draw, scenario, sat_index, base))
 
 
+def truth_failure(exc: BaseException) -> str | None:
+    """The first line of a Java exception's message (the truth failed: e.g. the integrator's
+    minimal step reached as a satellite in a dense member's air re-enters, or NRLMSISE-00's
+    'infinite value' below its range), else None (an interruption, or a bug: the run's)."""
+    from jpype import JException
+
+    if not isinstance(exc, JException) or "InterruptedException" in type(exc).__name__:
+        return None
+    return (str(exc).strip().splitlines() or [type(exc).__name__])[0][:300]
+
+
+@dataclass(frozen=True)
+class FailedPiece:
+    """A member's satellite whose truth Orekit could not fly: its case is kept, off target."""
+
+    case: str
+    sat_index: int
+    failure: str
+
+
+def _flown(fly: Callable[[], pd.DataFrame], case: str, sat_index: int):
+    """`fly()`'s trajectory columns, or the FailedPiece of a truth that failed."""
+    try:
+        return fly()[KEPT_COLUMNS]
+    except Exception as exc:
+        failure = truth_failure(exc)
+        if failure is None:
+            raise
+        return FailedPiece(case, sat_index, failure)
+
+
 def member_piece(scenario_doc: dict, base: str, case: str, sat_index: int, intervals,
-                 draw: MemberDraw) -> pd.DataFrame:
+                 draw: MemberDraw):
     """One member's satellite in one density case, from plain arguments (what a Dask worker
-    runs): the trajectory columns its scoring needs."""
-    table = compute_piece(scenario_doc, base, case, sat_index, intervals,
-                          adjust=functools.partial(apply_draw, draw))
-    return table[KEPT_COLUMNS]
+    runs): the trajectory columns its scoring needs, or a FailedPiece."""
+    return _flown(lambda: compute_piece(scenario_doc, base, case, sat_index, intervals,
+                                        adjust=functools.partial(apply_draw, draw)),
+                  case, sat_index)
 
 
 @dataclass(frozen=True)
@@ -115,7 +146,8 @@ def _sound_member(staging: PartialRun, member: int, rows: int, names: tuple[str,
     """The member's pieces load, are its own, and the first (its summary) has `rows` rows."""
     try:
         frames = [pd.read_parquet(staging.piece(n)) for n in names]
-        return (len(frames[0]) == rows and all(len(f) > 0 for f in frames)
+        # (a member whose every case failed has an empty series)
+        return (len(frames[0]) == rows
                 and all(bool((f["member"] == member).all()) for f in frames))
     except Exception:  # pyarrow raises several kinds for a damaged file
         return False
@@ -245,8 +277,13 @@ def run_ensemble(scenario: Scenario, base: Path, out: Path, *,
                 if progress is not None:
                     progress(done[0], total)
 
-        def keep(member: int, draw: MemberDraw, tables: list[pd.DataFrame]) -> None:
-            summary, series = outputs.member_tables(scenario, draw, tables, planned, scoring)
+        def keep(member: int, draw: MemberDraw, pieces: list) -> None:
+            failures = {p.case: f"satellite {p.sat_index}: {p.failure}" for p in pieces
+                        if isinstance(p, FailedPiece)}
+            summary, series = outputs.member_tables(
+                scenario, draw, [p for p in pieces if not isinstance(p, FailedPiece)
+                                 and p["case"].iloc[0] not in failures],
+                planned, scoring, failures)
             names = _pieces(member)
             write_parquet_atomic(staging.piece(names[1]), series)
             write_parquet_atomic(staging.piece(names[0]), summary)  # last: marks it finished
@@ -278,8 +315,9 @@ def _run_local(scenario, base, profiles, densities, tasks, draws, keep, finished
     def work(task: _Task) -> pd.DataFrame:
         profile, state = apply_draw(draws[task.member], scenario, task.sat_index,
                                     profiles[task.sat_index], base)
-        table = satellite_table(scenario, base, by_label[task.case], task.sat_index, profile,
-                                initial_state=state)[KEPT_COLUMNS]
+        table = _flown(lambda: satellite_table(scenario, base, by_label[task.case],
+                                               task.sat_index, profile, initial_state=state),
+                       task.case, task.sat_index)
         finished_task()
         return table
 
@@ -336,4 +374,5 @@ def _assemble(scenario: Scenario, staging: PartialRun, planned, scoring, compute
 
 
 __all__ = ["run_ensemble", "member_counter", "monte_carlo_block", "ensemble_key", "apply_draw", "flown_profile", "member_state",
-           "member_piece", "with_members", "unfinished_members", "KEPT_COLUMNS"]
+           "member_piece", "with_members", "unfinished_members", "truth_failure", "FailedPiece",
+           "KEPT_COLUMNS"]

@@ -44,6 +44,7 @@ from ..ensemble.run import (
     member_counter,
     member_state,
     monte_carlo_block,
+    truth_failure,
     unfinished_members,
 )
 from ..orekit import runtime
@@ -144,15 +145,6 @@ class FailedLoop:
     replans: pd.DataFrame
 
 
-def _truth_failure(exc: BaseException) -> str | None:
-    """The first line of a Java exception's message (the truth failed), else None."""
-    from jpype import JException
-
-    if not isinstance(exc, JException) or "InterruptedException" in type(exc).__name__:
-        return None
-    return (str(exc).strip().splitlines() or [type(exc).__name__])[0][:300]
-
-
 def _member_tables(scenario: Scenario, draw: MemberDraw, nav_seed: int,
                    results: list) -> tuple[pd.DataFrame, ...]:
     tolerance = scenario.comparison.tolerance_deg
@@ -173,12 +165,8 @@ def _member_tables(scenario: Scenario, draw: MemberDraw, nav_seed: int,
         replans.append(res.replans.assign(case=res.case))
     rep = pd.concat(replans, ignore_index=True)[["case", *REPLAN_COLUMNS]]
     rep.insert(0, "member", np.int32(draw.member))
-    if not series:  # every case failed: an empty piece, the columns of a flown one
-        series = [pd.DataFrame({"member": pd.Series(dtype=np.int32), "case": pd.Series(dtype=str),
-                                "quantity": pd.Series(dtype=str), "name": pd.Series(dtype=str),
-                                **{c: pd.Series(dtype=float)
-                                   for c in ("elapsed_s", "achieved", "planned")}})]
-    return pd.DataFrame(rows), pd.concat(series, ignore_index=True), rep
+    series = pd.concat(series, ignore_index=True) if series else outputs.empty_series()
+    return pd.DataFrame(rows), series, rep
 
 
 def run_closed_loop_ensemble(scenario: Scenario, base: Path, out: Path, *,
@@ -274,7 +262,7 @@ def _fly_member(scenario: Scenario, base: Path, planner, m: int,
             results.append(member_loop(scenario, base, density.label, draw, navigation_seed=seed,
                                        planner=copy.copy(planner), on_replan=made.append))
         except Exception as exc:
-            failure = None if stop is not None and stop.is_set() else _truth_failure(exc)
+            failure = None if stop is not None and stop.is_set() else truth_failure(exc)
             if failure is None:
                 raise
             results.append(FailedLoop(density.label, failure,
@@ -326,11 +314,6 @@ def _assemble(scenario: Scenario, staging: PartialRun, todo: list[int], timing: 
              "(a seed per member); each member's truth carries its dispersions, its planner the "
              "nominal spacecraft. Scores at the planner's horizon end (where a verdict moved it, "
              "the end it moved to).", "")
-    failed = ensemble[ensemble["failure"].fillna("") != ""] if "failure" in ensemble else ensemble[:0]
-    if len(failed):
-        notes += (f"Members whose truth failed ({len(failed)}; kept, off target, out of the "
-                  "percentiles): " + "; ".join(f"{int(r.member)} ({r.case}): {r.failure}"
-                                              for r in failed.itertuples()) + ".", "")
     write_text_atomic(result / ENSEMBLE_MD, outputs.markdown(
         scenario, ensemble, scores=SCORES, criterion=CRITERION, notes=notes) + "\n")
     (result / FIGURES).mkdir(exist_ok=True)
