@@ -1,7 +1,7 @@
 # Issue #19 ablation: robustness_li_mason_sbb_constant with only its along track dispersion.
 name: robustness_ablation_sbb_along_track
 description: >
-  Ensemble of 100 dispersed replays of one plan (see monte_carlo).
+  Ensemble of 20 dispersed replays of one plan (see monte_carlo).
   Five Flock 1 Doves co-deployed from an ISS-like 400 km, 51.6 deg orbit, phased to 20 deg
   successive separations by the singular bang-bang (one maximum-drag manoeuvre each) planner
   with the HBT utility, in the paper's constant density. Replayed with 10x10 gravity + SRP +
@@ -32,6 +32,6 @@ truth:
   density:
     - {mode: constant, rho_kg_m3: 2.5e-12}
 monte_carlo:
-  members: 100
+  members: 20  # attributes the medians; 100 would add 96,000 satellite-days
   seed: 1914
   initial_state_sigma: {radial_m: 0, along_track_m: 1000, cross_track_m: 0}
