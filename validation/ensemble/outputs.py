@@ -156,6 +156,14 @@ def per_member(ensemble: pd.DataFrame) -> pd.DataFrame:
     return ensemble.drop_duplicates(["member", "case"])
 
 
+def _planned_value(group: pd.DataFrame, column: str) -> float:
+    """The plan's own value of an `achieved_*` score (its `planned_*` twin, the same on every
+    member's row but a failed one's, which has none); NaN without a twin."""
+    twin = column.replace("achieved_", "planned_")
+    known = group[twin].dropna() if twin != column and twin in group else ()
+    return float(known.iloc[0]) if len(known) else math.nan
+
+
 def case_summary(ensemble: pd.DataFrame, scores=SCORES) -> pd.DataFrame:
     """Per case: members, P(on target) with its interval, and the 5/50/95 percentiles of
     `scores` ((column, label) pairs; an `achieved_*` column's `planned_*` twin is the planned)."""
@@ -168,10 +176,7 @@ def case_summary(ensemble: pd.DataFrame, scores=SCORES) -> pd.DataFrame:
                "target_deg": float(group["target_deg"].iloc[0]),
                "tolerance_deg": float(group["tolerance_deg"].iloc[0])}
         for column, _ in scores:
-            planned = column.replace("achieved_", "planned_")
-            # the plan's own value (a member whose truth failed has none)
-            known = group[planned].dropna() if planned in group and planned != column else ()
-            row[f"{column}_planned"] = float(known.iloc[0]) if len(known) else math.nan
+            row[f"{column}_planned"] = _planned_value(group, column)
             never = column == "achieved_time_to_target_days"
             for q, v in zip(PERCENTILES, percentiles(group[column], nan_is_never=never)):
                 row[f"{column}_p{q}"] = v
@@ -277,9 +282,7 @@ def histogram_figure(ensemble: pd.DataFrame, case: str, column: str = "achieved_
     ax.hist(values[np.isfinite(values)], bins=max(5, min(30, len(values) // 3)), color="tab:blue",
             alpha=0.8)
     ax.axvline(float(group["tolerance_deg"].iloc[0]), color="tab:red", lw=1, label="tolerance")
-    twin = column.replace("achieved_", "planned_")
-    known = group[twin].dropna() if twin != column and twin in group else ()
-    planned = float(known.iloc[0]) if len(known) else math.nan
+    planned = _planned_value(group, column)
     if not math.isnan(planned):
         ax.axvline(planned, color="k", ls="--", lw=1, label="planned")
     ax.set_xlabel(label)
