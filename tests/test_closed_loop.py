@@ -696,3 +696,49 @@ def test_a_calibration_shows_each_satellites_authority_from_the_first_fit(calibr
         assert np.max(np.abs(first - authority)) > 0.1
     with pytest.raises(ValueError, match="calibration_h measures"):
         Operations(calibration_h=6)
+
+
+def test_the_truth_reads_only_its_segments_weather_cells_and_keeps_its_bits(orekit, monkeypatch):
+    """NRLMSISE-00 truth flown in three segments (each ending steps on the 3-hour weather cells
+    it crosses): the detector built for the segment alone gives the bits of one built over the
+    whole run, as FleetTruth did before."""
+    import validation.runs.plant as plant
+    from validation.config.schedule import AreaProfile
+    from validation.orekit.space_weather import weather_grid_detector
+
+    doc = copy.deepcopy(SIN2)
+    doc.update(duration_days=2, sample_step_s=600)
+    doc["fleet"]["count"] = 1
+    doc["truth"]["density"] = {"mode": "variable", "model": "nrlmsise00"}
+    scenario = Scenario.model_validate(doc)
+    profile = [AreaProfile(0.0371, (0.3 * DAY,), (0.225,))]
+
+    def fly():
+        truth = plant.FleetTruth(scenario, scenario.truth.density[0], threads=1)
+        for stop in (0.25 * DAY, 0.7 * DAY, 1.1 * DAY):
+            truth.fly(stop, profile)
+        return truth.values(0), truth.orbits[0]
+
+    spans = []
+
+    def recorded(step, start, end, utc):
+        spans.append(end.durationFrom(start))
+        return weather_grid_detector(step, start, end, utc)
+
+    monkeypatch.setattr(plant, "weather_grid_detector", recorded)
+    segment, last = fly()
+    assert max(spans) < 0.75 * DAY  # its segment and a cell either side, not the 2-day run
+    whole_run = []
+
+    def whole(step, start, end, utc):
+        epoch = plant.to_absolute_date(scenario.epoch_utc)
+        whole_run.append(1)
+        return weather_grid_detector(step, epoch, epoch.shiftedBy(2 * DAY), utc)
+
+    monkeypatch.setattr(plant, "weather_grid_detector", whole)
+    reference, last_ref = fly()
+    assert len(whole_run) == 3
+    assert segment.shape == reference.shape == (1 + int(1.1 * DAY // 600), segment.shape[1])
+    assert np.array_equal(segment.view(np.int64), reference.view(np.int64))
+    assert np.array_equal(np.asarray(last.getPVCoordinates().getPosition().toArray()),
+                          np.asarray(last_ref.getPVCoordinates().getPosition().toArray()))

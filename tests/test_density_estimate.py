@@ -50,6 +50,27 @@ def test_fit_returns_the_scale_of_a_decay_that_is_the_model_times_it():
     assert np.isnan(fit_density_scale(sma[:, :1], pred[:, :1]))
 
 
+def test_the_decay_of_fixes_a_sub_step_apart_is_the_sub_stepped_one_bit_for_bit():
+    """Fixes every sample (600 s, the sub-step): `predicted_decay_m` takes every interval at
+    once, and its bits are those of the interval-by-interval integral; with a gap between two
+    fixes it goes interval by interval."""
+    from validation.operations.estimate import _sub_stepped
+
+    planner = replanner(Scenario.model_validate(copy.deepcopy(LM2)))
+    rng = np.random.default_rng(7)
+    times = np.arange(0.0, 2 * DAY + 1.0, 600.0)
+    sma = 6778137.0 - np.cumsum(rng.uniform(0.0, 5.0, size=(2, times.size)), axis=1)
+    rate = lambda t, aa, area: planner.decay_rate_m_s(aa - 6778137.0, area)  # noqa: E731
+    fast = predicted_decay_m(times, sma, _areas, rate)
+    slow = _sub_stepped(times, sma, _areas, rate, 600.0, np.zeros_like(sma))
+    assert np.array_equal(fast.view(np.int64), slow.view(np.int64))
+    assert np.all(fast[:, -1] < -100.0)  # it decays: a real integral, not zeros
+    gap = np.delete(np.arange(times.size), 5)  # a 1,200 s interval: sub-stepped
+    assert np.array_equal(predicted_decay_m(times[gap], sma[:, gap], _areas, rate),
+                          _sub_stepped(times[gap], sma[:, gap], _areas, rate, 600.0,
+                                       np.zeros((2, gap.size))))
+
+
 def test_estimate_recovers_twice_the_assumed_density_from_orekit_truth(orekit):
     from validation.operations.loop import FlownSchedule
     from validation.runs.plant import FleetTruth

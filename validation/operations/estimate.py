@@ -51,6 +51,13 @@ def predicted_decay_m(times_s, sma_m, area_at: Callable, rate_m_s: Callable,
     t = np.asarray(times_s, float)
     a = np.atleast_2d(np.asarray(sma_m, float))
     out = np.zeros((a.shape[0], t.size))
+    if t.size > 1 and np.all((np.diff(t) > 0) & (np.diff(t) <= substep_s)):
+        return _one_step_per_fix(t, a, area_at, rate_m_s, out)
+    return _sub_stepped(t, a, area_at, rate_m_s, substep_s, out)
+
+
+def _sub_stepped(t, a, area_at, rate_m_s, substep_s, out):
+    """`predicted_decay_m` fix by fix, each interval on its own sub-step grid."""
     for j in range(1, t.size):
         m = max(int(np.ceil((t[j] - t[j - 1]) / substep_s)), 1)
         grid = np.linspace(t[j - 1], t[j], m + 1)
@@ -60,6 +67,24 @@ def predicted_decay_m(times_s, sma_m, area_at: Callable, rate_m_s: Callable,
         # or inside: the trapezoid below then smears one sub-step, ~1e-3 of a day)
         rate = rate_m_s(grid, a_grid, area_at(grid))
         out[:, j] = out[:, j - 1] + np.sum(0.5 * (rate[:, 1:] + rate[:, :-1]) * np.diff(grid), axis=1)
+    return out
+
+
+def _one_step_per_fix(t, a, area_at, rate_m_s, out):
+    """`predicted_decay_m` when no two fixes are more than a sub-step apart (the fixes of every
+    sample): `_sub_stepped`'s arithmetic for every interval at once. Each interval's grid is its
+    two fixes and a(t) at its right end is a_{j-1} + 1 * (a_j - a_{j-1}), as `_sub_stepped` has
+    it, so the bits are the same (tests/test_density_estimate.py); a replan that refits the
+    whole history no longer pays a Python iteration per fix (O(days^2) over a closed loop:
+    a 40-day history of 5 satellites took 1 s a call, now 6 ms)."""
+    left, right = t[:-1], t[1:]
+    grid = np.column_stack([left, right]).ravel()  # (t_0, t_1), (t_1, t_2), ...
+    frac = np.tile([0.0, 1.0], left.size)
+    lo, hi = a[:, :-1], a[:, 1:]
+    a_grid = np.repeat(lo, 2, axis=1) + frac[None, :] * np.repeat(hi - lo, 2, axis=1)
+    rate = rate_m_s(grid, a_grid, area_at(grid))
+    step = 0.5 * (rate[:, 1::2] + rate[:, 0::2]) * (right - left)[None, :]
+    out[:, 1:] = np.cumsum(step, axis=1)
     return out
 
 

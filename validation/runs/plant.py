@@ -175,8 +175,12 @@ class FleetTruth:
                                self.atmosphere, self.env.utc, rows, sc.truth.gravity.degree)
         prop.getMultiplexer().add(float(sc.sample_step_s), sampler)
         if self.weather_step_s:
-            detector = weather_grid_detector(self.weather_step_s, epoch,
-                                             epoch.shiftedBy(self.duration_s), self.env.utc)
+            # the cells of this segment only (from the one the segment starts on): over the whole
+            # run, a detector of thousands of dates per satellite and day took ~9 % of a closed
+            # loop's time (py-spy, the N = 105 ensemble); the events it finds are the same
+            step = self.weather_step_s
+            detector = weather_grid_detector(step, epoch.shiftedBy(self.t_s - step),
+                                             epoch.shiftedBy(float(stop_s) + step), self.env.utc)
             if detector is not None:
                 prop.addEventDetector(detector)
         prop.addEventDetector(DateDetector(epoch.shiftedBy(float(stop_s))).withHandler(StopOnEvent()))
