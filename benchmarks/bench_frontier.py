@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_frontier.py [--quick] [--model constant|nrlmsise00|jb2008 ...]
     .venv/bin/python benchmarks/bench_frontier.py --report    # markdown tables from the JSON
+    .venv/bin/python benchmarks/bench_frontier.py --variants --model constant  # SRP / switches off
 
 One satellite, 400 km, 51.6°, from 2014-02-11, the full truth model (10 x 10 EIGEN-6S, SRP with
 conical shadow, Sun, Moon, drag), a drag schedule that switches 10 times (SCHEDULE), 600 s
@@ -16,7 +17,9 @@ largest over the run and the final). Target: 0.01° (~1.2 km along track at 400 
 
 `--quick` runs 10 days and five settings (a smoke test of the script, not the frontier).
 Writes reports/benchmarks/frontier71.json (merged per density model, so models can run in
-separate processes).
+separate processes). With `--only KIND[:ORBIT_TYPE] ...` the new rows are merged into the model's
+stored ones (a row of the same setting replaced), provided the stored reference took the same
+steps and evaluations (the runs are deterministic, so it is the same reference).
 """
 
 from __future__ import annotations
@@ -114,18 +117,92 @@ def _extra_factory(kind: str, value: float):
     return make
 
 
-def scenario(days: float, model: str, setting):
+# The truth model without one of its non-smooth parts, to find which one slows the convergence
+# (`--variants`): the eclipses (SRP's conical shadow: steps end at its four boundaries an orbit)
+# or the drag switches (steps end at each). "no_shadow": SRP on, its occulting Earth shrunk to
+# a 1 m sphere (never in shadow, no eclipse events).
+VARIANTS = {"full": {}, "no_srp": {"srp": False}, "no_shadow": {"shadow": False},
+            "no_switches": {"switches": False}, "neither": {"srp": False, "switches": False}}
+VARIANT_TOLERANCES = (1e-4, 1e-5, 1e-6)
+
+
+def scenario(days: float, model: str, setting, variant: str = "full"):
     kind, orbit_type, value, max_step = setting
     schema_kind = DP853 if kind in EXTRA else kind  # the factory replaces it
     tol = 1e-4 if kind in ("luther", "classical_rk4") else value
-    return parse_scenario(bi.doc(days, model, schema_kind, orbit_type, tol, max_step,
-                                 intervals=[_interval(a, b) for a, b in SPANS_DAYS if b < days],
-                                 sample_step_s=SAMPLE_STEP_S))
+    parts = VARIANTS[variant]
+    intervals = [_interval(a, b) for a, b in SPANS_DAYS if b < days] if parts.get("switches", True) else []
+    doc = bi.doc(days, model, schema_kind, orbit_type, tol, max_step, intervals=intervals,
+                 sample_step_s=SAMPLE_STEP_S)
+    if not parts.get("srp", True):
+        doc["truth"]["srp"] = {"enabled": False}
+    return parse_scenario(doc)
 
 
-def propagate(days: float, model: str, setting, env):
+def propagate(days: float, model: str, setting, env, variant: str = "full"):
     factory = _extra_factory(setting[0], setting[2]) if setting[0] in EXTRA else None
-    return bi.propagate(scenario(days, model, setting), env, factory)
+    if VARIANTS[variant].get("shadow", True):
+        return bi.propagate(scenario(days, model, setting, variant), env, factory)
+    import validation.orekit.forces as forces
+
+    kept = forces.srp_force
+    forces.srp_force = _unshadowed_srp
+    try:
+        return bi.propagate(scenario(days, model, setting, variant), env, factory)
+    finally:
+        forces.srp_force = kept
+
+
+def _unshadowed_srp(spacecraft, env):
+    """forces.srp_force with a 1 m occulting sphere: the same flux and detectors, never shadowed."""
+    from org.orekit.forces.radiation import (
+        ConicallyShadowedLightFluxModel,
+        IsotropicRadiationSingleCoefficient,
+        RadiationPressureModel,
+    )
+    from org.orekit.propagation.events import EventDetectionSettings
+    from org.orekit.utils import Constants
+
+    import validation.orekit.forces as forces
+
+    settings = EventDetectionSettings(forces._ECLIPSE_MAX_CHECK_S, forces._ECLIPSE_THRESHOLD_S, 100)
+    flux = ConicallyShadowedLightFluxModel(forces._SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, 1.0, settings)
+    return RadiationPressureModel(flux, IsotropicRadiationSingleCoefficient(
+        spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient))
+
+
+def measure_variants(model: str, days: float, env) -> dict:
+    """DP853 equinoctial at VARIANT_TOLERANCES in each of VARIANTS, each against its own
+    reference (bench_integrator.REFERENCE in the same variant)."""
+    out = {"load_average_start": os.getloadavg(), "tolerances_m": list(VARIANT_TOLERANCES)}
+    t_start = time.time()
+    for variant in VARIANTS:
+        ref, ref_stats = propagate(days, model, bi.REFERENCE, env, variant)
+        rows = [row(bi.REFERENCE, days, ref, ref_stats, None)]
+        for tol in VARIANT_TOLERANCES:
+            setting = (DP853, "equinoctial", tol, 3000.0)
+            got, stats = propagate(days, model, setting, env, variant)
+            rows.append(row(setting, days, got, stats, ref))
+            print(model, variant, rows[-1], flush=True)
+        out[variant] = rows
+    out["load_average_end"] = os.getloadavg()
+    out["wall_s"] = time.time() - t_start
+    return out
+
+
+def variants_report(d: dict) -> list[str]:
+    """Markdown: evaluations per day and the 71-day error per variant and tolerance."""
+    lines = ["| truth model | reference evaluations/day | " + " | ".join(
+        f"DP853 {t:g} m: evaluations/day, pos. error (m), max Δu (°)" for t in d["tolerances_m"]) + " |",
+        "|---|---|" + "---|" * len(d["tolerances_m"])]
+    for variant in VARIANTS:
+        if variant not in d:
+            continue
+        ref, *rows = d[variant]
+        cells = [f"{r['evaluations_per_day']:,.0f}, {r['error_m']:.3g}, {r['max_arglat_osc_error_deg']:.2g}"
+                 for r in rows]
+        lines.append(f"| {variant.replace('_', ' ')} | {ref['evaluations_per_day']:,.0f} | " + " | ".join(cells) + " |")
+    return lines
 
 
 def _wrap_deg(rad: np.ndarray) -> np.ndarray:
@@ -197,14 +274,39 @@ def measure(model: str, days: float, settings, env, check: bool = True) -> dict:
             r["default"] = setting == DEFAULT
         out["rows"].append(r)
         print(model, r, flush=True)
+    summarise(out)
+    out["load_average_end"] = os.getloadavg()
+    out["wall_s"] = time.time() - t_start
+    return out
+
+
+def summarise(out: dict) -> None:
+    """The frontier and the cheapest settings meeting the target, from out["rows"]."""
     out["frontier"] = [_label(r) for r in frontier(out["rows"])]
     meeting = [r for r in out["rows"] if r.get("meets_target")]
     if meeting:
         out["cheapest_meeting_target_by_evaluations"] = _label(min(meeting, key=lambda r: r["evaluations_per_day"]))
         out["cheapest_meeting_target_by_thread_cpu"] = _label(min(meeting, key=lambda r: r["thread_cpu_ms_per_day"]))
-    out["load_average_end"] = os.getloadavg()
-    out["wall_s"] = time.time() - t_start
-    return out
+
+
+def _setting_label(r: dict) -> str:
+    return f"{r['integrator']} {r['orbit_type']} {r.get('value', r.get('position_tolerance_m') or r.get('fixed_step_s'))}"
+
+
+def merge(stored: dict, new: dict) -> dict:
+    """`new`'s rows into `stored` (a setting measured again replaces its old row); refuses when
+    the two references differ, since the errors would then be against different truths."""
+    keys = ("steps_per_day", "evaluations_per_day")
+    if any(stored["reference_row"][k] != new["reference_row"][k] for k in keys):
+        raise SystemExit(f"bench_frontier: the stored {new['model']} reference differs from this "
+                         "run's (steps or evaluations): run the whole model again, without --only")
+    fresh = {_setting_label(r) for r in new["rows"]}
+    merged = dict(stored)
+    merged["rows"] = [r for r in stored["rows"] if _setting_label(r) not in fresh] + new["rows"]
+    merged.setdefault("merged_runs", []).append(
+        {k: new[k] for k in ("command", "load_average_start", "load_average_end", "wall_s")})
+    summarise(merged)
+    return merged
 
 
 def _label(r: dict) -> str:
@@ -239,6 +341,9 @@ def report(path: Path) -> str:
                 f"{r['process_cpu_ms_per_day']:.0f} | {r['error_m']:.1f} | "
                 f"{r['max_arglat_osc_error_deg']:.5f} | {r['max_arglat_mean_error_deg']:.5f} | "
                 f"{'yes' if r['meets_target'] else 'no'} |")
+        if "variants" in d:
+            lines += ["", f"Without parts of the truth model ({model}, `--variants`):", ""]
+            lines += variants_report(d["variants"])
         lines += ["", f"Cheapest meeting 0.01° by evaluations: "
                       f"{d.get('cheapest_meeting_target_by_evaluations')}; by thread CPU: "
                       f"{d.get('cheapest_meeting_target_by_thread_cpu')}. Frontier (bold): "
@@ -252,8 +357,12 @@ def main():
     ap.add_argument("--model", nargs="*", default=["constant", "nrlmsise00"])
     ap.add_argument("--out", default=str(OUT_JSON))
     ap.add_argument("--report", action="store_true", help="print the markdown tables of --out")
-    ap.add_argument("--only", nargs="*", help="only these integrator kinds")
+    ap.add_argument("--only", nargs="*", help="only these integrator kinds (KIND or "
+                    "KIND:ORBIT_TYPE), merged into the stored rows of the model")
     ap.add_argument("--no-check", action="store_true", help="skip the second tight run (REFERENCE_CHECK)")
+    ap.add_argument("--variants", action="store_true",
+                    help="only DP853 equinoctial without SRP and/or drag switches (VARIANTS), "
+                         "each against its own reference; stored beside the model's rows")
     args = ap.parse_args()
     out = Path(args.out)
     if args.report:
@@ -263,14 +372,25 @@ def main():
     days = 10.0 if args.quick else DAYS
     settings = QUICK if args.quick else SETTINGS
     if args.only:
-        settings = [s for s in settings if s[0] in args.only]
+        settings = [s for s in settings if s[0] in args.only or f"{s[0]}:{s[1]}" in args.only]
     runtime.start()
     env = environment()
+    if args.variants:
+        for model in args.model:
+            data = json.loads(out.read_text()) if out.exists() else {"models": {}}
+            result = measure_variants(model, days, env)
+            result["command"] = "python benchmarks/bench_frontier.py " + " ".join(sys.argv[1:])
+            data["models"].setdefault(model, {})["variants"] = result
+            out.parent.mkdir(parents=True, exist_ok=True)
+            out.write_text(json.dumps(data, indent=2) + "\n")
+        return
     for model in args.model:
         result = measure(model, days, settings, env, check=not args.no_check)
         result["command"] = "python benchmarks/bench_frontier.py " + " ".join(sys.argv[1:])
         data = json.loads(out.read_text()) if out.exists() else {"models": {}}
         data["target_deg"] = TARGET_DEG
+        if args.only and model in data["models"]:
+            result = merge(data["models"][model], result)
         data["models"][model] = result
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(data, indent=2) + "\n")
