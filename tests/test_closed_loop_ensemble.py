@@ -357,3 +357,20 @@ def test_the_report_counts_the_members_any_loop_could_bring_to_the_ring(tmp_path
     reachable = int(np.sum(days <= 120))
     assert row["reachable_in_truth_members"] == row["within_of_reachable_members"] == reachable
     assert "reachable_in_truth_members" not in ensemble_report_rows(tmp_path, "sin3", scenario)[0]
+
+
+def test_the_report_says_when_an_ensemble_ran_fewer_members_than_its_scenario(tmp_path):
+    """A Sin 2017 ensemble row of 4 members under a scenario of 100: the target line says it is
+    the first 4 of 100; with the scenario's own count it says nothing of the kind."""
+    from validation.reports.closed_loop import _sin_ensemble_lines
+
+    row = {"study": "sin3", "run": "closed loop, 4 members", "members": 4,
+           "within_tolerance_members": 3, "no_horizon_verdict_members": 1, "tolerance_deg": 1.0,
+           "on_target_members": 3, "p_on_target": 0.75, "p_on_target_low": 0.3,
+           "p_on_target_high": 0.95}
+    for declared, said in ((100, True), (4, False)):
+        (tmp_path / "sin3_ensemble.yaml").write_text(f"monte_carlo: {{members: {declared}}}\n")
+        (line,) = _sin_ensemble_lines([row], "sin3", tmp_path)
+        assert ("the first 4 of the scenario's 100 members" in line) is said
+        assert line.startswith("  Ensemble") and "3 of 4 members end within 1 deg" in line
+    assert _sin_ensemble_lines([row], "other", tmp_path) == []

@@ -391,7 +391,7 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
                   f"{sin['max_drift_deg_day']:.3f} deg/day over {sin['drift_over']}, is not a target "
                   "of the issue's; the last replans before the truth's end are infeasible (too few "
                   "days left for 0.1 deg), so the last plan flies on."]
-    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n5")
+    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n5", scenarios)
     big = by.get(("closed_loop_sin_2017_n105", "closed loop"))
     big_open = by.get(("closed_loop_sin_2017_n105", "open loop"))
     if big and big_open:
@@ -412,24 +412,38 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
     else:
         lines += ["- N = 105 was not run (7,455 satellite-days per run on a shared 2-core "
                   "machine); the replan cost at N = 105 is in bench_replan.md."]
-    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n105") or (
+    lines += _sin_ensemble_lines(rows, "closed_loop_sin_2017_n105", scenarios) or (
         ["  Ensemble: not run here (closed_loop_sin_2017_n105_ensemble.yaml: 100 members of "
          "105 satellites over a truth of up to 260 days, each stopping the day after its "
-         "horizon end: ~2 million satellite-days, ~11 h of truth on 2 cores at the measured 38 "
-         "ms of CPU per satellite-day, plus the replans; "
+         "horizon end: ~2.7 million satellite-days; a member took ~50 min of CPU at 0e91888 "
+         "(2 members in parallel on 2 cores: ~62 min wall a pair), so ~80 CPU-hours in all; "
          "`dragval run` it with `--dask ADDRESS` or `--members` fewer)."] if big else [])
     return lines + [""]
 
 
-def _sin_ensemble_lines(rows: list[dict], study: str) -> list[str]:
+def _declared_members(scenarios: Path | None, study: str) -> int | None:
+    """The member count `<study>_ensemble.yaml` asks for (None without the file)."""
+    path = scenarios / f"{study}_ensemble.yaml" if scenarios is not None else None
+    if path is None or not path.is_file():
+        return None
+    import yaml
+
+    block = (yaml.safe_load(path.read_text()) or {}).get("monte_carlo") or {}
+    return int(block["members"]) if "members" in block else None
+
+
+def _sin_ensemble_lines(rows: list[dict], study: str, scenarios: Path | None = None) -> list[str]:
     """`_targets`' lines on a Sin 2017 study's ensemble row, if it has one."""
     ens = next((r for r in rows if r["study"] == study and "members" in r), None)
     if ens is None:
         return []
     n, within = ens["members"], ens["within_tolerance_members"]
     others, stuck = n - within, ens["no_horizon_verdict_members"]
-    lines = [f"  Ensemble: {within} of {n} members end within {ens['tolerance_deg']:g} deg of the "
-             f"ring at the horizon end (the issue's criterion; {ens['on_target_members']} of "
+    declared = _declared_members(scenarios, study)
+    part = (f" (the first {n} of the scenario's {declared} members: the rest were not run, see "
+            "the study's notes below)" if declared and declared > n else "")
+    lines = [f"  Ensemble{part}: {within} of {n} members end within {ens['tolerance_deg']:g} deg "
+             f"of the ring at the horizon end (the issue's criterion; {ens['on_target_members']} of "
              "them also drifting by less than 0.05 deg/day, P = "
              f"{ens['p_on_target']:.2f}, 95 % Wilson interval {ens['p_on_target_low']:.2f} ... "
              f"{ens['p_on_target_high']:.2f})"
