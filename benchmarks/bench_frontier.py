@@ -143,32 +143,16 @@ def propagate(days: float, model: str, setting, env, variant: str = "full"):
     factory = _extra_factory(setting[0], setting[2]) if setting[0] in EXTRA else None
     if VARIANTS[variant].get("shadow", True):
         return bi.propagate(scenario(days, model, setting, variant), env, factory)
+    import functools
+
     import validation.orekit.forces as forces
 
-    kept = forces.srp_force
-    forces.srp_force = _unshadowed_srp
+    kept = forces.srp_force  # the same flux and detectors, an occulting sphere of 1 m
+    forces.srp_force = functools.partial(kept, occulting_radius_m=1.0)
     try:
         return bi.propagate(scenario(days, model, setting, variant), env, factory)
     finally:
         forces.srp_force = kept
-
-
-def _unshadowed_srp(spacecraft, env):
-    """forces.srp_force with a 1 m occulting sphere: the same flux and detectors, never shadowed."""
-    from org.orekit.forces.radiation import (
-        ConicallyShadowedLightFluxModel,
-        IsotropicRadiationSingleCoefficient,
-        RadiationPressureModel,
-    )
-    from org.orekit.propagation.events import EventDetectionSettings
-    from org.orekit.utils import Constants
-
-    import validation.orekit.forces as forces
-
-    settings = EventDetectionSettings(forces._ECLIPSE_MAX_CHECK_S, forces._ECLIPSE_THRESHOLD_S, 100)
-    flux = ConicallyShadowedLightFluxModel(forces._SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, 1.0, settings)
-    return RadiationPressureModel(flux, IsotropicRadiationSingleCoefficient(
-        spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient))
 
 
 def measure_variants(model: str, days: float, env) -> dict:
@@ -289,10 +273,6 @@ def summarise(out: dict) -> None:
         out["cheapest_meeting_target_by_thread_cpu"] = _label(min(meeting, key=lambda r: r["thread_cpu_ms_per_day"]))
 
 
-def _setting_label(r: dict) -> str:
-    return f"{r['integrator']} {r['orbit_type']} {r.get('value', r.get('position_tolerance_m') or r.get('fixed_step_s'))}"
-
-
 def merge(stored: dict, new: dict) -> dict:
     """`new`'s rows into `stored` (a setting measured again replaces its old row); refuses when
     the two references differ, since the errors would then be against different truths."""
@@ -300,9 +280,9 @@ def merge(stored: dict, new: dict) -> dict:
     if any(stored["reference_row"][k] != new["reference_row"][k] for k in keys):
         raise SystemExit(f"bench_frontier: the stored {new['model']} reference differs from this "
                          "run's (steps or evaluations): run the whole model again, without --only")
-    fresh = {_setting_label(r) for r in new["rows"]}
+    fresh = {_label(r) for r in new["rows"]}
     merged = dict(stored)
-    merged["rows"] = [r for r in stored["rows"] if _setting_label(r) not in fresh] + new["rows"]
+    merged["rows"] = [r for r in stored["rows"] if _label(r) not in fresh] + new["rows"]
     merged.setdefault("merged_runs", []).append(
         {k: new[k] for k in ("command", "load_average_start", "load_average_end", "wall_s")})
     summarise(merged)
@@ -310,7 +290,10 @@ def merge(stored: dict, new: dict) -> dict:
 
 
 def _label(r: dict) -> str:
-    value = (f"{r['fixed_step_s']:g} s fixed" if r.get("fixed_step_s") else f"{r['position_tolerance_m']:g} m")
+    if r.get("fixed_step_s"):
+        value = f"{r['fixed_step_s']:g} s fixed"
+    else:  # a failed row has only the setting's value
+        value = f"{r.get('position_tolerance_m', r.get('value')):g} m"
     return f"{r['integrator']} {r['orbit_type']} {value}"
 
 
@@ -375,23 +358,22 @@ def main():
         settings = [s for s in settings if s[0] in args.only or f"{s[0]}:{s[1]}" in args.only]
     runtime.start()
     env = environment()
-    if args.variants:
-        for model in args.model:
-            data = json.loads(out.read_text()) if out.exists() else {"models": {}}
-            result = measure_variants(model, days, env)
-            result["command"] = "python benchmarks/bench_frontier.py " + " ".join(sys.argv[1:])
-            data["models"].setdefault(model, {})["variants"] = result
-            out.parent.mkdir(parents=True, exist_ok=True)
-            out.write_text(json.dumps(data, indent=2) + "\n")
-        return
+    command = "python benchmarks/bench_frontier.py " + " ".join(sys.argv[1:])
     for model in args.model:
-        result = measure(model, days, settings, env, check=not args.no_check)
-        result["command"] = "python benchmarks/bench_frontier.py " + " ".join(sys.argv[1:])
+        if args.variants:
+            result = measure_variants(model, days, env)
+        else:
+            result = measure(model, days, settings, env, check=not args.no_check)
+        result["command"] = command
+        # read just before writing: another model's run may have written meanwhile
         data = json.loads(out.read_text()) if out.exists() else {"models": {}}
         data["target_deg"] = TARGET_DEG
-        if args.only and model in data["models"]:
-            result = merge(data["models"][model], result)
-        data["models"][model] = result
+        if args.variants:
+            data["models"].setdefault(model, {})["variants"] = result
+        elif args.only and model in data["models"]:
+            data["models"][model] = merge(data["models"][model], result)
+        else:
+            data["models"][model] = result
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(data, indent=2) + "\n")
 

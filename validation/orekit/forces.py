@@ -117,8 +117,10 @@ _ECLIPSE_MAX_CHECK_S = 300.0
 _ECLIPSE_THRESHOLD_S = 1e-3
 
 
-def srp_force(spacecraft: SpacecraftSpec, env: Environment):
-    """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth.
+def srp_force(spacecraft: SpacecraftSpec, env: Environment, occulting_radius_m: float | None = None):
+    """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth (of
+    `occulting_radius_m`, default the WGS84 equatorial radius; benchmarks shrink it to switch
+    the shadow off and keep the rest).
 
     Not `SolarRadiationPressure(sun, ellipsoid, ...)`: with the oblate Earth it set an accuracy
     floor of ~0.4-1 km over 10 days at any tolerance (measured against a tight reference), where
@@ -136,8 +138,8 @@ def srp_force(spacecraft: SpacecraftSpec, env: Environment):
 
     sensitive = IsotropicRadiationSingleCoefficient(spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient)
     settings = EventDetectionSettings(_ECLIPSE_MAX_CHECK_S, _ECLIPSE_THRESHOLD_S, 100)
-    flux = ConicallyShadowedLightFluxModel(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun,
-                                           Constants.WGS84_EARTH_EQUATORIAL_RADIUS, settings)
+    radius = Constants.WGS84_EARTH_EQUATORIAL_RADIUS if occulting_radius_m is None else occulting_radius_m
+    flux = ConicallyShadowedLightFluxModel(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, radius, settings)
     return RadiationPressureModel(flux, sensitive)
 
 
