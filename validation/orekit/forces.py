@@ -117,7 +117,8 @@ _ECLIPSE_MAX_CHECK_S = 300.0
 _ECLIPSE_THRESHOLD_S = 1e-3
 
 
-def srp_force(spacecraft: SpacecraftSpec, env: Environment, occulting_radius_m: float | None = None):
+def srp_force(spacecraft: SpacecraftSpec, env: Environment,
+              occulting_radius_m: float | None = None):
     """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth (of
     `occulting_radius_m`, default the WGS84 equatorial radius; benchmarks shrink it to switch
     the shadow off and keep the rest).
@@ -138,8 +139,10 @@ def srp_force(spacecraft: SpacecraftSpec, env: Environment, occulting_radius_m: 
 
     sensitive = IsotropicRadiationSingleCoefficient(spacecraft.srp_area_m2, spacecraft.reflectivity_coefficient)
     settings = EventDetectionSettings(_ECLIPSE_MAX_CHECK_S, _ECLIPSE_THRESHOLD_S, 100)
-    radius = Constants.WGS84_EARTH_EQUATORIAL_RADIUS if occulting_radius_m is None else occulting_radius_m
-    flux = ConicallyShadowedLightFluxModel(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, radius, settings)
+    radius = (Constants.WGS84_EARTH_EQUATORIAL_RADIUS if occulting_radius_m is None
+              else occulting_radius_m)
+    flux = ConicallyShadowedLightFluxModel(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, radius,
+                                           settings)
     return RadiationPressureModel(flux, sensitive)
 
 

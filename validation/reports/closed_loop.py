@@ -122,7 +122,7 @@ def ensemble_rows(scenarios: Path, runs: Path, name: str, members: int,
     from ..ensemble.run import with_members
     from ..operations.ensemble import run_closed_loop_ensemble
 
-    scenario, base = load_scenario(Path(scenarios) / f"{name}_ensemble.yaml")
+    scenario, base = load_scenario(_ensemble_yaml(scenarios, name))
     scenario = with_members(scenario, members)
     run_dir = run_closed_loop_ensemble(scenario, base, Path(runs) / "closed_loop" / scenario.name,
                                        threads=threads)
@@ -421,10 +421,14 @@ def _targets(rows: list[dict], scenarios: Path | None, out: Path) -> list[str]:
     return lines + [""]
 
 
+def _ensemble_yaml(scenarios: Path, name: str) -> Path:
+    """The study's ensemble scenario file."""
+    return Path(scenarios) / f"{name}_ensemble.yaml"
+
+
 def _declared_members(scenarios: Path | None, study: str) -> int | None:
     """The member count `<study>_ensemble.yaml` asks for (None without the file)."""
-    path = scenarios / f"{study}_ensemble.yaml" if scenarios is not None else None
-    if path is None or not path.is_file():
+    if scenarios is None or not (path := _ensemble_yaml(scenarios, study)).is_file():
         return None
     import yaml
 
