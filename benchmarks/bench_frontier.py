@@ -9,7 +9,7 @@ conical shadow, Sun, Moon, drag), a drag schedule that switches 10 times (SCHEDU
 sampling, 71 days. Each integrator setting (SETTINGS: DormandPrince853, DormandPrince54,
 HighamHall54, Gragg-Bulirsch-Stoer, Adams-Moulton from the schema; Hipparchus's Luther and
 classical Runge-Kutta built here for contrast) x orbit type x tolerance is run against a tight
-reference of the same case (bench_integrator.REFERENCE, cross-checked by GBS at 1e-7 m). Reported per
+reference of the same case (bench_integrator.REFERENCE, cross-checked by Cartesian DP853 1e-8 m). Reported per
 setting: steps and force evaluations per day, the propagating thread's CPU per satellite-day
 (time.thread_time around the propagation; the process's beside it), and the error after 71 days
 in position (m) and in argument of latitude (osculating and Eckstein-Hechler mean, degrees, the
@@ -88,7 +88,7 @@ QUICK = [(DP853, "equinoctial", 1e-4, 3000.0), (DP853, "equinoctial", 1e-3, 3000
          ("luther", "equinoctial", 120.0, 3000.0)]
 DEFAULT = (DP853, "equinoctial", 1e-4, 3000.0)
 # A second, independent tight run: the reference's own error is at most their difference.
-REFERENCE_CHECK = (GBS, "equinoctial", 1e-7, 3000.0)
+REFERENCE_CHECK = (DP853, "cartesian", 1e-8, 10.0)
 
 
 def _extra_factory(kind: str, value: float):
@@ -120,8 +120,13 @@ def _extra_factory(kind: str, value: float):
 # The truth model without one of its non-smooth parts, to find which one slows the convergence
 # (`--variants`): the eclipses (SRP's conical shadow: steps end at its four boundaries an orbit)
 # or the drag switches (steps end at each). "no_shadow": SRP on, its occulting Earth shrunk to
-# a 1 m sphere (never in shadow, no eclipse events).
-VARIANTS = {"full": {}, "no_srp": {"srp": False}, "no_shadow": {"shadow": False},
+# a 1 m sphere (never in shadow, no eclipse events). "orekit_shadow" / "orekit_switches": the
+# same physics integrated as Orekit does, without the helpers' resolved penumbra
+# (helpers.conical_flux) or latched drag spans (helpers.scheduled_drag).
+VARIANTS = {"full": {}, "orekit_shadow": {"resolved_penumbra": False},
+            "orekit_switches": {"latched_switches": False},
+            "orekit_both": {"resolved_penumbra": False, "latched_switches": False},
+            "no_srp": {"srp": False}, "no_shadow": {"shadow": False},
             "no_switches": {"switches": False}, "neither": {"srp": False, "switches": False}}
 VARIANT_TOLERANCES = (1e-4, 1e-5, 1e-6)
 
@@ -140,19 +145,28 @@ def scenario(days: float, model: str, setting, variant: str = "full"):
 
 
 def propagate(days: float, model: str, setting, env, variant: str = "full"):
-    factory = _extra_factory(setting[0], setting[2]) if setting[0] in EXTRA else None
-    if VARIANTS[variant].get("shadow", True):
-        return bi.propagate(scenario(days, model, setting, variant), env, factory)
     import functools
 
     import validation.orekit.forces as forces
+    from validation.orekit import helpers as jvm_helpers
 
-    kept = forces.srp_force  # the same flux and detectors, an occulting sphere of 1 m
-    forces.srp_force = functools.partial(kept, occulting_radius_m=1.0)
+    factory = _extra_factory(setting[0], setting[2]) if setting[0] in EXTRA else None
+    parts, flux = VARIANTS[variant], jvm_helpers.conical_flux
+    patches = []  # (module, name, replacement)
+    if not parts.get("shadow", True):  # the same flux and detectors, an occulting sphere of 1 m
+        patches.append((forces, "srp_force", functools.partial(forces.srp_force, occulting_radius_m=1.0)))
+    if not parts.get("resolved_penumbra", True):  # Orekit's flux model: no integrator to attach
+        patches.append((jvm_helpers, "conical_flux", lambda *args: flux(*args[:-1], None)))
+    if not parts.get("latched_switches", True):  # Orekit's TimeSpanDragForce
+        patches.append((jvm_helpers, "scheduled_drag", lambda *args: None))
+    kept = [(module, name, getattr(module, name)) for module, name, _ in patches]
+    for module, name, value in patches:
+        setattr(module, name, value)
     try:
         return bi.propagate(scenario(days, model, setting, variant), env, factory)
     finally:
-        forces.srp_force = kept
+        for module, name, value in kept:
+            setattr(module, name, value)
 
 
 def measure_variants(model: str, days: float, env) -> dict:
@@ -344,7 +358,8 @@ def main():
                     "KIND:ORBIT_TYPE), merged into the stored rows of the model")
     ap.add_argument("--no-check", action="store_true", help="skip the second tight run (REFERENCE_CHECK)")
     ap.add_argument("--variants", action="store_true",
-                    help="only DP853 equinoctial without SRP and/or drag switches (VARIANTS), "
+                    help="only DP853 equinoctial without SRP, drag switches or the helpers' "
+                         "integration of them (VARIANTS), "
                          "each against its own reference; stored beside the model's rows")
     args = ap.parse_args()
     out = Path(args.out)
@@ -372,8 +387,9 @@ def main():
             data["models"].setdefault(model, {})["variants"] = result
         elif args.only and model in data["models"]:
             data["models"][model] = merge(data["models"][model], result)
-        else:
-            data["models"][model] = result
+        else:  # a full run replaces the rows, not the variants beside them
+            kept = data["models"].get(model, {}).get("variants")
+            data["models"][model] = result if kept is None else {**result, "variants": kept}
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(data, indent=2) + "\n")
 

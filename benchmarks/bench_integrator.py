@@ -4,7 +4,7 @@
 
 One satellite with a high-drag day, full truth model (10x10, SRP with conical shadow, Sun, Moon,
 drag). For each integrator setting: steps per day, CPU time and the position error after
-`--days` against a tight reference (Cartesian, 1e-6 m, max step 30 s). Integrators:
+`--days` against a tight reference (REFERENCE: equinoctial, 1e-9 m). Integrators:
 DormandPrince853, Adams-Moulton and Gragg-Bulirsch-Stoer. Writes reports/benchmarks/integrator.json.
 """
 
@@ -45,9 +45,11 @@ SETTINGS = [
   + [("gragg_bulirsch_stoer", "equinoctial", tol, 3000.0) for tol in (1e-2, 1e-3, 1e-4, 1e-5)] \
   + [("gragg_bulirsch_stoer", "cartesian", 1e-4, 300.0), (DP853, "cartesian", 1e-5, 30.0)]
 MIN_STEP_S = 1e-6  # Adams-Moulton's restarts need steps below the scenario default of 1 ms
-# Converged: within 0.6 m of Cartesian DP853 1e-5 m / 30 s and of GBS equinoctial 1e-7 m after
-# 10 days (measured), where the default setting is ~20 m away.
-REFERENCE = (DP853, "cartesian", 1e-6, 30.0)
+# Converged: 0.04 m from Cartesian DP853 1e-8 m / 10 s after 71 days in the full constant-density
+# model (measured 2026-12-24). The reference before it, Cartesian 1e-6 m / 30 s, was 0.6 m from
+# its checks after 10 days but 91 m off after 71: its steps skipped the penumbra
+# (jvm/DragvalConicalFlux.java).
+REFERENCE = (DP853, "equinoctial", 1e-9, 3000.0)
 
 
 HIGH_DRAG_DAY = [{"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-13T00:00:00Z"}]

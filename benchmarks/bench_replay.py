@@ -278,12 +278,12 @@ def eop(quick: bool) -> dict:
     return out
 
 
-REFERENCE = {"orbit_type": "cartesian", "position_tolerance_m": 1e-5, "max_step_s": 30.0}
+REFERENCE = {"orbit_type": "equinoctial", "position_tolerance_m": 1e-9, "max_step_s": 3000.0}  # bench_integrator
 
 
 def accuracy(quick: bool, candidate: dict | None = None) -> dict:
     """Along-track separation after 71 days: an integrator setting (default: the scenario
-    defaults) against a tight reference (Cartesian, 1e-5 m, max step 30 s)."""
+    defaults) against a tight reference (REFERENCE, converged: bench_integrator.REFERENCE)."""
     days = 20 if quick else 71
     intervals = [{"satellite": 0, "start_utc": "2014-02-12T00:00:00Z", "end_utc": "2014-02-14T00:00:00Z"}]
     tight = REFERENCE

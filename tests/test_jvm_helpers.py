@@ -303,21 +303,24 @@ def test_fast_nrlmsise_refuses_dates_outside_the_space_weather(helpers):
         fast.getDensity(date, _inertial_point(env, date, 0.0, 0.0, 4e5), env.inertial)
 
 
-def test_nrlmsise_replay_with_and_without_helpers(helpers):
+def test_nrlmsise_replay_with_and_without_helpers(helpers, monkeypatch):
     """End to end, half a day of NRLMSISE-00: the tabulated frame, Sun, Moon and field change bits
     and with them the integrator's step sequence, so the replay moves at the level of the
-    integrator's own 1e-4 m tolerance per step (measured 0.15 mm; 9.5e-6 m with the exact
-    frame), not at the level of the tables' errors, which are far smaller."""
+    integrator's own 1e-4 m tolerance per step (measured 1.0e-6 m), not at the level of the tables' errors, which are far smaller. Both with Orekit's
+    light-flux model: ours resolves the penumbra, which is worth 7 cm here (its own test)."""
     from conftest import BASE_SCENARIO
 
     from validation.config.schedule import resolve_profiles
     from validation.config.timeutil import to_absolute_date
+    from validation.orekit import helpers as jvm_helpers
     from validation.orekit import runtime
     from validation.orekit.atmosphere import build_atmosphere
     from validation.orekit.forces import environment
     from validation.runs.replay import propagate_satellite
 
-    doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
+    # no drag switches either: ours latch the span, Orekit's choose it by date (their own test)
+    doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
+               schedule={"kind": "nominal"})
     sc = parse_scenario(doc)
     profile = resolve_profiles(sc, Path("."))[0]
     start = to_absolute_date(sc.epoch_utc)
@@ -328,6 +331,8 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers):
         atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun, span=(start, end, env.utc))
         return env, propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
 
+    flux = jvm_helpers.conical_flux
+    monkeypatch.setattr(jvm_helpers, "conical_flux", lambda *args: flux(*args[:-1], None))
     fast_env, fast = run()
     runtime._runtime = dataclasses.replace(helpers, compiled_helpers=False)
     try:
@@ -340,42 +345,59 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers):
 
     xyz = [list(COLUMNS).index(c) for c in ("x_m", "y_m", "z_m")]
     moved = np.linalg.norm(fast[:, xyz] - plain[:, xyz], axis=1)
-    assert moved.max() < 1e-3
+    assert moved.max() < 1e-4
 
 
-def test_scheduled_drag_gives_time_span_drag_bits(helpers):
+def test_scheduled_drag_latches_spans_closer_to_convergence_than_time_span_drag(helpers):
     """DragvalScheduledDrag against Orekit's TimeSpanDragForce on a schedule with 24 switches
-    (one at the run's end, which both leave out): the same bits, NRLMSISE-00 included."""
+    (one at the run's end, which both leave out), NRLMSISE-00, one day. Tight, both give one
+    trajectory; at the default 1e-4 m ours is closer to it, because the step that straddles a
+    switch is integrated with the drag in force at its start (TimeSpanDragForce evaluates the
+    stages past the switch with the new drag, and the state interpolated at the switch carries
+    the jump)."""
     from conftest import BASE_SCENARIO
 
     from validation.config.schedule import resolve_profiles
     from validation.orekit import helpers as jvm_helpers
     from validation.orekit.atmosphere import build_atmosphere
     from validation.orekit.forces import environment
+    from validation.orekit.sampling import COLUMNS
     from validation.runs.replay import propagate_satellite
 
     intervals = [{"satellite": 0, "start_utc": f"2014-02-11T{h:02d}:00:00Z", "end_utc": f"2014-02-11T{h + 1:02d}:00:00Z"}
                  for h in range(0, 24, 2)]
-    doc = dict(BASE_SCENARIO, duration_days=1, truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
-               schedule={"kind": "intervals", "intervals": intervals})
-    sc = parse_scenario(doc)
-    profile = resolve_profiles(sc, Path("."))[0]
-    assert len(profile.switch_s) == 24
     env = environment()
-    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
-    fast = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
-    real = jvm_helpers.scheduled_drag
-    jvm_helpers.scheduled_drag = lambda *args: None
-    try:
-        plain = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
-    finally:
-        jvm_helpers.scheduled_drag = real
-    np.testing.assert_array_equal(fast, plain)
-    # the schedule shows in the result: satellite 0 decays faster than with no switching at all
-    nominal = resolve_profiles(parse_scenario(dict(doc, schedule={"kind": "nominal"})), Path("."))[0]
-    quiet = propagate_satellite(sc, 0, nominal, atm, env, weather_step_s=10800.0)
-    from validation.orekit.sampling import COLUMNS
 
+    def run(tolerance_m: float, ours: bool = True, schedule=None):
+        truth = {"density": {"mode": "variable", "model": "nrlmsise00"},
+                 "integrator": {"position_tolerance_m": tolerance_m, "min_step_s": 1e-6}}
+        doc = dict(BASE_SCENARIO, duration_days=1, truth=truth,
+                   schedule=schedule or {"kind": "intervals", "intervals": intervals})
+        sc = parse_scenario(doc)
+        profile = resolve_profiles(sc, Path("."))[0]
+        if schedule is None:
+            assert len(profile.switch_s) == 24
+        atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
+        real = jvm_helpers.scheduled_drag
+        if not ours:
+            jvm_helpers.scheduled_drag = lambda *args: None
+        try:
+            return propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+        finally:
+            jvm_helpers.scheduled_drag = real
+
+    xyz = [list(COLUMNS).index(c) for c in ("x_m", "y_m", "z_m")]
+
+    def apart(a, b):
+        return float(np.linalg.norm(a[:, xyz] - b[:, xyz], axis=1).max())
+
+    # measured: the two tight runs 1.2 mm apart; at 1e-4 m ours 0.030 m, Orekit's 10.6 m off
+    truth = run(1e-8)
+    assert apart(truth, run(1e-8, ours=False)) < 5e-3
+    fast, plain = run(1e-4), run(1e-4, ours=False)
+    assert apart(fast, truth) < 0.01 * apart(plain, truth)
+    # the schedule shows in the result: satellite 0 decays faster than with no switching at all
+    quiet = run(1e-4, schedule={"kind": "nominal"})
     sma = list(COLUMNS).index("sma_m")
     assert fast[-1, sma] < quiet[-1, sma] - 1.0
 
@@ -410,6 +432,9 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
         return built[-1]
 
     monkeypatch.setattr(propagation, "integrator", keep)
+    # The same light-flux model in both runs (ours would resolve the penumbra with our DP853).
+    flux = jvm_helpers.conical_flux
+    monkeypatch.setattr(jvm_helpers, "conical_flux", lambda *args: flux(*args[:-1], None))
     lazy = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
     monkeypatch.setattr(jvm_helpers, "dormand_prince_853",
                         lambda *args: DormandPrince853Integrator(*map(float, args[:2]), *args[2:]))
@@ -418,7 +443,9 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
                                                               "DormandPrince853Integrator"]
     np.testing.assert_array_equal(lazy, eager)
     n_lazy, n_eager = (b.getEvaluations() for b in built)
-    assert n_lazy < 0.95 * n_eager
+    # three evaluations saved on each step nothing interpolates (measured 312 of 7,216)
+    saved = n_eager - n_lazy
+    assert saved > 0.03 * n_eager and saved % 3 == 0
 
 
 def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
@@ -493,3 +520,53 @@ def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
     driver = srp.getParametersDrivers()[0]
     driver.setValue(driver.getValue() * 1.5)
     assert contribution(srp) == contribution(model) != before
+
+
+def _shadow_replay(days, tolerance_m, resolved, monkeypatch):
+    """One satellite, constant density, the full truth model (SRP with the conical shadow),
+    DP853 equinoctial at `tolerance_m`: its samples, with the penumbra resolved
+    (DragvalConicalFlux) or Orekit's light-flux model as it is."""
+    from conftest import BASE_SCENARIO
+
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
+
+    real = jvm_helpers.conical_flux
+    built = []
+
+    def keep(*args):
+        built.append(real(*args[:-1], args[-1] if resolved else None))
+        return built[-1]
+
+    doc = dict(BASE_SCENARIO, duration_days=days, sample_step_s=3600.0, fleet={"count": 1, "orbit": {
+        "altitude_km": 400, "inclination_deg": 51.6}}, truth={"density": {"mode": "constant"}, "integrator": {
+            "type": "dormand_prince_853", "orbit_type": "equinoctial", "position_tolerance_m": tolerance_m,
+            "min_step_s": 1e-6}})
+    sc = parse_scenario(doc)
+    profile = resolve_profiles(sc, Path("."))[0]
+    env = environment()
+    with monkeypatch.context() as patch:
+        patch.setattr(jvm_helpers, "conical_flux", keep)
+        rows = propagate_satellite(sc, 0, profile, build_atmosphere(density_spec(sc.truth.density[0]), env.earth),
+                                   env)
+    assert [f.getClass().getSimpleName() for f in built] == (
+        ["DragvalConicalFlux"] if resolved else ["ConicallyShadowedLightFluxModel"])
+    return rows
+
+
+def test_resolved_penumbra_converges_to_orekits_model(helpers, monkeypatch):
+    """DragvalConicalFlux integrates Orekit's shadow, not another model: at 1e-9 m both land on
+    the same trajectory; at 1e-5 m it is much nearer that trajectory than Orekit's model at the
+    same tolerance, whose steps skip the ~9 s penumbra (jvm/DragvalConicalFlux.java)."""
+    days = 4.0
+    truth = _shadow_replay(days, 1e-9, False, monkeypatch)
+    error = {}
+    for resolved, tol in ((True, 1e-9), (True, 1e-5), (False, 1e-5)):
+        rows = _shadow_replay(days, tol, resolved, monkeypatch)
+        error[resolved, tol] = float(np.max(np.linalg.norm(rows[:, 2:5] - truth[:, 2:5], axis=1)))
+    # Measured: 0.008 m; 0.17 m against Orekit's model's 1.04 m.
+    assert error[True, 1e-9] < 0.05
+    assert error[True, 1e-5] < 0.25 * error[False, 1e-5]

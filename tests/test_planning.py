@@ -196,9 +196,18 @@ def test_li_mason_optimal_plans_a_horizon_too_short_for_sbb_but_within_its_own_b
     assert max(abs(e) for e in result.info["final_theta_error_deg"]) < 1e-6
 
 
-def test_a_solver_that_gives_up_is_one_line_naming_the_planner(tmp_path, capsys):
-    # HiGHS fails the MPC's daily LPs at this tolerance (a PlannerError, which was a traceback)
-    doc = _sin_doc(method="sin2017-mpc", options={"eps_theta_deg": 90.0})
+def test_a_solver_that_gives_up_is_one_line_naming_the_planner(tmp_path, capsys, monkeypatch):
+    # A PlannerError was a traceback. HiGHS gave up on the MPC's daily LPs at eps_theta_deg 90
+    # with the scipy of earlier installs and solves them with scipy 1.17.1: which problems a
+    # solver gives up on is its version's business, so here every LP ends in "numerical
+    # difficulties" (HiGHS status 4).
+    from scipy.optimize import OptimizeResult
+
+    import validation.planners.sin2017.lp as lp
+
+    monkeypatch.setattr(lp, "linprog", lambda *a, **k: OptimizeResult(
+        x=None, status=4, success=False, message="Numerical difficulties encountered."))
+    doc = _sin_doc(method="sin2017-mpc")
     path = tmp_path / "mpc.yaml"
     path.write_text(yaml.safe_dump(doc))
     assert main(["validate", str(path)]) == 2

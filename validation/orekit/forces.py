@@ -118,7 +118,7 @@ _ECLIPSE_THRESHOLD_S = 1e-3
 
 
 def srp_force(spacecraft: SpacecraftSpec, env: Environment,
-              occulting_radius_m: float | None = None):
+              occulting_radius_m: float | None = None, integrator=None):
     """Cannonball SRP with a conical (umbra + penumbra) shadow of a spherical Earth (of
     `occulting_radius_m`, default the WGS84 equatorial radius; benchmarks shrink it to switch
     the shadow off and keep the rest).
@@ -128,9 +128,10 @@ def srp_force(spacecraft: SpacecraftSpec, env: Environment,
     this light-flux model, whose eclipse detectors end steps on the same shadow its flux uses,
     is back at the no-eclipse error level. See reports/benchmarks.md, "SRP accuracy floor".
     One instance per satellite: the flux model caches the last Sun position it computed.
+    `integrator`, the satellite's, lets the helper flux resolve the penumbra
+    (helpers.conical_flux).
     """
     from org.orekit.forces.radiation import (
-        ConicallyShadowedLightFluxModel,
         IsotropicRadiationSingleCoefficient,
         RadiationPressureModel,
     )
@@ -141,15 +142,16 @@ def srp_force(spacecraft: SpacecraftSpec, env: Environment,
     settings = EventDetectionSettings(_ECLIPSE_MAX_CHECK_S, _ECLIPSE_THRESHOLD_S, 100)
     radius = (Constants.WGS84_EARTH_EQUATORIAL_RADIUS if occulting_radius_m is None
               else occulting_radius_m)
-    flux = ConicallyShadowedLightFluxModel(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, radius,
-                                           settings)
+    flux = jvm_helpers.conical_flux(_SOLAR_K_REF, Constants.SUN_RADIUS, env.sun, radius, settings,
+                                    integrator)
     return RadiationPressureModel(flux, sensitive)
 
 
 def force_models(spec: ForceModelSpec, spacecraft: SpacecraftSpec, profile: AreaProfile, atmosphere,
                  env: Environment, to_date, end_s=None, extendable_drag: bool = False,
-                 density_scale: float = 1.0) -> list:
-    """All forces for one satellite, in a fixed order (the order changes summation, so bits)."""
+                 density_scale: float = 1.0, integrator=None) -> list:
+    """All forces for one satellite, in a fixed order (the order changes summation, so bits);
+    `integrator` is the satellite's (srp_force)."""
     from org.orekit.forces.gravity import ThirdBodyAttraction
 
     forces = []
@@ -161,7 +163,7 @@ def force_models(spec: ForceModelSpec, spacecraft: SpacecraftSpec, profile: Area
     if spec.moon:
         forces.append(ThirdBodyAttraction(env.moon))
     if spec.srp and spacecraft.srp_area_m2 > 0:
-        forces.append(srp_force(spacecraft, env))
+        forces.append(srp_force(spacecraft, env, integrator=integrator))
     forces = [jvm_helpers.fixed_parameters(f) for f in forces]
     if atmosphere is not None:
         forces.append(drag_force(atmosphere, spacecraft, profile, to_date, end_s, extendable_drag,

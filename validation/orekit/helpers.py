@@ -60,6 +60,23 @@ def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
     return cls(float(min_step_s), float(max_step_s), abs_tol, rel_tol)
 
 
+def conical_flux(k_ref: float, sun_radius_m: float, sun, earth_radius_m: float, settings, integrator):
+    """Orekit's conical shadow (ConicallyShadowedLightFluxModel); with javac and when
+    `integrator` is our DP853, the same model integrated so that the penumbra is resolved: its
+    region latched between located boundaries, the steps capped inside it
+    (jvm/DragvalConicalFlux.java says why; 71 days at 1e-4 m: 1.1 km off a converged
+    trajectory instead of 2.1 km, at 1e-5 m 31 m instead of 603 m, reports/benchmarks.md)."""
+    from org.orekit.forces.radiation import ConicallyShadowedLightFluxModel
+
+    cls, dp853 = _java("DragvalConicalFlux"), _java("DragvalDormandPrince853")
+    args = (float(k_ref), float(sun_radius_m), sun, float(earth_radius_m), settings)
+    if cls is None or not isinstance(integrator, dp853):
+        return ConicallyShadowedLightFluxModel(*args)
+    flux = cls(*args)
+    flux.attach(integrator)
+    return flux
+
+
 def constant_atmosphere(body_frame, rho_kg_m3: float):
     """A density that is the same everywhere, co-rotating with `body_frame`; None without javac."""
     cls = _java("DragvalConstantAtmosphere")

@@ -97,7 +97,8 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     from org.orekit.propagation import SpacecraftState
     from org.orekit.propagation.numerical import NumericalPropagator
 
-    prop = NumericalPropagator(integrator(spec.integrator, orbit))
+    integ = integrator(spec.integrator, orbit)
+    prop = NumericalPropagator(integ)
     prop.setOrbitType(_orbit_type(spec.integrator))
     prop.setPositionAngleType(PositionAngleType.TRUE)
     # Every force here is attitude-independent (isotropic drag and SRP); aligning the attitude
@@ -106,6 +107,6 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     prop.setAttitudeProvider(FrameAlignedProvider(env.inertial))
     prop.setInitialState(SpacecraftState(orbit).withMass(spacecraft.mass_kg))
     for force in force_models(spec, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag,
-                              density_scale):
+                              density_scale, integrator=integ):
         prop.addForceModel(force)
     return prop

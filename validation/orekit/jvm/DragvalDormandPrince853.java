@@ -9,13 +9,18 @@
 // computes the other 3 the first time it is asked for a state, with the same arithmetic in the
 // same order as Hipparchus's `applyInternalButcherWeights`, from the step's own start, size and
 // stages: the same bits (tested), fewer evaluations. The Butcher arrays are Hipparchus's own.
+//
+// It also takes a step cap from DragvalConicalFlux while the satellite is in the penumbra (see
+// there why); with no cap set it is Hipparchus's step-size control unchanged.
 
 import java.util.Arrays;
 
 import org.hipparchus.ode.EquationsMapper;
 import org.hipparchus.ode.ExpandableODE;
+import org.hipparchus.ode.ODEState;
 import org.hipparchus.ode.ODEStateAndDerivative;
 import org.hipparchus.ode.nonstiff.DormandPrince853Integrator;
+import org.hipparchus.ode.nonstiff.StepsizeHelper;
 import org.hipparchus.ode.nonstiff.interpolators.DormandPrince853StateInterpolator;
 
 public class DragvalDormandPrince853 extends DormandPrince853Integrator {
@@ -28,8 +33,100 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
     private static final double[][] A_FULL = FULL.getA();
     private static final double[] C_FULL = FULL.getC();
 
+    /** Hipparchus's step-size control plus the cap; replaces the base class's (private) one. */
+    private CappedSteps steps;
+
     public DragvalDormandPrince853(double minStep, double maxStep, double[] absTol, double[] relTol) {
         super(minStep, maxStep, absTol, relTol);
+        steps = new CappedSteps(minStep, maxStep, absTol, relTol);
+    }
+
+    @Override
+    public void setStepSizeControl(double minStep, double maxStep, double absTol, double relTol) {
+        super.setStepSizeControl(minStep, maxStep, absTol, relTol);
+        steps = new CappedSteps(minStep, maxStep, new double[] {absTol}, new double[] {relTol}, true);
+    }
+
+    @Override
+    public void setStepSizeControl(double minStep, double maxStep, double[] absTol, double[] relTol) {
+        super.setStepSizeControl(minStep, maxStep, absTol, relTol);
+        steps = new CappedSteps(minStep, maxStep, absTol, relTol);
+    }
+
+    @Override
+    protected StepsizeHelper getStepSizeHelper() {
+        return steps == null ? super.getStepSizeHelper() : steps;  // null only inside super()
+    }
+
+    @Override
+    protected void sanityChecks(ODEState initialState, double t) {
+        super.sanityChecks(initialState, t);
+        steps.mainSetDimension(initialState.getPrimaryStateDimension());
+    }
+
+    /** From the next step on, no step longer than `maxStep` (s) until {@link #releaseSteps}. */
+    public void capSteps(double maxStep) {
+        steps.cap(maxStep);
+    }
+
+    /** Ends the cap; the next step is at least as long as the one proposed when it began. */
+    public void releaseSteps() {
+        steps.release();
+    }
+
+    /** Hipparchus's StepsizeHelper with an optional cap on the steps it lets through. */
+    private static final class CappedSteps extends StepsizeHelper {
+        private double cap;       // 0: none
+        private double proposed;  // the first step proposed under the cap (its magnitude)
+        private double restore;   // > 0: the next step is at least this long
+        private boolean first;
+
+        CappedSteps(double minStep, double maxStep, double[] absTol, double[] relTol) {
+            super(minStep, maxStep, absTol, relTol);
+        }
+
+        CappedSteps(double minStep, double maxStep, double[] absTol, double[] relTol, boolean scalar) {
+            super(minStep, maxStep, absTol[0], relTol[0]);
+        }
+
+        void mainSetDimension(int n) {
+            setMainSetDimension(n);
+        }
+
+        void cap(double maxStep) {
+            cap = maxStep;
+            first = true;
+            restore = 0;
+        }
+
+        void release() {
+            if (cap > 0) {
+                restore = proposed;
+            }
+            cap = 0;
+        }
+
+        @Override
+        public double filterStep(double h, boolean forward, boolean acceptSmall) {
+            if (restore > 0) {
+                // After the penumbra, resume the step the smooth arc before it had earned
+                // rather than growing back from the capped one (each growth is a step).
+                if (Math.abs(h) < restore) {
+                    h = forward ? restore : -restore;
+                }
+                restore = 0;
+            }
+            if (cap > 0) {
+                if (first) {
+                    proposed = Math.abs(h);
+                    first = false;
+                }
+                if (Math.abs(h) > cap) {
+                    h = forward ? cap : -cap;
+                }
+            }
+            return super.filterStep(h, forward, acceptSmall);
+        }
     }
 
     @Override

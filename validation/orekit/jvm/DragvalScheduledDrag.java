@@ -8,6 +8,14 @@
 // ordinary DragForce, the span for a date is found by binary search, and the switch dates end
 // integrator steps through the same date detector Orekit builds for its own force models.
 // A span holds from its start date (inclusive) to the next one, as in TimeSpanDragForce.
+//
+// The span is latched: the one in force at the propagation's start, changed only by the switch
+// detector's handler. A step that straddles a switch is integrated with the old drag throughout
+// and the detector then ends it at the switch, so the state there is interpolated from a smooth
+// solution. Choosing the span by date instead (TimeSpanDragForce) evaluates the stages past
+// the switch with the new drag, and the state the event interpolates carries the jump: at 1e-4 m
+// after 71 days ~1 km of the error (reports/benchmarks.md, "The drag switches"). The field
+// version (no events, no latch) keeps choosing by date.
 
 import java.util.Collections;
 import java.util.List;
@@ -18,6 +26,7 @@ import org.hipparchus.Field;
 import org.hipparchus.geometry.euclidean.threed.FieldVector3D;
 import org.hipparchus.geometry.euclidean.threed.Vector3D;
 import org.hipparchus.util.MathArrays;
+import org.hipparchus.ode.events.Action;
 import org.orekit.forces.ForceModel;
 import org.orekit.forces.drag.DragForce;
 import org.orekit.forces.drag.DragSensitive;
@@ -26,6 +35,7 @@ import org.orekit.propagation.FieldSpacecraftState;
 import org.orekit.propagation.SpacecraftState;
 import org.orekit.propagation.events.EventDetector;
 import org.orekit.propagation.events.FieldEventDetector;
+import org.orekit.propagation.events.handlers.EventHandler;
 import org.orekit.time.AbsoluteDate;
 import org.orekit.utils.ParameterDriver;
 
@@ -34,6 +44,9 @@ public final class DragvalScheduledDrag implements ForceModel {
     private final AbsoluteDate[] starts;
     private final DragForce[] spans;
     private final double[][] parameters;
+    /** The span in force, -1 before the first evaluation of a propagation. */
+    private int current = -1;
+    private boolean forward = true;
 
     /** `spacecraft[0]` holds before `starts[0]`, `spacecraft[k + 1]` from `starts[k]` on. */
     public DragvalScheduledDrag(Atmosphere atmosphere, DragSensitive[] spacecraft, AbsoluteDate[] starts) {
@@ -69,10 +82,32 @@ public final class DragvalScheduledDrag implements ForceModel {
         return lo;
     }
 
+    /** The span holding just after (forward) or just before (backward) the switch nearest to
+     * `date`: the handler's date is within the detector's threshold of it, on either side. */
+    private int after(AbsoluteDate date, boolean forward) {
+        final int k = span(date);
+        final int nearest = (k == 0 || (k < starts.length
+                                        && starts[k].durationFrom(date) < date.durationFrom(starts[k - 1]))) ? k : k - 1;
+        return forward ? nearest + 1 : nearest;
+    }
+
+    @Override
+    public void init(SpacecraftState initialState, AbsoluteDate target) {
+        ForceModel.super.init(initialState, target);
+        final AbsoluteDate t0 = initialState.getDate();
+        final int k = span(t0);
+        forward = !target.isBefore(t0);
+        // backward from a switch date, the span before it holds
+        current = (!forward && k > 0 && starts[k - 1].isEqualTo(t0)) ? k - 1 : k;
+    }
+
     @Override
     public Vector3D acceleration(SpacecraftState s, double[] ignored) {
-        final int k = span(s.getDate());
-        return spans[k].acceleration(s, parameters[k]);
+        if (current < 0) {  // evaluated outside a propagation
+            final int k = span(s.getDate());
+            return spans[k].acceleration(s, parameters[k]);
+        }
+        return spans[current].acceleration(s, parameters[current]);
     }
 
     @Override
@@ -99,7 +134,22 @@ public final class DragvalScheduledDrag implements ForceModel {
     @Override
     public Stream<EventDetector> getEventDetectors() {
         final Stream<EventDetector> own = spans[0].getEventDetectors();
-        return starts.length == 0 ? own : Stream.concat(own, Stream.of(getDateDetector(starts)));
+        if (starts.length == 0) {
+            return own;
+        }
+        final EventHandler latch = new EventHandler() {
+            @Override
+            public Action eventOccurred(SpacecraftState state, EventDetector detector, boolean increasing) {
+                current = after(state.getDate(), forward);
+                return Action.RESET_DERIVATIVES;
+            }
+
+            @Override
+            public void finish(SpacecraftState finalState, EventDetector detector) {
+                current = -1;
+            }
+        };
+        return Stream.concat(own, Stream.of(getDateDetector(starts).withHandler(latch)));
     }
 
     @Override
