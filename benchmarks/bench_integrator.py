@@ -23,6 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from validation.config.scenario import parse_scenario  # noqa: E402
 from validation.config.schedule import resolve_profiles  # noqa: E402
+from validation.config.timeutil import to_absolute_date  # noqa: E402
 from validation.orekit import (
     propagation,  # noqa: E402
     runtime,  # noqa: E402
@@ -93,7 +94,10 @@ def propagate(sc, env, factory=None):
             pass
 
     (profile,) = resolve_profiles(sc, ROOT)
-    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth)
+    # as a run builds it (replay._case_atmosphere): the tabulated Sun, the weather table
+    start = to_absolute_date(sc.epoch_utc)
+    span = (start, start.shiftedBy(sc.duration_days * 86400.0), env.utc)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun, span=span)
     count = Count()
     built = []
     make = factory or make_integrator

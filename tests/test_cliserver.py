@@ -67,10 +67,18 @@ def _manifest(folder: Path) -> dict:
     return json.loads((folder / "manifest.json").read_text())
 
 
+def _as_a_background_job():
+    """`preexec_fn`: SIGINT ignored, as a shell without job control starts `cmd &` (and so
+    `nohup dragval server start &`, or a suite run that way); the server inherits it."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 @pytest.fixture
 def server(tmp_path):
     env = _env(tmp_path)
-    started = _dragval(["server", "start", "--no-warm-up", "--idle-minutes", "3"], env, tmp_path)
+    # started as a background job: a client's ^C must still reach its served command
+    started = _dragval(["server", "start", "--no-warm-up", "--idle-minutes", "3"], env, tmp_path,
+                       preexec_fn=_as_a_background_job)
     assert started.returncode == 0, started.stderr
     yield env
     _dragval(["server", "stop"], env, tmp_path)

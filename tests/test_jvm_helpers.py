@@ -348,6 +348,44 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers, monkeypatch):
     assert moved.max() < 1e-4
 
 
+def _nrlmsise_day(tolerance_m: float, schedule: dict, plain=(), days: float = 1.0) -> np.ndarray:
+    """Satellite 0's rows over `days` of NRLMSISE-00, the atmosphere built as a run builds it
+    (tabulated Sun and weather); `plain` names helpers (attributes of validation.orekit.helpers)
+    that give way to Orekit's own integration, e.g. "scheduled_drag"."""
+    from conftest import BASE_SCENARIO
+
+    from validation.config.schedule import resolve_profiles
+    from validation.config.timeutil import to_absolute_date
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
+
+    truth = {"density": {"mode": "variable", "model": "nrlmsise00"},
+             "integrator": {"position_tolerance_m": tolerance_m, "min_step_s": 1e-6}}
+    sc = parse_scenario(dict(BASE_SCENARIO, duration_days=days, truth=truth, schedule=schedule))
+    profile = resolve_profiles(sc, Path("."))[0]
+    env = environment()
+    start = to_absolute_date(sc.epoch_utc)
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun,
+                           span=(start, start.shiftedBy(days * 86400.0), env.utc))
+    kept = {name: getattr(jvm_helpers, name) for name in plain}
+    for name in plain:
+        setattr(jvm_helpers, name, lambda *args: None)
+    try:
+        return propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
+    finally:
+        for name, value in kept.items():
+            setattr(jvm_helpers, name, value)
+
+
+def _apart(a: np.ndarray, b: np.ndarray) -> float:
+    from validation.orekit.sampling import COLUMNS
+
+    xyz = [list(COLUMNS).index(c) for c in ("x_m", "y_m", "z_m")]
+    return float(np.linalg.norm(a[:, xyz] - b[:, xyz], axis=1).max())
+
+
 def test_scheduled_drag_latches_spans_closer_to_convergence_than_time_span_drag(helpers):
     """DragvalScheduledDrag against Orekit's TimeSpanDragForce on a schedule with 24 switches
     (one at the run's end, which both leave out), NRLMSISE-00, one day. Tight, both give one
@@ -355,49 +393,19 @@ def test_scheduled_drag_latches_spans_closer_to_convergence_than_time_span_drag(
     switch is integrated with the drag in force at its start (TimeSpanDragForce evaluates the
     stages past the switch with the new drag, and the state interpolated at the switch carries
     the jump)."""
-    from conftest import BASE_SCENARIO
-
-    from validation.config.schedule import resolve_profiles
-    from validation.orekit import helpers as jvm_helpers
-    from validation.orekit.atmosphere import build_atmosphere
-    from validation.orekit.forces import environment
     from validation.orekit.sampling import COLUMNS
-    from validation.runs.replay import propagate_satellite
 
     intervals = [{"satellite": 0, "start_utc": f"2014-02-11T{h:02d}:00:00Z", "end_utc": f"2014-02-11T{h + 1:02d}:00:00Z"}
                  for h in range(0, 24, 2)]
-    env = environment()
-
-    def run(tolerance_m: float, ours: bool = True, schedule=None):
-        truth = {"density": {"mode": "variable", "model": "nrlmsise00"},
-                 "integrator": {"position_tolerance_m": tolerance_m, "min_step_s": 1e-6}}
-        doc = dict(BASE_SCENARIO, duration_days=1, truth=truth,
-                   schedule=schedule or {"kind": "intervals", "intervals": intervals})
-        sc = parse_scenario(doc)
-        profile = resolve_profiles(sc, Path("."))[0]
-        if schedule is None:
-            assert len(profile.switch_s) == 24
-        atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
-        real = jvm_helpers.scheduled_drag
-        if not ours:
-            jvm_helpers.scheduled_drag = lambda *args: None
-        try:
-            return propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
-        finally:
-            jvm_helpers.scheduled_drag = real
-
-    xyz = [list(COLUMNS).index(c) for c in ("x_m", "y_m", "z_m")]
-
-    def apart(a, b):
-        return float(np.linalg.norm(a[:, xyz] - b[:, xyz], axis=1).max())
-
+    switching = {"kind": "intervals", "intervals": intervals}
     # measured: the two tight runs 1.2 mm apart; at 1e-4 m ours 0.030 m, Orekit's 10.6 m off
-    truth = run(1e-8)
-    assert apart(truth, run(1e-8, ours=False)) < 5e-3
-    fast, plain = run(1e-4), run(1e-4, ours=False)
-    assert apart(fast, truth) < 0.01 * apart(plain, truth)
+    truth = _nrlmsise_day(1e-8, switching)
+    assert _apart(truth, _nrlmsise_day(1e-8, switching, plain=["scheduled_drag"])) < 5e-3
+    fast = _nrlmsise_day(1e-4, switching)
+    plain = _nrlmsise_day(1e-4, switching, plain=["scheduled_drag"])
+    assert _apart(fast, truth) < 0.01 * _apart(plain, truth)
     # the schedule shows in the result: satellite 0 decays faster than with no switching at all
-    quiet = run(1e-4, schedule={"kind": "nominal"})
+    quiet = _nrlmsise_day(1e-4, {"kind": "nominal"})
     sma = list(COLUMNS).index("sma_m")
     assert fast[-1, sma] < quiet[-1, sma] - 1.0
 

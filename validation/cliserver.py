@@ -414,6 +414,10 @@ def _serve(args, command, terminated) -> int:
         raise terminated()
 
     signal.signal(signal.SIGTERM, on_sigterm)
+    # A server started from a background job (`nohup ... &`, a script) inherits SIGINT ignored,
+    # and interrupt_main, by which a client's ^C reaches its command, does nothing for an
+    # ignored signal: the command ran on to its end.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     server.bind()
     try:
         server.serve(warm=not args.no_warm_up)

@@ -36,11 +36,13 @@ DRAGVAL_SETTINGS = {
     # Cartesian DP853 at 1e-8 m with 15 s steps: converged to ~0.2 m (reports/crosscheck.md)
     "tight": {"type": "dormand_prince_853", "orbit_type": "cartesian",
               "position_tolerance_m": 1e-8, "min_step_s": 0.001, "max_step_s": 15},
-    # Cartesian 1e-7 m, 30 s: 0.1 m from the plain-Orekit reference (crosscheck.md); equinoctial
-    # elements stall at ~4 m whatever the tolerance (the eclipse boundaries, crosscheck.md)
-    "best": {"type": "dormand_prince_853", "orbit_type": "cartesian",
-             "position_tolerance_m": 1e-7, "min_step_s": 0.001, "max_step_s": 30},
-    # dragval's default: DP853 on equinoctial elements, 1e-4 m (3.3 m and 9.6 m)
+    # DP853 on equinoctial elements, 2e-6 m (~1 m after 10 days in NRLMSISE-00, 0.2 m in
+    # constant density): with the helpers' resolved penumbra (reports/benchmarks.md, "The
+    # shadow's and the switches' numerics"), where Orekit's integration of the shadow stalled at
+    # ~4 m on equinoctial elements and needed Cartesian 1e-7 m
+    "best": {"type": "dormand_prince_853", "orbit_type": "equinoctial",
+             "position_tolerance_m": 2e-6, "min_step_s": 0.001, "max_step_s": 3000},
+    # dragval's default: DP853 on equinoctial elements, 1e-4 m
     "fast": {"type": "dormand_prince_853", "orbit_type": "equinoctial",
              "position_tolerance_m": 1e-4, "min_step_s": 0.001, "max_step_s": 3000},
 }

@@ -627,29 +627,20 @@ Density = Annotated[Union[ConstantDensity, VariableDensity, ExponentialDensity,
 class Integrator(_Strict):
     """Defaults were chosen on the speed/accuracy frontier (see reports/benchmarks.md).
 
-    The default (DormandPrince853, equinoctial, 1e-4 m) is the cheapest measured setting that
-    keeps a *pair's separation* within 0.01 deg after 71 days (benchmarks/bench_replay.py
-    --part accuracy), what the baselines score. One satellite's *own* along-track error after
-    71 days against a tight reference is larger: 0.0187 deg (constant density) and 0.0129 deg
-    (NRLMSISE-00) for the default (reports/benchmarks/frontier71.md). The accuracy-matched
-    setting for that target, measured in both density modes, is::
-
-        integrator: {type: dormand_prince_54, position_tolerance_m: 1.0e-5}
-
-    0.00083 deg (constant) / 0.0018 deg (NRLMSISE-00), margins 12 and 5.5, for 15 % more force
-    evaluations than the default. The cheapest that meets it is DormandPrince853 at 3e-5 m
-    (0.0074 / 0.0058 deg, +9 % evaluations), with thin margins for an error that is not
-    monotonic in the tolerance; DormandPrince54 at 1e-4 m meets it only with NRLMSISE-00
-    (0.0091 deg, 22 % fewer evaluations than the default; 0.0116 deg in constant density).
-    The default stays: changing it would move every cached result and nightly baseline."""
+    The default (DormandPrince853, equinoctial, 1e-4 m) keeps one satellite's own along-track
+    error after 71 days within 0.00070 deg (constant density) and 0.0010 deg (NRLMSISE-00)
+    of a converged reference, margins of 14 and 10 on 0.01 deg, with the Java helpers'
+    resolved penumbra and latched drag spans (reports/benchmarks/frontier71.md; before them it
+    missed the target). Cheaper settings meet it with thin margins (DormandPrince54 1e-4 m,
+    24 % fewer evaluations, 0.0059 deg; DormandPrince853 3e-4 m), for an error that is not
+    monotonic in the tolerance; 1e-3 m misses."""
 
     type: Literal["dormand_prince_853", "dormand_prince_54", "higham_hall_54", "adams_moulton",
                   "gragg_bulirsch_stoer"] = Field(
         "dormand_prince_853",
         description="Hipparchus integrator: adaptive Runge-Kutta 8(5,3); adaptive Runge-Kutta "
-                    "5(4) of Dormand-Prince (dormand_prince_54: at 1e-5 m the setting that meets "
-                    "0.01 deg of one satellite's own along-track error after 71 days in both "
-                    "density modes, reports/benchmarks/frontier71.md) or of Higham-Hall; adaptive "
+                    "5(4) of Dormand-Prince (dormand_prince_54; without the helpers' resolved "
+                    "penumbra, reports/benchmarks/frontier71.md) or of Higham-Hall; adaptive "
                     "Adams-Moulton multistep (restarts with a DormandPrince853 starter after every "
                     "event); or Gragg-Bulirsch-Stoer extrapolation")
     adams_steps: int = Field(5, ge=2, le=7, description="adams_moulton: steps kept (order = steps + 1); "
