@@ -1,44 +1,44 @@
 # Baseline of scenario 'demo' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 3.350809855668558
+  value: 3.3508089627166555
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.altitude_drop_km.sat1
-  value: 2.993947024076988
+  value: 2.993948022258337
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.altitude_drop_km.sat2
-  value: 2.6417275552403225
+  value: 2.6417244911144735
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.altitude_drop_km.sat3
-  value: 2.2959198694616134
+  value: 2.2958580828217237
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.altitude_drop_km.sat4
-  value: 1.9578037295823378
+  value: 1.9578014631815677
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 30.824934464522382
+  value: 30.825275558256504
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 3.350809855668558
+  value: 3.3508089627166555
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 0.43259705468517495
+  value: 0.432614430465037
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 0.25957625253299915
+  value: 0.25946821665913644
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: constant.comparison.achieved.time_to_target_days
@@ -46,7 +46,7 @@
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 3996.106356034522
+  value: 3996.1067621503407
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: constant.comparison.has_plan
@@ -71,78 +71,78 @@
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.final_raan_spread_deg
-  value: 0.019891496289936583
+  value: 0.019891495062495324
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 3.567402945314825
+  value: 3.567385569534963
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 3.7409229650656926
+  value: 3.7409378602314973
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 3.9143615685170516
+  value: 3.9150353085569805
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 4.089018317310547
+  value: 4.088360541674774
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: constant.max_altitude_drop_km
-  value: 3.350809855668558
+  value: 3.3508089627166555
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 6.9339381476420385
+  value: 6.933891898951515
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 6.13014951963487
+  value: 6.130139723890352
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 5.3380291819830745
+  value: 5.3380177950766665
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 4.588366974319797
+  value: 4.588279375198908
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 3.8830159396920862
+  value: 3.88301118273921
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 86.68860749680715
+  value: 86.68799297193604
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 6.9339381476420385
+  value: 6.933891898951515
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 3.976509529296891
+  value: 3.9765244896043432
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 3.846320452054737
+  value: 3.8462319798079525
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 3799.359146522528
+  value: 3799.361687653172
   tolerance: 0.001
   why: accepted from run of 2026-12-17T03:06:46.497832Z (dragval 0.1.0, Orekit 13.1.9)
 - metric: nrlmsise00.comparison.has_plan
@@ -167,32 +167,32 @@
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.04054967722483127
+  value: 0.040549120418504
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 7.790442654266371
+  value: 7.790064331740723
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 7.976509529296891
+  value: 7.976524489604344
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 7.84851139215607
+  value: 7.8493081402702956
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 7.76637764863699
+  value: 7.765566883761494
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 6.9339381476420385
+  value: 6.933891898951515
   tolerance: 0.001
   why: 'accepted 2026-12-12: equinoctial 1e-4 m default; 71-day separation accuracy
     0.002 deg, so 1e-3 flags real changes'

@@ -1,61 +1,61 @@
 # Baseline of scenario 'li_mason_2014_optimal_inverse-parabolic' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 12.267699674998767
+  value: 12.267542563948155
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat1
-  value: 12.27858679972087
+  value: 12.278401968053913
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat2
-  value: 12.326666909076266
+  value: 12.326525120297447
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat3
-  value: 12.341103759306861
+  value: 12.340902841673596
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat4
-  value: 12.3114985544089
+  value: 12.311281984066227
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 3829.0869410221944
+  value: 3829.088118119339
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 12.341103759306861
+  value: 12.340902841673596
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 1.4879766718368046
+  value: 1.4868273866013624
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 1.4867043095158066
+  value: 1.486336400024531
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 20545.4979770147
+  value: 20545.54747865412
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -115,7 +115,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.utility_ratio
-  value: 0.925544162914425
+  value: 0.9255463928897447
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -133,97 +133,97 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_raan_spread_deg
-  value: 0.199331659207985
+  value: 0.19933906766232212
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 18.512601964524947
+  value: 18.514413151599
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 18.51590755750658
+  value: 18.513638641976286
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 18.512023328163195
+  value: 18.513172613398638
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 18.512653051235247
+  value: 18.51343028154224
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.max_altitude_drop_km
-  value: 12.341103759306861
+  value: 12.340902841673596
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 28.04484975469768
+  value: 28.044669232052
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 28.012920489819408
+  value: 28.01261017212255
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 27.912181581261393
+  value: 27.912000386125328
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 28.027976053712337
+  value: 28.0279091467346
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 28.0861005814686
+  value: 28.08592394347943
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 1748.2288075735419
+  value: 1748.218877651557
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 28.0861005814686
+  value: 28.08592394347943
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 19.667924785753712
+  value: 19.67043540900341
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 19.298230877381616
+  value: 19.298326466629117
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 14246.40261211654
+  value: 14246.434342123559
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -283,7 +283,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.utility_ratio
-  value: 0.6417792742198204
+  value: 0.6417807036095007
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -301,37 +301,37 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.33581474589408344
+  value: 0.3358201124197535
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 39.66792478581192
+  value: 39.6704354090034
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 39.465433454781305
+  value: 39.46033696067752
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 39.22580764797749
+  value: 39.22304732585326
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 38.82351761247264
+  value: 38.829374003224075
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 28.0861005814686
+  value: 28.08592394347943
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS

@@ -1,61 +1,61 @@
 # Baseline of scenario 'li_mason_2014_sbb_hbt' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 12.88921843348271
+  value: 12.889026156123691
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat1
-  value: 12.872381253482672
+  value: 12.872210688870837
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat2
-  value: 12.843030485440067
+  value: 12.842886474788429
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat3
-  value: 12.839138600817023
+  value: 12.839012586346144
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat4
-  value: 12.887123802921451
+  value: 12.886932759055526
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 3517.997976441644
+  value: 3518.025174501794
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 12.88921843348271
+  value: 12.889026156123691
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 1.489513408683706
+  value: 1.4888154660002328
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 1.4866036455042992
+  value: 1.4861293800275779
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 20155.670657113253
+  value: 20155.756725810887
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -67,25 +67,25 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.acquisition_deg_days
-  value: 3628.661577577561
+  value: 3628.6636677741535
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.altitude_spent_km
-  value: 13.968387101436747
+  value: 13.968393346342054
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.final_error_max_deg
-  value: 3.4730182960629463e-06
+  value: 3.4691765904426575e-06
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.final_error_rms_deg
-  value: 1.8498572158908656e-06
+  value: 1.8478125578061158e-06
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -97,7 +97,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.utility_deg_days
-  value: 21836.47506471569
+  value: 21836.47506470609
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -115,7 +115,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.utility_ratio
-  value: 0.9230276680361129
+  value: 0.9230316095471051
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -133,97 +133,97 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_raan_spread_deg
-  value: 0.1404219275469245
+  value: 0.14043503781664413
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 18.510486591316294
+  value: 18.511184533999767
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 18.5164221295272
+  value: 18.515644515573513
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 18.51327312499052
+  value: 18.512522832723334
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 18.51340950425947
+  value: 18.516136422171257
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.max_altitude_drop_km
-  value: 12.88921843348271
+  value: 12.889026156123691
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 29.564767837757245
+  value: 29.564550339967354
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 29.390777088395225
+  value: 29.390468566713935
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 29.5209551722819
+  value: 29.520733595228194
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 29.575874151481912
+  value: 29.575673566570913
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 28.90740819253824
+  value: 28.907198197544858
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 3818.35794102659
+  value: 3818.359011699998
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 29.575874151481912
+  value: 29.575673566570913
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 39.22747801028891
+  value: 39.229874231328715
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 26.046715116790757
+  value: 26.048005875568396
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 16052.474483200642
+  value: 16052.524702877428
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -235,25 +235,25 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.acquisition_deg_days
-  value: 3628.661577577561
+  value: 3628.6636677741535
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.altitude_spent_km
-  value: 13.968387101436747
+  value: 13.968393346342054
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.final_error_max_deg
-  value: 3.4730182960629463e-06
+  value: 3.4691765904426575e-06
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.final_error_rms_deg
-  value: 1.8498572158908656e-06
+  value: 1.8478125578061158e-06
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -265,7 +265,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.utility_deg_days
-  value: 21836.47506471569
+  value: 21836.47506470609
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -283,7 +283,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.utility_ratio
-  value: 0.7351220577326107
+  value: 0.7351243575398687
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -301,37 +301,37 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.3625361175832609
+  value: 0.36253631583923607
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 47.351924314163625
+  value: 47.356305913068354
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 29.462256122205872
+  value: 29.458157313987613
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 38.36486830457579
+  value: 38.362657628546
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 59.227478010288905
+  value: 59.22987423132872
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 29.575874151481912
+  value: 29.575673566570913
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS

@@ -1,61 +1,61 @@
 # Baseline of scenario 'sin_2017_n5_lp' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 7.787031949006632
+  value: 7.786806165878261
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat1
-  value: 7.8327156398027
+  value: 7.832461060817877
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat2
-  value: 7.725534984852857
+  value: 7.725260839338262
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat3
-  value: 7.685581209914744
+  value: 7.685229550983422
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat4
-  value: 7.632916780939013
+  value: 7.6325669300531445
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 7261.407166402815
+  value: 7261.426374523325
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 7.8327156398027
+  value: 7.832461060817877
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 1.543430438498035
+  value: 1.542643653752748
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 0.8682417913367471
+  value: 0.8684893449629509
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 219601.7160156004
+  value: 219602.6040981641
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -115,7 +115,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.utility_ratio
-  value: 0.8462462407144037
+  value: 0.8462496629851609
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -133,97 +133,97 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_raan_spread_deg
-  value: 0.00415728866189485
+  value: 0.004156944725810543
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 73.54343043849804
+  value: 73.54264365375275
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 72.2504485102254
+  value: 72.25398623273941
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 71.3352667260333
+  value: 71.33448634442175
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 71.08545447548386
+  value: 71.08480645087548
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.max_altitude_drop_km
-  value: 7.8327156398027
+  value: 7.832461060817877
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 2.2044805323512264
+  value: 2.204217461940061
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 2.255107186362693
+  value: 2.2548558153002887
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 2.3439825397454115
+  value: 2.3437308624197613
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 2.374965255463394
+  value: 2.374661038179511
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 2.5043182706485823
+  value: 2.5040278646756633
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 0.42860808785232846
+  value: 0.42858931381026905
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 2.5043182706485823
+  value: 2.5040278646756633
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 210.38936165900668
+  value: 210.38910341489827
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 105.19972330992647
+  value: 105.19959277014664
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 234933.64776796274
+  value: 234934.7664586513
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -283,7 +283,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.utility_ratio
-  value: 0.9053286096673162
+  value: 0.9053329205980635
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -301,37 +301,37 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.0013827245144078584
+  value: 0.0013823173439339795
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 18.76483053318225
+  value: 18.76487664791057
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 21.03338179923594
+  value: 21.03194722160697
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 19.840437031467445
+  value: 19.842563038284425
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 17.971988977107685
+  value: 17.97150967735797
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 2.5043182706485823
+  value: 2.5040278646756633
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS

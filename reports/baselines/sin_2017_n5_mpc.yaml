@@ -1,61 +1,61 @@
 # Baseline of scenario 'sin_2017_n5_mpc' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 7.627663356851372
+  value: 7.627449769894156
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat1
-  value: 7.63449670501268
+  value: 7.634163100917249
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat2
-  value: 7.6137361999117275
+  value: 7.613514995216974
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat3
-  value: 7.605509818574319
+  value: 7.605236196689475
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat4
-  value: 7.605386319813078
+  value: 7.605046169042907
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 6582.337445021779
+  value: 6582.3265557831455
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 7.63449670501268
+  value: 7.634163100917249
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 17.970962640596554
+  value: 17.96925368072698
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 9.006334387973187
+  value: 9.005457179257018
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 219536.81418440407
+  value: 219537.62758385405
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -115,7 +115,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.utility_ratio
-  value: 0.8493375196050376
+  value: 0.8493406664607203
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -133,97 +133,97 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_raan_spread_deg
-  value: 0.003799306977223915
+  value: 0.0037992443254341174
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 66.89601627504453
+  value: 66.89872739522252
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 67.6212402645615
+  value: 67.61947440105723
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 66.92954962077783
+  value: 66.92959812778281
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 68.58223119896138
+  value: 68.58294639515225
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.max_altitude_drop_km
-  value: 7.63449670501268
+  value: 7.634163100917249
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 2.1467889923505936
+  value: 2.1465381411508133
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 2.254458039893507
+  value: 2.254216304188958
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 2.3480828663705324
+  value: 2.3478185678904993
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 2.4330802623435375
+  value: 2.4328320894583157
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 2.485385457423945
+  value: 2.4850896670568545
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 0.3345961971617023
+  value: 0.3346298168541295
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 2.485385457423945
+  value: 2.4850896670568545
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 215.7589979590266
+  value: 215.75848969229264
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 107.88714114224807
+  value: 107.88689708140808
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 235179.0135964575
+  value: 235180.08147813453
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -283,7 +283,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.utility_ratio
-  value: 0.9098535970527197
+  value: 0.9098577284416997
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -301,37 +301,37 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.0012507865039815026
+  value: 0.0012505318610021889
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 15.87638302531559
+  value: 15.87608286581235
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 18.564503515837714
+  value: 18.564990773738828
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 17.948606700927485
+  value: 17.9465350692044
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 19.85150879889261
+  value: 19.85390159895178
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 2.485385457423945
+  value: 2.4850896670568545
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS

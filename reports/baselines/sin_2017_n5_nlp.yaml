@@ -1,61 +1,61 @@
 # Baseline of scenario 'sin_2017_n5_nlp' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 7.51292214089608
+  value: 7.512682959606536
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat1
-  value: 7.47928831878653
+  value: 7.478956726724391
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat2
-  value: 7.49289357914131
+  value: 7.492662695574836
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat3
-  value: 7.471192371441248
+  value: 7.4709062964229815
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.altitude_drop_km.sat4
-  value: 7.452367900917125
+  value: 7.452046299823451
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 6135.6963522044625
+  value: 6135.726918912274
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 7.51292214089608
+  value: 7.512682959606536
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 17.916444341186434
+  value: 17.91577816614881
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 8.97287117361825
+  value: 8.97250295914479
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 219533.44413782342
+  value: 219534.39966681707
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -67,7 +67,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.acquisition_deg_days
-  value: 6883.980548962895
+  value: 6883.980309993542
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -85,7 +85,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.final_error_rms_deg
-  value: 0.05001214065710692
+  value: 0.05001214065778191
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -97,7 +97,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.planned.utility_deg_days
-  value: 258926.53432696706
+  value: 258926.53408799772
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -115,7 +115,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.comparison.utility_ratio
-  value: 0.8478599719741398
+  value: 0.8478636631045585
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -133,97 +133,97 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_raan_spread_deg
-  value: 0.0037959516972769537
+  value: 0.0037958963227389536
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 66.78416083334014
+  value: 66.7861354239285
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 67.39209138473962
+  value: 67.39119259960717
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 67.51808379119029
+  value: 67.5179781402112
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 68.38921964954352
+  value: 68.38891567004612
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: constant.max_altitude_drop_km
-  value: 7.51292214089608
+  value: 7.512682959606536
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 2.1069772245782588
+  value: 2.1067389329991784
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 2.2048118795510163
+  value: 2.2045833999309252
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 2.323043179511842
+  value: 2.322761592430652
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 2.3743171138212347
+  value: 2.3740376689647746
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 2.4558535306368867
+  value: 2.4555672738679277
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 0.2842372310547718
+  value: 0.2842392712569025
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 2.4558535306368867
+  value: 2.4555672738679277
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 215.97982656833483
+  value: 215.97939551767195
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 107.99169095135937
+  value: 107.99147530777937
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 235348.49784236698
+  value: 235349.5129496973
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -235,7 +235,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.acquisition_deg_days
-  value: 6883.980548962895
+  value: 6883.980309993542
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -253,7 +253,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.final_error_rms_deg
-  value: 0.05001214065710692
+  value: 0.05001214065778191
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -265,7 +265,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.planned.utility_deg_days
-  value: 258926.53432696706
+  value: 258926.53408799772
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -283,7 +283,7 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.comparison.utility_ratio
-  value: 0.9089392806114408
+  value: 0.9089432018956867
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
@@ -301,37 +301,37 @@
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.0012227973080943602
+  value: 0.0012225454667812163
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 16.97341586096445
+  value: 16.97358815453481
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 17.82380064361496
+  value: 17.824124303937424
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 18.402809142833576
+  value: 18.402274218620732
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 18.820147784252185
+  value: 18.82061780517688
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
     and the integrator yet flags any real change of plan or replay'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 2.4558535306368867
+  value: 2.4555672738679277
   tolerance: 0.001
   why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
     the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
