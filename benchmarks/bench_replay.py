@@ -278,7 +278,8 @@ def eop(quick: bool) -> dict:
     return out
 
 
-REFERENCE = {"orbit_type": "equinoctial", "position_tolerance_m": 1e-9, "max_step_s": 3000.0}  # bench_integrator
+REFERENCE = {"orbit_type": "equinoctial", "position_tolerance_m": 1e-9, "max_step_s": 3000.0,
+             "min_step_s": 1e-6}  # bench_integrator.REFERENCE (its steps near events go below 1 ms)
 
 
 def accuracy(quick: bool, candidate: dict | None = None) -> dict:
