@@ -297,7 +297,9 @@ def test_the_terminal_bar_shows_no_eta_until_warm_up():
 # --- the real commands: progress off a terminal, Ctrl-C ------------------------------------
 
 def test_dragval_run_prints_progress_lines_off_a_terminal(tmp_path):
-    scenario = _scenario(tmp_path / "p.yaml", name="p", duration_days=4, sample_step_s=600)
+    # long enough for the progress poller (every 0.5 s) to see the run between its start and
+    # its end on a fast idle machine: 4 days (8 sat-days) once ran in under a second
+    scenario = _scenario(tmp_path / "p.yaml", name="p", duration_days=30, sample_step_s=600)
     proc = subprocess.run([sys.executable, "-m", "validation", "run", str(scenario), "--out",
                            str(tmp_path / "p")], capture_output=True, text=True, cwd=tmp_path,
                           env=_env(**{progress_mod.EVERY_ENV: "0.2"}), timeout=300)
@@ -306,7 +308,7 @@ def test_dragval_run_prints_progress_lines_off_a_terminal(tmp_path):
     parsed = [LINE.match(ln) for ln in lines]
     assert len(lines) >= 2 and all(parsed), proc.stderr
     assert parsed[-1]["pct"] == "100" and "done in" in lines[-1]
-    assert all(m["total"] == "8.0" for m in parsed)
+    assert all(m["total"] == "60.0" for m in parsed)
     for m in parsed:  # an ETA only after 5 % or 20 s
         assert m["eta"] is None or int(m["pct"]) >= 5 or _seconds(m["elapsed"]) >= 20, m.group(0)
     assert "\r" not in proc.stderr and "%|" not in proc.stderr  # no bar off a terminal

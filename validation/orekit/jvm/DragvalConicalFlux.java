@@ -5,7 +5,7 @@
 // and the integrator's steps there are ~250 s, their error far below any tolerance because SRP
 // is ~5e-8 m/s^2. Two things then go wrong, with the same sign every orbit, so that they add up
 // over weeks (measured: DP853 1e-4 m ends 2.1 km off after 71 days where the same model without
-// the shadow ends 48 m off; reports/benchmarks.md "The shadow's numerics"):
+// the shadow ends 48 m off; reports/benchmarks.md "The shadow's and the switches' numerics"):
 //  1. The step that begins at an eclipse event (a step end) is as long as the one before it, so
 //     none of its stages falls inside the ~9 s ramp of the lighting ratio: the ramp's impulse
 //     is missed or doubled. While the satellite is in the penumbra the integrator's steps are
@@ -19,7 +19,7 @@
 // Both change how the same model is integrated, not the model: with the same detectors the
 // latched ratio is Orekit's wherever the integrator is not inside a step that crosses an
 // undetected boundary, and tight tolerances converge to the same trajectory (0.8 m after 71 days,
-// tested over 3 days in tests/test_jvm_helpers.py). Active only once attached to a
+// tested over 4 days in tests/test_jvm_helpers.py). Active only once attached to a
 // DragvalDormandPrince853; unattached it is Orekit's model exactly.
 
 import java.util.ArrayList;

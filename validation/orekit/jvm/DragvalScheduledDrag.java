@@ -14,8 +14,8 @@
 // and the detector then ends it at the switch, so the state there is interpolated from a smooth
 // solution. Choosing the span by date instead (TimeSpanDragForce) evaluates the stages past
 // the switch with the new drag, and the state the event interpolates carries the jump: at 1e-4 m
-// after 71 days ~1 km of the error (reports/benchmarks.md, "The drag switches"). The field
-// version (no events, no latch) keeps choosing by date.
+// after 71 days ~1 km of the error (reports/benchmarks.md, "The shadow's and the switches'
+// numerics"). The field version (no events, no latch) keeps choosing by date.
 
 import java.util.Collections;
 import java.util.List;
