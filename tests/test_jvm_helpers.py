@@ -303,16 +303,25 @@ def test_fast_nrlmsise_refuses_dates_outside_the_space_weather(helpers):
         fast.getDensity(date, _inertial_point(env, date, 0.0, 0.0, 4e5), env.inertial)
 
 
+def _with_orekits_flux(monkeypatch):
+    """Orekit's light-flux model for the rest of the test: helpers.conical_flux is told of no
+    integrator, so it does not resolve the penumbra (DragvalConicalFlux)."""
+    from validation.orekit import helpers as jvm_helpers
+
+    flux = jvm_helpers.conical_flux
+    monkeypatch.setattr(jvm_helpers, "conical_flux", lambda *args: flux(*args[:-1], None))
+
+
 def test_nrlmsise_replay_with_and_without_helpers(helpers, monkeypatch):
     """End to end, half a day of NRLMSISE-00: the tabulated frame, Sun, Moon and field change bits
     and with them the integrator's step sequence, so the replay moves at the level of the
-    integrator's own 1e-4 m tolerance per step (measured 1.0e-6 m), not at the level of the tables' errors, which are far smaller. Both with Orekit's
-    light-flux model: ours resolves the penumbra, which is worth 7 cm here (its own test)."""
+    integrator's own 1e-4 m tolerance per step (measured 1.0e-6 m), not at the level of the
+    tables' errors, which are far smaller. Both with Orekit's light-flux model: ours resolves
+    the penumbra, which is worth 7 cm here (its own test)."""
     from conftest import BASE_SCENARIO
 
     from validation.config.schedule import resolve_profiles
     from validation.config.timeutil import to_absolute_date
-    from validation.orekit import helpers as jvm_helpers
     from validation.orekit import runtime
     from validation.orekit.atmosphere import build_atmosphere
     from validation.orekit.forces import environment
@@ -331,8 +340,7 @@ def test_nrlmsise_replay_with_and_without_helpers(helpers, monkeypatch):
         atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun, span=(start, end, env.utc))
         return env, propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
 
-    flux = jvm_helpers.conical_flux
-    monkeypatch.setattr(jvm_helpers, "conical_flux", lambda *args: flux(*args[:-1], None))
+    _with_orekits_flux(monkeypatch)
     fast_env, fast = run()
     runtime._runtime = dataclasses.replace(helpers, compiled_helpers=False)
     try:
@@ -441,8 +449,7 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
 
     monkeypatch.setattr(propagation, "integrator", keep)
     # The same light-flux model in both runs (ours would resolve the penumbra with our DP853).
-    flux = jvm_helpers.conical_flux
-    monkeypatch.setattr(jvm_helpers, "conical_flux", lambda *args: flux(*args[:-1], None))
+    _with_orekits_flux(monkeypatch)
     lazy = propagate_satellite(sc, 0, profile, atm, env, weather_step_s=10800.0)
     monkeypatch.setattr(jvm_helpers, "dormand_prince_853",
                         lambda *args: DormandPrince853Integrator(*map(float, args[:2]), *args[2:]))
