@@ -96,11 +96,39 @@ def test_help_names_the_exit_codes():
 
 # --- lifetime-fit's folder -----------------------------------------------------------------
 
-def test_lifetime_fit_writes_under_runs_unless_told(tmp_path):
+def test_lifetime_fit_writes_under_runs_unless_told(tmp_path, capsys):
+    assert lifetime_fit.DEFAULT_OUT == Path("runs") / "lifetime_fit"
     args = cli.build_parser().parse_args(["lifetime-fit"])
-    assert Path(args.out) == Path("runs") / "lifetime_fit"
+    assert args.out is None  # resolved by the command, so that the parser imports nothing heavy
+    with pytest.raises(SystemExit):
+        cli.build_parser().parse_args(["lifetime-fit", "--help"])
+    assert f"(default: {lifetime_fit.DEFAULT_OUT})" in " ".join(capsys.readouterr().out.split())
     args = cli.build_parser().parse_args(["lifetime-fit", "--out", str(tmp_path / "fit")])
     assert Path(args.out) == tmp_path / "fit"
+
+
+def test_help_names_the_library_defaults_the_commands_resolve(capsys):
+    from validation.ops import baseline
+
+    for argv, default in ((["nightly"], baseline.DEFAULT_DIR),
+                          (["baseline", "accept"], baseline.DEFAULT_DIR),
+                          (["baseline", "accept"], f"{baseline.DEFAULT_TOLERANCE:g}")):
+        with pytest.raises(SystemExit):
+            cli.build_parser().parse_args([*argv, "--help"])
+        assert f"(default: {default})" in " ".join(capsys.readouterr().out.split()), argv
+
+
+def test_the_parser_and_help_import_no_library_layer():
+    """`dragval --help` and every command's parsing stay light: the library (pandas, scipy,
+    pydantic, the JVM) loads only in the command that needs it (it was 1.2 s for every command
+    while the parser imported reports.lifetime_fit)."""
+    code = ("import sys; from validation import cli; cli.build_parser(); "
+            "print(sorted(m for m in ('pandas', 'scipy', 'pydantic', 'jpype', 'matplotlib', "
+            "'validation.config.scenario', 'validation.runs.replay', 'validation.orekit', "
+            "'validation.reports', 'validation.ops.nightly') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=ROOT, check=True)
+    assert done.stdout.strip() == "[]", done.stdout
 
 
 def test_lifetime_fit_refuses_a_foreign_folder_before_any_decay_run(tmp_path, capsys):

@@ -215,6 +215,49 @@ def _run_closed_loop(args, scenario, base, out, size) -> int:
     return 0
 
 
+def _cmd_nightly(args) -> int:
+    from .ops.baseline import DEFAULT_DIR
+    from .ops.nightly import SUMMARY_MD, run_nightly
+
+    summary = run_nightly(Path(args.scenario_dir), Path(args.out), tags=args.tag,
+                          baselines=Path(args.baselines or DEFAULT_DIR), dask=args.dask,
+                          threads=args.threads, allow_large=args.yes_large)
+    for s in summary["scenarios"]:
+        n = s["counts"]
+        print(f"{s['name']}: {s['run']}, {s['verdict']} ({n['ok']} ok, {n['new']} new, "
+              f"{n['regression'] + n['missing']} failed)")
+        if s["error"]:
+            print(f"dragval: run failed: {s['name']}: {s['error']}", file=sys.stderr)
+        for m in s["metrics"]:
+            if m["failure"]:
+                print(f"dragval: regression: {s['name']}: {m['failure']}", file=sys.stderr)
+    print(f"nightly {summary['verdict']}: {Path(args.out) / SUMMARY_MD}")
+    return summary["exit_status"]
+
+
+def _cmd_accept(args) -> int:
+    from .ops import baseline
+
+    tolerance = baseline.DEFAULT_TOLERANCE if args.tolerance_default is None else args.tolerance_default
+    path, changes = baseline.accept(Path(args.run_dir), Path(args.baselines or baseline.DEFAULT_DIR),
+                                    tolerance_default=tolerance, why=args.why)
+    print(f"{path}: {len(changes['added'])} added, {len(changes['changed'])} changed, "
+          f"{len(changes['removed'])} removed")
+    for kind in ("added", "changed", "removed"):
+        for metric in changes[kind]:
+            print(f"  {kind}: {metric}")
+    return 0
+
+
+def _cmd_export(args) -> int:
+    from .runs.export import export_run
+
+    files = export_run(Path(args.run_dir), args.oem, args.csv)
+    folders = sorted({str(p.parent) for p in files})
+    print(f"{len(files)} file(s) -> {', '.join(folders)}")
+    return 0
+
+
 def _cmd_compare(args) -> int:
     from .runs.folder import REPLANS, rebuild_comparison
 
@@ -293,30 +336,30 @@ def _cmd_tables(args) -> int:
 
 def _cmd_lifetime_fit(args) -> int:
     from .planners.li_mason.lifetime import LifetimeModel
+    from .reports import lifetime_fit as fit
     from .reports.li_mason_2014 import plot_lifetime_figure
-    from .reports.lifetime_fit import FIT_FIGURE, FIT_JSON, check_out, decay_lifetimes, fit_samples
     from .runs.storage import write_json_atomic
 
-    out = check_out(Path(args.out))  # before the decay runs: bad input costs nothing
+    out = fit.check_out(Path(args.out or fit.DEFAULT_OUT))  # before the decay runs: bad input is free
     density = ({"mode": "constant", "rho_kg_m3": args.rho_kg_m3} if args.rho_kg_m3
                else {"mode": "variable", "model": args.model})
-    samples = decay_lifetimes(args.altitudes_km, epoch=args.epoch, floor_km=args.floor_km,
-                              max_days=args.max_days, density=density, threads=args.threads)
+    samples = fit.decay_lifetimes(args.altitudes_km, epoch=args.epoch, floor_km=args.floor_km,
+                                  max_days=args.max_days, density=density, threads=args.threads)
     for s in samples:
         print(f"  {s.altitude_km:6.1f} km  v = {s.speed_m_s:8.2f} m/s  lifetime "
               + (f"{s.lifetime_days:8.1f} days" if s.reached_floor else f"> {args.max_days:g} days"))
     try:
-        c1, c2 = fit_samples(samples)
+        c1, c2 = fit.fit_samples(samples)
     except ValueError as exc:
         raise InputError("--max-days", str(exc), "raise --max-days or lower the altitudes") from None
     out.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(out / FIT_JSON, {
+    write_json_atomic(out / fit.FIT_JSON, {
         "c1_s": c1, "c2_s_per_m": c2, "floor_km": args.floor_km, "epoch": args.epoch,
         "density": density, "samples": [s.__dict__ for s in samples],
         "command": "dragval lifetime-fit " + " ".join(sys.argv[2:])})
     ok = [s for s in samples if s.reached_floor]
     plot_lifetime_figure([s.speed_m_s for s in ok], [s.lifetime_days * 86400 for s in ok],
-                         LifetimeModel(c1, c2), out / FIT_FIGURE,
+                         LifetimeModel(c1, c2), out / fit.FIT_FIGURE,
                          f"Lifetime to {args.floor_km:g} km from Orekit decay runs ({density.get('model', 'constant')})")
     print(f"lifetime: {{c1_s: {c1:.6e}, c2_s_per_m: {c2:.8g}}}   -> {out}")
     return 0
@@ -444,8 +487,6 @@ def build_parser() -> argparse.ArgumentParser:
                    help="error-budget: also the three N = 105 Sin 2017 plans (hours on 2 cores)")
     p.set_defaults(func=_cmd_tables)
 
-    from .reports.lifetime_fit import DEFAULT_OUT as LIFETIME_OUT
-
     p = sub.add_parser("lifetime-fit", help="fit L(v) = c1 exp(c2 v) to Orekit decay runs (Li & Mason Fig. 1)")
     p.add_argument("--altitudes-km", type=float, nargs="+", default=[350, 375, 400, 425, 450],
                    metavar="KM", help="initial circular altitudes, one decay run each "
@@ -463,9 +504,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="start of the decay runs, UTC (default: %(default)s)")
     p.add_argument("--threads", type=cliargs.threads, default=2,
                    help="propagation threads (default: %(default)s)")
-    p.add_argument("--out", default=str(LIFETIME_OUT),
-                   help="folder for lifetime_fit.json and the figure; an existing one must hold "
-                        "only those (default: %(default)s)")
+    # The default is resolved in the command: importing reports.lifetime_fit here, to build the
+    # parser, cost every dragval command 1.2 s of imports (the whole replay layer and scipy).
+    p.add_argument("--out", help="folder for lifetime_fit.json and the figure; an existing one "
+                   "must hold only those (default: runs/lifetime_fit)")
     p.set_defaults(func=_cmd_lifetime_fit)
 
     p = sub.add_parser("compare", help="rebuild a finished run folder's planned-beside-achieved "
@@ -476,17 +518,56 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("schema", help="print the scenario JSON Schema (for editor completion)")
     p.set_defaults(func=_cmd_schema)
 
-    from .ops.nightly import register as register_nightly
-
-    register_nightly(sub)
+    _add_nightly(sub)
     register_view(sub)
     from .cliserver import register as register_server
 
     register_server(sub, main, _Terminated)
-    from .runs.export import register as register_export
-
-    register_export(sub)
+    p = sub.add_parser("export", help="write a run's trajectories as CCSDS OEM and/or CSV "
+                       "ephemerides, one file per case and satellite")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="a folder written by `dragval run`")
+    p.add_argument("--oem", metavar="DIR", help="folder for <case>__<satellite>.oem (KVN, GCRF, UTC)")
+    p.add_argument("--csv", metavar="DIR", help="folder for <case>__<satellite>.csv")
+    p.set_defaults(func=_cmd_export)
     return parser
+
+
+# Defaults that live in the library (ops.baseline) are resolved in the commands and only named
+# in the help here: building the parser must not import the library, which every dragval
+# command paid for (1.2 s) while it did (tests/test_cli.py checks the names).
+BASELINES_DEFAULT = "reports/baselines"
+TOLERANCE_DEFAULT = "1e-06"
+
+
+def _add_nightly(sub) -> None:
+    """`nightly` and `baseline accept`."""
+    p = sub.add_parser("nightly", help="run a folder of scenarios and compare every "
+                       "metric with its baseline")
+    p.add_argument("scenario_dir", nargs="?", default="scenarios",
+                   help="folder of scenario YAML files (default: scenarios)")
+    p.add_argument("--tag", action="append",
+                   help="only scenarios with this tag (repeat for any of several)")
+    p.add_argument("--out", default="runs/nightly",
+                   help="folder for the run folders and the summary (default: runs/nightly)")
+    p.add_argument("--baselines", help=f"baseline folder (default: {BASELINES_DEFAULT})")
+    p.add_argument("--dask", metavar="ADDRESS|local",
+                   help="run satellites on a Dask scheduler, or on a local 2-worker cluster")
+    p.add_argument("--threads", type=cliargs.threads,
+                   help="propagation threads (default: each scenario's execution.threads)")
+    cliargs.add_yes_large(p)
+    p.set_defaults(func=_cmd_nightly)
+
+    p = sub.add_parser("baseline", help="manage the baselines nightly runs compare with")
+    accept = p.add_subparsers(dest="baseline_command", required=True)
+    p = accept.add_parser("accept", help="make a finished run the baseline of its scenario")
+    p.add_argument("run_dir", help="a run folder, e.g. runs/nightly/demo")
+    p.add_argument("--tolerance-default", type=cliargs.tolerance,
+                   help=f"tolerance of metrics new to the baseline (default: {TOLERANCE_DEFAULT}); "
+                        "existing tolerances are kept")
+    p.add_argument("--baselines", help=f"baseline folder (default: {BASELINES_DEFAULT})")
+    p.add_argument("--why", help="reason recorded on every entry (default: keep existing "
+                   "reasons; new entries name the run)")
+    p.set_defaults(func=_cmd_accept)
 
 
 class _Terminated(KeyboardInterrupt):

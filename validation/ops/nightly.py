@@ -23,7 +23,6 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
-from .. import cliargs
 from ..config.errors import InputError, warn
 from ..config.scenario import Scenario, load_scenario
 from ..config.timeutil import iso_utc
@@ -408,65 +407,3 @@ def junit_xml(summary: dict) -> bytes:
     ET.indent(root)
     return ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n"
 
-
-# --- command line ---
-
-def _cmd_nightly(args) -> int:
-    summary = run_nightly(Path(args.scenario_dir), Path(args.out), tags=args.tag,
-                          baselines=Path(args.baselines), dask=args.dask, threads=args.threads,
-                          allow_large=args.yes_large)
-    for s in summary["scenarios"]:
-        n = s["counts"]
-        print(f"{s['name']}: {s['run']}, {s['verdict']} ({n['ok']} ok, {n['new']} new, "
-              f"{n['regression'] + n['missing']} failed)")
-        if s["error"]:
-            print(f"dragval: run failed: {s['name']}: {s['error']}", file=sys.stderr)
-        for m in s["metrics"]:
-            if m["failure"]:
-                print(f"dragval: regression: {s['name']}: {m['failure']}", file=sys.stderr)
-    print(f"nightly {summary['verdict']}: {Path(args.out) / SUMMARY_MD}")
-    return summary["exit_status"]
-
-
-def _cmd_accept(args) -> int:
-    path, changes = baseline.accept(Path(args.run_dir), Path(args.baselines),
-                                    tolerance_default=args.tolerance_default, why=args.why)
-    print(f"{path}: {len(changes['added'])} added, {len(changes['changed'])} changed, "
-          f"{len(changes['removed'])} removed")
-    for kind in ("added", "changed", "removed"):
-        for metric in changes[kind]:
-            print(f"  {kind}: {metric}")
-    return 0
-
-
-def register(subparsers) -> None:
-    """Add `nightly` and `baseline accept` to the `dragval` subcommands."""
-    p = subparsers.add_parser("nightly", help="run a folder of scenarios and compare every "
-                              "metric with its baseline")
-    p.add_argument("scenario_dir", nargs="?", default="scenarios",
-                   help="folder of scenario YAML files (default: scenarios)")
-    p.add_argument("--tag", action="append",
-                   help="only scenarios with this tag (repeat for any of several)")
-    p.add_argument("--out", default="runs/nightly",
-                   help="folder for the run folders and the summary (default: runs/nightly)")
-    p.add_argument("--baselines", default=str(baseline.DEFAULT_DIR),
-                   help=f"baseline folder (default: {baseline.DEFAULT_DIR})")
-    p.add_argument("--dask", metavar="ADDRESS|local",
-                   help="run satellites on a Dask scheduler, or on a local 2-worker cluster")
-    p.add_argument("--threads", type=cliargs.threads,
-                   help="propagation threads (default: each scenario's execution.threads)")
-    cliargs.add_yes_large(p)
-    p.set_defaults(func=_cmd_nightly)
-
-    p = subparsers.add_parser("baseline", help="manage the baselines nightly runs compare with")
-    sub = p.add_subparsers(dest="baseline_command", required=True)
-    p = sub.add_parser("accept", help="make a finished run the baseline of its scenario")
-    p.add_argument("run_dir", help="a run folder, e.g. runs/nightly/demo")
-    p.add_argument("--tolerance-default", type=cliargs.tolerance, default=baseline.DEFAULT_TOLERANCE,
-                   help="tolerance of metrics new to the baseline (default: "
-                        f"{baseline.DEFAULT_TOLERANCE:g}); existing tolerances are kept")
-    p.add_argument("--baselines", default=str(baseline.DEFAULT_DIR),
-                   help=f"baseline folder (default: {baseline.DEFAULT_DIR})")
-    p.add_argument("--why", help="reason recorded on every entry (default: keep existing "
-                   "reasons; new entries name the run)")
-    p.set_defaults(func=_cmd_accept)

@@ -9,7 +9,6 @@ files in the folder are left alone, and each file is written atomically.
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import pandas as pd
@@ -104,22 +103,4 @@ def export_run(run_dir: str | Path, oem_dir: str | Path | None = None,
     return written
 
 
-def _cmd_export(args) -> int:
-    files = export_run(Path(args.run_dir), args.oem, args.csv)
-    folders = sorted({str(p.parent) for p in files})
-    print(f"{len(files)} file(s) -> {', '.join(folders)}")
-    return 0
-
-
-def register(subparsers) -> argparse.ArgumentParser:
-    """Add `export` to the `dragval` subcommands."""
-    p = subparsers.add_parser("export", help="write a run's trajectories as CCSDS OEM and/or CSV "
-                              "ephemerides, one file per case and satellite")
-    p.add_argument("run_dir", metavar="RUN_DIR", help="a folder written by `dragval run`")
-    p.add_argument("--oem", metavar="DIR", help="folder for <case>__<satellite>.oem (KVN, GCRF, UTC)")
-    p.add_argument("--csv", metavar="DIR", help="folder for <case>__<satellite>.csv")
-    p.set_defaults(func=_cmd_export)
-    return p
-
-
-__all__ = ["export_run", "file_stem", "register"]
+__all__ = ["export_run", "file_stem"]
