@@ -132,3 +132,34 @@ def test_the_orekit_layer_takes_plain_values_not_the_schema():
                      if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
                      and node.func.id in specs})
     assert makers == ["validation.runs.specs"]
+
+
+@pytest.mark.parametrize("package", ["validation", "validation.planners.li_mason",
+                                     "validation.planners.sin2017"])
+def test_every_lazy_public_name_resolves(package):
+    """The packages that import their public names on first use (config.lazy) name each one
+    where it lives: a typo would surface only when a user imports it."""
+    import importlib
+
+    module = importlib.import_module(package)
+    assert module.__all__ and set(module.__all__) <= set(dir(module))
+    for name in module.__all__:
+        assert getattr(module, name) is not None, name
+    with pytest.raises(AttributeError, match="no attribute 'not_a_name'"):
+        module.not_a_name
+
+
+def test_a_replay_loads_no_planner_solver():
+    """A run folder's replay and comparison import the planner packages' models, not their
+    solvers: scipy.optimize, scipy.integrate and CasADi are 0.7 s of a fresh `dragval run`
+    (reports/benchmarks.md) and load only when a planner or a lifetime integral needs them."""
+    import subprocess
+    import sys
+
+    code = ("import sys; import validation.runs.pipeline, validation.runs.folder, "
+            "validation.runs.comparison, validation.runs.figures; "
+            "print(sorted(m for m in ('scipy.optimize', 'scipy.integrate', 'casadi') "
+            "if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True, cwd=PACKAGE.parent)
+    assert done.stdout.strip() == "[]", done.stdout

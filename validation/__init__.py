@@ -15,12 +15,11 @@ constants) → `planners` (pure) | `orekit` (the truth model) → `runs` (replay
 metrics) → `reports` (paper tables), `ops` (nightly), `view` (Rerun) → `cli`.
 """
 
-import importlib
+from .config.lazy import lazy_exports
 
-# Where each public name lives, imported on first use (PEP 562): `import validation` and every
-# `dragval` command (which imports validation.cli, so this package first) no longer pay for the
-# whole library (pandas, scipy, the planners: 1.3-2 s of a fresh `dragval run`,
-# reports/benchmarks/cold_start_cpu.md). `from validation import replay` works as before.
+# Each public name is imported on first use (validation.config.lazy): `import validation` and
+# every `dragval` command (which imports validation.cli, so this package first) do not pay for
+# the whole library. `from validation import replay` works as before.
 _PUBLIC = {
     "load_scenario": ("validation.config.scenario", "load_scenario"),
     "run_scenario": ("validation.runs.pipeline", "run_scenario"),
@@ -30,18 +29,4 @@ _PUBLIC = {
 }
 
 __all__ = list(_PUBLIC)
-
-
-def __getattr__(name: str):
-    if name not in _PUBLIC:
-        raise AttributeError(f"module 'validation' has no attribute '{name}'")
-    module, attr = _PUBLIC[name]
-    value = importlib.import_module(module)
-    if attr is not None:
-        value = getattr(value, attr)
-    globals()[name] = value  # later lookups skip this function
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted([*globals(), *_PUBLIC])
+__getattr__, __dir__ = lazy_exports(__name__, _PUBLIC)

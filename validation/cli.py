@@ -238,8 +238,10 @@ def _cmd_nightly(args) -> int:
 def _cmd_accept(args) -> int:
     from .ops import baseline
 
-    tolerance = baseline.DEFAULT_TOLERANCE if args.tolerance_default is None else args.tolerance_default
-    path, changes = baseline.accept(Path(args.run_dir), Path(args.baselines or baseline.DEFAULT_DIR),
+    tolerance = (baseline.DEFAULT_TOLERANCE if args.tolerance_default is None
+                 else args.tolerance_default)
+    path, changes = baseline.accept(Path(args.run_dir),
+                                    Path(args.baselines or baseline.DEFAULT_DIR),
                                     tolerance_default=tolerance, why=args.why)
     print(f"{path}: {len(changes['added'])} added, {len(changes['changed'])} changed, "
           f"{len(changes['removed'])} removed")

@@ -18,7 +18,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import quad
 
 from .taylor import (
     EARTH_RADIUS_M,
@@ -43,6 +42,10 @@ def analytic_lifetime(altitude_m: float, density: ExponentialDensity, spacecraft
     Circular decay under drag: da/dt = -rho(h) (C_D A / m) sqrt(mu a), the semi-major-axis form of
     Eq 8; integrated as t = int da / |da/dt|.
     """
+    # Imported here: scipy.integrate is 0.4 s of imports, and every run folder's comparison
+    # imports this module for LifetimeModel.
+    from scipy.integrate import quad
+
     ballistic = spacecraft.drag_coefficient * spacecraft.area_min_m2 / spacecraft.mass_kg
 
     def dt_da(a):

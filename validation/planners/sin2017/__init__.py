@@ -6,10 +6,23 @@ Modules: `density` (simplified Harris-Priester), `model` (discrete drag model, p
 block). Report tables and figures are in `validation.reports.sin_2017`.
 """
 
-from .lp import InfeasibleLP, LPPlan, PlannerError, plan_open_loop, solve_lp
-from .model import FleetState, Sin2017Params, initial_state
-from .mpc import MPCResult, run_mpc
-from .schedule import plan_to_schedule
+from ...config.lazy import lazy_exports
 
-__all__ = ["FleetState", "InfeasibleLP", "LPPlan", "MPCResult", "PlannerError", "Sin2017Params",
-           "initial_state", "plan_open_loop", "plan_to_schedule", "run_mpc", "solve_lp"]
+# Imported on first use (validation.config.lazy): the replay layer imports this package's
+# modules without paying for scipy.optimize, scipy.integrate and CasADi's planners.
+_PUBLIC = {
+    "InfeasibleLP": (".lp", "InfeasibleLP"),
+    "LPPlan": (".lp", "LPPlan"),
+    "PlannerError": (".lp", "PlannerError"),
+    "plan_open_loop": (".lp", "plan_open_loop"),
+    "solve_lp": (".lp", "solve_lp"),
+    "FleetState": (".model", "FleetState"),
+    "Sin2017Params": (".model", "Sin2017Params"),
+    "initial_state": (".model", "initial_state"),
+    "MPCResult": (".mpc", "MPCResult"),
+    "run_mpc": (".mpc", "run_mpc"),
+    "plan_to_schedule": (".schedule", "plan_to_schedule"),
+}
+
+__all__ = list(_PUBLIC)
+__getattr__, __dir__ = lazy_exports(__name__, _PUBLIC)
