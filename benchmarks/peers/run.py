@@ -140,7 +140,7 @@ def measure(tools: list[str], cases: list[str], days: float, repeats: int,
                     mine = [c for c in (cases if unit == "dragval" else out["tools"][unit]["cases"])
                             if c in timed_cases]
                     rs = call_worker(unit, {"days": days, "state0": state0,
-                                            "warmup": "all" if warmup == "all" else True,
+                                            "warmup": True if warmup == "first" else warmup,
                                             "jobs": [{"case": c, "setting": s}
                                                      for c in mine for s in timed
                                                      if s in case.SETTINGS[unit]]})
@@ -284,9 +284,10 @@ def main(argv=None) -> int:
     ap.add_argument("--tools", default="dragval,satkit,brahe")
     ap.add_argument("--cases", default=",".join(case.CASES))
     ap.add_argument("--no-cold", action="store_true", help="skip the fresh `dragval run`")
-    ap.add_argument("--warmup", choices=["first", "all"], default="first",
-                    help="untimed before the timed jobs of a worker: its first job (default) or "
-                         "every job (dragval's JIT has then compiled: the steady state)")
+    ap.add_argument("--warmup", choices=["first", "all", "steady"], default="first",
+                    help="untimed before the timed jobs of a worker: its first job (default), "
+                         "every job once, or (steady) the first job and then each dragval job "
+                         "again until its JIT compilers are idle (worker.SETTLED)")
     ap.add_argument("--json", type=Path, help="write the measurements and summary here")
     ap.add_argument("--sweep", action="store_true",
                     help="NRLMSISE-00 only: own error and cost over case.SWEEP's tolerances")

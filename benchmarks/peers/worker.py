@@ -5,8 +5,11 @@ The request: {"days": float, "state0": [x, y, z, vx, vy, vz] (GCRF, m, m/s), "wa
 settings beyond case.py's, by name (a sweep's). The tool's data are loaded first (untimed), then,
 with "warmup", its first job is run once untimed (dragval: the whole job, the JIT's warm-up;
 a peer: one day, to fault in its lazy data such as the JPL file), with "warmup": "all" every
-job once (dragval's JIT then compiles before anything is timed: the steady state), then each job is timed: wall
-(perf_counter), the calling thread's CPU (every peer propagates on it, one thread) and the
+job once, and with "warmup": "steady" the first job once and then, before each of dragval's
+timed jobs, that job again until its JIT has settled (SETTLED: the process spent at most 1.2x
+the propagating thread's CPU over one replay, i.e. the compilers were idle; at most
+MAX_SETTLING replays, the count in the result as "settling_replays"). Then each job is timed:
+wall (perf_counter), the calling thread's CPU (every peer propagates on it, one thread) and the
 process's CPU. The answer is one JSON line on stdout: a list of results in job order.
 """
 
@@ -19,6 +22,9 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+SETTLED = 1.2  # process CPU over the propagating thread's in one replay: the compilers idle
+MAX_SETTLING = 10
 
 
 def tool_module(name: str):
@@ -42,7 +48,14 @@ def serve(name: str, request: dict) -> list[dict]:
     results = []
     for job in jobs:
         if name == "dragval":
+            settling = 0
+            while warmup == "steady" and settling < MAX_SETTLING:
+                settling += 1
+                r = prop.run(job["case"], job["setting"], days)
+                if r["process_cpu_s"] <= SETTLED * r["thread_cpu_s"]:
+                    break
             res = prop.run(job["case"], job["setting"], days)
+            res["settling_replays"] = settling
         else:
             w0, th0, p0 = time.perf_counter(), time.thread_time(), time.process_time()
             state = prop.propagate(state0, job["case"], job["setting"], days)
