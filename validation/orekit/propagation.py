@@ -50,6 +50,17 @@ def _orbit_type(settings: IntegratorSpec):
     return {"cartesian": OrbitType.CARTESIAN, "equinoctial": OrbitType.EQUINOCTIAL}[settings.orbit_type]
 
 
+# The angle the integrator carries in orbital elements: the eccentric one. Orekit computes an
+# equinoctial or circular orbit's position from its eccentric longitude (argument), so a state
+# carried in the true angle pays an atan-based conversion at every force evaluation and in
+# every Jacobian (JFR, 6 satellites x 71 days of the N = 105 plan, NRLMSISE-00: trueToEccentric
+# 8.6 % of the samples, FastMath.atan 10 % self). Eccentric: 5 % less CPU per replay (one
+# satellite, 10 days, 10 interleaved pairs in one process, median 0.953, 0.86-1.01) at the same
+# accuracy (reports/benchmarks.md, "The integrator's angle"); the mean angle costs 5 % more
+# than the eccentric (Kepler's equation for every position). Unused in Cartesian.
+POSITION_ANGLE = "ECCENTRIC"
+
+
 def integrator(settings: IntegratorSpec, orbit):
     """The Hipparchus integrator `settings` names, with Orekit's default tolerances for its
     position tolerance on `orbit` (the same vector for every type)."""
@@ -63,7 +74,7 @@ def integrator(settings: IntegratorSpec, orbit):
     from org.orekit.propagation import ToleranceProvider
 
     tol = ToleranceProvider.getDefaultToleranceProvider(settings.position_tolerance_m).getTolerances(
-        orbit, _orbit_type(settings), PositionAngleType.TRUE)
+        orbit, _orbit_type(settings), getattr(PositionAngleType, POSITION_ANGLE))
     steps = (settings.min_step_s, settings.max_step_s, tol[0], tol[1])
     if settings.type == "dormand_prince_853":
         return jvm_helpers.dormand_prince_853(*steps)
@@ -104,7 +115,7 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     integ = integrator(spec.integrator, orbit)
     prop = NumericalPropagator(integ)
     prop.setOrbitType(_orbit_type(spec.integrator))
-    prop.setPositionAngleType(PositionAngleType.TRUE)
+    prop.setPositionAngleType(getattr(PositionAngleType, POSITION_ANGLE))
     # Every force here is attitude-independent (isotropic drag and SRP); aligning the attitude
     # with the propagation frame spares Orekit's default (EME2000) a frame transform per
     # evaluation (~3 % of a replay, JFR profile).
