@@ -1,338 +1,394 @@
 # Baseline of scenario 'sin_2017_n5_mpc' for `dragval nightly`: a run passes when |metric - value| <= tolerance.
 # Written by `dragval baseline accept`; edit tolerance and why by hand, accept a new run to move values.
 - metric: constant.altitude_drop_km.sat0
-  value: 7.627449769894156
+  value: 7.627444140443004
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.altitude_drop_km.sat1
-  value: 7.634163100917249
+  value: 7.634156337086097
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.altitude_drop_km.sat2
-  value: 7.613514995216974
+  value: 7.613508954619647
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.altitude_drop_km.sat3
-  value: 7.605236196689475
+  value: 7.605230349634439
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.altitude_drop_km.sat4
-  value: 7.605046169042907
+  value: 7.605038575880826
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.achieved.acquisition_deg_days
-  value: 6582.3265557831455
+  value: 6582.326990000377
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.achieved.altitude_spent_km
-  value: 7.634163100917249
+  value: 7.634156337086097
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.achieved.final_error_max_deg
-  value: 17.96925368072698
+  value: 17.969208357448224
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.achieved.final_error_rms_deg
-  value: 9.005457179257018
+  value: 9.0054365138337
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.achieved.utility_deg_days
-  value: 219537.62758385405
+  value: 219537.64974365328
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.has_plan
   value: 1.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.planned.acquisition_deg_days
   value: 7150.895743432909
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.planned.altitude_spent_km
   value: 8.12260677235281
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.planned.final_error_max_deg
   value: 0.1000000000349246
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.planned.final_error_rms_deg
   value: 0.08388490179466021
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.planned.time_to_target_days
   value: 70.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.planned.utility_deg_days
   value: 258480.0613618176
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.target_deg
   value: 72.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.tolerance_deg
   value: 0.5
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.utility_ratio
-  value: 0.8493406664607203
+  value: 0.8493407521918948
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.comparison.window_days
   value: 71.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.duration_days
   value: 71.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.final_raan_spread_deg
-  value: 0.0037992443254341174
+  value: 0.003799252736654931
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.final_successive_separation_deg.sat0-sat1
-  value: 66.89872739522252
+  value: 66.89873990276828
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.final_successive_separation_deg.sat1-sat2
-  value: 67.61947440105723
+  value: 67.61950807628455
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.final_successive_separation_deg.sat2-sat3
-  value: 66.92959812778281
+  value: 66.92954230384203
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.final_successive_separation_deg.sat3-sat4
-  value: 68.58294639515225
+  value: 68.58300135959871
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: constant.max_altitude_drop_km
-  value: 7.634163100917249
+  value: 7.634156337086097
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.altitude_drop_km.sat0
-  value: 2.146534680298828
+  value: 2.146527809123654
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.altitude_drop_km.sat1
-  value: 2.2542048429486385
+  value: 2.254198406370051
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.altitude_drop_km.sat2
-  value: 2.347803009684867
+  value: 2.3477960230857207
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.altitude_drop_km.sat3
-  value: 2.4328339192306885
+  value: 2.432825141318972
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.altitude_drop_km.sat4
-  value: 2.4850868266821635
+  value: 2.485080671792275
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.achieved.acquisition_deg_days
-  value: 0.33463067152285153
+  value: 0.33462923112834697
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.achieved.altitude_spent_km
-  value: 2.4850868266821635
+  value: 2.485080671792275
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.achieved.final_error_max_deg
-  value: 215.75851890520426
+  value: 215.7585738718044
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.achieved.final_error_rms_deg
-  value: 107.8869119027461
+  value: 107.88693914656774
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.achieved.utility_deg_days
-  value: 235180.09621151077
+  value: 235180.1254600385
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.has_plan
   value: 1.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.planned.acquisition_deg_days
   value: 7150.895743432909
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.planned.altitude_spent_km
   value: 8.12260677235281
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.planned.final_error_max_deg
   value: 0.1000000000349246
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.planned.final_error_rms_deg
   value: 0.08388490179466021
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.planned.time_to_target_days
   value: 70.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.planned.utility_deg_days
   value: 258480.0613618176
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.target_deg
   value: 72.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.tolerance_deg
   value: 0.5
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.utility_ratio
-  value: 0.909857785441749
+  value: 0.9098578985975861
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.comparison.window_days
   value: 71.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.duration_days
   value: 71.0
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.final_raan_spread_deg
-  value: 0.0012504714147481555
+  value: 0.001250469444562103
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.final_successive_separation_deg.sat0-sat1
-  value: 15.876110149198212
+  value: 15.876096954219975
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.final_successive_separation_deg.sat1-sat2
-  value: 18.565251000691205
+  value: 18.565290767641272
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.final_successive_separation_deg.sat2-sat3
-  value: 17.946213830495253
+  value: 17.946229972178116
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.final_successive_separation_deg.sat3-sat4
-  value: 19.853906114411075
+  value: 19.853808434098028
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
 - metric: nrlmsise00.max_altitude_drop_km
-  value: 2.4850868266821635
+  value: 2.485080671792275
   tolerance: 0.001
-  why: 'accepted 2026-12-17 (dragval e177199, Orekit 13.1.9): same code and data give
-    the same bits; 1e-3 (deg, km, days, deg*d) absorbs platform rounding of IPOPT/HiGHS
-    and the integrator yet flags any real change of plan or replay'
+  why: '2026-12-24 session 16: the propagator carries the eccentric longitude (2ab437f,
+    5 % less CPU, same physics): achieved utilities moved by <= 0.029 deg.d of 2.35e5,
+    final separations by <= 1e-4 deg, altitude drops by <= 1e-5 km; planned scores
+    unchanged'
