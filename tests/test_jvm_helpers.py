@@ -641,3 +641,44 @@ def test_steps_stop_before_the_weathers_jumps_and_converge(helpers, monkeypatch)
     assert _apart(truth, _nrlmsise_day(1e-8, quiet, days=days)) < 0.05
     unstopped = [_apart(_nrlmsise_day(tol, quiet, days=days), truth) for tol in (1e-5, 3e-6)]
     assert max(stopped) < 0.3 * min(unstopped)
+
+
+def test_day_side_lighting_shortcut_is_orekits_ratio_bit_for_bit(helpers):
+    """DragvalConicalFlux answers 1.0 on the day side without Orekit's asin and angle where the
+    geometry proves the satellite fully lit (surelyLit); everywhere its light flux equals
+    Orekit's ConicallyShadowedLightFluxModel's bit for bit: random states from 100 km above the
+    Earth to beyond the Moon, both sides, near the terminator and in the shadow's cones."""
+    from org.hipparchus.geometry.euclidean.threed import Vector3D
+    from org.orekit.forces.radiation import ConicallyShadowedLightFluxModel
+    from org.orekit.orbits import CartesianOrbit
+    from org.orekit.propagation import SpacecraftState
+    from org.orekit.propagation.events import EventDetectionSettings
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+    from org.orekit.utils import Constants, PVCoordinates
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.forces import environment
+
+    env = environment()
+    re_m, k_ref = Constants.WGS84_EARTH_EQUATORIAL_RADIUS, 4.56e-6
+    args = (k_ref, Constants.SUN_RADIUS, env.sun, re_m,
+            EventDetectionSettings.getDefaultEventDetectionSettings())
+    ours, orekit = jvm_helpers._java("DragvalConicalFlux")(*args), ConicallyShadowedLightFluxModel(*args)
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+    sun = np.array(_xyz(env.sun.getPosition(date, env.inertial)))
+    u_sun = sun / np.linalg.norm(sun)
+    rng = np.random.default_rng(7)
+    seen = {"lit": 0, "dark": 0, "partial": 0}
+    for k in range(3000):
+        r = re_m + (10 ** rng.uniform(5.0, 8.7) if k % 3 else rng.uniform(1e5, 2e6))
+        d = rng.normal(size=3)
+        if k % 4 == 0:  # near the terminator, or on the night side's axis (the cones)
+            d = d - (np.dot(d, u_sun) + rng.choice([1e-3, -1e-3, -0.2, -3.0])) * u_sun
+        p = r * d / np.linalg.norm(d)
+        pv = PVCoordinates(Vector3D(*p), Vector3D(*np.cross(p, [0, 0, 1.0]) / r * 7.5e3))
+        state = SpacecraftState(CartesianOrbit(pv, env.inertial, date, env.mu_m3_s2))
+        a, b = _xyz(ours.getLightFluxVector(state)), _xyz(orekit.getLightFluxVector(state))
+        assert a == b, (k, r, a, b)
+        ratio = np.linalg.norm(b) * np.linalg.norm(sun - p) ** 2 / k_ref
+        seen["dark" if ratio == 0 else "lit" if ratio > 1 - 1e-12 else "partial"] += 1
+    assert seen["lit"] > 1000 and seen["dark"] > 50 and seen["partial"] > 0, seen

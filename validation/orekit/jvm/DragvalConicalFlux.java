@@ -41,6 +41,7 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
     private static final double CAP_FACTOR = 1.1;
 
     private final double sunRadius;
+    private final double earthRadius;
     private DragvalDormandPrince853 integrator;
     private boolean inUmbraCone;
     private boolean inPenumbraCone;
@@ -49,6 +50,7 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
                               double earthRadius, EventDetectionSettings settings) {
         super(kRef, sunRadius, sun, earthRadius, settings);
         this.sunRadius = sunRadius;
+        this.earthRadius = earthRadius;
     }
 
     /** Latch the shadow's region and cap `integ`'s steps in the penumbra (one satellite's). */
@@ -71,9 +73,13 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
 
     @Override
     protected double getLightingRatio(Vector3D position, Vector3D sun) {
+        final double dot = position.dotProduct(sun);
+        if (dot >= 0 && surelyLit(position, sun)) {
+            return 1.0;
+        }
         // The cones' functions are also positive near the sub-solar point, where the
         // satellite is lit: the latch applies on the night side only, as Orekit's ratio does.
-        if (integrator != null && position.dotProduct(sun) < 0) {
+        if (integrator != null && dot < 0) {
             if (inUmbraCone) {
                 return 0.0;
             }
@@ -82,6 +88,22 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
             }
         }
         return super.getLightingRatio(position, sun);
+    }
+
+    /**
+     * Whether Orekit's ratio is certainly its fully-lit 1.0 at a day-side `position` (one whose
+     * projection on the Sun's direction is not negative), decided without its asin and angle
+     * (3.8 % of a NRLMSISE-00 replay's samples, JFR, nearly all on the day side). Orekit returns
+     * 1.0 when the Sun-satellite-Earth angle exceeds the Earth's and the Sun's apparent radii.
+     * On the day side that angle's cosine is at most |p| / |sun - p| <= |p| / (|sun| - |p|);
+     * with that at most 0.01 (the angle >= 89.4 deg), the Earth's apparent radius at most
+     * asin(0.99) = 81.9 deg and the Sun's at most asin(0.01) = 0.57 deg, the angle exceeds
+     * their sum by 6.9 deg. Elsewhere (near the Earth's surface, far from it) Orekit decides.
+     */
+    private boolean surelyLit(Vector3D position, Vector3D sun) {
+        final double r = position.getNorm();
+        final double away = sun.getNorm() - r;
+        return earthRadius <= 0.99 * r && r <= 0.01 * away && sunRadius <= 0.01 * away;
     }
 
     @Override
