@@ -101,17 +101,16 @@ def _extra_factory(kind: str, value: float):
             ClassicalRungeKuttaIntegrator,
             LutherIntegrator,
         )
-        from org.orekit.orbits import PositionAngleType
         from org.orekit.propagation import ToleranceProvider
 
-        from validation.orekit.propagation import POSITION_ANGLE, _orbit_type
+        from validation.orekit.propagation import _orbit_type, position_angle
 
         if kind == "luther":
             return LutherIntegrator(float(value))
         if kind == "classical_rk4":
             return ClassicalRungeKuttaIntegrator(float(value))
         tol = ToleranceProvider.getDefaultToleranceProvider(float(value)).getTolerances(
-            orbit, _orbit_type(settings), getattr(PositionAngleType, POSITION_ANGLE))
+            orbit, _orbit_type(settings), position_angle())
         steps = (settings.min_step_s, settings.max_step_s, tol[0], tol[1])
         return AdamsBashforthIntegrator(settings.adams_steps, *steps)
 

@@ -56,9 +56,16 @@ def _orbit_type(settings: IntegratorSpec):
 # every Jacobian (JFR, 6 satellites x 71 days of the N = 105 plan, NRLMSISE-00: trueToEccentric
 # 8.6 % of the samples, FastMath.atan 10 % self). Eccentric: 5 % less CPU per replay (one
 # satellite, 10 days, 10 interleaved pairs in one process, median 0.953, 0.86-1.01) at the same
-# accuracy (reports/benchmarks.md, "The integrator's angle"); the mean angle costs 5 % more
-# than the eccentric (Kepler's equation for every position). Unused in Cartesian.
+# accuracy (reports/benchmarks.md, "Round 9: the integrator's angle"); the mean angle costs 5 %
+# more than the eccentric (Kepler's equation for every position). Unused in Cartesian.
 POSITION_ANGLE = "ECCENTRIC"
+
+
+def position_angle():
+    """POSITION_ANGLE as Orekit's PositionAngleType: the propagator's and its tolerances'."""
+    from org.orekit.orbits import PositionAngleType
+
+    return getattr(PositionAngleType, POSITION_ANGLE)
 
 
 def integrator(settings: IntegratorSpec, orbit):
@@ -70,11 +77,10 @@ def integrator(settings: IntegratorSpec, orbit):
         GraggBulirschStoerIntegrator,
         HighamHall54Integrator,
     )
-    from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import ToleranceProvider
 
     tol = ToleranceProvider.getDefaultToleranceProvider(settings.position_tolerance_m).getTolerances(
-        orbit, _orbit_type(settings), getattr(PositionAngleType, POSITION_ANGLE))
+        orbit, _orbit_type(settings), position_angle())
     steps = (settings.min_step_s, settings.max_step_s, tol[0], tol[1])
     if settings.type == "dormand_prince_853":
         return jvm_helpers.dormand_prince_853(*steps)
@@ -108,14 +114,13 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     are dates where the density model's inputs jump: steps end there, and with the helpers'
     DP853 no step crosses one (jvm_helpers.stop_at)."""
     from org.orekit.attitudes import FrameAlignedProvider
-    from org.orekit.orbits import PositionAngleType
     from org.orekit.propagation import SpacecraftState
     from org.orekit.propagation.numerical import NumericalPropagator
 
     integ = integrator(spec.integrator, orbit)
     prop = NumericalPropagator(integ)
     prop.setOrbitType(_orbit_type(spec.integrator))
-    prop.setPositionAngleType(getattr(PositionAngleType, POSITION_ANGLE))
+    prop.setPositionAngleType(position_angle())
     # Every force here is attitude-independent (isotropic drag and SRP); aligning the attitude
     # with the propagation frame spares Orekit's default (EME2000) a frame transform per
     # evaluation (~3 % of a replay, JFR profile).
