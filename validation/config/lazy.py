@@ -31,3 +31,9 @@ def lazy_exports(package: str, where: dict[str, tuple[str, str | None]]):
         return sorted({*vars(sys.modules[package]), *where})
 
     return __getattr__, __dir__
+
+
+def names_in(modules: dict[str, tuple[str, ...]]) -> dict[str, tuple[str, str]]:
+    """`lazy_exports`'s map from each module's public names: {module: (name, ...)} gives
+    {name: (module, name)}."""
+    return {name: (module, name) for module, names in modules.items() for name in names}
