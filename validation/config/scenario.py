@@ -627,13 +627,15 @@ Density = Annotated[Union[ConstantDensity, VariableDensity, ExponentialDensity,
 class Integrator(_Strict):
     """Defaults were chosen on the speed/accuracy frontier (see reports/benchmarks.md).
 
-    The default (DormandPrince853, equinoctial, 1e-4 m) keeps one satellite's own along-track
-    error after 71 days within 0.00070 deg (constant density) and 0.0014 deg (NRLMSISE-00)
-    of a converged reference, margins of 14 and 7 on 0.01 deg, with the Java helpers'
-    resolved penumbra, latched drag spans and steps stopped before the space weather's jumps
-    (reports/benchmarks/frontier71.md; before the first two it missed the target). Cheaper
-    settings meet it with thinner margins: DormandPrince54 1e-4 m (24 % fewer evaluations,
-    0.0059 / 0.0077 deg), DormandPrince853 2e-4 m (4 % fewer, 0.0014 / 0.0018 deg); 1e-3 m
+    The default (DormandPrince853, equinoctial, 1e-4 m, carrying the eccentric longitude)
+    keeps one satellite's own along-track error after 71 days within 0.00047 deg (constant
+    density), 0.0011 deg (NRLMSISE-00) and 0.0034 deg (JB2008) of a converged reference,
+    margins of 21, 8.8 and 2.9 on 0.01 deg, with the Java helpers' resolved penumbra, latched
+    drag spans and steps stopped before the space weather's jumps
+    (reports/benchmarks/frontier71_eccentric.json, reports/benchmarks.md "Round 9"; before the
+    first two it missed the target). Cheaper settings: DormandPrince853 2e-4 m (4 % fewer
+    evaluations, 0.00095 / 0.0010 / 0.00047 deg); DormandPrince54 1e-4 m (24 % fewer, 0.0059 /
+    0.0077 deg, measured with the true longitude, reports/benchmarks/frontier71.md); 1e-3 m
     misses."""
 
     type: Literal["dormand_prince_853", "dormand_prince_54", "higham_hall_54", "adams_moulton",
