@@ -202,6 +202,67 @@ def test_tabulated_field_follows_eigen6s(helpers):
     assert abs(drift) > 1e-12  # the field does vary: interpolating a constant would prove nothing
 
 
+def test_gravity_field_takes_the_tabulated_frame_directly(helpers):
+    """DragvalGravityField against Orekit's Holmes-Featherstone on the same tabulated frame and
+    10 x 10 field: the same gradient, so the same acceleration but for the rounding of the
+    transform's inverse, in GCRF (the frame provider's transform) and in EME2000 (the tree)."""
+    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+    from org.orekit.frames import FramesFactory
+    from org.orekit.orbits import KeplerianOrbit, PositionAngleType
+    from org.orekit.propagation import SpacecraftState
+
+    from validation.orekit.forces import environment
+    from validation.orekit.helpers import gravity_field, tabulated_field
+
+    env = environment()
+    field = tabulated_field(GravityFieldFactory.getNormalizedProvider(10, 10))
+    body = env.earth.getBodyFrame()
+    fast, plain = gravity_field(body, field), HolmesFeatherstoneAttractionModel(body, field)
+    assert fast.getClass().getSimpleName() == "DragvalGravityField"
+    mu = field.getMu()
+    rng = random.Random(13)
+    worst = {}
+    for frame in (env.inertial, FramesFactory.getEME2000()):
+        for date in _span_dates(5, 150, seed=13):
+            orbit = KeplerianOrbit(rng.uniform(6.6e6, 7.4e6), rng.uniform(0.0, 0.05), rng.uniform(0.0, 3.1),
+                                   rng.uniform(0.0, 6.2), rng.uniform(0.0, 6.2), rng.uniform(0.0, 6.2),
+                                   PositionAngleType.TRUE, frame, date, mu)
+            state = SpacecraftState(orbit)
+            a, b = (np.array(_xyz(m.acceleration(state, m.getParameters(date)))) for m in (fast, plain))
+            name = frame.getName()
+            worst[name] = max(worst.get(name, 0.0), float(np.linalg.norm(a - b) / np.linalg.norm(b)))
+    assert max(worst.values()) < 1e-14, worst
+
+
+def test_fast_nrlmsise_reads_the_weather_table_as_orekit_reads_cssi(helpers):
+    """Our NRLMSISE-00 on the tabulated weather, which hands it both fluxes and the daily Ap from
+    one lookup, against Orekit's NRLMSISE00 on CSSI itself: the same density to rounding, on
+    every 3-hour cell edge of the table and a day beyond it either side (the source answers)."""
+    from org.orekit.models.earth.atmosphere import NRLMSISE00
+    from org.orekit.time import TimeScalesFactory
+
+    from validation.orekit.forces import environment
+    from validation.orekit.helpers import nrlmsise00, tabulated_weather
+    from validation.orekit.space_weather import space_weather
+
+    env = environment()
+    cssi = space_weather(DensitySpec("nrlmsise00"))
+    start, end, dates = _dates(200)
+    table = tabulated_weather(cssi, start.shiftedBy(86400.0), end.shiftedBy(-86400.0), TimeScalesFactory.getUTC())
+    assert table.getClass().getSimpleName() == "DragvalWeather"
+    fast, exact = nrlmsise00(table, env.sun, env.earth), NRLMSISE00(cssi, env.sun, env.earth)
+    rng = random.Random(17)
+    worst, densities = 0.0, set()
+    for date in dates:
+        p = _inertial_point(env, date, rng.uniform(-80.0, 80.0), rng.uniform(-180.0, 180.0), 400e3)
+        want = exact.getDensity(date, p, env.inertial)
+        worst = max(worst, abs(fast.getDensity(date, p, env.inertial) - want) / want)
+        densities.add(round(want, 15))
+    assert worst < 1e-13
+    assert len(densities) > 100
+
+
 def test_tables_are_per_thread(helpers):
     """Two threads walking interleaved dates get what one thread gets: each has its own slots
     over the one shared table of nodes."""

@@ -62,14 +62,14 @@ def environment(simple_eop: bool = True) -> Environment:
 
 
 def gravity_force(forces: ForceModelSpec, env: Environment):
-    """Holmes-Featherstone field beyond the central term, or None for point-mass gravity."""
-    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+    """Holmes-Featherstone field beyond the central term (jvm_helpers.gravity_field), or None
+    for point-mass gravity."""
     from org.orekit.forces.gravity.potential import GravityFieldFactory
 
     if forces.gravity_degree < 2:
         return None
     provider = GravityFieldFactory.getNormalizedProvider(forces.gravity_degree, forces.gravity_order)
-    return HolmesFeatherstoneAttractionModel(env.earth.getBodyFrame(), jvm_helpers.tabulated_field(provider))
+    return jvm_helpers.gravity_field(env.earth.getBodyFrame(), jvm_helpers.tabulated_field(provider))
 
 
 def drag_force(atmosphere, spacecraft: SpacecraftSpec, profile: AreaProfile, to_date, end_s=None,

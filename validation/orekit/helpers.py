@@ -49,6 +49,17 @@ def tabulated_field(provider, step_s: float = 3600.0):
     return provider if cls is None else cls(provider, float(step_s))
 
 
+def gravity_field(body_frame, provider):
+    """Orekit's Holmes-Featherstone field of `provider` in `body_frame`; with javac, the same
+    field reaching the tabulated Earth frame's transform directly instead of through the frame
+    tree (a fifth of its cost; the same gradient, the acceleration to rounding:
+    jvm/DragvalGravityField.java, tests/test_jvm_helpers.py)."""
+    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+
+    cls = _java("DragvalGravityField") or HolmesFeatherstoneAttractionModel
+    return cls(body_frame, provider)
+
+
 def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
     """Hipparchus's DormandPrince853Integrator; with javac, the same integrator computing its
     three dense-output stages only for steps that are interpolated (same bits; 7 % fewer force

@@ -142,8 +142,16 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         final Vector3D s = frameToBody.transformPosition(sun.getPosition(date, frame));
         final double hl = (FastMath.PI + FastMath.atan2(s.getX() * p.getY() - s.getY() * p.getX(),
                                                         s.getX() * p.getX() + s.getY() * p.getY())) * 12. / FastMath.PI;
+        final double[] in = new double[3];
+        if (weather instanceof DragvalWeather) {
+            ((DragvalWeather) weather).daily(date, in);
+        } else {
+            in[0] = weather.getAverageFlux(date);
+            in[1] = weather.getDailyFlux(date);
+            in[2] = weather.getAp(date)[0];
+        }
         return new Point(day.doy, sec, FastMath.toDegrees(gp.getLatitude()), FastMath.toDegrees(gp.getLongitude()), hl,
-                         weather.getAverageFlux(date), weather.getDailyFlux(date), weather.getAp(date)).density(alt);
+                         in[0], in[1], in[2]).density(alt);
     }
 
     /** The co-rotating air's velocity, as Atmosphere's default, from the transform getDensity
@@ -159,8 +167,17 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     private LastTransform transforms(AbsoluteDate date, Frame frame) {
         final LastTransform last = lastTransform.get();
         if (last.date != date || last.frame != frame) {
-            last.bodyToFrame = earth.getBodyFrame().getKinematicTransformTo(frame, date);
-            last.frameToBody = last.bodyToFrame.getStaticInverse();
+            final Frame body = earth.getBodyFrame();
+            if (body.getParent() == frame) {
+                // the tabulated Earth frame under the propagation frame: its provider's transform,
+                // computed once per date, as it is (the tree would invert it twice)
+                final KinematicTransform toBody = body.getTransformProvider().getKinematicTransform(date);
+                last.frameToBody = toBody;
+                last.bodyToFrame = toBody.getInverse();
+            } else {
+                last.bodyToFrame = body.getKinematicTransformTo(frame, date);
+                last.frameToBody = last.bodyToFrame.getStaticInverse();
+            }
             last.date = date;
             last.frame = frame;
         }
@@ -291,12 +308,13 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         double[] xs, ys, y2;
         double zgdif, zgA, glbZa;
 
-        Point(int doy, double sec, double lat, double lon, double hl, double f107a, double f107, double[] ap) {
+        /** `ap`: the daily Ap, the only one with Orekit's switches (all on: daily Ap mode). */
+        Point(int doy, double sec, double lat, double lon, double hl, double f107a, double f107, double ap) {
             this.d8 = 8 * doy;
             this.f107a = f107a;
             this.df = f107 - f107a;
             this.dfa = f107a - FLUX_REF;
-            this.apd = ap[0] - 4.0;
+            this.apd = ap - 4.0;
             final double c2 = Math.cos(2 * DEG * lat);
             glat = G_REF * (1. - .0026373 * c2);
             rlat = 2. * glat / (3.085462e-6 + 2.27e-9 * c2) * 1.e-5;

@@ -109,6 +109,21 @@ public final class DragvalWeather implements NRLMSISE00InputParameters {
         return d * CELLS_PER_DAY + c;
     }
 
+    /** What DragvalNRLMSISE00 reads, from one lookup instead of three: the 81-day mean and the
+     *  daily F10.7 and the daily Ap (the Ap array's first element) at `date`, into `out`. */
+    void daily(AbsoluteDate date, double[] out) {
+        final int c = cell(date);
+        if (c < 0) {
+            out[0] = source.getAverageFlux(date);
+            out[1] = source.getDailyFlux(date);
+            out[2] = source.getAp(date)[0];
+        } else {
+            out[0] = averageFlux[c / CELLS_PER_DAY];
+            out[1] = dailyFlux[c / CELLS_PER_DAY];
+            out[2] = ap[c][0];
+        }
+    }
+
     @Override
     public AbsoluteDate getMinDate() {
         return source.getMinDate();
