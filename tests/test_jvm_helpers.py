@@ -478,12 +478,13 @@ def test_scheduled_drag_latches_spans_closer_to_convergence_than_time_span_drag(
     intervals = [{"satellite": 0, "start_utc": f"2014-02-11T{h:02d}:00:00Z", "end_utc": f"2014-02-11T{h + 1:02d}:00:00Z"}
                  for h in range(0, 24, 2)]
     switching = {"kind": "intervals", "intervals": intervals}
-    # measured: the two tight runs 1.2 mm apart; at 1e-4 m ours 0.030 m, Orekit's 10.6 m off
+    # measured: the two tight runs 1.2 mm apart; at 1e-4 m ours 0.064 m, Orekit's 4.7 m off
+    # (0.030 / 10.6 m while the shadow's detectors also fired on the day side)
     truth = _nrlmsise_day(1e-8, switching)
     assert _apart(truth, _nrlmsise_day(1e-8, switching, plain=["scheduled_drag"])) < 5e-3
     fast = _nrlmsise_day(1e-4, switching)
     plain = _nrlmsise_day(1e-4, switching, plain=["scheduled_drag"])
-    assert _apart(fast, truth) < 0.01 * _apart(plain, truth)
+    assert _apart(fast, truth) < 0.04 * _apart(plain, truth)
     # the schedule shows in the result: satellite 0 decays faster than with no switching at all
     quiet = _nrlmsise_day(1e-4, {"kind": "nominal"})
     sma = list(COLUMNS).index("sma_m")
@@ -743,3 +744,66 @@ def test_day_side_lighting_shortcut_is_orekits_ratio_bit_for_bit(helpers):
         ratio = np.linalg.norm(b) * np.linalg.norm(sun - p) ** 2 / k_ref
         seen["dark" if ratio == 0 else "lit" if ratio > 1 - 1e-12 else "partial"] += 1
     assert seen["lit"] > 1000 and seen["dark"] > 50 and seen["partial"] > 0, seen
+
+
+def test_shadow_boundaries_have_orekits_night_side_zeros_and_none_by_day(helpers):
+    """The eclipse detectors of DragvalConicalFlux (attached to our DP853) are Orekit's cone
+    functions on the night side, bit for bit, and negative on the day side, where Orekit's
+    double cones turn positive again near the sub-solar point (located events and step ends in
+    a smooth force); across the terminator plane they join Orekit's value continuously."""
+    from jpype import JArray, JDouble
+    from org.hipparchus.geometry.euclidean.threed import Vector3D
+    from org.orekit.forces.radiation import ConicallyShadowedLightFluxModel
+    from org.orekit.orbits import CartesianOrbit
+    from org.orekit.propagation import SpacecraftState
+    from org.orekit.propagation.events import EventDetectionSettings
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+    from org.orekit.utils import Constants, PVCoordinates
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.forces import environment
+
+    env = environment()
+    re_m = Constants.WGS84_EARTH_EQUATORIAL_RADIUS
+    args = (4.56e-6, Constants.SUN_RADIUS, env.sun, re_m, EventDetectionSettings.getDefaultEventDetectionSettings())
+    ours, orekit = jvm_helpers._java("DragvalConicalFlux")(*args), ConicallyShadowedLightFluxModel(*args)
+    ours.attach(jvm_helpers.dormand_prince_853(1e-3, 300.0, JArray(JDouble)([1e-6] * 7),
+                                               JArray(JDouble)([1e-9] * 7)))
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+    u_sun = np.array(_xyz(env.sun.getPosition(date, env.inertial)))
+    u_sun /= np.linalg.norm(u_sun)
+
+    def state(p):
+        pv = PVCoordinates(Vector3D(*p), Vector3D(*np.cross(p, [0, 0, 1.0]) / np.linalg.norm(p) * 7.5e3))
+        return SpacecraftState(CartesianOrbit(pv, env.inertial, date, env.mu_m3_s2))
+
+    start = state(-(re_m + 4e5) * u_sun)
+    for flux in (ours, orekit):
+        flux.init(start, date.shiftedBy(86400.0))
+    detectors = [list(f.getEclipseConditionsDetector()) for f in (ours, orekit)]
+    assert [d.getClass().getSimpleName() for d in detectors[0]] == ["Boundary", "Boundary"]
+    rng = np.random.default_rng(11)
+    orekit_positive_by_day = 0
+    for k in range(2000):
+        r = re_m + rng.uniform(2e5, 2e6)
+        d = rng.normal(size=3)
+        d /= np.linalg.norm(d)
+        if k % 3 == 0:  # near the Sun line on either side, where the cones are
+            d = d * 0.3 + rng.choice([1.0, -1.0]) * u_sun
+        s = state(r * d / np.linalg.norm(d))
+        for mine, theirs in zip(*detectors):
+            g_ours, g_orekit = mine.g(s), theirs.g(s)
+            if np.dot(d, u_sun) < 0:
+                assert g_ours == g_orekit, (k, g_ours, g_orekit)
+            else:
+                assert g_ours < 0, (k, g_ours)
+                orekit_positive_by_day += g_orekit > 0
+    assert orekit_positive_by_day > 100
+    # continuity across the terminator plane: both sides within 1e-9 of Orekit's night value
+    side = np.cross(u_sun, [0, 0, 1.0])
+    side /= np.linalg.norm(side)
+    for eps in (1e-7, 1e-10):
+        night, day = (state((re_m + 4e5) * (side + sign * eps * u_sun)) for sign in (-1, 1))
+        for mine, theirs in zip(*detectors):
+            assert abs(mine.g(day) - theirs.g(night)) < 1e-6
+            assert mine.g(day) < 0 and theirs.g(night) < 0

@@ -87,9 +87,10 @@ def stop_at(integrator, offsets_s) -> bool:
 def conical_flux(k_ref: float, sun_radius_m: float, sun, earth_radius_m: float, settings, integrator):
     """Orekit's conical shadow (ConicallyShadowedLightFluxModel); with javac and when
     `integrator` is our DP853, the same model integrated so that the penumbra is resolved: its
-    region latched between located boundaries, the steps capped inside it
-    (jvm/DragvalConicalFlux.java says why; 71 days at 1e-4 m: 1.1 km off a converged
-    trajectory instead of 2.1 km, at 1e-5 m 31 m instead of 603 m, reports/benchmarks.md)."""
+    region latched between located boundaries, the steps capped inside it, no boundary events
+    on the day side (jvm/DragvalConicalFlux.java says why; 71 days at 1e-4 m: 1.1 km off a
+    converged trajectory instead of 2.1 km, at 1e-5 m 31 m instead of 603 m; without the day-side
+    events 11 % fewer evaluations, reports/benchmarks.md)."""
     from org.orekit.forces.radiation import ConicallyShadowedLightFluxModel
 
     cls, dp853 = _java("DragvalConicalFlux"), _java("DragvalDormandPrince853")

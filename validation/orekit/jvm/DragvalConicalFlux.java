@@ -63,8 +63,8 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         super.init(initialState, target);
         if (integrator != null) {
             final List<EventDetector> d = super.getEclipseConditionsDetector();
-            inUmbraCone = d.get(0).g(initialState) > 0;
-            inPenumbraCone = d.get(1).g(initialState) > 0;
+            inUmbraCone = nightCone(d.get(0), initialState) > 0;
+            inPenumbraCone = nightCone(d.get(1), initialState) > 0;
             if (inPenumbraCone && !inUmbraCone && nightSide(initialState)) {
                 integrator.capSteps(cap(initialState));
             }
@@ -118,6 +118,24 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         return out;
     }
 
+    /**
+     * Orekit's cone function `g` where it can be a shadow's: on the night side (the satellite's
+     * direction more than 90 deg from the Sun's) its value; on the day side at most minus the
+     * cosine of that angle, which is 0 on the terminator plane, where Orekit's is already
+     * negative (R / r - 1 within 4e-5). The same zeros on the night side, none on the day side:
+     * Orekit's cones are double cones, positive again near the sub-solar point (the satellite
+     * less than the Earth's radius from the Sun line: within 70 deg of the Sun at 400 km), and
+     * each of those crossings is a located event and a step end in a smooth force (4 of the 8
+     * events an orbit, measured; 11.5 % of a 2-day replay's force evaluations).
+     */
+    private double nightCone(EventDetector orekit, SpacecraftState s) {
+        final double g = orekit.g(s);
+        final Vector3D p = s.getPosition();
+        final Vector3D sun = getOccultedBody().getPosition(s.getDate(), s.getFrame());
+        final double towardsSun = p.dotProduct(sun) / (sun.getNorm() * p.getNorm());
+        return towardsSun > 0 ? Math.min(g, -towardsSun) : g;
+    }
+
     private boolean nightSide(SpacecraftState s) {
         return s.getPosition().dotProduct(getOccultedBody().getPosition(s.getDate(), s.getFrame())) < 0;
     }
@@ -144,7 +162,7 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         @Override public void init(SpacecraftState s, AbsoluteDate t) { orekit.init(s, t); }
         @Override public void reset(SpacecraftState s, AbsoluteDate t) { orekit.reset(s, t); }
         @Override public boolean dependsOnTimeOnly() { return orekit.dependsOnTimeOnly(); }
-        @Override public double g(SpacecraftState s) { return orekit.g(s); }
+        @Override public double g(SpacecraftState s) { return nightCone(orekit, s); }
         @Override public EventDetectionSettings getDetectionSettings() { return orekit.getDetectionSettings(); }
         @Override public void finish(SpacecraftState s) { orekit.finish(s); }
         @Override public EventHandler getHandler() { return this; }

@@ -9,6 +9,8 @@
 // computes the other 3 the first time it is asked for a state, with the same arithmetic in the
 // same order as Hipparchus's `applyInternalButcherWeights`, from the step's own start, size and
 // stages: the same bits (tested), fewer evaluations. The Butcher arrays are Hipparchus's own.
+// A state asked for at the step's end or start (event detectors evaluate g at every step end)
+// does not need them: their weights are exact zeros there.
 //
 // It also takes a step cap from DragvalConicalFlux while the satellite is in the penumbra (see
 // there why), and stops: dates where a force's input jumps (the space weather's day, the
@@ -303,7 +305,13 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
         @Override
         protected ODEStateAndDerivative computeInterpolatedStateAndDerivatives(EquationsMapper mapper, double time,
                 double theta, double thetaH, double oneMinusThetaH) {
-            if (!filled) {
+            // At the step's own ends (an event's g at the step end, a reset at its start) every
+            // weight of the dense stages is an exact zero in Hipparchus's formula (theta = 1 with
+            // 1 - theta = 0: the f and dot3..dot6 factors; theta = 0: the same, and D[0..2] has
+            // zeros there), so their values cannot change a bit: they are left unfilled (zeros).
+            final boolean end = theta == 1.0 && oneMinusThetaH == 0.0;
+            final boolean start = theta == 0.0 && thetaH == 0.0;
+            if (!filled && !end && !start) {
                 dense.fill(yDotK);
                 filled = true;
             }
