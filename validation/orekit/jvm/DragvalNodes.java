@@ -20,9 +20,12 @@ final class DragvalNodes<T> {
 
     private static final int SLOTS = 4;
 
-    private static final class Slots {
+    /** One thread's slots, and its last value of the consumer's own (see {@link #last}). */
+    static final class Slots {
         final long[] keys = new long[SLOTS];
         final Object[] values = new Object[SLOTS];
+        AbsoluteDate lastDate;
+        Object lastValue;
 
         Slots() {
             Arrays.fill(keys, Long.MIN_VALUE);
@@ -58,9 +61,18 @@ final class DragvalNodes<T> {
     }
 
     Bracket<T> around(AbsoluteDate date) {
+        return around(slots.get(), date);
+    }
+
+    /** This thread's slots: {@link #around(Slots, AbsoluteDate)} with them, and a place for the
+     *  consumer's last result (its date and value), so that one per-thread lookup serves both. */
+    Slots local() {
+        return slots.get();
+    }
+
+    Bracket<T> around(Slots s, AbsoluteDate date) {
         final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
         final long index = (long) Math.floor(t);
-        final Slots s = slots.get();
         return new Bracket<>(get(s, index), get(s, index + 1), t - index);
     }
 

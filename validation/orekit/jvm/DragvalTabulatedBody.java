@@ -9,7 +9,7 @@
 // rad/s) at h = 3600 s about 1e-8 m, under the rounding of a double at 3.8e8 m; the Sun's
 // geocentric motion is slower. Nodes are pure functions of their date and the grid is fixed, so
 // the bits do not depend on which dates were asked before (determinism), and each thread keeps
-// its own last nodes (DragvalNodes; the fleet's threads do not share dates).
+// its own last nodes and last position (DragvalNodes; the fleet's threads do not share dates).
 // A position in another frame (NRLMSISE-00 asks in the Earth-fixed one) is the interpolated one
 // transformed there; velocities and Field versions are passed to the exact body.
 
@@ -57,8 +57,21 @@ public final class DragvalTabulatedBody implements CelestialBody {
         return asked == frame ? inFrame : frame.getStaticTransformTo(asked, date).transformPosition(inFrame);
     }
 
+    /** The position in the table's frame, remembered per thread for the last date: a force
+     *  evaluation asks for the Sun three times at one date (third body, radiation pressure,
+     *  NRLMSISE-00). A pure function of the date, so the memo gives the same bits. */
     private Vector3D interpolate(AbsoluteDate date) {
-        final DragvalNodes.Bracket<Node> around = nodes.around(date);
+        final DragvalNodes.Slots local = nodes.local();
+        if (local.lastDate == date || date.equals(local.lastDate)) {
+            return (Vector3D) local.lastValue;
+        }
+        final Vector3D r = hermite(nodes.around(local, date));
+        local.lastDate = date;
+        local.lastValue = r;
+        return r;
+    }
+
+    private Vector3D hermite(DragvalNodes.Bracket<Node> around) {
         final Node n0 = around.start;
         final Node n1 = around.end;
         final double s = around.fraction;
