@@ -204,8 +204,9 @@ def test_tabulated_field_follows_eigen6s(helpers):
 
 def test_gravity_field_takes_the_tabulated_frame_directly(helpers):
     """DragvalGravityField against Orekit's Holmes-Featherstone on the same tabulated frame and
-    10 x 10 field: the same gradient, so the same acceleration but for the rounding of the
-    transform's inverse, in GCRF (the frame provider's transform) and in EME2000 (the tree)."""
+    10 x 10 field: the same acceleration but for the rounding of the transform's inverse and of
+    the gradient's sum (next test), in GCRF (the frame provider's transform) and in EME2000 (the
+    tree)."""
     from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
     from org.orekit.forces.gravity.potential import GravityFieldFactory
     from org.orekit.frames import FramesFactory
@@ -233,6 +234,38 @@ def test_gravity_field_takes_the_tabulated_frame_directly(helpers):
             name = frame.getName()
             worst[name] = max(worst.get(name, 0.0), float(np.linalg.norm(a - b) / np.linalg.norm(b)))
     assert max(worst.values()) < 1e-14, worst
+
+
+def test_gravity_gradient_in_cartesian_form_is_holmes_featherstones(helpers):
+    """DragvalGravityField's gradient (the Holmes-Featherstone sum in Cartesian form, no angles)
+    against Orekit's HolmesFeatherstoneAttractionModel.gradient on the same 10 x 10 time-variable
+    field: within 1e-14 of it from 100 km up to beyond GEO, at every latitude and within 1e-9
+    rad of both poles, on dates over the run span (measured: 1.9e-15)."""
+    from org.hipparchus.geometry.euclidean.threed import Vector3D
+    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+
+    from validation.orekit.forces import environment
+    from validation.orekit.helpers import gravity_field, tabulated_field
+
+    env = environment()
+    field = tabulated_field(GravityFieldFactory.getNormalizedProvider(10, 10))
+    body = env.earth.getBodyFrame()
+    fast, plain = gravity_field(body, field), HolmesFeatherstoneAttractionModel(body, field)
+    mu = field.getMu()
+    rng = np.random.default_rng(5)
+    worst, near_pole = 0.0, 0
+    for k, date in enumerate(_span_dates(20, 150, seed=5) * 50):
+        r = 6.478e6 + 10 ** rng.uniform(4.0, 7.6)
+        u = rng.normal(size=3)
+        if k % 10 == 0:
+            u = np.array([1e-9 * rng.normal(), 1e-9 * rng.normal(), rng.choice([-1.0, 1.0])])
+            near_pole += 1
+        p = Vector3D(*(r * u / np.linalg.norm(u)))
+        a, b = (np.array(m.gradient(date, p, mu)) for m in (fast, plain))
+        worst = max(worst, float(np.linalg.norm(a - b) / np.linalg.norm(b)))
+    assert near_pole >= 100
+    assert worst < 1e-14, worst
 
 
 def test_fast_nrlmsise_reads_the_weather_table_as_orekit_reads_cssi(helpers):
