@@ -840,3 +840,70 @@ def test_shadow_boundaries_have_orekits_night_side_zeros_and_none_by_day(helpers
         for mine, theirs in zip(*detectors):
             assert abs(mine.g(day) - theirs.g(night)) < 1e-6
             assert mine.g(day) < 0 and theirs.g(night) < 0
+
+
+def test_shadow_checks_catch_the_short_shadows_a_fixed_300_s_misses(helpers):
+    """DragvalConicalFlux's check interval for its eclipse detectors (the angular distance to
+    the cones' band over the orbital rate) never steps over a boundary: along Eckstein-Hechler
+    orbits (J2..J6 short-period terms) at beta angles from 0 to past the eclipse-free 70.2 deg,
+    every entry and exit that a 5 s sampling of Orekit's cone functions finds is between two
+    checks of opposite sign, including shadows shorter than 300 s near beta = 70 deg, which
+    checks a fixed 300 s apart (the setting before, with steps of ~300 s) can step over: with
+    the latch, a missed shadow would be flown lit."""
+    from jpype import JArray, JDouble
+    from org.hipparchus.geometry.euclidean.threed import Vector3D
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+    from org.orekit.orbits import CartesianOrbit
+    from org.orekit.propagation.analytical import EcksteinHechlerPropagator
+    from org.orekit.propagation.events import EventDetectionSettings
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+    from org.orekit.utils import Constants, PVCoordinates
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.forces import environment
+
+    env = environment()
+    re_m = Constants.WGS84_EARTH_EQUATORIAL_RADIUS
+    flux = jvm_helpers._java("DragvalConicalFlux")(4.56e-6, Constants.SUN_RADIUS, env.sun, re_m,
+                                                     EventDetectionSettings(300.0, 1e-3, 100))
+    flux.attach(jvm_helpers.dormand_prince_853(1e-3, 300.0, JArray(JDouble)([1e-6] * 7),
+                                               JArray(JDouble)([1e-9] * 7)))
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+    s_hat = np.array(_xyz(env.sun.getPosition(date, env.inertial)))
+    s_hat /= np.linalg.norm(s_hat)
+    e_hat = np.array([0.0, 0.0, 1.0]) - s_hat[2] * s_hat
+    e_hat /= np.linalg.norm(e_hat)
+    zonal = GravityFieldFactory.getUnnormalizedProvider(6, 0)
+    short_shadows = []
+    for beta_deg in (0.0, 30.0, 60.0, 69.5, 70.0, 70.1, 70.4):
+        beta = np.radians(beta_deg)
+        n_hat = np.sin(beta) * s_hat + np.cos(beta) * e_hat
+        r = re_m + 4e5
+        p0 = r * np.cross(n_hat, s_hat) / np.linalg.norm(np.cross(n_hat, s_hat))
+        v0 = np.sqrt(env.mu_m3_s2 / r) * np.cross(n_hat, p0 / r)
+        orbit = CartesianOrbit(PVCoordinates(Vector3D(*p0), Vector3D(*v0)), env.inertial, date, env.mu_m3_s2)
+        prop = EcksteinHechlerPropagator(orbit, zonal)
+        states = [prop.propagate(date.shiftedBy(float(t))) for t in range(0, 2 * 5560, 5)]
+        flux.init(states[0], states[-1].getDate())
+        boundaries = list(flux.getEclipseConditionsDetector())
+        interval = boundaries[0].getDetectionSettings().getMaxCheckInterval()
+        signs = np.array([[b.g(s) > 0 for b in boundaries] for s in states])
+        changes = [k for k in range(1, len(states)) if (signs[k] != signs[k - 1]).any()]
+        # the checks a detector makes: from each check, the next one interval (at most a step) on
+        checks, t = [0], 0.0
+        while t < 5 * (len(states) - 1):
+            t = min(t + min(interval.currentInterval(states[int(t // 5)], True), 300.0), 5.0 * (len(states) - 1))
+            checks.append(int(t // 5))
+        for k in changes:
+            before = max(c for c in checks if c < k)
+            after = min(c for c in checks if c >= k)
+            assert (signs[before] != signs[after]).any(), (beta_deg, k)
+        # the shadows (penumbra in to out) shorter than 300 s, which checks 300 s apart can
+        # straddle: the ones above caught them
+        ins = [k for k in changes if signs[k, 1] and not signs[k - 1, 1]]
+        outs = [k for k in changes if not signs[k, 1] and signs[k - 1, 1]]
+        for k_in in ins:
+            k_out = min((k for k in outs if k > k_in), default=None)
+            if k_out is not None and 5 * (k_out - k_in) < 300:
+                short_shadows.append((beta_deg, 5 * (k_out - k_in)))
+    assert len(short_shadows) >= 2, short_shadows
