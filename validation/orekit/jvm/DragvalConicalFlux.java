@@ -136,63 +136,6 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         return towardsSun > 0 ? Math.min(g, -towardsSun) : g;
     }
 
-    /** The shortest interval between checks of the boundaries' functions (s). */
-    private static final double MIN_CHECK = 10.0;
-    /** Radial margin (m) on the osculating perigee and apogee: over an interval the radius
-     *  leaves the osculating ellipse of its start by J2's short-period terms, ~10 km in low
-     *  orbit (0.02 rad of band in psi at 400 km). */
-    private static final double RADIAL_MARGIN = 50e3;
-    /** A bound on the Sun direction's rate in the inertial frame (rad/s; the year's 2e-7). */
-    private static final double SUN_RATE = 1e-6;
-
-    /**
-     * How long the satellite certainly stays out of reach of both cones' surfaces (s), so that
-     * no boundary pair can fall between two checks, instead of a fixed 300 s. With the latch a
-     * missed pair is a missed shadow (the flux stays latched lit through it), and checks 300 s
-     * apart step over the short shadows near the eclipse-free beta angle (tested). The cost is
-     * the same at the default tolerance (0.4 % fewer evaluations over 71 days; 2 % more at
-     * 1e-5 m, whose shorter steps then hold more checks). A boundary lies
-     * where the satellite's distance from the shadow axis, r sin(psi) (psi its angle from the
-     * anti-Sun direction), equals the cone's radius there, between (R - r sin f2) / cos f2 and
-     * (R + r sin f1) / cos f1 (Orekit's cone half-angles f1, f2): with r between the osculating
-     * perigee and apogee (and the margin), psi lies in a band [psiLo, psiHi], which psi leaves or
-     * reaches no faster than the orbit's angular rate at perigee, |r x v| / rp^2, plus the Sun's.
-     * The interval is the angular distance to the band over that rate; MIN_CHECK inside it, and
-     * the fixed setting for orbits the bound does not cover (e >= 0.5, perigee in the band).
-     */
-    double checkInterval(SpacecraftState s) {
-        final Vector3D p = s.getPosition();
-        final Vector3D sun = getOccultedBody().getPosition(s.getDate(), s.getFrame());
-        final double a = s.getOrbit().getA();
-        final double e = s.getOrbit().getE();
-        final double fixed = defaultCheck(s);
-        if (!(a > 0) || !(e < 0.5)) {
-            return fixed;
-        }
-        final double rp = a * (1 - e) - RADIAL_MARGIN;
-        final double ra = a * (1 + e) + RADIAL_MARGIN;
-        final double d = sun.getNorm();
-        final double sinF1 = (sunRadius + earthRadius) / d;
-        final double sinF2 = (sunRadius - earthRadius) / d;
-        final double sinHi = (sinF1 + earthRadius / rp) / Math.sqrt(1 - sinF1 * sinF1);
-        final double sinLo = (earthRadius / ra - sinF2) / Math.sqrt(1 - sinF2 * sinF2);
-        if (!(sinHi < 1) || !(sinLo > 0)) {
-            return fixed;
-        }
-        final double cosPsi = -p.dotProduct(sun) / (p.getNorm() * d);
-        final double psi = Math.acos(Math.max(-1, Math.min(1, cosPsi)));
-        final double hi = Math.asin(sinHi);
-        final double lo = Math.asin(sinLo);
-        final double away = psi > hi ? psi - hi : psi < lo ? lo - psi : 0;
-        final double rate = Vector3D.crossProduct(p, s.getPVCoordinates().getVelocity()).getNorm() / (rp * rp)
-                          + SUN_RATE;
-        return Math.max(MIN_CHECK, away / rate);
-    }
-
-    private double defaultCheck(SpacecraftState s) {
-        return getEventDetectionSettings().getMaxCheckInterval().currentInterval(s, true);
-    }
-
     private boolean nightSide(SpacecraftState s) {
         return s.getPosition().dotProduct(getOccultedBody().getPosition(s.getDate(), s.getFrame())) < 0;
     }
@@ -211,19 +154,16 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         private final EventDetector orekit;
         private final boolean umbra;
 
-        private final EventDetectionSettings settings;
-
         Boundary(EventDetector orekit, boolean umbra) {
             this.orekit = orekit;
             this.umbra = umbra;
-            this.settings = orekit.getDetectionSettings().withMaxCheckInterval((s, forward) -> checkInterval(s));
         }
 
         @Override public void init(SpacecraftState s, AbsoluteDate t) { orekit.init(s, t); }
         @Override public void reset(SpacecraftState s, AbsoluteDate t) { orekit.reset(s, t); }
         @Override public boolean dependsOnTimeOnly() { return orekit.dependsOnTimeOnly(); }
         @Override public double g(SpacecraftState s) { return nightCone(orekit, s); }
-        @Override public EventDetectionSettings getDetectionSettings() { return settings; }
+        @Override public EventDetectionSettings getDetectionSettings() { return orekit.getDetectionSettings(); }
         @Override public void finish(SpacecraftState s) { orekit.finish(s); }
         @Override public EventHandler getHandler() { return this; }
 
