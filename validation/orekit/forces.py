@@ -112,7 +112,10 @@ _SOLAR_K_REF = 4.56e-6 * 149597870000.0 ** 2
 # Eclipse detection: entry/exit are searched every 300 s and located to 1 ms. Orekit's default
 # (60 s, 1e-7 s) cost ~45 % of a full-model propagation and moved the position by 0.1 mm over
 # 5 days (measured). A shadow shorter than 300 s happens only near the eclipse-free beta angle;
-# missing its step ends loses local accuracy there, not the shadow: the flux is shadowed anyway.
+# with Orekit's flux, missing its step ends loses local accuracy there, not the shadow (the flux
+# is shadowed anyway); the helpers' flux latches the region between located boundaries, so a
+# shadow both of whose boundaries fall between two checks is flown lit (reports/benchmarks.md,
+# Round 10: the adaptive interval that prevents it cost more CPU than it was worth).
 _ECLIPSE_MAX_CHECK_S = 300.0
 _ECLIPSE_THRESHOLD_S = 1e-3
 
