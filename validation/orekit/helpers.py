@@ -52,10 +52,10 @@ def tabulated_field(provider, step_s: float = 3600.0):
 def gravity_field(body_frame, provider):
     """Orekit's Holmes-Featherstone field of `provider` in `body_frame`; with javac, the same
     field reaching the tabulated Earth frame's transform directly instead of through the frame
-    tree, and its gradient summed in Cartesian form without angles or allocation (the field's
-    share of a replay 24 % -> 19 %, JFR; within 2e-15 of Orekit's gradient:
-    jvm/DragvalGravityField.java, tests/test_jvm_helpers.py). One instance per propagation, as
-    forces.py builds it (another thread gets its own scratch)."""
+    tree, and its gradient summed in Cartesian form without angles or per-call arrays (the
+    gradient 1.2x Orekit's, a whole replay ~5 % cheaper: benchmarks/bench_gravity.py; within
+    2e-15 of Orekit's gradient: jvm/DragvalGravityField.java, tests/test_jvm_helpers.py). One
+    instance per propagation, as forces.py builds it (another thread gets its own scratch)."""
     from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
 
     cls = _java("DragvalGravityField") or HolmesFeatherstoneAttractionModel

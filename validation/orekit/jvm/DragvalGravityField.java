@@ -1,5 +1,5 @@
 // Orekit's Holmes-Featherstone field, reaching its body frame without the frame tree, and its
-// gradient without trigonometry or allocation.
+// gradient without trigonometry or per-call recursion arrays.
 //
 // Frame. HolmesFeatherstoneAttractionModel.acceleration asks the frame tree for body-to-inertial
 // at every evaluation and inverts it: for the tabulated Earth frame, a child of the propagation
@@ -149,11 +149,9 @@ public class DragvalGravityField extends HolmesFeatherstoneAttractionModel {
         double sumX = 0;
         double sumY = 0;
         double sumT = 0;
-        double qmm = 1.0;  // Q_mm
+        double qmm = 1.0;  // Q_mm (sectorial[0] is 1)
         for (int m = 0; m <= order; m++) {
-            if (m > 0) {
-                qmm *= sectorial[m];
-            }
+            qmm *= sectorial[m];
             // Q_nm and dQ_nm/dt for n = m .. degree
             q[m] = qmm;
             dq[m] = 0.0;

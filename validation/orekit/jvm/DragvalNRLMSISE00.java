@@ -143,13 +143,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         final double hl = (FastMath.PI + FastMath.atan2(s.getX() * p.getY() - s.getY() * p.getX(),
                                                         s.getX() * p.getX() + s.getY() * p.getY())) * 12. / FastMath.PI;
         final double[] in = new double[3];
-        if (weather instanceof DragvalWeather) {
-            ((DragvalWeather) weather).daily(date, in);
-        } else {
-            in[0] = weather.getAverageFlux(date);
-            in[1] = weather.getDailyFlux(date);
-            in[2] = weather.getAp(date)[0];
-        }
+        DragvalWeather.daily(weather, date, in);
         return new Point(day.doy, sec, FastMath.toDegrees(gp.getLatitude()), FastMath.toDegrees(gp.getLongitude()), hl,
                          in[0], in[1], in[2]).density(alt);
     }

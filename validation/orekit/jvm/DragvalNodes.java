@@ -20,7 +20,7 @@ final class DragvalNodes<T> {
 
     private static final int SLOTS = 4;
 
-    /** One thread's slots, and its last value of the consumer's own (see {@link #last}). */
+    /** One thread's slots, and the consumer's own last date and value (see {@link #local}). */
     static final class Slots {
         final long[] keys = new long[SLOTS];
         final Object[] values = new Object[SLOTS];

@@ -109,18 +109,22 @@ public final class DragvalWeather implements NRLMSISE00InputParameters {
         return d * CELLS_PER_DAY + c;
     }
 
-    /** What DragvalNRLMSISE00 reads, from one lookup instead of three: the 81-day mean and the
-     *  daily F10.7 and the daily Ap (the Ap array's first element) at `date`, into `out`. */
-    void daily(AbsoluteDate date, double[] out) {
-        final int c = cell(date);
+    /** What DragvalNRLMSISE00 reads from `weather` at `date`, into `out`: the 81-day mean and the
+     *  daily F10.7 and the daily Ap (the Ap array's first element); from one lookup instead of
+     *  three when `weather` is this table and `date` in it. */
+    static void daily(NRLMSISE00InputParameters weather, AbsoluteDate date, double[] out) {
+        final int c = weather instanceof DragvalWeather ? ((DragvalWeather) weather).cell(date) : -1;
         if (c < 0) {
-            out[0] = source.getAverageFlux(date);
-            out[1] = source.getDailyFlux(date);
-            out[2] = source.getAp(date)[0];
+            final NRLMSISE00InputParameters exact =
+                    weather instanceof DragvalWeather ? ((DragvalWeather) weather).source : weather;
+            out[0] = exact.getAverageFlux(date);
+            out[1] = exact.getDailyFlux(date);
+            out[2] = exact.getAp(date)[0];
         } else {
-            out[0] = averageFlux[c / CELLS_PER_DAY];
-            out[1] = dailyFlux[c / CELLS_PER_DAY];
-            out[2] = ap[c][0];
+            final DragvalWeather table = (DragvalWeather) weather;
+            out[0] = table.averageFlux[c / CELLS_PER_DAY];
+            out[1] = table.dailyFlux[c / CELLS_PER_DAY];
+            out[2] = table.ap[c][0];
         }
     }
 
