@@ -10,8 +10,7 @@ Both on the same time-variable EIGEN-6S 10 x 10 field (dragval's tabulated one),
 positions (400 km, random directions) and dates (30 s apart, so that each call interpolates the
 coefficients anew, as in a propagation); the rounds alternate the two models, and the first two
 are the JIT's warm-up. Needs javac for the timing loop (benchmarks/purejava/GradientLoop.java).
-`--replay`: the propagating thread's CPU of benchmarks/cold_one_sat.yaml's replay (1 satellite,
-10 days, NRLMSISE-00) with either field, alternating, the first three rounds the warm-up.
+`--replay`: whole replays with either field, alternating (benchmarks/bench_helper_ab.py).
 """
 
 from __future__ import annotations
@@ -38,7 +37,9 @@ def main() -> None:
     ap.add_argument("--replay", action="store_true", help="whole replays instead of gradient calls")
     args = ap.parse_args()
     if args.replay:
-        replay_rounds(max(args.rounds, 4))
+        from bench_helper_ab import replay_rounds, report
+
+        report(replay_rounds("gravity", max(args.rounds, 4)))
         return
     javac = shutil.which("javac")
     if javac is None:
@@ -88,50 +89,6 @@ def main() -> None:
         for name, v in times.items():
             print(f"{name:8s} median {med[name]:6.0f} ns per gradient (rounds: {', '.join(f'{x:.0f}' for x in v)})")
         print(f"orekit / dragval: {med['orekit'] / med['dragval']:.2f}")
-
-
-def replay_rounds(rounds: int) -> None:
-    """Thread CPU of one replay per field, alternating; medians after three warm-up rounds."""
-    import time
-
-    from validation.config.scenario import load_scenario
-    from validation.config.schedule import resolve_profiles
-    from validation.config.timeutil import to_absolute_date
-    from validation.orekit import helpers as jvm_helpers
-    from validation.orekit import runtime
-    from validation.orekit.atmosphere import build_atmosphere
-    from validation.orekit.forces import environment
-    from validation.orekit.space_weather import weather_grid
-    from validation.runs.replay import propagate_satellite
-    from validation.runs.specs import density_spec
-
-    runtime.start()
-    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
-
-    sc, base = load_scenario(ROOT / "benchmarks" / "cold_one_sat.yaml")
-    profile = resolve_profiles(sc, base)[0]
-    env = environment()
-    dens = density_spec(sc.truth.density[0])
-    start = to_absolute_date(sc.epoch_utc)
-    atm = build_atmosphere(dens, env.earth, sun=env.sun,
-                           span=(start, start.shiftedBy(sc.duration_days * 86400.0), env.utc))
-    fields = {"dragval": jvm_helpers.gravity_field, "orekit": HolmesFeatherstoneAttractionModel}
-    cpu: dict[str, list[float]] = {name: [] for name in fields}
-    try:
-        for k in range(rounds):
-            for name in (list(fields) if k % 2 == 0 else list(reversed(fields))):
-                jvm_helpers.gravity_field = fields[name]
-                t0 = time.thread_time()
-                propagate_satellite(sc, 0, profile, atm, env, weather=weather_grid(dens))
-                if k >= 3:
-                    cpu[name].append(time.thread_time() - t0)
-    finally:
-        jvm_helpers.gravity_field = fields["dragval"]
-    ratios = [o / d for o, d in zip(cpu["orekit"], cpu["dragval"])]
-    for name, v in cpu.items():
-        print(f"{name:8s} median {statistics.median(v):.3f} s a replay (thread CPU)")
-    print(f"orekit / dragval per round: {', '.join(f'{r:.2f}' for r in ratios)}; "
-          f"median {statistics.median(ratios):.2f}")
 
 
 if __name__ == "__main__":

@@ -840,3 +840,99 @@ def test_shadow_boundaries_have_orekits_night_side_zeros_and_none_by_day(helpers
         for mine, theirs in zip(*detectors):
             assert abs(mine.g(day) - theirs.g(night)) < 1e-6
             assert mine.g(day) < 0 and theirs.g(night) < 0
+
+
+def test_velocity_columns_are_orekits_jacobian_bit_for_bit(helpers):
+    """DragvalNumericalPropagator.velocityColumns against the velocity columns of Orekit's
+    d(equinoctial, eccentric longitude)/d(Cartesian), and a/r against Orekit's Keplerian rate of
+    the eccentric longitude: the same bits, for orbits from LEO to beyond GEO, eccentricities to
+    0.7, retrograde ones, with each cached angle and built from position and velocity."""
+    from jpype import JArray, JDouble
+    from org.orekit.orbits import EquinoctialOrbit, KeplerianOrbit, PositionAngleType
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+    from org.orekit.utils import Constants
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.forces import environment
+
+    cls = jvm_helpers._java("DragvalNumericalPropagator")
+    env = environment()
+    mu = Constants.EIGEN5C_EARTH_MU
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+    angles = [PositionAngleType.ECCENTRIC, PositionAngleType.TRUE, PositionAngleType.MEAN]
+    rng = np.random.default_rng(11)
+    for k in range(600):
+        e = rng.choice([0.0, 1e-4, 0.01, 0.3, 0.7]) * rng.uniform(0.5, 1.0)
+        a = rng.uniform(6.6e6, 4.5e7)
+        a = max(a, 6.5e6 / (1 - e))
+        i = np.radians(rng.choice([rng.uniform(0, 179.0), 51.6, 97.8, 0.0]))
+        kep = KeplerianOrbit(float(a), float(e), float(i), *map(float, rng.uniform(0, 2 * np.pi, 3)),
+                             PositionAngleType.MEAN, env.inertial, date, mu)
+        if k % 4 == 3:
+            orbit = EquinoctialOrbit(kep.getPVCoordinates(), env.inertial, date, mu)
+        else:
+            orbit = EquinoctialOrbit(kep).withCachedPositionAngleType(angles[k % 3])
+        out = JArray(JDouble)(18)
+        a_over_r = cls.velocityColumns(orbit, out)
+        jac = JArray(JArray(JDouble))([JArray(JDouble)(6) for _ in range(6)])
+        orbit.getJacobianWrtCartesian(PositionAngleType.ECCENTRIC, jac)
+        assert list(out) == [jac[r][c] for r in range(6) for c in (3, 4, 5)], k
+        p_dot = JArray(JDouble)(6)
+        orbit.addKeplerContribution(PositionAngleType.ECCENTRIC, mu, p_dot)
+        n = np.sqrt(mu / orbit.getA()) / orbit.getA()
+        assert p_dot[5] == n * a_over_r, k
+
+
+def test_numerical_propagator_equations_give_orekits_bits(helpers, monkeypatch):
+    """DragvalNumericalPropagator against Orekit's NumericalPropagator over half a day of
+    NRLMSISE-00 with eclipses and a drag switch: the same rows bit for bit, on its own equations;
+    with Cartesian coordinates (not its case) it runs Orekit's and says so."""
+    from conftest import BASE_SCENARIO
+    from org.orekit.orbits import OrbitType
+    from org.orekit.propagation.numerical import NumericalPropagator
+
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.runs.replay import propagate_satellite
+
+    intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T07:30:00Z"}]
+    doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
+               schedule={"kind": "intervals", "intervals": intervals})
+    sc = parse_scenario(doc)
+    profile = resolve_profiles(sc, Path("."))[0]
+    env = environment()
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
+    built = []
+    real = jvm_helpers.numerical_propagator
+
+    def keep(integrator):
+        built.append(real(integrator))
+        return built[-1]
+
+    monkeypatch.setattr(jvm_helpers, "numerical_propagator", keep)
+    ours = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
+    assert built[0].getClass().getSimpleName() == "DragvalNumericalPropagator"
+    assert built[0].usedOwnEquations()
+    monkeypatch.setattr(jvm_helpers, "numerical_propagator", NumericalPropagator)
+    plain = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
+    np.testing.assert_array_equal(ours, plain)
+
+    # another orbit type: Orekit's own equations, the same numbers
+    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+    from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+
+    start = built[0].getInitialState()
+    finals = []
+    for make in (real, NumericalPropagator):
+        prop = make(DormandPrince853Integrator(1e-3, 300.0, 1e-3, 1e-9))
+        prop.setOrbitType(OrbitType.CARTESIAN)
+        prop.setInitialState(start)
+        prop.addForceModel(HolmesFeatherstoneAttractionModel(
+            env.earth.getBodyFrame(), GravityFieldFactory.getNormalizedProvider(4, 4)))
+        finals.append(_xyz(prop.propagate(start.getDate().shiftedBy(3000.0)).getPosition()))
+        if make is real:
+            assert not prop.usedOwnEquations()
+    assert finals[0] == finals[1]

@@ -2,8 +2,8 @@
 
 They load at JVM start from the shipped jar, or are compiled by a `javac` when the jar does not
 match the sources (runtime.compiled_helpers; runtime.py says which wins). The weather table,
-scheduled drag and fixed force parameters give the same numbers as the plain Orekit objects
-they stand in for (tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the tabulated Earth
+scheduled drag, fixed force parameters, lazy DP853 and the propagator's equations give the same
+numbers as the plain Orekit objects they stand in for (tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the tabulated Earth
 frame, Sun, Moon and gravity field differ from the exact ones by 1e-11 rad, 6 mm at the Sun's
 distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by the integrator's
 own noise (0.15 mm in half a day, tested) and the 71-day accuracy benchmark is unchanged; the
@@ -71,6 +71,17 @@ def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
 
     cls = _java("DragvalDormandPrince853") or DormandPrince853Integrator
     return cls(float(min_step_s), float(max_step_s), abs_tol, rel_tol)
+
+
+def numerical_propagator(integrator):
+    """Orekit's NumericalPropagator on `integrator`; with javac, the same propagator whose
+    equations for equinoctial elements and the eccentric longitude compute only the velocity
+    columns of the orbit's Jacobian, the only ones they use (same bits, ~8 % of a replay:
+    jvm/DragvalNumericalPropagator.java, tests/test_jvm_helpers.py)."""
+    from org.orekit.propagation.numerical import NumericalPropagator
+
+    cls = _java("DragvalNumericalPropagator") or NumericalPropagator
+    return cls(integrator)
 
 
 def stop_at(integrator, offsets_s) -> bool:

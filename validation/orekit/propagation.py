@@ -115,10 +115,9 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     DP853 no step crosses one (jvm_helpers.stop_at)."""
     from org.orekit.attitudes import FrameAlignedProvider
     from org.orekit.propagation import SpacecraftState
-    from org.orekit.propagation.numerical import NumericalPropagator
 
     integ = integrator(spec.integrator, orbit)
-    prop = NumericalPropagator(integ)
+    prop = jvm_helpers.numerical_propagator(integ)
     prop.setOrbitType(_orbit_type(spec.integrator))
     prop.setPositionAngleType(position_angle())
     # Every force here is attitude-independent (isotropic drag and SRP); aligning the attitude

@@ -1,0 +1,96 @@
+"""One Java helper against the plain Orekit object it stands in for, in whole replays of one
+process: benchmarks/cold_one_sat.yaml (1 satellite, 10 days, NRLMSISE-00), the two alternating
+round by round, the propagating thread's CPU of each replay, the first three rounds the JIT's
+warm-up. Alternating in one JVM is the only A/B this shared VM resolves to a few per cent
+(separate runs drift by 30 % within minutes: reports/benchmarks.md).
+
+    .venv/bin/python benchmarks/bench_helper_ab.py --helper propagator [--rounds 20]
+    .venv/bin/python benchmarks/bench_helper_ab.py --helper gravity [--rounds 20]
+
+`propagator`: DragvalNumericalPropagator (velocity columns of the orbit's Jacobian) against
+Orekit's NumericalPropagator; `gravity`: DragvalGravityField against Orekit's
+HolmesFeatherstoneAttractionModel. Prints the medians and the per-round ratios plain / helper.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+
+def _plain(helper: str):
+    """(attribute of validation.orekit.helpers, the plain Orekit stand-in for it)."""
+    if helper == "gravity":
+        from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
+
+        return "gravity_field", HolmesFeatherstoneAttractionModel
+    from org.orekit.propagation.numerical import NumericalPropagator
+
+    return "numerical_propagator", NumericalPropagator
+
+
+def replay_rounds(helper: str, rounds: int) -> dict[str, list[float]]:
+    """Thread CPU (s) of one replay per variant and round, after three warm-up rounds."""
+    from validation.config.scenario import load_scenario
+    from validation.config.schedule import resolve_profiles
+    from validation.config.timeutil import to_absolute_date
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit import runtime
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+    from validation.orekit.space_weather import weather_grid
+    from validation.runs.replay import propagate_satellite
+    from validation.runs.specs import density_spec
+
+    if not runtime.start().compiled_helpers:
+        sys.exit("bench_helper_ab: the helpers are not loaded (no jar, no javac)")
+    attr, plain = _plain(helper)
+    variants = {"dragval": getattr(jvm_helpers, attr), "orekit": plain}
+    sc, base = load_scenario(ROOT / "benchmarks" / "cold_one_sat.yaml")
+    profile = resolve_profiles(sc, base)[0]
+    env = environment()
+    dens = density_spec(sc.truth.density[0])
+    start = to_absolute_date(sc.epoch_utc)
+    atm = build_atmosphere(dens, env.earth, sun=env.sun,
+                           span=(start, start.shiftedBy(sc.duration_days * 86400.0), env.utc))
+    cpu: dict[str, list[float]] = {name: [] for name in variants}
+    rows = {}
+    try:
+        for k in range(rounds):
+            for name in (list(variants) if k % 2 == 0 else list(reversed(variants))):
+                setattr(jvm_helpers, attr, variants[name])
+                t0 = time.thread_time()
+                rows[name] = propagate_satellite(sc, 0, profile, atm, env, weather=weather_grid(dens))
+                if k >= 3:
+                    cpu[name].append(time.thread_time() - t0)
+    finally:
+        setattr(jvm_helpers, attr, variants["dragval"])
+    same = rows["dragval"].tobytes() == rows["orekit"].tobytes()
+    print(f"{helper}: the two replays' rows are {'bit-identical' if same else 'NOT bit-identical'}")
+    return cpu
+
+
+def report(cpu: dict[str, list[float]]) -> None:
+    ratios = [o / d for o, d in zip(cpu["orekit"], cpu["dragval"])]
+    for name, v in cpu.items():
+        print(f"{name:8s} median {statistics.median(v):.3f} s a replay (thread CPU)")
+    print(f"orekit / dragval per round: {', '.join(f'{r:.2f}' for r in ratios)}; "
+          f"median {statistics.median(ratios):.3f}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--helper", choices=("propagator", "gravity"), default="propagator")
+    ap.add_argument("--rounds", type=int, default=20)
+    args = ap.parse_args()
+    report(replay_rounds(args.helper, max(args.rounds, 4)))
+
+
+if __name__ == "__main__":
+    main()
