@@ -6,10 +6,12 @@ warm-up. Alternating in one JVM is the only A/B this shared VM resolves to a few
 
     .venv/bin/python benchmarks/bench_helper_ab.py --helper propagator [--rounds 20]
     .venv/bin/python benchmarks/bench_helper_ab.py --helper gravity [--rounds 20]
+    .venv/bin/python benchmarks/bench_helper_ab.py --helper mean [--rounds 20]
 
 `propagator`: DragvalNumericalPropagator (velocity columns of the orbit's Jacobian) against
 Orekit's NumericalPropagator; `gravity`: DragvalGravityField against Orekit's
-HolmesFeatherstoneAttractionModel. Prints the medians and the per-round ratios plain / helper.
+HolmesFeatherstoneAttractionModel; `mean`: DragvalEcksteinHechlerTheory (the samples' mean
+elements) against Orekit's EcksteinHechlerTheory. Prints the medians and the per-round ratios plain / helper.
 """
 
 from __future__ import annotations
@@ -30,6 +32,10 @@ def _plain(helper: str):
         from org.orekit.forces.gravity import HolmesFeatherstoneAttractionModel
 
         return "gravity_field", HolmesFeatherstoneAttractionModel
+    if helper == "mean":
+        from org.orekit.propagation.conversion.osc2mean import EcksteinHechlerTheory
+
+        return "eckstein_hechler_theory", EcksteinHechlerTheory
     from org.orekit.propagation.numerical import NumericalPropagator
 
     return "numerical_propagator", NumericalPropagator
@@ -86,7 +92,7 @@ def report(cpu: dict[str, list[float]]) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--helper", choices=("propagator", "gravity"), default="propagator")
+    ap.add_argument("--helper", choices=("propagator", "gravity", "mean"), default="propagator")
     ap.add_argument("--rounds", type=int, default=20)
     args = ap.parse_args()
     report(replay_rounds(args.helper, max(args.rounds, 4)))

@@ -898,8 +898,8 @@ def test_numerical_propagator_equations_give_orekits_bits(helpers, monkeypatch):
     from validation.runs.replay import propagate_satellite
 
     intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T07:30:00Z"}]
-    doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
-               schedule={"kind": "intervals", "intervals": intervals})
+    doc = dict(BASE_SCENARIO, duration_days=0.5, schedule={"kind": "intervals", "intervals": intervals},
+               truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
     sc = parse_scenario(doc)
     profile = resolve_profiles(sc, Path("."))[0]
     env = environment()
@@ -936,3 +936,67 @@ def test_numerical_propagator_equations_give_orekits_bits(helpers, monkeypatch):
         if make is real:
             assert not prop.usedOwnEquations()
     assert finals[0] == finals[1]
+
+
+def test_eckstein_hechler_theory_in_doubles_is_orekits_bit_for_bit(helpers):
+    """DragvalEcksteinHechlerTheory against Orekit's EcksteinHechlerTheory: the osculating orbit
+    of random mean orbits (LEO to 2,000 km, e to 0.05, inclinations 5-175 degrees) and the
+    fixed-point mean elements of random osculating ones, the same bits; and the same refusals
+    (critical inclination, large eccentricity)."""
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+    from org.orekit.orbits import (
+        CircularOrbit,
+        EquinoctialOrbit,
+        KeplerianOrbit,
+        OrbitType,
+        PositionAngleType,
+    )
+    from org.orekit.propagation.conversion.osc2mean import (
+        EcksteinHechlerTheory,
+        FixedPointConverter,
+    )
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.forces import environment
+
+    env = environment()
+    provider = GravityFieldFactory.getUnnormalizedProvider(6, 0)
+    ours, orekit = jvm_helpers.eckstein_hechler_theory(provider), EcksteinHechlerTheory(provider)
+    assert ours.getClass().getSimpleName() == "DragvalEcksteinHechlerTheory"
+    convert = {k: FixedPointConverter(t) for k, t in (("ours", ours), ("orekit", orekit))}
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+
+    def elements(orbit):
+        c = OrbitType.CIRCULAR.convertType(orbit)
+        return (c.getA(), c.getCircularEx(), c.getCircularEy(), c.getI(),
+                c.getRightAscensionOfAscendingNode(), c.getAlphaM())
+
+    rng = np.random.default_rng(5)
+    for k in range(400):
+        inc = np.radians(rng.choice([rng.uniform(5, 175), 51.6, 97.8]))
+        if abs(np.sin(inc) ** 2 - 0.8) < 2e-3:
+            continue
+        a, e = 6.378e6 + rng.uniform(2e5, 2e6), rng.uniform(0, 0.05) * rng.choice([1, 0.01])
+        kep = KeplerianOrbit(float(a), float(e), float(inc), *map(float, rng.uniform(0, 2 * np.pi, 3)),
+                             PositionAngleType.MEAN, env.inertial, date.shiftedBy(float(rng.uniform(0, 3e7))),
+                             provider.getMu())
+        orbit = EquinoctialOrbit(kep).withCachedPositionAngleType([PositionAngleType.ECCENTRIC,
+                                                                   PositionAngleType.TRUE][k % 2])
+        if k % 3 == 0:
+            orbit = CircularOrbit(kep)
+        assert elements(ours.meanToOsculating(orbit)) == elements(orekit.meanToOsculating(orbit)), k
+        means = [elements(convert[name].convertToMean(orbit)) for name in ("ours", "orekit")]
+        assert means[0] == means[1], k
+
+    import jpype
+
+    for e, inc in ((0.2, 51.6), (0.001, np.degrees(np.arcsin(np.sqrt(0.8))))):
+        bad = KeplerianOrbit(6.8e6, e, float(np.radians(inc)), 0.0, 0.0, 0.0, PositionAngleType.MEAN,
+                             env.inertial, date, provider.getMu())
+        messages = []
+        for theory in (ours, orekit):
+            with pytest.raises(jpype.JException) as err:
+                theory.meanToOsculating(bad)
+            messages.append(str(err.value))
+        assert messages[0] == messages[1]

@@ -2,12 +2,13 @@
 
 They load at JVM start from the shipped jar, or are compiled by a `javac` when the jar does not
 match the sources (runtime.compiled_helpers; runtime.py says which wins). The weather table,
-scheduled drag, fixed force parameters, lazy DP853 and the propagator's equations give the same
-numbers as the plain Orekit objects they stand in for (tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the tabulated Earth
-frame, Sun, Moon and gravity field differ from the exact ones by 1e-11 rad, 6 mm at the Sun's
-distance, 0.2 mm at the Moon's and 1e-17 in a coefficient: a replay moves by the integrator's
-own noise (0.15 mm in half a day, tested) and the 71-day accuracy benchmark is unchanged; the
-constant atmosphere differs from its exponential stand-in by 2e-10 in density. Which set was
+scheduled drag, fixed force parameters, lazy DP853, the propagator's equations and the
+Eckstein-Hechler theory give the same numbers as the plain Orekit objects they stand in for
+(tested), our NRLMSISE-00 Orekit's to 1e-13 relative; the tabulated Earth frame, Sun, Moon
+and gravity field differ from the exact ones by 1e-11 rad, 6 mm at the Sun's distance, 0.2 mm
+at the Moon's and 1e-17 in a coefficient: a replay moves by the integrator's own noise
+(0.15 mm in half a day, tested) and the 71-day accuracy benchmark is unchanged; the constant
+atmosphere differs from its exponential stand-in by 2e-10 in density. Which set was
 used is recorded in every run manifest ("sampler", runtime "helpers"). "Without javac" below
 means without the helpers: neither the jar nor a compile.
 """
@@ -82,6 +83,17 @@ def numerical_propagator(integrator):
 
     cls = _java("DragvalNumericalPropagator") or NumericalPropagator
     return cls(integrator)
+
+
+def eckstein_hechler_theory(provider):
+    """Orekit's Eckstein-Hechler mean theory on the zonals of `provider`, for the fixed-point
+    osculating-to-mean conversion; with javac, the same theory whose mean-to-osculating step is
+    evaluated in doubles instead of through a propagator with derivatives (same bits:
+    jvm/DragvalEcksteinHechlerTheory.java, tests/test_jvm_helpers.py)."""
+    from org.orekit.propagation.conversion.osc2mean import EcksteinHechlerTheory
+
+    cls = _java("DragvalEcksteinHechlerTheory") or EcksteinHechlerTheory
+    return cls(provider)
 
 
 def stop_at(integrator, offsets_s) -> bool:

@@ -34,10 +34,9 @@ def mean_converter(gravity_degree: int = EH_MAX_DEGREE, date=None):
     terms move C20 by 5e-8 relative in a year (measured), ~1 mm in the 10 km short-period term.
     """
     from org.orekit.forces.gravity.potential import GravityFieldFactory
-    from org.orekit.propagation.conversion.osc2mean import (
-        EcksteinHechlerTheory,
-        FixedPointConverter,
-    )
+    from org.orekit.propagation.conversion.osc2mean import FixedPointConverter
+
+    from .helpers import eckstein_hechler_theory
 
     if gravity_degree < 2:
         return None
@@ -52,7 +51,7 @@ def mean_converter(gravity_degree: int = EH_MAX_DEGREE, date=None):
              for n in range(EH_MAX_DEGREE + 1)]
         provider = GravityFieldFactory.getUnnormalizedProvider(
             truth.getAe(), truth.getMu(), truth.getTideSystem(), c, [[0.0]] * (EH_MAX_DEGREE + 1))
-    return FixedPointConverter(EcksteinHechlerTheory(provider))
+    return FixedPointConverter(eckstein_hechler_theory(provider))
 
 
 def mean_circular_orbit(converter, orbit):
