@@ -7,11 +7,14 @@ warm-up. Alternating in one JVM is the only A/B this shared VM resolves to a few
     .venv/bin/python benchmarks/bench_helper_ab.py --helper propagator [--rounds 20]
     .venv/bin/python benchmarks/bench_helper_ab.py --helper gravity [--rounds 20]
     .venv/bin/python benchmarks/bench_helper_ab.py --helper mean [--rounds 20]
+    .venv/bin/python benchmarks/bench_helper_ab.py --helper shadow-checks [--rounds 20]
 
 `propagator`: DragvalNumericalPropagator (velocity columns of the orbit's Jacobian) against
 Orekit's NumericalPropagator; `gravity`: DragvalGravityField against Orekit's
 HolmesFeatherstoneAttractionModel; `mean`: DragvalEcksteinHechlerTheory (the samples' mean
-elements) against Orekit's EcksteinHechlerTheory. Prints the medians and the per-round ratios plain / helper.
+elements) against Orekit's EcksteinHechlerTheory; `shadow-checks`: DragvalConicalFlux's eclipse
+detectors checked at their adaptive interval against the fixed 300 s ("orekit" in the printout;
+not the same bits: the two locate the same events from different checks). Prints the medians and the per-round ratios plain / helper.
 """
 
 from __future__ import annotations
@@ -36,6 +39,18 @@ def _plain(helper: str):
         from org.orekit.propagation.conversion.osc2mean import EcksteinHechlerTheory
 
         return "eckstein_hechler_theory", EcksteinHechlerTheory
+    if helper == "shadow-checks":
+        from validation.orekit import helpers as jvm_helpers
+
+        adaptive = jvm_helpers.conical_flux
+
+        def fixed(*args):
+            flux = adaptive(*args)
+            if hasattr(flux, "setAdaptiveChecks"):
+                flux.setAdaptiveChecks(False)
+            return flux
+
+        return "conical_flux", fixed
     from org.orekit.propagation.numerical import NumericalPropagator
 
     return "numerical_propagator", NumericalPropagator
@@ -92,7 +107,8 @@ def report(cpu: dict[str, list[float]]) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--helper", choices=("propagator", "gravity", "mean"), default="propagator")
+    ap.add_argument("--helper", choices=("propagator", "gravity", "mean", "shadow-checks"),
+                    default="propagator")
     ap.add_argument("--rounds", type=int, default=20)
     args = ap.parse_args()
     report(replay_rounds(args.helper, max(args.rounds, 4)))

@@ -1000,3 +1000,85 @@ def test_eckstein_hechler_theory_in_doubles_is_orekits_bit_for_bit(helpers):
                 theory.meanToOsculating(bad)
             messages.append(str(err.value))
         assert messages[0] == messages[1]
+
+
+def test_shadow_checks_never_step_over_a_boundary_pair(helpers):
+    """DragvalConicalFlux's check interval for its eclipse detectors (the time to come within
+    reach of a cone, or the shortest stay inside it) never steps over a pair of sign changes:
+    along Eckstein-Hechler orbits (J2..J6 short-period terms) at beta angles from 0 to past the
+    eclipse-free 70.2 deg, every entry and exit that a 5 s sampling of the boundary functions
+    finds lies between two checks of opposite sign, checks made at the interval alone (no step
+    end between them), including shadows shorter than 300 s near beta = 70 deg, which a fixed
+    300 s (the setting before, with steps of ~300 s) can step over: with the latch, a missed
+    shadow would be flown lit. Only grazing passes shorter than the shortest interval (60 s) may
+    go unseen. Away from the shadow, and in long ones, the interval exceeds a step (no
+    interpolated check); near the eclipse-free angle the checks are about as many as before."""
+    from jpype import JArray, JDouble
+    from org.hipparchus.geometry.euclidean.threed import Vector3D
+    from org.orekit.forces.gravity.potential import GravityFieldFactory
+    from org.orekit.orbits import CartesianOrbit
+    from org.orekit.propagation.analytical import EcksteinHechlerPropagator
+    from org.orekit.propagation.events import EventDetectionSettings
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+    from org.orekit.utils import Constants, PVCoordinates
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit.forces import environment
+
+    env = environment()
+    re_m = Constants.WGS84_EARTH_EQUATORIAL_RADIUS
+    flux = jvm_helpers._java("DragvalConicalFlux")(4.56e-6, Constants.SUN_RADIUS, env.sun, re_m,
+                                                     EventDetectionSettings(300.0, 1e-3, 100))
+    flux.attach(jvm_helpers.dormand_prince_853(1e-3, 300.0, JArray(JDouble)([1e-6] * 7),
+                                               JArray(JDouble)([1e-9] * 7)))
+    date = AbsoluteDate(2014, 2, 11, 6, 0, 0.0, TimeScalesFactory.getUTC())
+    s_hat = np.array(_xyz(env.sun.getPosition(date, env.inertial)))
+    s_hat /= np.linalg.norm(s_hat)
+    e_hat = np.array([0.0, 0.0, 1.0]) - s_hat[2] * s_hat
+    e_hat /= np.linalg.norm(e_hat)
+    zonal = GravityFieldFactory.getUnnormalizedProvider(6, 0)
+    short_shadows, long_intervals, n_checks = [], [], {}
+    for beta_deg in (0.0, 30.0, 60.0, 68.0, 69.5, 69.8, 70.0, 70.1, 70.4, 72.0, 80.0):
+        beta = np.radians(beta_deg)
+        n_hat = np.sin(beta) * s_hat + np.cos(beta) * e_hat
+        r = re_m + 4e5
+        p0 = r * np.cross(n_hat, s_hat) / np.linalg.norm(np.cross(n_hat, s_hat))
+        v0 = np.sqrt(env.mu_m3_s2 / r) * np.cross(n_hat, p0 / r)
+        orbit = CartesianOrbit(PVCoordinates(Vector3D(*p0), Vector3D(*v0)), env.inertial, date, env.mu_m3_s2)
+        prop = EcksteinHechlerPropagator(orbit, zonal)
+        states = [prop.propagate(date.shiftedBy(float(t))) for t in range(0, 2 * 5560, 5)]
+        flux.init(states[0], states[-1].getDate())
+        boundaries = list(flux.getEclipseConditionsDetector())
+        signs = np.array([[b.g(s) > 0 for b in boundaries] for s in states])
+        end = 5 * (len(states) - 1)
+        for j, boundary in enumerate(boundaries):
+            interval = boundary.getMaxCheckInterval()
+            checks, t = [0], 0
+            while t < end:
+                dt = interval.currentInterval(states[t // 5], True)
+                long_intervals.append(dt)
+                t = min(t + 5 * max(1, int(dt // 5)), end)  # on the 5 s grid, never later
+                checks.append(t // 5)
+            n_checks[(beta_deg, j)] = len(checks)
+            changes = [k for k in range(1, len(states)) if signs[k, j] != signs[k - 1, j]]
+            # a pair shorter than the shortest interval (60 s: a grazing pass) may be missed
+            grazing = {k for a, b in zip(changes, changes[1:]) if 5 * (b - a) < 60 for k in (a, b)}
+            for k in changes:
+                before = max(c for c in checks if c < k)
+                after = min(c for c in checks if c >= k)
+                assert k in grazing or signs[before, j] != signs[after, j], (beta_deg, j, 5 * k)
+        # the shadows (penumbra in to out) shorter than 300 s, which checks 300 s apart can
+        # straddle: the ones above caught them
+        ins = [k for k in range(1, len(states)) if signs[k, 1] and not signs[k - 1, 1]]
+        outs = [k for k in range(1, len(states)) if not signs[k, 1] and signs[k - 1, 1]]
+        for k_in in ins:
+            k_out = min((k for k in outs if k > k_in), default=None)
+            if k_out is not None and 5 * (k_out - k_in) < 300:
+                short_shadows.append((beta_deg, 5 * (k_out - k_in)))
+    assert len(short_shadows) >= 2, short_shadows
+    # few checks where nothing can happen: two orbits, beyond the eclipse-free angle and at
+    # low beta (long shadows)
+    assert n_checks[(80.0, 0)] <= 12 and n_checks[(80.0, 1)] <= 12, n_checks
+    assert n_checks[(0.0, 1)] <= 20, n_checks
+    assert max(n_checks.values()) <= 60, n_checks  # the fixed 300 s: 39
+    assert max(long_intervals) >= 1000.0

@@ -113,9 +113,11 @@ _SOLAR_K_REF = 4.56e-6 * 149597870000.0 ** 2
 # (60 s, 1e-7 s) cost ~45 % of a full-model propagation and moved the position by 0.1 mm over
 # 5 days (measured). A shadow shorter than 300 s happens only near the eclipse-free beta angle;
 # with Orekit's flux, missing its step ends loses local accuracy there, not the shadow (the flux
-# is shadowed anyway); the helpers' flux latches the region between located boundaries, so a
-# shadow both of whose boundaries fall between two checks is flown lit (reports/benchmarks.md,
-# Round 10: the adaptive interval that prevents it cost more CPU than it was worth).
+# is shadowed anyway). The helpers' flux latches the region between located boundaries, where a
+# shadow both of whose boundaries fall between two checks would be flown lit: its detectors
+# check at an interval from the orbit's geometry instead (DragvalConicalFlux.checkInterval: up
+# to 1200 s away from the shadow, down to 60 s near the eclipse-free angle), this one only for
+# eccentric orbits (reports/benchmarks.md, Round 11).
 _ECLIPSE_MAX_CHECK_S = 300.0
 _ECLIPSE_THRESHOLD_S = 1e-3
 

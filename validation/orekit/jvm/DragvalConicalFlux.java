@@ -53,6 +53,14 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         this.earthRadius = earthRadius;
     }
 
+    /** Whether the boundaries are checked at checkInterval's pace (default) or at the fixed
+     *  interval of the settings (for comparison in benchmarks). */
+    private boolean adaptiveChecks = true;
+
+    public void setAdaptiveChecks(boolean adaptive) {
+        this.adaptiveChecks = adaptive;
+    }
+
     /** Latch the shadow's region and cap `integ`'s steps in the penumbra (one satellite's). */
     public void attach(DragvalDormandPrince853 integ) {
         this.integrator = integ;
@@ -136,6 +144,136 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
         return towardsSun > 0 ? Math.min(g, -towardsSun) : g;
     }
 
+    /** The shortest and the longest interval between checks of the boundary functions (s). */
+    private static final double MIN_CHECK = 60.0;
+    private static final double MAX_CHECK = 1200.0;
+    /** Margin on the osculating perigee and apogee (m): over an interval the radius leaves the
+     *  osculating ellipse of its start by J2's short-period terms, ~10 km in low orbit. */
+    private static final double RADIAL_MARGIN = 50e3;
+    /** Bounds on how fast the Sun direction turns (rad/s; the year's 2e-7) and the orbit's plane
+     *  (J2's node precession: below 2.1e-6 for any orbit above 200 km). */
+    private static final double SUN_RATE = 1e-6;
+    private static final double PLANE_RATE = 3e-6;
+    /** The most beta can move in MAX_CHECK, its sine and cosine. */
+    private static final double SIN_DRIFT = Math.sin((PLANE_RATE + SUN_RATE) * MAX_CHECK);
+    private static final double COS_DRIFT = Math.cos((PLANE_RATE + SUN_RATE) * MAX_CHECK);
+    /** The factor on the angular rates. */
+    private static final double SAFETY = 1.2;
+    /** Below this eccentricity the orbit's phase bounds when it can reach a cone. */
+    private static final double NEAR_CIRCULAR = 0.05;
+
+    /**
+     * How long a boundary detector may go between checks without stepping over a pair of its
+     * sign changes (s), in place of the fixed interval of the settings (kept for orbits with
+     * e >= 0.05 and perigees below the margin). With the latch a missed penumbra pair is a shadow
+     * flown lit (a missed umbra pair only costs two step ends: inside the penumbra latch the ratio
+     * is Orekit's, 0 in the umbra), and checks 300 s apart stepped over the short shadows near the
+     * eclipse-free beta angle (tested); with steps of ~300-390 s they were also mid-step checks,
+     * each an interpolation with the dense-output stages. A cone's surface lies where the
+     * satellite's distance from the shadow axis equals the cone's radius there, between rhoMin
+     * and rhoMax over the orbit's radii (osculating perigee and apogee with a margin). On a
+     * near-circular orbit at beta to the Sun the satellite's angle psi from the anti-Sun direction
+     * has cos(psi) = cos(beta) cos(u), u its phase from the orbit's point nearest that direction:
+     * it comes within rhoMax of the axis only for |u| < uReach, and not at all beyond the cone's
+     * eclipse-free beta (MAX_CHECK); u moves no faster than the angular rate at perigee (with a
+     * safety factor, the Sun's and the plane's turning). The interval is the longer of the time
+     * to come within reach and 0.9 of the shortest stay inside the cone once there (the arc inside
+     * the narrowest radius on the largest orbit radius, at the largest beta the interval allows),
+     * within [MIN_CHECK, MAX_CHECK]: MIN_CHECK where that arc may vanish (beta within the margins
+     * of the cone's eclipse-free angle), so that only grazing passes shorter than 60 s can go
+     * unseen. Measured: cost-neutral against the fixed 300 s (bench_helper_ab.py --helper
+     * shadow-checks; the 30-satellite fleet within +-3 %), as many checks as before near beta 70
+     * deg and a tenth of them at low beta (tests/test_jvm_helpers.py).
+     */
+    double checkInterval(SpacecraftState s, boolean umbra, boolean forward) {
+        // both detectors ask at the same check points: one computation for the two
+        if (!s.getDate().equals(intervalDate) || forward != intervalForward) {
+            intervalDate = s.getDate();
+            intervalForward = forward;
+            intervals(s, forward);
+        }
+        return umbra ? umbraInterval : penumbraInterval;
+    }
+
+    private AbsoluteDate intervalDate;
+    private boolean intervalForward;
+    private double umbraInterval;
+    private double penumbraInterval;
+
+    /** checkInterval's bounds for both cones (s), into umbraInterval and penumbraInterval. */
+    private void intervals(SpacecraftState s, boolean forward) {
+        final double e = s.getOrbit().getE();
+        final double a = s.getOrbit().getA();
+        final double rLo = a * (1 - e) - RADIAL_MARGIN;
+        final double rHi = a * (1 + e) + RADIAL_MARGIN;
+        if (!(e < NEAR_CIRCULAR) || !(rLo > earthRadius)) {
+            umbraInterval = penumbraInterval = fixedInterval(s, forward);
+            return;
+        }
+        final Vector3D p = s.getPosition();
+        final Vector3D h = Vector3D.crossProduct(p, s.getPVCoordinates().getVelocity());
+        final double hNorm = h.getNorm();
+        final double uDot = SAFETY * hNorm / (rLo * rLo) + SUN_RATE + PLANE_RATE;
+        final Vector3D sun = getOccultedBody().getPosition(s.getDate(), s.getFrame());
+        final double d = sun.getNorm();
+        final double sinBeta = h.dotProduct(sun) / (hNorm * d);
+        final double sinB = Math.min(1, Math.abs(sinBeta));
+        final double cosB = Math.sqrt(1 - sinB * sinB);
+        // cos(beta -+ drift), beta - drift at least 0 (the drift's sine and cosine are constants)
+        final double cosBetaLo = sinB < SIN_DRIFT ? 1 : cosB * COS_DRIFT + sinB * SIN_DRIFT;
+        final double cosBetaHi = Math.max(0, cosB * COS_DRIFT - sinB * SIN_DRIFT);
+        // Orekit's cones: the penumbra's half-angle f1 widens it behind the Earth, the umbra's f2
+        // narrows it
+        final double sinF1 = (sunRadius + earthRadius) / d;
+        final double sinF2 = (sunRadius - earthRadius) / d;
+        final double cosF1 = Math.sqrt(1 - sinF1 * sinF1);
+        final double cosF2 = Math.sqrt(1 - sinF2 * sinF2);
+        Vector3D hHat = null;
+        double u = Double.NaN;
+        for (int cone = 0; cone < 2; cone++) {
+            final boolean umbra = cone == 0;
+            final double rhoMin = umbra ? (earthRadius - rHi * sinF2) / cosF2 : earthRadius / cosF1;
+            final double rhoMax = umbra ? earthRadius / cosF2 : (earthRadius + rHi * sinF1) / cosF1;
+            double bound;
+            if (!(rLo > rhoMax)) {
+                bound = fixedInterval(s, forward);
+            } else {
+                final double cReach = Math.sqrt(1 - (rhoMax / rLo) * (rhoMax / rLo));
+                if (!(cReach < cosBetaLo)) {
+                    bound = MAX_CHECK;  // beyond the cone's eclipse-free beta
+                } else {
+                    // the shortest stay inside the cone: cos^2 u > (1 - (rho / r)^2) / cos^2 beta
+                    final double k = Math.sqrt(1 - (rhoMin / rHi) * (rhoMin / rHi)) / cosBetaHi;
+                    final double stay = k < 1 ? 0.9 * 2 * Math.acos(k) / uDot : 0;
+                    bound = stay;
+                    if (stay < MAX_CHECK) {
+                        // the time to come within reach: the phase u from the orbit's point
+                        // nearest the anti-Sun direction, in the motion's sense
+                        if (hHat == null) {
+                            hHat = h.scalarMultiply(1 / hNorm);
+                            final Vector3D near = new Vector3D(-1 / d, sun, sinBeta, hHat);
+                            u = Math.atan2(Vector3D.crossProduct(near, p).dotProduct(hHat), near.dotProduct(p));
+                        }
+                        final double uReach = Math.acos(cReach / cosBetaLo);
+                        final double approach = u < -uReach ? (-uReach - u) / uDot
+                                              : u > uReach ? (2 * Math.PI - uReach - u) / uDot : 0;
+                        bound = Math.max(stay, approach);
+                    }
+                }
+            }
+            bound = Math.min(MAX_CHECK, Math.max(MIN_CHECK, bound));
+            if (umbra) {
+                umbraInterval = bound;
+            } else {
+                penumbraInterval = bound;
+            }
+        }
+    }
+
+    private double fixedInterval(SpacecraftState s, boolean forward) {
+        return getEventDetectionSettings().getMaxCheckInterval().currentInterval(s, forward);
+    }
+
     private boolean nightSide(SpacecraftState s) {
         return s.getPosition().dotProduct(getOccultedBody().getPosition(s.getDate(), s.getFrame())) < 0;
     }
@@ -153,17 +291,20 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
     private final class Boundary implements EventDetector, EventHandler {
         private final EventDetector orekit;
         private final boolean umbra;
+        private final EventDetectionSettings settings;
 
         Boundary(EventDetector orekit, boolean umbra) {
             this.orekit = orekit;
             this.umbra = umbra;
+            this.settings = orekit.getDetectionSettings().withMaxCheckInterval(
+                (s, forward) -> adaptiveChecks ? checkInterval(s, umbra, forward) : fixedInterval(s, forward));
         }
 
         @Override public void init(SpacecraftState s, AbsoluteDate t) { orekit.init(s, t); }
         @Override public void reset(SpacecraftState s, AbsoluteDate t) { orekit.reset(s, t); }
         @Override public boolean dependsOnTimeOnly() { return orekit.dependsOnTimeOnly(); }
         @Override public double g(SpacecraftState s) { return nightCone(orekit, s); }
-        @Override public EventDetectionSettings getDetectionSettings() { return orekit.getDetectionSettings(); }
+        @Override public EventDetectionSettings getDetectionSettings() { return settings; }
         @Override public void finish(SpacecraftState s) { orekit.finish(s); }
         @Override public EventHandler getHandler() { return this; }
 
