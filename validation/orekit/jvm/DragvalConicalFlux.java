@@ -69,6 +69,7 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
     @Override
     public void init(SpacecraftState initialState, AbsoluteDate target) {
         super.init(initialState, target);
+        intervalDate = null;
         if (integrator != null) {
             final List<EventDetector> d = super.getEclipseConditionsDetector();
             inUmbraCone = nightCone(d.get(0), initialState) > 0;
@@ -181,9 +182,10 @@ public class DragvalConicalFlux extends ConicallyShadowedLightFluxModel {
      * the narrowest radius on the largest orbit radius, at the largest beta the interval allows),
      * within [MIN_CHECK, MAX_CHECK]: MIN_CHECK where that arc may vanish (beta within the margins
      * of the cone's eclipse-free angle), so that only grazing passes shorter than 60 s can go
-     * unseen. Measured: cost-neutral against the fixed 300 s (bench_helper_ab.py --helper
-     * shadow-checks; the 30-satellite fleet within +-3 %), as many checks as before near beta 70
-     * deg and a tenth of them at low beta (tests/test_jvm_helpers.py).
+     * unseen. As many checks as before near beta 70 deg, a quarter of them at low beta
+     * (tests/test_jvm_helpers.py); 2.6 % fewer evaluations over 71 days at the default tolerance,
+     * the same errors, the CPU within this VM's resolution (bench_helper_ab.py --helper
+     * shadow-checks: 1.00; reports/benchmarks.md, Round 11).
      */
     double checkInterval(SpacecraftState s, boolean umbra, boolean forward) {
         // both detectors ask at the same check points: one computation for the two
