@@ -571,31 +571,44 @@ def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers,
     assert saved > 0.03 * n_eager and saved % 3 == 0
 
 
+def _nrlmsise_case(days: float, **extra):
+    """One satellite of BASE_SCENARIO (with `extra`) in NRLMSISE-00 for `days`: the scenario, its
+    first profile, the environment and the atmosphere."""
+    from conftest import BASE_SCENARIO
+
+    from validation.config.schedule import resolve_profiles
+    from validation.orekit.atmosphere import build_atmosphere
+    from validation.orekit.forces import environment
+
+    doc = dict(BASE_SCENARIO, duration_days=days, **extra,
+               truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
+    sc = parse_scenario(doc)
+    env = environment()
+    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
+    return sc, resolve_profiles(sc, Path("."))[0], env, atm
+
+
+def _record(monkeypatch, module, name: str) -> list:
+    """`module.name` replaced by the same factory keeping what it builds: the list of those."""
+    built, real = [], getattr(module, name)
+
+    def keep(*args):
+        built.append(real(*args))
+        return built[-1]
+
+    monkeypatch.setattr(module, name, keep)
+    return built
+
+
 def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):
     """Forces reading their drivers once (DragvalFixedParameters) against the plain models over
     half a day with SRP eclipses and NRLMSISE-00: the same bits; and a driver changed after
     wrapping is followed, not frozen."""
-    from conftest import BASE_SCENARIO
-
-    from validation.config.schedule import resolve_profiles
     from validation.orekit import helpers as jvm_helpers
-    from validation.orekit.atmosphere import build_atmosphere
-    from validation.orekit.forces import environment
     from validation.runs.replay import propagate_satellite
 
-    doc = dict(BASE_SCENARIO, duration_days=0.5, truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
-    sc = parse_scenario(doc)
-    profile = resolve_profiles(sc, Path("."))[0]
-    env = environment()
-    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
-    wrapped = []
-    real = jvm_helpers.fixed_parameters
-
-    def keep(force):
-        wrapped.append(real(force))
-        return wrapped[-1]
-
-    monkeypatch.setattr(jvm_helpers, "fixed_parameters", keep)
+    sc, profile, env, atm = _nrlmsise_case(0.5)
+    wrapped = _record(monkeypatch, jvm_helpers, "fixed_parameters")
     fixed = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
     assert {f.getClass().getSimpleName() for f in wrapped} == {"DragvalFixedParameters"}
     assert len(wrapped) == 4  # 10 x 10 field, Sun, Moon, SRP
@@ -887,31 +900,16 @@ def test_numerical_propagator_equations_give_orekits_bits(helpers, monkeypatch):
     """DragvalNumericalPropagator against Orekit's NumericalPropagator over half a day of
     NRLMSISE-00 with eclipses and a drag switch: the same rows bit for bit, on its own equations;
     with Cartesian coordinates (not its case) it runs Orekit's and says so."""
-    from conftest import BASE_SCENARIO
     from org.orekit.orbits import OrbitType
     from org.orekit.propagation.numerical import NumericalPropagator
 
-    from validation.config.schedule import resolve_profiles
     from validation.orekit import helpers as jvm_helpers
-    from validation.orekit.atmosphere import build_atmosphere
-    from validation.orekit.forces import environment
     from validation.runs.replay import propagate_satellite
 
     intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T07:30:00Z"}]
-    doc = dict(BASE_SCENARIO, duration_days=0.5, schedule={"kind": "intervals", "intervals": intervals},
-               truth={"density": {"mode": "variable", "model": "nrlmsise00"}})
-    sc = parse_scenario(doc)
-    profile = resolve_profiles(sc, Path("."))[0]
-    env = environment()
-    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
-    built = []
+    sc, profile, env, atm = _nrlmsise_case(0.5, schedule={"kind": "intervals", "intervals": intervals})
     real = jvm_helpers.numerical_propagator
-
-    def keep(integrator):
-        built.append(real(integrator))
-        return built[-1]
-
-    monkeypatch.setattr(jvm_helpers, "numerical_propagator", keep)
+    built = _record(monkeypatch, jvm_helpers, "numerical_propagator")
     ours = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
     assert built[0].getClass().getSimpleName() == "DragvalNumericalPropagator"
     assert built[0].usedOwnEquations()

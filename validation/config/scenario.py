@@ -630,13 +630,14 @@ class Integrator(_Strict):
     The default (DormandPrince853, equinoctial, 1e-4 m, carrying the eccentric longitude)
     keeps one satellite's own along-track error after 71 days within 0.00023 deg (constant
     density), 0.00018 deg (NRLMSISE-00) and 0.0032 deg (JB2008) of a converged reference,
-    margins of 43, 56 and 3.1 on 0.01 deg, with the Java helpers' resolved penumbra (no shadow
-    events on the day side), latched drag spans and steps stopped before the space weather's
-    jumps (reports/benchmarks/frontier71_dayside.json, reports/benchmarks.md "Round 10"; before
-    the first two it missed the target). Cheaper settings: DormandPrince853 2e-4 m (4 % fewer
-    evaluations, 0.00064 / 0.0009 / 0.0021 deg); DormandPrince54 1e-4 m (24 % fewer, 0.0059 /
+    margins of 43, 56 and 3.2 on 0.01 deg, with the Java helpers' resolved penumbra (no shadow
+    events on the day side, checks at the geometry's pace), latched drag spans and steps stopped
+    before the space weather's jumps (reports/benchmarks/frontier71_checks.json,
+    reports/benchmarks.md "Round 11"; before the first two it missed the target). Cheaper
+    settings: DormandPrince853 2e-4 m (6 % fewer evaluations, 0.00064 / 0.0009 / 0.0021 deg);
+    DormandPrince54 1e-4 m (24 % fewer, 0.0059 /
     0.0077 deg, measured with the true longitude, reports/benchmarks/frontier71.md);
-    DormandPrince853 1e-3 m (17 % fewer, 0.0027 / 0.0059 / 0.0029 deg: margins of 1.7-3.7 on
+    DormandPrince853 1e-3 m (18 % fewer, 0.0027 / 0.0059 / 0.0029 deg: margins of 1.7-3.7 on
     one case, no guarantee on another)."""
 
     type: Literal["dormand_prince_853", "dormand_prince_54", "higham_hall_54", "adams_moulton",
