@@ -8,13 +8,17 @@ warm-up. Alternating in one JVM is the only A/B this shared VM resolves to a few
     .venv/bin/python benchmarks/bench_helper_ab.py --helper gravity [--rounds 20]
     .venv/bin/python benchmarks/bench_helper_ab.py --helper mean [--rounds 20]
     .venv/bin/python benchmarks/bench_helper_ab.py --helper shadow-checks [--rounds 20]
+    .venv/bin/python benchmarks/bench_helper_ab.py --helper weather-stops [--rounds 20]
 
 `propagator`: DragvalNumericalPropagator (velocity columns of the orbit's Jacobian) against
 Orekit's NumericalPropagator; `gravity`: DragvalGravityField against Orekit's
 HolmesFeatherstoneAttractionModel; `mean`: DragvalEcksteinHechlerTheory (the samples' mean
 elements) against Orekit's EcksteinHechlerTheory; `shadow-checks`: DragvalConicalFlux's eclipse
 detectors checked at their adaptive interval against the fixed 300 s ("orekit" in the printout;
-not the same bits: the two locate the same events from different checks). Prints the medians and the per-round ratios plain / helper.
+not the same bits: the two locate the same events from different checks); `weather-stops`: our
+DP853 ending steps on both sides of the space weather's jumps against date detectors resetting
+the derivatives after them (not the same bits: the state after a jump is integrated, not
+interpolated). Prints the medians and the per-round ratios plain / helper.
 """
 
 from __future__ import annotations
@@ -51,6 +55,16 @@ def _plain(helper: str):
             return flux
 
         return "conical_flux", fixed
+    if helper == "weather-stops":
+        from validation.orekit import helpers as jvm_helpers
+
+        both = jvm_helpers.stop_at
+
+        def with_detectors(integrator, offsets, after_s=None):
+            both(integrator, offsets)  # the stops before the jumps only
+            return False  # so the propagator gets Orekit's date detectors after them
+
+        return "stop_at", with_detectors
     from org.orekit.propagation.numerical import NumericalPropagator
 
     return "numerical_propagator", NumericalPropagator
@@ -107,7 +121,7 @@ def report(cpu: dict[str, list[float]]) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--helper", choices=("propagator", "gravity", "mean", "shadow-checks"),
+    ap.add_argument("--helper", choices=("propagator", "gravity", "mean", "shadow-checks", "weather-stops"),
                     default="propagator")
     ap.add_argument("--rounds", type=int, default=20)
     args = ap.parse_args()

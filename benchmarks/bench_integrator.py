@@ -53,7 +53,7 @@ def steps_across_weather_jumps(module):
         return WeatherGrid(step) if step else None
 
     kept = jvm_helpers.stop_at, module.weather_grid
-    jvm_helpers.stop_at, module.weather_grid = (lambda *args: False), old_grid
+    jvm_helpers.stop_at, module.weather_grid = (lambda *args, **kwargs: False), old_grid
     try:
         yield
     finally:

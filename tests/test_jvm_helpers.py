@@ -412,7 +412,7 @@ def _without_stops(monkeypatch):
     step sequence of its own, the stops' own test)."""
     from validation.orekit import helpers as jvm_helpers
 
-    monkeypatch.setattr(jvm_helpers, "stop_at", lambda *args: False)
+    monkeypatch.setattr(jvm_helpers, "stop_at", lambda *args, **kwargs: False)
 
 
 def test_nrlmsise_replay_with_and_without_helpers(helpers, monkeypatch):
@@ -711,7 +711,8 @@ def test_resolved_penumbra_converges_to_orekits_model(helpers, monkeypatch):
 def test_steps_stop_before_the_weathers_jumps_and_converge(helpers, monkeypatch):
     """NRLMSISE-00's inputs jump at UTC midnight (the day's F10.7 and Ap) and at UT1 midnight
     (its day of year), 0.14 s apart here. Our DP853 ends a step just before each jump and the
-    reset event, 0.1 us after it, starts the next one past it, so no step straddles one. Over 10
+    next 0.1 us after it (no date detector: the step after starts from a derivative taken with
+    the new inputs), so no step straddles one. Over 10
     days that keeps 1e-5 m and 3e-6 m closer to a tight run than the same steps ending on the
     jump's event alone (no stops), which interpolate the state at the jump from a step whose
     stages saw both sides."""
@@ -739,13 +740,13 @@ def test_steps_stop_before_the_weathers_jumps_and_converge(helpers, monkeypatch)
         assert not any(a.compareTo(jump) < 0 < b.compareTo(jump) and b.durationFrom(a) > 2e-6
                        for a, b in steps.spans)
         assert any(0 < jump.durationFrom(b) < 1e-5 for _, b in steps.spans)  # stopped before it
-        assert any(0 < b.durationFrom(jump) < 1e-6 for _, b in steps.spans)  # its reset after it
+        assert any(0 < b.durationFrom(jump) < 1e-6 for _, b in steps.spans)  # a step end after it
     # Convergence over 10 days, where metres have grown (measured: 0.70 / 0.38 m stopped,
     # 4.5 / 3.4 m not, at 1e-5 / 3e-6 m; the error without stops hardly falls with the tolerance)
     days = 10.0
     truth = _nrlmsise_day(1e-8, quiet, days=days)
     stopped = [_apart(_nrlmsise_day(tol, quiet, days=days), truth) for tol in (1e-5, 3e-6)]
-    monkeypatch.setattr(jvm_helpers, "stop_at", lambda *args: False)
+    monkeypatch.setattr(jvm_helpers, "stop_at", lambda *args, **kwargs: False)
     assert _apart(truth, _nrlmsise_day(1e-8, quiet, days=days)) < 0.05
     unstopped = [_apart(_nrlmsise_day(tol, quiet, days=days), truth) for tol in (1e-5, 3e-6)]
     assert max(stopped) < 0.3 * min(unstopped)

@@ -77,7 +77,7 @@ def dormand_prince_853(min_step_s: float, max_step_s: float, abs_tol, rel_tol):
 def numerical_propagator(integrator):
     """Orekit's NumericalPropagator on `integrator`; with javac, the same propagator whose
     equations for equinoctial elements and the eccentric longitude compute only the velocity
-    columns of the orbit's Jacobian, the only ones they use (same bits, ~8 % of a replay:
+    columns of the orbit's Jacobian, the only ones they use (same bits, ~13 % of a replay:
     jvm/DragvalNumericalPropagator.java, tests/test_jvm_helpers.py)."""
     from org.orekit.propagation.numerical import NumericalPropagator
 
@@ -96,16 +96,21 @@ def eckstein_hechler_theory(provider):
     return cls(provider)
 
 
-def stop_at(integrator, offsets_s) -> bool:
+def stop_at(integrator, offsets_s, after_s: float | None = None) -> bool:
     """Stops `integrator` (our DP853) just before these offsets (s) from each integration's
-    start, where a force jumps (jvm/DragvalDormandPrince853.java says why); False, and nothing
-    done, for any other integrator."""
+    start, where a force jumps, and, with `after_s`, ends a step that long past each, from
+    where the next starts with the force after the jump (jvm/DragvalDormandPrince853.java says
+    why); False, and nothing done, for any other integrator."""
     dp853 = _java("DragvalDormandPrince853")
     if dp853 is None or not isinstance(integrator, dp853) or not len(offsets_s):
         return False
     from jpype import JArray, JDouble
 
-    integrator.setStops(JArray(JDouble)([float(t) for t in offsets_s]))
+    offsets = JArray(JDouble)([float(t) for t in offsets_s])
+    if after_s is None:
+        integrator.setStops(offsets)
+    else:
+        integrator.setStops(offsets, float(after_s))
     return True
 
 

@@ -11,7 +11,7 @@ from ..config.schedule import AreaProfile
 from ..config.timeutil import to_absolute_date
 from . import helpers as jvm_helpers
 from .forces import Environment, force_models
-from .space_weather import jump_detectors
+from .space_weather import RESET_AFTER_JUMP_S, jump_detectors
 from .spec import CartesianStateSpec, ForceModelSpec, IntegratorSpec, OrbitSpec, SpacecraftSpec
 
 
@@ -128,7 +128,11 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
     for force in force_models(spec, spacecraft, profile, atmosphere, env, to_date, end_s, extendable_drag,
                               density_scale, integrator=integ):
         prop.addForceModel(force)
-    for detector in jump_detectors(jumps):
-        prop.addEventDetector(detector)
-    jvm_helpers.stop_at(integ, [d.durationFrom(orbit.getDate()) for dates in jumps for d in dates])
+    # Our DP853 ends a step just before each jump and the next just after it, where the
+    # derivatives are then taken with the new inputs; any other integrator gets date detectors
+    # resetting them there (evaluated at every step end: ~3 % of a replay).
+    offsets = [d.durationFrom(orbit.getDate()) for dates in jumps for d in dates]
+    if not jvm_helpers.stop_at(integ, offsets, after_s=RESET_AFTER_JUMP_S):
+        for detector in jump_detectors(jumps):
+            prop.addEventDetector(detector)
     return prop

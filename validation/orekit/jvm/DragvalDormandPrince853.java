@@ -15,9 +15,9 @@
 // It also takes a step cap from DragvalConicalFlux while the satellite is in the penumbra (see
 // there why), and stops: dates where a force's input jumps (the space weather's day, the
 // atmosphere model's day of year). A step that would cross a stop ends just before it, so that
-// every stage of it sees the force as it was; the reset event the caller puts just after the
-// stop (a date detector) then starts the next step from the state there, with the force as it is
-// after the jump. Without stops the step across a jump is accepted on an error estimate that mixes
+// every stage of it sees the force as it was; the next step ends just after the jump (a
+// microsecond later), and the one after it starts there from a derivative taken with the force
+// as it is after the jump (or a reset event the caller puts there: a date detector). Without stops the step across a jump is accepted on an error estimate that mixes
 // both sides, and the state at the jump is interpolated from it: at 1e-4 m that is metres in
 // 10 days of NRLMSISE-00 (reports/benchmarks.md, "Steps across the weather's jumps"). The step
 // after a stop resumes the length proposed before the stop shortened it. With no cap and no
@@ -91,6 +91,22 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
         final double[] sorted = offsets.clone();
         Arrays.sort(sorted);
         stops = sorted;
+    }
+
+    /** Stops at these offsets, and a step end `after` (s, > 0) past each: the step from just
+     *  before the jump ends there, so the next one starts past it from a first-same-as-last
+     *  derivative taken with the force as it is after the jump, as a reset event there would
+     *  give, without a detector evaluated at every step. */
+    public void setStops(double[] offsets, double after) {
+        if (!(after > 0)) {
+            throw new IllegalArgumentException("a step end after a stop needs after > 0, not " + after);
+        }
+        final double[] both = Arrays.copyOf(offsets, 2 * offsets.length);
+        for (int i = 0; i < offsets.length; i++) {
+            // toStop ends a step STOP_MARGIN before a stop
+            both[offsets.length + i] = offsets[i] + after + STOP_MARGIN;
+        }
+        setStops(both);
     }
 
     /** From the next step on, no step longer than `maxStep` (s) until {@link #releaseSteps}. */
@@ -172,9 +188,20 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
                     h = forward ? cap : -cap;
                 }
             }
-            final double filtered = super.filterStep(h, forward, acceptSmall);
             final boolean stopping = forward && integrator != null && integrator.stops.length > 0;
+            // resumed before the minimum step applies: a step after a stop may follow a tiny one
+            final double filtered = super.filterStep(stopping ? resumed(h) : h, forward, acceptSmall);
             return stopping ? toStop(filtered) : filtered;
+        }
+
+        /** `h`, or in the step after a stop the length the smooth arc had earned before it. */
+        private double resumed(double h) {
+            final double t = integrator.getStepStart().getTime() - t0;
+            if (!Double.isNaN(stoppedAt) && t >= stoppedAt - 2 * STOP_MARGIN) {
+                stoppedAt = Double.NaN;
+                return Math.max(h, unclipped);
+            }
+            return h;
         }
 
         /** `h` (> 0) from the current step start, or shorter so as to end just before the next
@@ -187,11 +214,7 @@ public class DragvalDormandPrince853 extends DormandPrince853Integrator {
             while (next < stops.length && stops[next] <= t + 2 * STOP_MARGIN) {
                 next++;
             }
-            if (!Double.isNaN(stoppedAt) && t >= stoppedAt - 2 * STOP_MARGIN) {
-                // the step after a stop: the length the smooth arc had earned before it
-                h = Math.max(h, unclipped);
-                stoppedAt = Double.NaN;
-            }
+            h = resumed(h);
             if (next == stops.length || t + h < stops[next] - STOP_MARGIN) {
                 return h;
             }
