@@ -524,53 +524,6 @@ def test_scheduled_drag_latches_spans_closer_to_convergence_than_time_span_drag(
     assert fast[-1, sma] < quiet[-1, sma] - 1.0
 
 
-def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers, monkeypatch):
-    """DragvalDormandPrince853 against Hipparchus's DormandPrince853Integrator over a day of
-    NRLMSISE-00 with eclipses, a weather grid, drag switches and 300 s samples: the same bits,
-    while the three dense-output stages are skipped on the steps nothing interpolates."""
-    from conftest import BASE_SCENARIO
-    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
-
-    from validation.config.schedule import resolve_profiles
-    from validation.orekit import helpers as jvm_helpers
-    from validation.orekit import propagation
-    from validation.orekit.atmosphere import build_atmosphere
-    from validation.orekit.forces import environment
-    from validation.runs.replay import propagate_satellite
-
-    intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T09:30:00Z"}]
-    doc = dict(BASE_SCENARIO, duration_days=1, sample_step_s=300.0,
-               truth={"density": {"mode": "variable", "model": "nrlmsise00"}},
-               schedule={"kind": "intervals", "intervals": intervals})
-    sc = parse_scenario(doc)
-    profile = resolve_profiles(sc, Path("."))[0]
-    env = environment()
-    atm = build_atmosphere(density_spec(sc.truth.density[0]), env.earth, sun=env.sun)
-    real = propagation.integrator
-    built = []
-
-    def keep(settings, orbit):
-        built.append(real(settings, orbit))
-        return built[-1]
-
-    monkeypatch.setattr(propagation, "integrator", keep)
-    # The same light-flux model in both runs (ours would resolve the penumbra with our DP853),
-    # and the same steps at the weather's jumps.
-    _with_orekits_flux(monkeypatch)
-    _without_stops(monkeypatch)
-    lazy = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
-    monkeypatch.setattr(jvm_helpers, "dormand_prince_853",
-                        lambda *args: DormandPrince853Integrator(*map(float, args[:2]), *args[2:]))
-    eager = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
-    assert [b.getClass().getSimpleName() for b in built] == ["DragvalDormandPrince853",
-                                                              "DormandPrince853Integrator"]
-    np.testing.assert_array_equal(lazy, eager)
-    n_lazy, n_eager = (b.getEvaluations() for b in built)
-    # three evaluations saved on each step nothing interpolates (measured 312 of 7,216)
-    saved = n_eager - n_lazy
-    assert saved > 0.03 * n_eager and saved % 3 == 0
-
-
 def _nrlmsise_case(days: float, **extra):
     """One satellite of BASE_SCENARIO (with `extra`) in NRLMSISE-00 for `days`: the scenario, its
     first profile, the environment and the atmosphere."""
@@ -598,6 +551,37 @@ def _record(monkeypatch, module, name: str) -> list:
 
     monkeypatch.setattr(module, name, keep)
     return built
+
+
+def test_lazy_dense_output_gives_hipparchus_bits_with_fewer_evaluations(helpers, monkeypatch):
+    """DragvalDormandPrince853 against Hipparchus's DormandPrince853Integrator over a day of
+    NRLMSISE-00 with eclipses, a weather grid, drag switches and 300 s samples: the same bits,
+    while the three dense-output stages are skipped on the steps nothing interpolates."""
+    from org.hipparchus.ode.nonstiff import DormandPrince853Integrator
+
+    from validation.orekit import helpers as jvm_helpers
+    from validation.orekit import propagation
+    from validation.runs.replay import propagate_satellite
+
+    intervals = [{"satellite": 0, "start_utc": "2014-02-11T03:00:00Z", "end_utc": "2014-02-11T09:30:00Z"}]
+    sc, profile, env, atm = _nrlmsise_case(1, sample_step_s=300.0,
+                                           schedule={"kind": "intervals", "intervals": intervals})
+    built = _record(monkeypatch, propagation, "integrator")
+    # The same light-flux model in both runs (ours would resolve the penumbra with our DP853),
+    # and the same steps at the weather's jumps.
+    _with_orekits_flux(monkeypatch)
+    _without_stops(monkeypatch)
+    lazy = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
+    monkeypatch.setattr(jvm_helpers, "dormand_prince_853",
+                        lambda *args: DormandPrince853Integrator(*map(float, args[:2]), *args[2:]))
+    eager = propagate_satellite(sc, 0, profile, atm, env, weather=WeatherGrid(10800.0))
+    assert [b.getClass().getSimpleName() for b in built] == ["DragvalDormandPrince853",
+                                                              "DormandPrince853Integrator"]
+    np.testing.assert_array_equal(lazy, eager)
+    n_lazy, n_eager = (b.getEvaluations() for b in built)
+    # three evaluations saved on each step nothing interpolates (measured 312 of 7,216)
+    saved = n_eager - n_lazy
+    assert saved > 0.03 * n_eager and saved % 3 == 0
 
 
 def test_fixed_parameters_give_the_models_bits(helpers, monkeypatch):

@@ -130,7 +130,7 @@ def build_propagator(spec: ForceModelSpec, spacecraft: SpacecraftSpec, orbit, pr
         prop.addForceModel(force)
     # Our DP853 ends a step just before each jump and the next just after it, where the
     # derivatives are then taken with the new inputs; any other integrator gets date detectors
-    # resetting them there (evaluated at every step end: ~3 % of a replay).
+    # resetting them there (evaluated at every step end: ~5 % of a replay, bench_helper_ab.py).
     offsets = [d.durationFrom(orbit.getDate()) for dates in jumps for d in dates]
     if not jvm_helpers.stop_at(integ, offsets, after_s=RESET_AFTER_JUMP_S):
         for detector in jump_detectors(jumps):

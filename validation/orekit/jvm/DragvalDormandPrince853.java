@@ -17,11 +17,12 @@
 // atmosphere model's day of year). A step that would cross a stop ends just before it, so that
 // every stage of it sees the force as it was; the next step ends just after the jump (a
 // microsecond later), and the one after it starts there from a derivative taken with the force
-// as it is after the jump (or a reset event the caller puts there: a date detector). Without stops the step across a jump is accepted on an error estimate that mixes
-// both sides, and the state at the jump is interpolated from it: at 1e-4 m that is metres in
-// 10 days of NRLMSISE-00 (reports/benchmarks.md, "Steps across the weather's jumps"). The step
-// after a stop resumes the length proposed before the stop shortened it. With no cap and no
-// stops it is Hipparchus's step-size control unchanged.
+// as it is after the jump (or a reset event the caller puts there: a date detector). Without
+// stops the step across a jump is accepted on an error estimate that mixes both sides, and the
+// state at the jump is interpolated from it: at 1e-4 m that is metres in 10 days of NRLMSISE-00
+// (reports/benchmarks.md, "Steps across the weather's jumps"). The step after a stop resumes the
+// length proposed before the stop shortened it. With no cap and no stops it is Hipparchus's
+// step-size control unchanged.
 
 import java.util.Arrays;
 

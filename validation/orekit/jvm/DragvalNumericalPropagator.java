@@ -37,10 +37,11 @@ import org.orekit.utils.PVCoordinates;
 
 public class DragvalNumericalPropagator extends NumericalPropagator {
 
-    /** Whether any force needs the attitude's rate (Orekit's flag, private to its equations). */
+    /** Whether any force needs the attitude's rate (Orekit's flag, private to its equations;
+     *  read only with the equations here, which set it in their init). */
     private boolean attitudeRate = true;
 
-    /** Whether the last integration used the equations here (for tests and the manifest). */
+    /** Whether the last integration used the equations here (for tests). */
     private boolean ownEquations;
 
     public DragvalNumericalPropagator(ODEIntegrator integrator) {
@@ -60,7 +61,6 @@ public class DragvalNumericalPropagator extends NumericalPropagator {
                        && getAdditionalDerivativesProviders().isEmpty()
                        && forces.size() > 1;
         if (!ownEquations) {
-            attitudeRate = true;
             return super.getMainStateEquations(integrator);
         }
         return new Equinoctial(integrator, forces);
