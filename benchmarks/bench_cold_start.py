@@ -71,9 +71,11 @@ def _child(args: list[str], env: dict) -> tuple[float, float, subprocess.Complet
 # ---- instrumented runs (in the child processes) --------------------------------------------
 
 def _instrument(stamps: dict) -> None:
-    """Wrap the replay's own functions so that a run stamps its phases into `stamps`."""
+    """Wrap the replay's own functions so that a run stamps its phases into `stamps`. The run
+    layer is wrapped when the runtime starts, by which time the run has imported it: importing
+    it here would move pandas and the rest before the JVM's boot, which the CLI overlaps with
+    Java's reading of the data (runtime.boot)."""
     from validation.orekit import runtime
-    from validation.runs import replay
 
     def wrap(module, name, before=None, after=None):
         original = getattr(module, name)
@@ -91,42 +93,58 @@ def _instrument(stamps: dict) -> None:
     def stamp(key):
         return lambda *_: stamps.setdefault(key, time.perf_counter())
 
-    wrap(runtime, "start", before=stamp("runtime_start"), after=stamp("runtime_done"))
-    # from the propagation's entry to its propagator: frames, bodies, atmosphere, force models
-    wrap(replay, "_propagate", before=stamp("forces_start"))
-    wrap(replay, "build_propagator", after=stamp("propagator_built"))
+    def wrap_replay():
+        from validation.runs import replay
 
-    def watch(sampler):  # the first day's rows, read as the progress bar reads them
-        stamps["propagation_start"] = time.perf_counter()
+        # from the propagation's entry to its propagator: frames, bodies, atmosphere, forces
+        wrap(replay, "_propagate", before=stamp("forces_start"))
+        wrap(replay, "build_propagator", after=stamp("propagator_built"))
 
-        def poll():
-            while sampler.size() < ONE_DAY_ROWS and "propagation_done" not in stamps:
-                time.sleep(0.02)
-            stamps.setdefault("first_day_done", time.perf_counter())
+        def watch(sampler):  # the first day's rows, read as the progress bar reads them
+            stamps["propagation_start"] = time.perf_counter()
 
-        threading.Thread(target=poll, daemon=True).start()
+            def poll():
+                while sampler.size() < ONE_DAY_ROWS and "propagation_done" not in stamps:
+                    time.sleep(0.02)
+                stamps.setdefault("first_day_done", time.perf_counter())
 
-    wrap(replay, "make_sampler", after=watch)
-    wrap(replay, "sampler_values", before=stamp("propagation_done"))
+            threading.Thread(target=poll, daemon=True).start()
+
+        wrap(replay, "make_sampler", after=watch)
+        wrap(replay, "sampler_values", before=stamp("propagation_done"))
+
+    wrapped_replay = []
+
+    def on_start():
+        stamps.setdefault("runtime_start", time.perf_counter())
+        if not wrapped_replay:
+            wrapped_replay.append(True)
+            wrap_replay()
+
+    wrap(runtime, "start", before=on_start, after=stamp("runtime_done"))
+    # the CLI boots the JVM (and the data's Java preload) before its imports and run-folder check
+    wrap(runtime, "boot", before=stamp("boot_start"), after=stamp("boot_done"))
 
 
 def _phases(stamps: dict, t_begin: float, t_end: float, startup: dict) -> dict:
     s = stamps
-    runtime_s = s["runtime_done"] - s["runtime_start"]
+    boot_s = s["boot_done"] - s["boot_start"] if "boot_start" in s else 0.0
+    runtime_s = s["runtime_done"] - s["runtime_start"] + boot_s
     out = {
         "runtime_start_s": runtime_s,
         "jvm_start_s": startup.get("jvm_start", 0.0) + startup.get("find_helpers", 0.0),
         "orekit_init_s": startup.get("orekit_init", 0.0),
         "data_load_checks_s": sum(startup.get(k, 0.0) for k in (
             "aot_check", "data_load", "check_utc", "check_ephemerides", "check_potential",
-            "check_eop", "helpers_check", "fingerprint")),
+            "check_eop", "helpers_check", "fingerprint", "preload_wait")),
         "forces_s": s["propagator_built"] - s["forces_start"],
         "first_day_s": s["first_day_done"] - s["propagation_start"],
         "days_2_10_s": s["propagation_done"] - s["first_day_done"],
     }
-    # after the imports, before the runtime: the scenario, run-folder and planner checks
-    out["checks_s"] = s["runtime_start"] - s.get("imported", t_begin)
-    out["rest_s"] = (t_end - t_begin) - (s["runtime_start"] - t_begin) - runtime_s \
+    # after the imports, before the runtime, less the boot: the scenario, the run layer's imports
+    # (while Java reads the data), the run-folder and planner checks
+    out["checks_s"] = s["runtime_start"] - s.get("imported", t_begin) - boot_s
+    out["rest_s"] = (t_end - t_begin) - (s["runtime_start"] - t_begin - boot_s) - runtime_s \
         - out["forces_s"] - out["first_day_s"] - out["days_2_10_s"] \
         - (s["propagation_start"] - s["propagator_built"])
     return out

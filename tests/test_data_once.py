@@ -42,3 +42,44 @@ def test_import_validation_leaves_the_library_unimported_and_its_names_work():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
                          check=True).stdout.strip()
     assert out == "[] True validation.runs.metrics True"
+
+
+PRELOAD_CHECK = """
+from validation.orekit import runtime
+from validation.orekit.space_weather import space_weather
+from validation.orekit.spec import DensitySpec
+runtime.boot(weather=True)
+rt = runtime.start()
+import jpype
+from org.orekit.models.earth.atmosphere.data import CssiSpaceWeatherData
+from org.orekit.time import AbsoluteDate, TimeScalesFactory
+preloaded = space_weather(DensitySpec("nrlmsise00"))
+left = jpype.JClass("DragvalPreload").takeWeather()
+own = CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES)
+utc = TimeScalesFactory.getUTC()
+start = AbsoluteDate(2014, 2, 11, 0, 0, 0.0, utc)
+same = all(
+    a.getAp(d)[i] == b.getAp(d)[i] and a.getDailyFlux(d) == b.getDailyFlux(d)
+    and a.getAverageFlux(d) == b.getAverageFlux(d)
+    for a, b in [(preloaded, own)] for k in range(0, 400 * 86400, 7 * 3600)
+    for d in [start.shiftedBy(float(k))] for i in range(7))
+print(rt.compiled_helpers, left is None, preloaded.getMinDate().equals(own.getMinDate()),
+      preloaded.getMaxDate().equals(own.getMaxDate()), same,
+      sorted(k for k in rt.startup_s if k in ("jvm_start", "data_load", "preload_wait")))
+"""
+
+
+def test_the_cssi_weather_read_on_boot_s_java_thread_is_the_one_a_run_gets_and_reads_the_same():
+    # a process of its own: boot() starts the JVM, which this test session's has done already
+    out = subprocess.run([sys.executable, "-c", PRELOAD_CHECK], capture_output=True, text=True,
+                         check=True).stdout.strip().splitlines()[-1]
+    assert out == "True True True True True ['data_load', 'jvm_start', 'preload_wait']"
+
+
+def test_the_scenario_schema_imports_no_pandas_so_the_cli_boots_the_jvm_before_it():
+    code = ("import sys; from validation.config.scenario import load_scenario; "
+            "from validation.runs.size import check_resources; "
+            "print([m for m in ('pandas', 'scipy', 'jpype') if m in sys.modules])")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"

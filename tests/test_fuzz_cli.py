@@ -21,7 +21,7 @@ from test_fuzz_scenarios import documents, mutated_documents
 from validation.cli import main
 from validation.config.scenario import parse_scenario
 from validation.runs.folder import load_run
-from validation.runs.replay import estimate
+from validation.runs.size import estimate
 
 FUZZ_EXAMPLES = int(os.environ.get("DRAGVAL_FUZZ_EXAMPLES", "200"))
 MAX_RUN_SAT_DAYS = 0.1  # valid scenarios bigger than this are validated, not flown

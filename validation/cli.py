@@ -33,12 +33,13 @@ def _cmd_schema(args) -> int:
 
 def _checked(args):
     """The checks `run` makes before any output, cheapest first, which `validate` makes too:
-    the scenario, the run folder, the size, the planner (its plan, when proving it feasible
-    meant solving it). Returns (scenario, base, out, size, plan)."""
+    the scenario, the size, the run folder, the planner (its plan, when proving it feasible
+    meant solving it). The JVM boots once the scenario and its size are known (the size picks
+    its compilers), so that Java reads Orekit's data while Python imports and checks the rest.
+    Returns (scenario, base, out, size, plan)."""
     from .config.scenario import load_scenario
     from .orekit import runtime
-    from .runs.folder import check_out, default_out
-    from .runs.replay import check_resources
+    from .runs.size import check_resources
 
     scenario, base = load_scenario(args.scenario)
     if scenario.operations is not None:
@@ -54,11 +55,16 @@ def _checked(args):
         from .ensemble.run import with_members
 
         scenario = with_members(scenario, args.members)
-    out = Path(args.out) if args.out is not None else default_out(scenario.name)
-    check_out(out, scenario.name)
     size = check_resources(scenario, args.yes_large)
     members = scenario.monte_carlo.members if scenario.monte_carlo is not None else 1
     runtime.expect_work(members * size.sat_days)  # picks the JIT compilers (runtime.jit_mode)
+    # Java reads the data on its own thread from here (runtime.boot); pandas, imported for the
+    # run folder's check, and the run layer's imports overlap it on the other core.
+    runtime.boot(weather=any(d.reads_packaged_cssi for d in scenario.truth.density))
+    from .runs.folder import check_out, default_out
+
+    out = Path(args.out) if args.out is not None else default_out(scenario.name)
+    check_out(out, scenario.name)
     plan = None
     if scenario.operations is not None:  # the loop plans as it flies: no plan up front
         from .operations.runfolder import check_operations
@@ -104,12 +110,12 @@ def _cmd_validate(args) -> int:
 
 
 def _cmd_run(args) -> int:
+    scenario, base, out, size, plan = _checked(args)  # bad input: exit 2, nothing written
     from .runs.folder import load_run
     from .runs.pipeline import run_scenario
     from .runs.progress import Progress
     from .view import streamer_from_args
 
-    scenario, base, out, size, plan = _checked(args)  # bad input: exit 2, nothing written
     if scenario.operations is not None:
         return _run_closed_loop(args, scenario, base, out, size)
     if scenario.monte_carlo is not None:

@@ -38,7 +38,8 @@ from ..runs.folder import (
     RunLock,
     check_out,
 )
-from ..runs.replay import check_scenario, manifest_head, run_key, samples_per_satellite
+from ..runs.replay import check_scenario, manifest_head, run_key
+from ..runs.size import samples_per_satellite
 from ..runs.storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
 from .loop import REPLAN_COLUMNS, run_closed_loop
 from .metrics import loop_scores

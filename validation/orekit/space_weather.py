@@ -64,6 +64,9 @@ def _cssi(file: str | None):
     def make():
         if file is not None:
             return CssiSpaceWeatherData(_source(file))
+        preloaded = runtime.preloaded_weather()  # read on boot's Java thread
+        if preloaded is not None:
+            return preloaded
         return CssiSpaceWeatherData(CssiSpaceWeatherData.DEFAULT_SUPPORTED_NAMES)
 
     return _cached(("cssi", _file_key(file)), make)

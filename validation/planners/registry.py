@@ -3,7 +3,8 @@
 This module imports no planner and no scenario, so `config/scenario.py` (the method names), the
 adapters in `adapters.py` / `sin2017/adapter.py` and `adapters.ADAPTERS` (method -> plan and
 check functions) can all import it without an import cycle; nothing registers itself on import.
-What a plan returns, `PlanResult`, lives in `plan.py` (re-exported here for old imports).
+What a plan returns, `PlanResult`, lives in `plan.py` (not imported here: it needs pandas, and
+every command reads this module through the scenario schema).
 
 Every option has a type and a range. The ranges are generous but keep each planner inside what
 it was measured to handle (reasons beside each), so `dragval validate` refuses what would crash
@@ -16,7 +17,6 @@ import math
 from dataclasses import dataclass
 
 from ..config.errors import InputError
-from .plan import PlanResult  # noqa: F401  (its old home)
 
 LI_MASON_METHODS = ("li-mason-optimal", "li-mason-sbb")
 SIN2017_METHODS = ("sin2017-lp", "sin2017-mpc", "sin2017-nlp")

@@ -225,6 +225,15 @@ def _area_maps(names, flown: pd.DataFrame, plan, end_s: float):
     return fig
 
 
+def import_matplotlib() -> None:
+    """Import what the figures are drawn with (~0.4 s in a fresh process). A replay calls it on
+    a thread of its own while Java propagates (replay._propagate), when the Python side only
+    waits; anything drawing later waits on Python's import lock if it is not done yet."""
+    import matplotlib.style  # noqa: F401
+    from matplotlib import cm, colors, figure  # noqa: F401
+    from matplotlib.backends import backend_agg  # noqa: F401
+
+
 def png_bytes(fig) -> bytes:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 

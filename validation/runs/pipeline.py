@@ -12,7 +12,8 @@ from ..config.errors import InputError
 from ..config.scenario import PlannerSchedule, Scenario
 from ..config.schedule import intervals_from_frame
 from .folder import PLANNED_SCHEDULE, PLANNED_TRAJECTORY, check_out
-from .replay import check_resources, replay
+from .replay import replay
+from .size import check_resources
 
 if TYPE_CHECKING:
     from ..planners.plan import PlanResult

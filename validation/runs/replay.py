@@ -34,6 +34,7 @@ from ..orekit.propagation import build_propagator, initial_orbit
 from ..orekit.sampling import COLUMNS, make_sampler, sampler_values
 from ..orekit.space_weather import WeatherGrid, check_coverage, weather_grid, weather_jumps
 from ..orekit.spec import DensitySpec
+from .figures import import_matplotlib
 from .folder import (
     MANIFEST,
     PLANNED_TRAJECTORY,
@@ -47,6 +48,7 @@ from .folder import (
     write_comparison,
 )
 from .progress import interruptible_result, worker_pool
+from .size import check_resources, samples_per_satellite
 from .specs import (
     check_initial_states,
     density_specs,
@@ -55,61 +57,6 @@ from .specs import (
     spacecraft_spec,
 )
 from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
-
-# What one trajectory row costs, rounded up from the demo run (144,010 rows): 140 B in
-# trajectories.parquet, 177 B in a DataFrame; assembling holds the pieces and their
-# concatenation at once, hence about twice that in memory.
-BYTES_PER_ROW_DISK = 150
-BYTES_PER_ROW_MEMORY = 400
-MAX_ROWS = 30_000_000  # ~12 GB in memory while assembling; beyond it only with allow_large
-
-
-@dataclass(frozen=True)
-class Estimate:
-    """What a run will produce, known before it starts."""
-
-    rows: int
-    sat_days: float
-
-    @property
-    def disk_bytes(self) -> int:
-        return self.rows * BYTES_PER_ROW_DISK
-
-    @property
-    def memory_bytes(self) -> int:
-        return self.rows * BYTES_PER_ROW_MEMORY
-
-    def line(self) -> str:
-        return (f"{self.rows:,} rows (~{_size(self.disk_bytes)} on disk, "
-                f"~{_size(self.memory_bytes)} in memory), {self.sat_days:,.6g} satellite-days")
-
-
-def _size(n: float) -> str:
-    for unit in ("B", "kB", "MB", "GB"):
-        if n < 1000:
-            return f"{n:.0f} {unit}" if unit == "B" else f"{n:.3g} {unit}"
-        n /= 1000
-    return f"{n:.3g} TB"
-
-
-def samples_per_satellite(scenario: Scenario) -> int:
-    return int(np.floor(scenario.duration_days * 86400.0 / scenario.sample_step_s + 1e-9)) + 1
-
-
-def estimate(scenario: Scenario) -> Estimate:
-    cases, sats = len(scenario.truth.density), len(scenario.fleet.members())
-    return Estimate(cases * sats * samples_per_satellite(scenario),
-                    cases * sats * scenario.duration_days)
-
-
-def check_resources(scenario: Scenario, allow_large: bool = False) -> Estimate:
-    """The run's size; beyond MAX_ROWS an InputError unless `allow_large`."""
-    est = estimate(scenario)
-    if est.rows > MAX_ROWS and not allow_large:
-        raise InputError("scenario", f"would produce {est.line()}, above the limit of "
-                         f"{MAX_ROWS:,} rows", "raise sample_step_s, shorten duration_days or "
-                         "fly fewer satellites, or pass --yes-large")
-    return est
 
 
 def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
@@ -426,6 +373,8 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
 
     poller = threading.Thread(target=poll, daemon=True)
     poller.start()
+    # Python only waits while Java propagates: the figures' imports meanwhile (~0.4 s fresh)
+    threading.Thread(target=import_matplotlib, name="dragval-import", daemon=True).start()
     try:
         if executor is None:
             with worker_pool(workers, "dragval-prop") as pool:
