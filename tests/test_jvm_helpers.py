@@ -388,6 +388,37 @@ def test_fast_nrlmsise_follows_orekit_nrlmsise(helpers):
         assert fast.getDensity(starts[3], p, env.inertial) == exact.getDensity(starts[3], p, env.inertial)
 
 
+def test_fast_nrlmsise_gives_the_same_bits_in_any_order_and_from_two_threads(helpers):
+    """Each thread reuses one evaluation point (DragvalNRLMSISE00.LastTransform): nothing of an
+    evaluation may leak into the next, across the branches that set up the lower thermosphere's
+    spline (below 300 km) and those that do not, nor between threads."""
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    env, fast, _ = _nrlmsise_pair()
+    rng = random.Random(5)
+    start = AbsoluteDate(2014, 2, 11, 0, 0, 0.0, TimeScalesFactory.getUTC())
+    points = []
+    for _ in range(300):
+        date = start.shiftedBy(rng.uniform(0.0, 20 * 86400.0))
+        points.append((date, _inertial_point(env, date, rng.uniform(-90.0, 90.0),
+                                             rng.uniform(-180.0, 180.0), rng.uniform(124e3, 500e3))))
+    forward = [fast.getDensity(d, p, env.inertial) for d, p in points]
+    backward = [fast.getDensity(d, p, env.inertial) for d, p in reversed(points)][::-1]
+    assert forward == backward
+    got = {}
+
+    def ask(k):
+        for i in range(k, len(points), 2):
+            got[i] = fast.getDensity(points[i][0], points[i][1], env.inertial)
+
+    workers = [threading.Thread(target=ask, args=(k,)) for k in range(2)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    assert [got[i] for i in range(len(points))] == forward
+
+
 def test_fast_nrlmsise_refuses_dates_outside_the_space_weather(helpers):
     import jpype
     from org.orekit.time import AbsoluteDate, TimeScalesFactory

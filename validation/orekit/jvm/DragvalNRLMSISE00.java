@@ -129,7 +129,8 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                                       date, weather.getMinDate(), weather.getMaxDate());
         }
         final Frame body = earth.getBodyFrame();
-        final StaticTransform frameToBody = transforms(date, frame).frameToBody;
+        final LastTransform scratch = transforms(date, frame);
+        final StaticTransform frameToBody = scratch.frameToBody;
         final Vector3D p = frameToBody.transformPosition(position);
         final GeodeticPoint gp = earth.transform(p, body, date);
         final double alt = gp.getAltitude() / 1000.;
@@ -142,10 +143,10 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         final Vector3D s = frameToBody.transformPosition(sun.getPosition(date, frame));
         final double hl = (FastMath.PI + FastMath.atan2(s.getX() * p.getY() - s.getY() * p.getX(),
                                                         s.getX() * p.getX() + s.getY() * p.getY())) * 12. / FastMath.PI;
-        final double[] in = new double[3];
+        final double[] in = scratch.daily;
         DragvalWeather.daily(weather, date, in);
-        return new Point(day.doy, sec, FastMath.toDegrees(gp.getLatitude()), FastMath.toDegrees(gp.getLongitude()), hl,
-                         in[0], in[1], in[2]).density(alt);
+        return scratch.point.set(day.doy, sec, FastMath.toDegrees(gp.getLatitude()), FastMath.toDegrees(gp.getLongitude()),
+                                 hl, in[0], in[1], in[2]).density(alt);
     }
 
     /** The co-rotating air's velocity, as Atmosphere's default, from the transform getDensity
@@ -217,6 +218,11 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         Frame frame;
         KinematicTransform bodyToFrame;
         StaticTransform frameToBody;
+        // The thread's evaluation point and daily weather, set anew by every getDensity: a Point
+        // a call was ~13 % of a replay's allocated bytes (JFR), which the young generation and
+        // the two cores' shared cache pay for.
+        final Point point = new Point();
+        final double[] daily = new double[3];
     }
 
     @Override
@@ -278,17 +284,17 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
 
     /** Everything about one evaluation point. */
     private static final class Point {
-        final int d8;
-        final double f107a, dfa, df;
-        final double apd;
-        final double glat, rlat;
+        int d8;
+        double f107a, dfa, df;
+        double apd;
+        double glat, rlat;
         // Associated Legendre functions of sin(latitude), P[m][n] as Pmn.
-        final double p01, p02, p03, p04, p05, p06;
-        final double p11, p12, p13, p14, p15, p16;
-        final double p22, p23, p24, p25, p27;
-        final double p33, p34, p36;
-        final double ctloc, stloc, c2tloc, s2tloc, c3tloc, s3tloc;
-        final double cLon, sLon, cSec, sSec, cUt2Lon, sUt2Lon;
+        double p01, p02, p03, p04, p05, p06;
+        double p11, p12, p13, p14, p15, p16;
+        double p22, p23, p24, p25, p27;
+        double p33, p34, p36;
+        double ctloc, stloc, c2tloc, s2tloc, c3tloc, s3tloc;
+        double cLon, sLon, cSec, sSec, cUt2Lon, sUt2Lon;
         double apdf;
         double mixedAtTurbopause;
 
@@ -299,11 +305,14 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         // Lower-thermosphere node temperatures and spline (set up on first use).
         final double[] tn1 = new double[5];
         double tgn1Top, tgn1Bottom;
-        double[] xs, ys, y2;
+        final double[] xs = new double[ZN1.length], ys = new double[ZN1.length], y2 = new double[ZN1.length];
+        final double[] u = new double[ZN1.length];
+        boolean splined;
         double zgdif, zgA, glbZa;
 
         /** `ap`: the daily Ap, the only one with Orekit's switches (all on: daily Ap mode). */
-        Point(int doy, double sec, double lat, double lon, double hl, double f107a, double f107, double ap) {
+        Point set(int doy, double sec, double lat, double lon, double hl, double f107a, double f107, double ap) {
+            this.splined = false;
             this.d8 = 8 * doy;
             this.f107a = f107a;
             this.df = f107 - f107a;
@@ -354,6 +363,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             cSec = Math.cos(ut);
             cUt2Lon = cSec * c2Lon - sSec * s2Lon;
             sUt2Lon = sSec * c2Lon + cSec * s2Lon;
+            return this;
         }
 
         /** G(L), the upper-thermosphere spherical-harmonic expansion (globe7). */
@@ -556,7 +566,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                 final double zg = zeta(z, ZLB);
                 return literalBates(dlb, bates(zg), gamma, zg, alpha);
             }
-            if (xs == null) {
+            if (!splined) {
                 spline();
             }
             final double ta = tn1[0];
@@ -601,8 +611,6 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final int n = ZN1.length;
             zgdif = zeta(ZN1[n - 1], ZA);
             glbZa = galt(ZA);
-            xs = new double[n];
-            ys = new double[n];
             for (int k = 0; k < n; k++) {
                 xs[k] = zeta(ZN1[k], ZA) / zgdif;
                 ys[k] = 1.0 / tn1[k];
@@ -611,8 +619,6 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             final double yp1 = -tgn1Top / (tn1[0] * tn1[0]) * zgdif;
             final double ypn = -tgn1Bottom / (tn1[n - 1] * tn1[n - 1]) * zgdif * q * q;
             // Cubic spline with clamped ends: tridiagonal sweep for the second derivatives.
-            y2 = new double[n];
-            final double[] u = new double[n];
             y2[0] = -0.5;
             u[0] = (3.0 / (xs[1] - xs[0])) * ((ys[1] - ys[0]) / (xs[1] - xs[0]) - yp1);
             for (int i = 1; i < n - 1; i++) {
@@ -628,6 +634,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
             for (int k = n - 2; k >= 0; k--) {
                 y2[k] = y2[k] * y2[k + 1] + u[k];
             }
+            splined = true;
         }
 
         double splint(double x) {
