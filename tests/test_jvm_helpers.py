@@ -155,6 +155,33 @@ def test_tabulated_earth_frame_follows_orekit_itrf(helpers):
     assert velocity < 1e-6
 
 
+def test_tabulated_earth_frame_composes_its_rotations_as_orekit_does_bit_for_bit(helpers):
+    """The frame writes out in doubles what composing its three interpolated transforms with
+    Orekit's KinematicTransform.compose computes (interpolateByOrekit): the same bits of the
+    rotation, its rate, and the (zero) translation and velocity, over 71 days."""
+    from java.lang import Double
+    from org.orekit.frames import FramesFactory
+    from org.orekit.utils import IERSConventions
+
+    from validation.orekit.helpers import earth_frame
+
+    c = IERSConventions.IERS_2010
+    gcrf, itrf = FramesFactory.getGCRF(), FramesFactory.getITRF(c, True)
+    provider = earth_frame(gcrf, FramesFactory.getCIRF(c, True), FramesFactory.getTIRF(c, True),
+                           itrf).getTransformProvider()
+
+    def bits(t):
+        r = t.getRotation()
+        values = [r.getQ0(), r.getQ1(), r.getQ2(), r.getQ3()]
+        for v in (t.getRotationRate(), t.getTranslation(), t.getVelocity()):
+            values += [v.getX(), v.getY(), v.getZ()]
+        return [Double.doubleToRawLongBits(x) for x in values]
+
+    dates = _span_dates(71, 1500, seed=17)
+    assert all(bits(provider.getKinematicTransform(d)) == bits(provider.interpolateByOrekit(d))
+               for d in dates)
+
+
 @pytest.mark.parametrize("name, tolerance_m", [("Sun", 0.01), ("Moon", 1e-3)])
 def test_tabulated_body_follows_the_ephemeris(helpers, name, tolerance_m):
     """Quintic Hermite between hourly JPL nodes, over 71 days in GCRF and in ITRF (where

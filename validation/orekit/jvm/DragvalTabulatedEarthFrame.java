@@ -18,6 +18,8 @@
 import org.hipparchus.CalculusFieldElement;
 import org.hipparchus.geometry.euclidean.threed.Rotation;
 import org.hipparchus.geometry.euclidean.threed.Vector3D;
+import org.hipparchus.util.FastMath;
+import org.hipparchus.util.MathArrays;
 import org.orekit.frames.FieldTransform;
 import org.orekit.frames.Frame;
 import org.orekit.frames.KinematicTransform;
@@ -84,39 +86,106 @@ public final class DragvalTabulatedEarthFrame implements TransformProvider {
                         tirf.getKinematicTransformTo(itrf, date));
     }
 
-    private static Rotation nlerp(Rotation a, Rotation b, double s) {
+    /** The normalised linear interpolation of two quaternions, normalised as the Rotation
+     *  constructor does. */
+    private static double[] nlerp(Rotation a, Rotation b, double s) {
         final double sign = a.getQ0() * b.getQ0() + a.getQ1() * b.getQ1() + a.getQ2() * b.getQ2()
                           + a.getQ3() * b.getQ3() < 0 ? -1 : 1;
-        return new Rotation(a.getQ0() + s * (sign * b.getQ0() - a.getQ0()),
-                            a.getQ1() + s * (sign * b.getQ1() - a.getQ1()),
-                            a.getQ2() + s * (sign * b.getQ2() - a.getQ2()),
-                            a.getQ3() + s * (sign * b.getQ3() - a.getQ3()), true);
+        final double q0 = a.getQ0() + s * (sign * b.getQ0() - a.getQ0());
+        final double q1 = a.getQ1() + s * (sign * b.getQ1() - a.getQ1());
+        final double q2 = a.getQ2() + s * (sign * b.getQ2() - a.getQ2());
+        final double q3 = a.getQ3() + s * (sign * b.getQ3() - a.getQ3());
+        final double inv = 1.0 / FastMath.sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+        return new double[] {q0 * inv, q1 * inv, q2 * inv, q3 * inv};
     }
 
-    private static Vector3D lerp(Vector3D a, Vector3D b, double s) {
-        return new Vector3D(1 - s, a, s, b);
+    /** new Vector3D(1 - s, a, s, b), as an array. */
+    private static double[] lerp(Vector3D a, Vector3D b, double s) {
+        return new double[] {MathArrays.linearCombination(1 - s, a.getX(), s, b.getX()),
+                             MathArrays.linearCombination(1 - s, a.getY(), s, b.getY()),
+                             MathArrays.linearCombination(1 - s, a.getZ(), s, b.getZ())};
     }
 
+    /** The transform at `date` between its two nodes. The arithmetic is Orekit's and
+     *  Hipparchus's own, operation for operation (interpolateByOrekit, which the tests compare bit
+     *  for bit), written out in doubles: composing three KinematicTransforms made ~30 objects an
+     *  evaluation, ~12 % of the bytes a replay allocated (JFR), where this makes three. The
+     *  translations are zero, and so, exactly, are those of the composition. */
     private KinematicTransform interpolate(AbsoluteDate date) {
         final DragvalNodes.Bracket<Node> around = nodes.around(date);
         final Node a = around.start;
         final Node b = around.end;
         final double s = around.fraction;
-        // The angle grows by 0.044 rad in 600 s: unwrap, then linearly. Its curvature is that of
-        // UT1-UTC, ~1e-14 rad over a step; a cubic with the node rates as slopes is worse, since
-        // Orekit's rate comes from the interpolated LOD, which is not the derivative of the
-        // interpolated UT1-UTC (2e-11 rad, measured).
+        final double[] q = nlerp(a.q, b.q, s);
+        final double[] w = nlerp(a.w, b.w, s);
+        final double angle = angle(a, b, s);
+        // e = new Rotation(cos(angle / 2), 0, 0, sin(angle / 2), false)
+        final double e0 = Math.cos(0.5 * angle);
+        final double e1 = 0;
+        final double e2 = 0;
+        final double e3 = Math.sin(0.5 * angle);
+        // KinematicTransform.compose(q, e): the rotation e.composeInternal(q), the rate
+        // eRate + e.applyTo(qRate)
+        final double c0 = q[0] * e0 - (q[1] * e1 + q[2] * e2 + q[3] * e3);
+        final double c1 = q[1] * e0 + q[0] * e1 + (q[2] * e3 - q[3] * e2);
+        final double c2 = q[2] * e0 + q[0] * e2 + (q[3] * e1 - q[1] * e3);
+        final double c3 = q[3] * e0 + q[0] * e3 + (q[1] * e2 - q[2] * e1);
+        final double[] rate = applyTo(e0, e1, e2, e3, lerp(a.qRate, b.qRate, s));
+        final double[] eRate = lerp(a.angleRate, b.angleRate, s);
+        for (int i = 0; i < 3; i++) {
+            rate[i] = eRate[i] + rate[i];
+        }
+        // then with w: the rotation w.composeInternal(c), the rate wRate + w.applyTo(rate)
+        final Rotation r = new Rotation(c0 * w[0] - (c1 * w[1] + c2 * w[2] + c3 * w[3]),
+                                        c1 * w[0] + c0 * w[1] + (c2 * w[3] - c3 * w[2]),
+                                        c2 * w[0] + c0 * w[2] + (c3 * w[1] - c1 * w[3]),
+                                        c3 * w[0] + c0 * w[3] + (c1 * w[2] - c2 * w[1]), false);
+        final double[] wr = applyTo(w[0], w[1], w[2], w[3], rate);
+        final double[] wRate = lerp(a.wRate, b.wRate, s);
+        return KinematicTransform.of(date, PVCoordinates.ZERO, r,
+                                     new Vector3D(wRate[0] + wr[0], wRate[1] + wr[1], wRate[2] + wr[2]));
+    }
+
+    /** The same transform composed by Orekit from three KinematicTransforms (the reference in
+     *  tests/test_jvm_helpers.py). */
+    public KinematicTransform interpolateByOrekit(AbsoluteDate date) {
+        final DragvalNodes.Bracket<Node> around = nodes.around(date);
+        final Node a = around.start;
+        final Node b = around.end;
+        final double s = around.fraction;
+        final double angle = angle(a, b, s);
+        final Rotation e = new Rotation(Math.cos(0.5 * angle), 0, 0, Math.sin(0.5 * angle), false);
+        final double[] q = nlerp(a.q, b.q, s);
+        final double[] w = nlerp(a.w, b.w, s);
+        final KinematicTransform tq = KinematicTransform.of(date, PVCoordinates.ZERO,
+                new Rotation(q[0], q[1], q[2], q[3], false), new Vector3D(1 - s, a.qRate, s, b.qRate));
+        final KinematicTransform te = KinematicTransform.of(date, PVCoordinates.ZERO, e,
+                new Vector3D(1 - s, a.angleRate, s, b.angleRate));
+        final KinematicTransform tw = KinematicTransform.of(date, PVCoordinates.ZERO,
+                new Rotation(w[0], w[1], w[2], w[3], false), new Vector3D(1 - s, a.wRate, s, b.wRate));
+        return KinematicTransform.compose(date, KinematicTransform.compose(date, tq, te), tw);
+    }
+
+    /** The Earth rotation angle between the nodes. It grows by 0.044 rad in 600 s: unwrap, then
+     *  linearly. Its curvature is that of UT1-UTC, ~1e-14 rad over a step; a cubic with the node
+     *  rates as slopes is worse, since Orekit's rate comes from the interpolated LOD, which is not
+     *  the derivative of the interpolated UT1-UTC (2e-11 rad, measured). */
+    private static double angle(Node a, Node b, double s) {
         double delta = b.angle - a.angle;
         delta -= 2 * Math.PI * Math.rint(delta / (2 * Math.PI));
-        final double angle = a.angle + s * delta;
-        final Rotation e = new Rotation(Math.cos(0.5 * angle), 0, 0, Math.sin(0.5 * angle), false);
-        final KinematicTransform q = KinematicTransform.of(date, PVCoordinates.ZERO, nlerp(a.q, b.q, s),
-                                                           lerp(a.qRate, b.qRate, s));
-        final KinematicTransform er = KinematicTransform.of(date, PVCoordinates.ZERO, e,
-                                                            lerp(a.angleRate, b.angleRate, s));
-        final KinematicTransform w = KinematicTransform.of(date, PVCoordinates.ZERO, nlerp(a.w, b.w, s),
-                                                           lerp(a.wRate, b.wRate, s));
-        return KinematicTransform.compose(date, KinematicTransform.compose(date, q, er), w);
+        return a.angle + s * delta;
+    }
+
+    /** Rotation.applyTo(u) of the rotation (q0, q1, q2, q3), into u. */
+    private static double[] applyTo(double q0, double q1, double q2, double q3, double[] u) {
+        final double x = u[0];
+        final double y = u[1];
+        final double z = u[2];
+        final double s = q1 * x + q2 * y + q3 * z;
+        u[0] = 2 * (q0 * (x * q0 - (q2 * z - q3 * y)) + s * q1) - x;
+        u[1] = 2 * (q0 * (y * q0 - (q3 * x - q1 * z)) + s * q2) - y;
+        u[2] = 2 * (q0 * (z * q0 - (q1 * y - q2 * x)) + s * q3) - z;
+        return u;
     }
 
     @Override
