@@ -86,11 +86,38 @@ def test_c1_alone_and_tiered_compilers_write_the_same_bits(tmp_path):
 def test_a_started_runtime_puts_the_python_heap_out_of_the_collectors_sight(orekit):
     """JPype runs a full Python collection after every Java one: the objects alive when the
     runtime has started (imports, JPype's wrappers) are frozen, so those collections walk only
-    what came after (runtime._freeze_python_heap; measured: the collecting thread's CPU in a
+    what came after (runtime.freeze_python_heap; measured: the collecting thread's CPU in a
     30-satellite, 71-day replay 5.3 s -> 0.4 s)."""
     import gc
 
     assert gc.get_freeze_count() > 10_000  # the imports of pandas, scipy, Orekit's wrappers...
     before = gc.get_freeze_count()
-    runtime._freeze_python_heap()  # again: only what was made since joins
+    runtime.freeze_python_heap()  # again: only what was made since joins
     assert gc.get_freeze_count() >= before
+
+
+FIGURES_FROZEN = """
+import gc, sys
+from pathlib import Path
+from validation import load_scenario, replay
+scenario, base = load_scenario(sys.argv[1])
+replay(scenario, base, Path(sys.argv[2]))
+import matplotlib.figure
+print(any(o is matplotlib.figure.Figure for o in gc.get_objects()))
+"""
+
+
+def test_the_figures_imported_while_java_propagates_are_out_of_the_collectors_sight(tmp_path):
+    """A replay imports matplotlib on a thread while Java propagates (runs.replay), then
+    freezes it: otherwise JPype's full collection after every Java one walks its objects for the
+    rest of the run (measured: that thread's CPU 0.7 -> 6.8 s over the 105 x 71-day replay)."""
+    import subprocess
+    import sys
+
+    (tmp_path / "s.yaml").write_text(
+        "name: frozen\nepoch: '2014-02-11T00:00:00Z'\nduration_days: 0.1\nsample_step_s: 600\n"
+        "fleet: {count: 1, orbit: {altitude_km: 400, inclination_deg: 51.6}}\n"
+        "truth: {density: {mode: constant, rho_kg_m3: 2.5e-12}}\n")
+    out = subprocess.run([sys.executable, "-c", FIGURES_FROZEN, str(tmp_path / "s.yaml"),
+                          str(tmp_path / "run")], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "False"

@@ -362,7 +362,7 @@ def start() -> Runtime:
             jit=jit_mode(),
         )
         clock.lap("fingerprint")
-        _freeze_python_heap()
+        freeze_python_heap()
         return _runtime
 
 
@@ -401,13 +401,14 @@ def _boot(weather: bool) -> tuple:
     return clock, data_path, data_kind, source, digest, helpers, aot, aot_path
 
 
-def _freeze_python_heap() -> None:
-    """Put every Python object alive once the JVM and the data are up (the imports, JPype's
-    class wrappers) out of the cyclic collector's sight (gc.freeze). JPype runs a full Python
-    collection after each Java one (its native jp_gc.cpp: PyGC_Collect on the reference-queue
-    thread), and a full collection walks every tracked object: ~0.15 s each with this heap, on
-    a core the propagation threads want. Frozen objects are still freed by reference counting;
-    only reference cycles among them would stay. DRAGVAL_GC_FREEZE=0 leaves the collector be."""
+def freeze_python_heap() -> None:
+    """Put every Python object alive now out of the cyclic collector's sight (gc.freeze): at
+    the end of start (the imports, JPype's class wrappers), and after the figures' imports that
+    a replay makes while it propagates (runs.replay). JPype runs a full Python collection after
+    each Java one (its native jp_gc.cpp: PyGC_Collect on the reference-queue thread), and a full
+    collection walks every tracked object: ~0.15 s each with this heap, on a core the
+    propagation threads want. Frozen objects are still freed by reference counting; only
+    reference cycles among them would stay. DRAGVAL_GC_FREEZE=0 leaves the collector be."""
     import gc
 
     if os.environ.get("DRAGVAL_GC_FREEZE", "1") != "0":

@@ -335,6 +335,15 @@ def _sound_piece(path: Path, task: _Task, rows: int) -> bool:
         return False
 
 
+def _import_figures() -> None:
+    """The figures' imports (~0.4 s in a fresh process) while Java propagates and Python only
+    waits; then out of the cyclic collector's sight, or JPype's collection after every Java one
+    walks matplotlib's objects for the rest of the run (6 s of CPU over the 105 x 71-day
+    replay)."""
+    import_matplotlib()
+    runtime.freeze_python_heap()
+
+
 def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[_Task],
                todo: list[_Task], profiles: list[AreaProfile], *, progress, on_piece, workers: int,
                executor, intervals) -> None:
@@ -373,8 +382,7 @@ def _propagate(scenario: Scenario, base: Path, staging: PartialRun, tasks: list[
 
     poller = threading.Thread(target=poll, daemon=True)
     poller.start()
-    # Python only waits while Java propagates: the figures' imports meanwhile (~0.4 s fresh)
-    threading.Thread(target=import_matplotlib, name="dragval-import", daemon=True).start()
+    threading.Thread(target=_import_figures, name="dragval-import", daemon=True).start()
     try:
         if executor is None:
             with worker_pool(workers, "dragval-prop") as pool:
