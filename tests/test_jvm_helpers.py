@@ -323,6 +323,23 @@ def test_fast_nrlmsise_reads_the_weather_table_as_orekit_reads_cssi(helpers):
     assert len(densities) > 100
 
 
+def _two_threads(n: int, value) -> list:
+    """[value(i) for i in range(n)], the even i asked by one thread and the odd by another, at
+    once."""
+    got = {}
+
+    def ask(k):
+        for i in range(k, n, 2):
+            got[i] = value(i)
+
+    workers = [threading.Thread(target=ask, args=(k,)) for k in range(2)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    return [got[i] for i in range(n)]
+
+
 def test_tables_are_per_thread(helpers):
     """Two threads walking interleaved dates get what one thread gets: each has its own slots
     over the one shared table of nodes."""
@@ -336,18 +353,7 @@ def test_tables_are_per_thread(helpers):
     dates = _span_dates(10, 400, seed=3)
     alone = [_xyz(tabulated_body(moon, gcrf).getPosition(d, gcrf)) for d in dates]
     shared = tabulated_body(moon, gcrf)
-    got = {}
-
-    def ask(k):
-        for i in range(k, len(dates), 2):
-            got[i] = _xyz(shared.getPosition(dates[i], gcrf))
-
-    workers = [threading.Thread(target=ask, args=(k,)) for k in range(2)]
-    for w in workers:
-        w.start()
-    for w in workers:
-        w.join()
-    assert [got[i] for i in range(len(dates))] == alone
+    assert _two_threads(len(dates), lambda i: _xyz(shared.getPosition(dates[i], gcrf))) == alone
 
 
 def test_constant_atmosphere_matches_flat_exponential(helpers):
@@ -432,18 +438,7 @@ def test_fast_nrlmsise_gives_the_same_bits_in_any_order_and_from_two_threads(hel
     forward = [fast.getDensity(d, p, env.inertial) for d, p in points]
     backward = [fast.getDensity(d, p, env.inertial) for d, p in reversed(points)][::-1]
     assert forward == backward
-    got = {}
-
-    def ask(k):
-        for i in range(k, len(points), 2):
-            got[i] = fast.getDensity(points[i][0], points[i][1], env.inertial)
-
-    workers = [threading.Thread(target=ask, args=(k,)) for k in range(2)]
-    for w in workers:
-        w.start()
-    for w in workers:
-        w.join()
-    assert [got[i] for i in range(len(points))] == forward
+    assert _two_threads(len(points), lambda i: fast.getDensity(*points[i], env.inertial)) == forward
 
 
 def test_fast_nrlmsise_refuses_dates_outside_the_space_weather(helpers):
