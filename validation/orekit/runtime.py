@@ -321,7 +321,9 @@ def start() -> Runtime:
         if _runtime is not None:
             return _runtime
         booted, _booted = _booted or _boot(False), None
-        clock, data_path, data_kind, source, digest, helpers, aot, aot_path = booted
+        clock, data_path, data_kind = booted.clock, booted.data_path, booted.data_kind
+        source, digest, helpers = booted.source, booted.digest, booted.helpers
+        aot, aot_path = booted.aot, booted.aot_path
         clock.resume()  # what the caller did between boot and start is not a start phase
         import orekit_jpype
 
@@ -366,10 +368,24 @@ def start() -> Runtime:
         return _runtime
 
 
-_booted: tuple | None = None  # boot()'s state until start() takes it
+@dataclass
+class _Boot:
+    """What boot found and started, until start takes it."""
+
+    clock: "_Clock"
+    data_path: Path
+    data_kind: str
+    source: str  # where the helpers came from (_find_helpers)
+    digest: str
+    helpers: Path | None
+    aot: str
+    aot_path: Path | None
 
 
-def _boot(weather: bool) -> tuple:
+_booted: _Boot | None = None
+
+
+def _boot(weather: bool) -> _Boot:
     """The JVM up, on the data source, with the preload running (boot); under _lock."""
     clock = _Clock()
     data_path, data_kind = _data_source()
@@ -398,7 +414,7 @@ def _boot(weather: bool) -> tuple:
     if helpers is not None:
         _preload(weather)
     clock.lap("data_load")
-    return clock, data_path, data_kind, source, digest, helpers, aot, aot_path
+    return _Boot(clock, data_path, data_kind, source, digest, helpers, aot, aot_path)
 
 
 def freeze_python_heap() -> None:
