@@ -76,9 +76,12 @@ def test_the_cssi_weather_read_on_boot_s_java_thread_is_the_one_a_run_gets_and_r
     assert out == "True True True True True ['data_load', 'jvm_start', 'preload_wait']"
 
 
-def test_the_scenario_schema_imports_no_pandas_so_the_cli_boots_the_jvm_before_it():
+def test_the_checks_before_the_boot_import_no_pandas():
+    # the CLI boots the JVM after them (cli._checked): pandas then imports beside Java's data
+    # reading, and a bad scenario or --out fails before the JVM starts
     code = ("import sys; from validation.config.scenario import load_scenario; "
             "from validation.runs.size import check_resources; "
+            "from validation.runs.folder import check_out, default_out; "
             "print([m for m in ('pandas', 'scipy', 'jpype') if m in sys.modules])")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()

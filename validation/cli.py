@@ -33,12 +33,14 @@ def _cmd_schema(args) -> int:
 
 def _checked(args):
     """The checks `run` makes before any output, cheapest first, which `validate` makes too:
-    the scenario, the size, the run folder, the planner (its plan, when proving it feasible
-    meant solving it). The JVM boots once the scenario and its size are known (the size picks
-    its compilers), so that Java reads Orekit's data while Python imports and checks the rest.
+    the scenario, the run folder, the size, the planner (its plan, when proving it feasible
+    meant solving it). The JVM boots once those before the planner have passed (the size picks
+    its compilers), so that Java reads Orekit's data while Python imports and checks the rest;
+    none of them imports pandas, so a bad input fails before the JVM starts.
     Returns (scenario, base, out, size, plan)."""
     from .config.scenario import load_scenario
     from .orekit import runtime
+    from .runs.folder import check_out, default_out
     from .runs.size import check_resources
 
     scenario, base = load_scenario(args.scenario)
@@ -55,16 +57,14 @@ def _checked(args):
         from .ensemble.run import with_members
 
         scenario = with_members(scenario, args.members)
+    out = Path(args.out) if args.out is not None else default_out(scenario.name)
+    check_out(out, scenario.name)
     size = check_resources(scenario, args.yes_large)
     members = scenario.monte_carlo.members if scenario.monte_carlo is not None else 1
     runtime.expect_work(members * size.sat_days)  # picks the JIT compilers (runtime.jit_mode)
-    # Java reads the data on its own thread from here (runtime.boot); pandas, imported for the
-    # run folder's check, and the run layer's imports overlap it on the other core.
+    # Java reads the data on its own thread from here (runtime.boot), while Python imports the
+    # run layer (pandas first) and checks the planner on the other core.
     runtime.boot(weather=any(d.reads_packaged_cssi for d in scenario.truth.density))
-    from .runs.folder import check_out, default_out
-
-    out = Path(args.out) if args.out is not None else default_out(scenario.name)
-    check_out(out, scenario.name)
     plan = None
     if scenario.operations is not None:  # the loop plans as it flies: no plan up front
         from .operations.runfolder import check_operations

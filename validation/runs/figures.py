@@ -17,13 +17,17 @@ import io
 import math
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from ..config.constants import WGS84_EQUATORIAL_RADIUS_M
-from .comparison import Comparison
 from .storage import TMP_NAME, write_bytes_atomic
+
+if TYPE_CHECKING:  # the names above serve the run-folder check, which needs no pandas
+    import pandas as pd
+
+    from .comparison import Comparison
 
 FIGURES_DIR = "figures"  # the run folder's subfolder holding them
 FIGURE_NAME = re.compile(r"^(?:(?:separations|altitude)_[a-z0-9_-]{1,60}|area)\.png$")
@@ -128,6 +132,8 @@ def separations_figure(comparison: Comparison, case):
     """The successive separations of one case (deg) against time (days), planned where the
     summary says the case has a plan; the summary's target as a thin black line."""
     rows = comparison.separations[comparison.separations["case"] == case]
+    import pandas as pd
+
     pairs = list(pd.unique(rows["pair"]))
     summary = comparison.summary[comparison.summary["case"] == case]
     has_plan = bool(summary["has_plan"].any())
@@ -253,6 +259,8 @@ def write_figures(directory: Path, comparison: Comparison, trajectories: pd.Data
     import matplotlib.style
 
     directory = Path(directory)
+    import pandas as pd
+
     cases = list(pd.unique(trajectories["case"]))
     if not cases:
         return []

@@ -24,13 +24,15 @@ import re
 import stat
 from dataclasses import dataclass
 from pathlib import Path
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from ..config.errors import InputError, warn
 from .figures import FIGURES_DIR, is_figure_name
 from .storage import TMP_NAME as _TMP
 from .storage import write_json_atomic
+
+if TYPE_CHECKING:  # imported where frames are read: the run-folder check (check_out) needs none,
+    import pandas as pd  # and the CLI makes it before the JVM boots (cli._checked)
 
 TRAJECTORIES = "trajectories.parquet"
 METRICS = "metrics.json"
@@ -286,6 +288,8 @@ def load_run(path: str | Path) -> Run:
         manifest = json.loads((path / MANIFEST).read_text())
         metrics = json.loads((path / METRICS).read_text())
         scenario = yaml.safe_load((path / RESOLVED).read_text())
+        import pandas as pd
+
         trajectories = pd.read_parquet(path / TRAJECTORIES)
         if not all(isinstance(x, dict) for x in (manifest, metrics, scenario)):
             raise ValueError("not a mapping")
@@ -491,6 +495,8 @@ def load_planned(path: str | Path) -> pd.DataFrame | None:
     from ..planners.plan import check_planned_trajectory
 
     file = Path(path) / PLANNED_TRAJECTORY
+    import pandas as pd
+
     return check_planned_trajectory(pd.read_parquet(file)) if file.is_file() else None
 
 

@@ -11,9 +11,12 @@ import os
 import re
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import pandas as pd
 import yaml
+
+if TYPE_CHECKING:  # pandas is imported by those who hand us frames; the run-folder check needs none
+    import pandas as pd
 
 # the temporary names below: `.<name>.<random>.tmp`
 TMP_NAME = re.compile(r"^\.(?P<name>[^/]+)\.[^./]+\.tmp$")
