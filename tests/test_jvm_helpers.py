@@ -421,6 +421,25 @@ def test_fast_nrlmsise_follows_orekit_nrlmsise(helpers):
         assert fast.getDensity(starts[3], p, env.inertial) == exact.getDensity(starts[3], p, env.inertial)
 
 
+def test_fast_nrlmsise_air_velocity_is_orekits_bit_for_bit(helpers):
+    """getVelocity inverts the Earth frame's transform in place (no inverse transform built):
+    the same bits as Orekit's getInverse().transformOnlyPV, at dates across nodes, with and
+    without a density call at the same date before it (the per-thread memo)."""
+    from org.orekit.time import AbsoluteDate, TimeScalesFactory
+
+    env, fast, _ = _nrlmsise_pair()
+    rng = random.Random(17)
+    start = AbsoluteDate(2014, 2, 11, 0, 0, 0.0, TimeScalesFactory.getUTC())
+    for k in range(400):
+        date = start.shiftedBy(rng.uniform(0.0, 30 * 86400.0))
+        p = _inertial_point(env, date, rng.uniform(-90.0, 90.0), rng.uniform(-180.0, 180.0),
+                            rng.uniform(124e3, 800e3))
+        if k % 2:
+            fast.getDensity(date, p, env.inertial)
+        assert _xyz(fast.getVelocity(date, p, env.inertial)) == \
+            _xyz(fast.velocityByOrekit(date, p, env.inertial))
+
+
 def test_fast_nrlmsise_gives_the_same_bits_in_any_order_and_from_two_threads(helpers):
     """Each thread reuses one evaluation point (DragvalNRLMSISE00.LastTransform): nothing of an
     evaluation may leak into the next, across the branches that set up the lower thermosphere's

@@ -27,6 +27,7 @@ import java.lang.reflect.Field;
 
 import org.hipparchus.CalculusFieldElement;
 import org.hipparchus.geometry.euclidean.threed.FieldVector3D;
+import org.hipparchus.geometry.euclidean.threed.Rotation;
 import org.hipparchus.geometry.euclidean.threed.Vector3D;
 import org.hipparchus.util.FastMath;
 import org.orekit.bodies.GeodeticPoint;
@@ -155,10 +156,30 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     public Vector3D getVelocity(AbsoluteDate date, Vector3D position, Frame frame) {
         final LastTransform t = transforms(date, frame);
         final Vector3D inBody = t.frameToBody.transformPosition(position);
-        return t.bodyToFrame.transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
+        if (t.bodyToFrame != null) {
+            return t.bodyToFrame.transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
+        }
+        // frameToBody.getInverse().transformOnlyPV(new PVCoordinates(inBody, ZERO)).getVelocity(),
+        // Orekit's arithmetic without building the inverse (~4 % of a replay's allocated bytes):
+        // the inverse's rotation is the revert, whose applyTo is applyInverseTo bit for bit; its
+        // rate is -revert.applyTo(rate); its translation and velocity are zero (those of a
+        // provider's transform with zero translation), so the velocity is 0 - rate x position.
+        final Rotation r = t.frameToBody.getRotation();
+        final Vector3D rate = r.applyInverseTo(((KinematicTransform) t.frameToBody).getRotationRate()).negate();
+        return Vector3D.ZERO.subtract(Vector3D.crossProduct(rate, r.applyInverseTo(inBody)));
     }
 
-    /** Body-to-`frame` at `date` and its static inverse, computed once per date and thread. */
+    /** getVelocity as Orekit computes it from the tabulated Earth frame's transform (the
+     *  reference in tests/test_jvm_helpers.py). */
+    public Vector3D velocityByOrekit(AbsoluteDate date, Vector3D position, Frame frame) {
+        final KinematicTransform toBody = earth.getBodyFrame().getTransformProvider().getKinematicTransform(date);
+        final Vector3D inBody = toBody.transformPosition(position);
+        return toBody.getInverse().transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
+    }
+
+    /** Body-to-`frame` at `date` and its static inverse, computed once per date and thread;
+     *  for a rotation-only provider's transform only frame-to-body (getVelocity inverts it in
+     *  place). */
     private LastTransform transforms(AbsoluteDate date, Frame frame) {
         final LastTransform last = lastTransform.get();
         if (last.date != date || last.frame != frame) {
@@ -167,8 +188,10 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                 // the tabulated Earth frame under the propagation frame: its provider's transform,
                 // computed once per date, as it is (the tree would invert it twice)
                 final KinematicTransform toBody = body.getTransformProvider().getKinematicTransform(date);
+                final boolean rotationOnly = toBody.getTranslation().getNormSq() == 0
+                                             && toBody.getVelocity().getNormSq() == 0;
                 last.frameToBody = toBody;
-                last.bodyToFrame = toBody.getInverse();
+                last.bodyToFrame = rotationOnly ? null : toBody.getInverse();
             } else {
                 last.bodyToFrame = body.getKinematicTransformTo(frame, date);
                 last.frameToBody = last.bodyToFrame.getStaticInverse();
@@ -216,7 +239,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     private static final class LastTransform {
         AbsoluteDate date;
         Frame frame;
-        KinematicTransform bodyToFrame;
+        KinematicTransform bodyToFrame;  // null: frameToBody is a KinematicTransform
         StaticTransform frameToBody;
         // The thread's evaluation point and daily weather, set anew by every getDensity: a Point
         // a call was ~13 % of a replay's allocated bytes (JFR), which the young generation and

@@ -20,10 +20,12 @@ final class DragvalNodes<T> {
 
     private static final int SLOTS = 4;
 
-    /** One thread's slots, and the consumer's own last date and value (see {@link #local}). */
-    static final class Slots {
+    /** One thread's slots, its bracket, and the consumer's own last date and value (see
+     *  {@link #local}). */
+    static final class Slots<T> {
         final long[] keys = new long[SLOTS];
         final Object[] values = new Object[SLOTS];
+        final Bracket<T> bracket = new Bracket<>();
         AbsoluteDate lastDate;
         Object lastValue;
 
@@ -32,23 +34,20 @@ final class DragvalNodes<T> {
         }
     }
 
-    /** The nodes on either side of a date, and how far the date is from the first to the second. */
+    /** The nodes on either side of a date, and how far the date is from the first to the second.
+     *  One per thread, set anew by every {@link #around} call: read it before the next call. A
+     *  new one per call was ~4 % of the bytes a replay allocated (JFR), which the young
+     *  generation and the two cores' shared cache pay for. */
     static final class Bracket<T> {
-        final T start;
-        final T end;
-        final double fraction;
-
-        Bracket(T start, T end, double fraction) {
-            this.start = start;
-            this.end = end;
-            this.fraction = fraction;
-        }
+        T start;
+        T end;
+        double fraction;
     }
 
     private final double step;
     private final Function<AbsoluteDate, T> exact;
     private final ConcurrentHashMap<Long, T> shared = new ConcurrentHashMap<>();
-    private final ThreadLocal<Slots> slots = ThreadLocal.withInitial(Slots::new);
+    private final ThreadLocal<Slots<T>> slots = ThreadLocal.withInitial(Slots::new);
 
     /** Nodes every `stepSeconds` from J2000, `exact` computing the value at a node's date. */
     DragvalNodes(double stepSeconds, Function<AbsoluteDate, T> exact) {
@@ -66,18 +65,24 @@ final class DragvalNodes<T> {
 
     /** This thread's slots: {@link #around(Slots, AbsoluteDate)} with them, and a place for the
      *  consumer's last result (its date and value), so that one per-thread lookup serves both. */
-    Slots local() {
+    Slots<T> local() {
         return slots.get();
     }
 
-    Bracket<T> around(Slots s, AbsoluteDate date) {
+    Bracket<T> around(Slots<T> s, AbsoluteDate date) {
         final double t = date.durationFrom(AbsoluteDate.J2000_EPOCH) / step;
         final long index = (long) Math.floor(t);
-        return new Bracket<>(get(s, index), get(s, index + 1), t - index);
+        final T start = get(s, index);
+        final T end = get(s, index + 1);
+        final Bracket<T> b = s.bracket;
+        b.start = start;
+        b.end = end;
+        b.fraction = t - index;
+        return b;
     }
 
     @SuppressWarnings("unchecked")
-    private T get(Slots s, long index) {
+    private T get(Slots<T> s, long index) {
         final int slot = (int) Math.floorMod(index, (long) SLOTS);
         if (s.keys[slot] != index) {
             T value = shared.get(index);

@@ -61,7 +61,7 @@ public final class DragvalTabulatedBody implements CelestialBody {
      *  evaluation asks for the Sun three times at one date (third body, radiation pressure,
      *  NRLMSISE-00). A pure function of the date, so the memo gives the same bits. */
     private Vector3D interpolate(AbsoluteDate date) {
-        final DragvalNodes.Slots local = nodes.local();
+        final DragvalNodes.Slots<Node> local = nodes.local();
         if (local.lastDate == date || date.equals(local.lastDate)) {
             return (Vector3D) local.lastValue;
         }
