@@ -42,13 +42,11 @@ def test_auto_picks_c1_only_for_a_process_that_expects_little_work(expected):
     assert expected(runtime.C1_MAX_SAT_DAYS) == "c1"
     assert "-XX:TieredStopAtLevel=1" in runtime.jvm_args()
     assert runtime.YOUNG_GENERATION in runtime.jvm_args()
-    c2_only = set(runtime.C2_THRESHOLDS) | set(runtime.C2_PREDICATES)
-    assert not c2_only & set(runtime.jvm_args())  # C2 is off: none of its options
+    assert not set(runtime.C2_THRESHOLDS) & set(runtime.jvm_args())  # C2 is off: no thresholds
     assert expected(runtime.C1_MAX_SAT_DAYS * 1.01) == "tiered"
     assert not any("TieredStopAtLevel" in a for a in runtime.jvm_args())
     args = runtime.jvm_args()  # C2 waits for ten times HotSpot's counts (jvm_threads.md)
     assert all(a in args for a in runtime.C2_THRESHOLDS)
-    assert all(a in args for a in runtime.C2_PREDICATES)  # no profiled loop predicates
 
 
 @pytest.mark.parametrize("value, mode", [("c1", "c1"), ("TIERED", "tiered"), (" auto ", "c1"),
@@ -76,7 +74,7 @@ def _run(scenario, out, jit):
 
 
 def test_c1_alone_and_tiered_compilers_write_the_same_bits(tmp_path):
-    # tiered runs with runtime.C2_THRESHOLDS and C2_PREDICATES: C2's code changes no bit either
+    # tiered runs with runtime.C2_THRESHOLDS: the late C2 compiles change no bit either
     scenario = tmp_path / "half_day.yaml"
     scenario.write_text(HALF_DAY)
     c1, rt_c1 = _run(scenario, tmp_path / "c1", "c1")

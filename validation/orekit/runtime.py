@@ -45,8 +45,7 @@ reads the same data itself.
 The JIT compilers follow the work the process expects (``expect_work``, ``jit_mode``): C1 alone
 for a small run, whose propagation C2 would not pay back its compiles for, both otherwise;
 ``DRAGVAL_JIT`` overrides, the manifest's ``runtime.jit`` says which; with both, C2 waits for
-ten times HotSpot's default counts (``C2_THRESHOLDS``), without profiled loop predicates
-(``C2_PREDICATES``). A fixed young generation
+ten times HotSpot's default counts (``C2_THRESHOLDS``). A fixed young generation
 (``YOUNG_GENERATION``) keeps the Java collections, each of which JPype answers with a Python one,
 rare. None changes a bit (reports/benchmarks/cold_start_cpu.md, jvm_threads.md).
 """
@@ -550,7 +549,7 @@ def jvm_args() -> list[str]:
     # A JVM crash writes hs_err_pid<N>.log into the working directory by default: the user's
     # folder, which a run must not touch. The system's temporary folder takes it instead.
     crash_log = f"-XX:ErrorFile={Path(tempfile.gettempdir()) / 'dragval_hs_err_pid%p.log'}"
-    jit = ["-XX:TieredStopAtLevel=1"] if jit_mode() == "c1" else [*C2_THRESHOLDS, *C2_PREDICATES]
+    jit = ["-XX:TieredStopAtLevel=1"] if jit_mode() == "c1" else C2_THRESHOLDS
     return [a.strip() for a in ["--enable-native-access=ALL-UNNAMED", crash_log, *jit,
                                 YOUNG_GENERATION, *extra] if a.strip()]
 
@@ -568,17 +567,6 @@ def jvm_args() -> list[str]:
 # bits (every trajectory digest equal). A later value in DRAGVAL_JVM_ARGS wins.
 C2_THRESHOLDS = ["-XX:Tier4InvocationThreshold=50000", "-XX:Tier4MinInvocationThreshold=6000",
                  "-XX:Tier4CompileThreshold=150000", "-XX:Tier4BackEdgeThreshold=400000"]
-
-# No profiled loop predicates in C2. With them, C2 hoists checks out of loops on the strength of
-# their profiles, and a loop that later runs with other bounds (the Runge-Kutta stage loop, whose
-# dense-output stages call it with more stages; the gravity field's degree loops) traps:
-# JFR's jdk.Deoptimization named applyInternalButcherWeights, DragvalGravityField.gradient and
-# QRDecomposition's solver, and each trap throws away a compilation that inlines most of the
-# force model (~1 s of C2) and runs that code at a slower tier until C2 has compiled it again.
-# 30 satellites x 71 days, NRLMSISE-00, 2 threads, 9 interleaved pairs in both orders: C2 CPU
-# 9.1 -> 8.1 s, propagation 1.08 times faster (median; 7 of 9 pairs); on 1 thread the same
-# within the noise (2 pairs). Same bits (the JIT does not change Java's arithmetic).
-C2_PREDICATES = ["-XX:-UseProfiledLoopPredicate"]
 
 
 # A fixed 512 MB young generation. JPype answers every Java collection with a full Python one
