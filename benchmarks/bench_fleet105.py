@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -77,6 +78,8 @@ def main() -> None:
               "satellites": args.satellites,
               "plan": "Sin 2017 NLP, N = 105, 71 days", "high_drag_intervals": len(intervals),
               "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "cases": {}}
+    if os.environ.get("DRAGVAL_JVM_ARGS"):  # a variant's options: the commit alone does not say
+        result["dragval_jvm_args"] = os.environ["DRAGVAL_JVM_ARGS"]
     labels = ["constant", "nrlmsise00"] if args.density == "both" else [args.density]
     with tempfile.TemporaryDirectory() as tmp:
         for label in labels:

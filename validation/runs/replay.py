@@ -56,7 +56,13 @@ from .specs import (
     member_orbit,
     spacecraft_spec,
 )
-from .storage import write_json_atomic, write_parquet_atomic, write_yaml_atomic
+from .storage import (
+    read_parquet_pieces,
+    write_json_atomic,
+    write_parquet_atomic,
+    write_parquet_atomic_behind,
+    write_yaml_atomic,
+)
 
 
 def check_scenario(scenario: Scenario, base: Path, intervals=None, *,
@@ -425,14 +431,19 @@ def _assemble(scenario: Scenario, staging: PartialRun, tasks: list[_Task], compu
     """Write the run folder's files into the staging result folder from the finished pieces."""
     rt = runtime.start()
     result = staging.start_result()
-    traj = pd.concat([pd.read_parquet(staging.piece(t.piece)) for t in tasks], ignore_index=True)
-    write_parquet_atomic(result / TRAJECTORIES, traj)
-    write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
-    for name, table in extra_tables.items():
-        if name not in RUN_FILES:  # the next run would take the folder for a user's
-            raise ValueError(f"{name} is not a run-folder file name (folder.RUN_FILES)")
-        write_parquet_atomic(result / name, table)
-    write_comparison(result, traj, scenario, extra_tables.get(PLANNED_TRAJECTORY))
+    traj = read_parquet_pieces([staging.piece(t.piece) for t in tasks])
+    # the largest file is written while the comparison and the figures are computed (~0.7 s
+    # of a 105 x 71-day run's serial end)
+    wait_trajectories = write_parquet_atomic_behind(result / TRAJECTORIES, traj)
+    try:
+        write_yaml_atomic(result / RESOLVED, scenario.resolved_dict())
+        for name, table in extra_tables.items():
+            if name not in RUN_FILES:  # the next run would take the folder for a user's
+                raise ValueError(f"{name} is not a run-folder file name (folder.RUN_FILES)")
+            write_parquet_atomic(result / name, table)
+        write_comparison(result, traj, scenario, extra_tables.get(PLANNED_TRAJECTORY))
+    finally:
+        wait_trajectories()  # never leave a writer behind in the staging folder
     days = scenario.duration_days
     wall_s = timing["wall_s"]
     write_json_atomic(result / MANIFEST, {

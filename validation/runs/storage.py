@@ -11,7 +11,7 @@ import os
 import re
 import tempfile
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 import yaml
 
@@ -60,11 +60,59 @@ def write_yaml_atomic(path: Path, obj) -> None:
 
 
 def write_parquet_atomic(path: Path, frame: pd.DataFrame) -> None:
+    _write_table_atomic(path, _arrow(frame))
+
+
+def write_parquet_atomic_behind(path: Path, frame: pd.DataFrame) -> Callable[[], None]:
+    """write_parquet_atomic on a thread of its own; returns the function that waits for it and
+    raises what it raised. The frame is converted here (the conversion needs the GIL); the
+    encoding and the write, most of the time for a large frame, release it, so the caller's
+    Python work goes on meanwhile. The frame must not change until the wait."""
+    import threading
+
+    table, failed = _arrow(frame), []
+
+    def write() -> None:
+        try:
+            _write_table_atomic(path, table)
+        except BaseException as exc:  # handed to the waiting thread
+            failed.append(exc)
+
+    writer = threading.Thread(target=write, name=f"dragval-write-{path.name}", daemon=True)
+    writer.start()
+
+    def wait() -> None:
+        writer.join()
+        if failed:
+            raise failed[0]
+
+    return wait
+
+
+def read_parquet_pieces(paths: list[Path]) -> pd.DataFrame:
+    """The files' rows in the order given, as one frame (pd.concat of pd.read_parquet, with
+    ignore_index): concatenated as Arrow tables and converted once, not once per file."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    return pa.concat_tables([pq.read_table(p) for p in paths]).to_pandas()
+
+
+def _arrow(frame: pd.DataFrame):
+    # what frame.to_parquet(index=False) writes, the same bytes (tests/test_storage.py)
+    import pyarrow as pa
+
+    return pa.Table.from_pandas(frame, preserve_index=False)
+
+
+def _write_table_atomic(path: Path, table) -> None:
+    import pyarrow.parquet as pq
+
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
-        frame.to_parquet(tmp, index=False)
+        pq.write_table(table, tmp)
         os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
