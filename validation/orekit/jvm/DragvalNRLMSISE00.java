@@ -156,7 +156,7 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     public Vector3D getVelocity(AbsoluteDate date, Vector3D position, Frame frame) {
         final LastTransform t = transforms(date, frame);
         final Vector3D inBody = t.frameToBody.transformPosition(position);
-        if (t.bodyToFrame != null) {
+        if (t.rotationToBody == null) {
             return t.bodyToFrame.transformOnlyPV(new PVCoordinates(inBody, Vector3D.ZERO)).getVelocity();
         }
         // frameToBody.getInverse().transformOnlyPV(new PVCoordinates(inBody, ZERO)).getVelocity(),
@@ -164,8 +164,8 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
         // the inverse's rotation is the revert, whose applyTo is applyInverseTo bit for bit; its
         // rate is -revert.applyTo(rate); its translation and velocity are zero (those of a
         // provider's transform with zero translation), so the velocity is 0 - rate x position.
-        final Rotation r = t.frameToBody.getRotation();
-        final Vector3D rate = r.applyInverseTo(((KinematicTransform) t.frameToBody).getRotationRate()).negate();
+        final Rotation r = t.rotationToBody.getRotation();
+        final Vector3D rate = r.applyInverseTo(t.rotationToBody.getRotationRate()).negate();
         return Vector3D.ZERO.subtract(Vector3D.crossProduct(rate, r.applyInverseTo(inBody)));
     }
 
@@ -191,8 +191,10 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
                 final boolean rotationOnly = toBody.getTranslation().getNormSq() == 0
                                              && toBody.getVelocity().getNormSq() == 0;
                 last.frameToBody = toBody;
+                last.rotationToBody = rotationOnly ? toBody : null;
                 last.bodyToFrame = rotationOnly ? null : toBody.getInverse();
             } else {
+                last.rotationToBody = null;
                 last.bodyToFrame = body.getKinematicTransformTo(frame, date);
                 last.frameToBody = last.bodyToFrame.getStaticInverse();
             }
@@ -239,8 +241,9 @@ public final class DragvalNRLMSISE00 implements Atmosphere {
     private static final class LastTransform {
         AbsoluteDate date;
         Frame frame;
-        KinematicTransform bodyToFrame;  // null: frameToBody is a KinematicTransform
+        KinematicTransform bodyToFrame;  // null when rotationToBody is set
         StaticTransform frameToBody;
+        KinematicTransform rotationToBody;  // frameToBody when it is a rotation only, else null
         // The thread's evaluation point and daily weather, set anew by every getDensity: a Point
         // a call was ~13 % of a replay's allocated bytes (JFR), which the young generation and
         // the two cores' shared cache pay for.
