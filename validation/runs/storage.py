@@ -10,6 +10,7 @@ import json
 import os
 import re
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
@@ -32,19 +33,27 @@ def _umask_mode() -> int:
 _FILE_MODE = _umask_mode()
 
 
-def write_bytes_atomic(path: Path, data: bytes) -> None:
+@contextmanager
+def _temporary_beside(path: Path):
+    """(open descriptor, name) of a new `.<name>.<random>.tmp` beside `path`; once the body has
+    written it, it gets the umask's mode and is renamed to `path`; if the body raises, it is
+    removed. The body owns the descriptor (closes it)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
+        yield fd, tmp
         os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def write_bytes_atomic(path: Path, data: bytes) -> None:
+    with _temporary_beside(path) as (fd, _), os.fdopen(fd, "wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
 
 
 def write_text_atomic(path: Path, text: str) -> None:
@@ -108,13 +117,6 @@ def _arrow(frame: pd.DataFrame):
 def _write_table_atomic(path: Path, table) -> None:
     import pyarrow.parquet as pq
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    with _temporary_beside(path) as (fd, tmp):
+        os.close(fd)  # pyarrow writes by name
         pq.write_table(table, tmp)
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
